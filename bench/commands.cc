@@ -1,0 +1,140 @@
+#include "bench/commands.h"
+
+#include <CLI/CLI.hpp>
+#include <chrono>
+#include <fstream>
+#include <iostream>
+#include <memory>
+#include <nlohmann/json.hpp>
+
+#include "bench/record.h"
+#include "bench/registry.h"
+#include "bench/scene_options.h"
+#include "geometry/errors.h"
+#include "geometry/world.h"
+#include "maps/lattice.h"
+#include "maps/scene.h"
+
+namespace planbench::bench {
+namespace {
+
+int g_exit_code = 0;
+
+void AddList(CLI::App* app) {
+  auto* cmd = app->add_subcommand("list", "every method and built-in scene, one a line");
+  cmd->callback([] {
+    for (const auto& m : AllMethods()) std::cout << "method " << m.name << "  " << m.summary << "\n";
+    for (const auto& name : maps::BuiltinSceneNames()) std::cout << "scene " << name << "\n";
+    g_exit_code = 0;
+  });
+}
+
+void AddCheck(CLI::App* app) {
+  auto args = std::make_shared<SceneArgs>();
+  auto* cmd = app->add_subcommand("check", "validate a scene and print a one-line summary");
+  args->AddTo(cmd);
+  cmd->callback([args] {
+    try {
+      const maps::Scene scene = args->Load();
+      const auto world = scene.BuildWorld();
+      std::cout << scene.name << ": bounds [" << scene.bounds.x_min << ", " << scene.bounds.x_max
+                << "] x [" << scene.bounds.y_min << ", " << scene.bounds.y_max << "], "
+                << scene.obstacles.size() << " obstacles, ";
+      if (scene.has_query) {
+        std::cout << "start " << (world->IsValid(scene.start) ? "valid" : "invalid") << ", goal "
+                  << (world->IsValid(scene.goal) ? "valid" : "invalid") << ", ";
+      } else {
+        std::cout << "no start and goal, ";
+      }
+      const maps::Lattice lattice(scene.MakeProblem(world));
+      std::cout << lattice.num_states() << " valid lattice points of " << lattice.num_cells()
+                << " (spacing " << scene.lattice_spacing << ")\n";
+      g_exit_code = 0;
+    } catch (const geometry::ConfigError& e) {
+      std::cerr << e.what() << "\n";
+      g_exit_code = 2;
+    }
+  });
+}
+
+struct PlanArgs {
+  SceneArgs scene;
+  std::string method, label, json_file, save, policy;
+  std::vector<std::string> settings;
+  uint64_t seed = 1;
+  double time_limit = 1.0;
+  long episodes = 0;
+  bool smooth = false;
+};
+
+void AddPlan(CLI::App* app) {
+  auto args = std::make_shared<PlanArgs>();
+  auto* cmd = app->add_subcommand(
+      "plan", "one run of one method on one scene; exit 0 solved, 1 not solved, 2 bad input");
+  args->scene.AddTo(cmd);
+  cmd->add_option("--method,-m", args->method, "method name (see planbench list)")->required();
+  cmd->add_option("--set", args->settings, "method parameter key=value (repeatable)");
+  cmd->add_option("--seed", args->seed, "seed of every random stream (default 1)");
+  cmd->add_option("--time-limit", args->time_limit, "wall-time budget in seconds (default 1)");
+  cmd->add_option("--episodes", args->episodes, "learners: training episode budget");
+  cmd->add_flag("--smooth", args->smooth, "smooth the method's path with the Ceres smoother");
+  cmd->add_option("--json", args->json_file, "write the run record to FILE (- for stdout)");
+  cmd->add_option("--label", args->label, "label of this configuration in the record");
+  cmd->add_option("--save", args->save, "learners: save the learned policy to FILE");
+  cmd->add_option("--policy", args->policy, "learners: load a policy from FILE instead of training");
+  cmd->callback([args] {
+    try {
+      const maps::Scene scene = args->scene.Load();
+      if (!scene.has_query) {
+        throw geometry::ConfigError(scene.source, 0, "this map has no start and goal: give --start and --goal");
+      }
+      auto settings = args->settings;
+      if (!args->save.empty()) settings.push_back("save=" + args->save);
+      if (!args->policy.empty()) settings.push_back("policy=" + args->policy);
+      std::string error;
+      auto method = MakeMethod(args->method, settings, &error);
+      if (!method) throw geometry::ConfigError("--method", 0, error);
+      geometry::Budget budget;
+      budget.time_limit_s = args->time_limit;
+      if (args->episodes > 0) budget.max_episodes = args->episodes;
+      const std::string bad = budget.Validate();
+      if (!bad.empty()) throw geometry::ConfigError("budget", 0, bad);
+      const auto world = scene.BuildWorld();
+      const auto problem = scene.MakeProblem(world);
+      RunSpec spec{args->method, args->label, scene.name, args->seed, budget, method->params().Values()};
+      geometry::MethodResult result = method->Solve(problem, budget, args->seed);
+      if (args->smooth) {
+        throw geometry::ConfigError("--smooth", 0, "the smoother is not built yet");
+      }
+      const nlohmann::json record = MakeRecord(spec, result, problem);
+      std::cout << record["label"].get<std::string>() << " on " << scene.name << ": "
+                << record["status"].get<std::string>()
+                << (record["solved"].get<bool>() ? ", solved" : ", not solved");
+      if (!record["path_length"].is_null()) std::cout << ", length " << record["path_length"].dump();
+      std::cout << ", " << result.planning_time_s << " s\n";
+      if (args->json_file == "-") {
+        std::cout << record.dump() << "\n";
+      } else if (!args->json_file.empty()) {
+        std::ofstream out(args->json_file);
+        out << record.dump() << "\n";
+        if (!out) throw geometry::ConfigError(args->json_file, 0, "cannot write the record");
+      }
+      g_exit_code = record["solved"].get<bool>() ? 0 : 1;
+    } catch (const geometry::ConfigError& e) {
+      std::cerr << e.what() << "\n";
+      g_exit_code = 2;
+    }
+  });
+}
+
+}  // namespace
+
+void RegisterCommands(CLI::App* app) {
+  AddList(app);
+  AddCheck(app);
+  AddPlan(app);
+}
+
+int ExitCode() { return g_exit_code; }
+
+}  // namespace planbench::bench

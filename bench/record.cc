@@ -1,0 +1,95 @@
+#include "bench/record.h"
+
+#include <cmath>
+#include <nlohmann/json.hpp>
+
+#include "geometry/metrics.h"
+#include "geometry/world.h"
+
+namespace planbench::bench {
+namespace {
+using nlohmann::json;
+
+json Optional(const std::optional<double>& v) { return v && std::isfinite(*v) ? json(*v) : json(); }
+json Finite(double v) { return std::isfinite(v) ? json(v) : json(); }
+
+json Base(const RunSpec& spec) {
+  json r;
+  r["method"] = spec.method;
+  r["label"] = spec.label.empty() ? spec.method : spec.label;
+  r["scene"] = spec.scene;
+  r["seed"] = spec.seed;
+  r["time_limit_s"] = spec.budget.time_limit_s;
+  r["max_episodes"] = spec.budget.max_episodes;
+  r["params"] = spec.params;
+  return r;
+}
+}  // namespace
+
+json MakeRecord(const RunSpec& spec, const geometry::MethodResult& result,
+                const geometry::Problem& problem) {
+  json r = Base(spec);
+  const auto& path = result.path;
+  const bool has_path = !path.empty();
+  const bool starts = has_path && geometry::Distance(path.front(), problem.start) <= 1e-6;
+  const bool reaches = has_path && problem.InGoal(path.back());
+  const bool free = has_path && geometry::IsCollisionFree(*problem.world, path);
+  const bool solved = result.status == geometry::Status::kExact && starts && reaches && free;
+  r["status"] = geometry::ToString(result.status);
+  r["solved"] = solved;
+  r["path_valid"] = has_path ? json(starts && free) : json();
+  r["reaches_goal"] = reaches;
+  r["planning_time_s"] = result.planning_time_s;
+  r["convergence_time_s"] = Optional(result.convergence_time_s);
+  r["convergence_episodes"] = result.convergence_episodes ? json(*result.convergence_episodes) : json();
+  r["last_improvement_s"] = Optional(result.last_improvement_s);
+  json p = json::array();
+  for (const auto& pose : path) p.push_back({pose.x, pose.y, pose.theta});
+  r["path"] = p;
+  r["path_length"] = has_path ? json(geometry::PathLength(path)) : json();
+  r["path_length_lattice"] =
+      has_path ? json(geometry::PathLength(path) / problem.lattice_spacing) : json();
+  r["path_steps"] = has_path ? json(geometry::PathSteps(path)) : json();
+  r["total_corner_rad"] = has_path ? json(geometry::TotalCorner(path)) : json();
+  r["min_clearance"] = has_path ? Finite(geometry::MinClearance(*problem.world, path)) : json();
+  r["cumulative_reward"] = Optional(result.cumulative_reward);
+  if (!result.progress.empty()) {
+    json prog = json::array();
+    for (const auto& s : result.progress) prog.push_back({s.time_s, Finite(s.best_cost)});
+    r["progress"] = prog;
+  }
+  if (!result.learning_curve.empty()) {
+    json curve = json::array();
+    for (const auto& e : result.learning_curve) {
+      curve.push_back({e.episode, e.time_s, e.return_, e.steps, e.reached_goal});
+    }
+    r["learning_curve"] = curve;  // [episode, time_s, return, steps, reached_goal]
+  }
+  if (!result.extra.empty()) {
+    json extra;
+    for (const auto& [k, v] : result.extra) extra[k] = Finite(v);
+    r["extra"] = extra;
+  }
+  if (!result.note.empty()) r["note"] = result.note;
+  return r;
+}
+
+json MakeFailureRecord(const RunSpec& spec, geometry::Status status, double wall_s,
+                       const std::string& note) {
+  json r = Base(spec);
+  r["status"] = geometry::ToString(status);
+  r["solved"] = false;
+  r["path_valid"] = json();
+  r["reaches_goal"] = false;
+  r["planning_time_s"] = wall_s;
+  for (const char* k : {"convergence_time_s", "convergence_episodes", "last_improvement_s",
+                        "path_length", "path_length_lattice", "path_steps", "total_corner_rad",
+                        "min_clearance", "cumulative_reward"}) {
+    r[k] = json();
+  }
+  r["path"] = json::array();
+  r["note"] = note;
+  return r;
+}
+
+}  // namespace planbench::bench

@@ -1,0 +1,34 @@
+#pragma once
+/// The run record of CONTRACTS.md: one JSON object per run, metrics computed from the path.
+
+#include <cstdint>
+#include <map>
+#include <nlohmann/json_fwd.hpp>
+#include <string>
+
+#include "geometry/method.h"
+#include "geometry/problem.h"
+
+namespace planbench::bench {
+
+/// What identifies a run.
+struct RunSpec {
+  std::string method;
+  std::string label;  ///< the experiment's name for this configuration (default: method)
+  std::string scene;
+  uint64_t seed = 0;
+  geometry::Budget budget;
+  std::map<std::string, std::string> params;
+};
+
+/// Builds the record. The path is checked here, independently of the method: `solved` is true
+/// only for an exact status whose path starts at the start, ends in the goal region and is
+/// collision-free; the checks are recorded as `path_valid` and `reaches_goal`.
+nlohmann::json MakeRecord(const RunSpec& spec, const geometry::MethodResult& result,
+                          const geometry::Problem& problem);
+
+/// A record for a run that produced no result (crash, killed by a limit).
+nlohmann::json MakeFailureRecord(const RunSpec& spec, geometry::Status status, double wall_s,
+                                 const std::string& note);
+
+}  // namespace planbench::bench

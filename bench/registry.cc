@@ -1,0 +1,44 @@
+#include "bench/registry.h"
+
+#include "learners/registry.h"
+#include "planners/registry.h"
+
+namespace planbench::bench {
+
+const std::vector<geometry::MethodInfo>& AllMethods() {
+  static const std::vector<geometry::MethodInfo> all = [] {
+    auto methods = planners::PlannerMethods();
+    for (auto& m : learners::LearnerMethods()) methods.push_back(m);
+    return methods;
+  }();
+  return all;
+}
+
+std::unique_ptr<geometry::Method> MakeMethod(const std::string& name,
+                                             const std::vector<std::string>& settings,
+                                             std::string* error) {
+  for (const auto& info : AllMethods()) {
+    if (info.name != name) continue;
+    auto method = info.make();
+    for (const auto& kv : settings) {
+      const auto eq = kv.find('=');
+      if (eq == std::string::npos || eq == 0) {
+        *error = "--set expects key=value, not '" + kv + "' (parameters of " + name + ": " +
+                 method->params().Names() + ")";
+        return nullptr;
+      }
+      const std::string bad = method->params().Set(kv.substr(0, eq), kv.substr(eq + 1));
+      if (!bad.empty()) {
+        *error = name + ": " + bad;
+        return nullptr;
+      }
+    }
+    return method;
+  }
+  std::string names;
+  for (const auto& info : AllMethods()) names += (names.empty() ? "" : ", ") + info.name;
+  *error = "unknown method '" + name + "' (valid: " + (names.empty() ? "none yet" : names) + ")";
+  return nullptr;
+}
+
+}  // namespace planbench::bench

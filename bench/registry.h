@@ -1,0 +1,21 @@
+#pragma once
+/// The method registry: every planner and learner by name, built with `key=value` options.
+
+#include <memory>
+#include <string>
+#include <vector>
+
+#include "geometry/method.h"
+
+namespace planbench::bench {
+
+/// All methods, planners first, in a stable order.
+const std::vector<geometry::MethodInfo>& AllMethods();
+
+/// Builds a method by name and applies `key=value` settings. On a bad name or option returns
+/// null and sets `error` to a message listing the valid names or parameters.
+std::unique_ptr<geometry::Method> MakeMethod(const std::string& name,
+                                             const std::vector<std::string>& settings,
+                                             std::string* error);
+
+}  // namespace planbench::bench

@@ -1,0 +1,85 @@
+#pragma once
+/// The one interface that planners and learners both implement (DESIGN.md): a name, declared
+/// capabilities, named parameters, and Solve(problem, budget, seed).
+
+#include <cstdint>
+#include <map>
+#include <memory>
+#include <optional>
+#include <string>
+#include <vector>
+
+#include "geometry/params.h"
+#include "geometry/pose.h"
+#include "geometry/problem.h"
+
+namespace planbench::geometry {
+
+/// What a method can do, after OMPL's PlannerSpecs.
+struct Capabilities {
+  bool optimizing = false;  ///< minimises path length
+  bool anytime = false;     ///< improves its solution while time remains
+  bool kinematic = false;   ///< its paths are feasible for the differential-drive model
+  bool learns = false;      ///< trains before it plans (episodes, convergence)
+};
+
+/// One sample of an anytime method's best cost over time.
+struct ProgressSample {
+  double time_s = 0.0;
+  double best_cost = 0.0;
+};
+
+/// One training episode of a learner.
+struct EpisodeSample {
+  long episode = 0;
+  double time_s = 0.0;     ///< wall time since training started, at the episode's end
+  double return_ = 0.0;    ///< undiscounted sum of rewards
+  int steps = 0;
+  bool reached_goal = false;
+};
+
+/// What one Solve returns. The metrics of the run record are computed from `path` by the caller.
+struct MethodResult {
+  Status status = Status::kCrash;
+  Path path;                          ///< start to goal region, every segment collision-free
+  double planning_time_s = 0.0;       ///< query to returned path (learners: training + rollout)
+  std::optional<double> convergence_time_s;  ///< planners: first solution; learners: rule held
+  std::optional<long> convergence_episodes;  ///< learners: first episode of the K-run
+  std::optional<double> last_improvement_s;  ///< anytime planners: time of the last improvement
+  std::optional<double> cumulative_reward;   ///< learners: return of the greedy rollout
+  std::vector<ProgressSample> progress;      ///< anytime planners
+  std::vector<EpisodeSample> learning_curve; ///< learners
+  std::map<std::string, double> extra;       ///< method-specific numbers (graph states, ...)
+  std::string note;                          ///< anything the record should say (fallbacks)
+};
+
+/// A planning method. Implementations hold their parameters as members and register them in
+/// the constructor with params().Declare(...), so that a benchmark can log and set them.
+class Method {
+ public:
+  virtual ~Method() = default;
+  /// The method's name as on the command line ("rrt-star").
+  virtual std::string name() const = 0;
+  virtual Capabilities capabilities() const = 0;
+  /// Plans (and, for learners, trains) within the budget; the seed fixes every random stream.
+  virtual MethodResult Solve(const Problem& problem, const Budget& budget, uint64_t seed) = 0;
+
+  ParamSet& params() { return params_; }
+  const ParamSet& params() const { return params_; }
+
+ private:
+  ParamSet params_;
+};
+
+}  // namespace planbench::geometry
+
+namespace planbench::geometry {
+
+/// How a registry names and builds a method.
+struct MethodInfo {
+  std::string name;     ///< command-line name, lower case with dashes
+  std::string summary;  ///< one line for `planbench list`
+  std::unique_ptr<Method> (*make)();
+};
+
+}  // namespace planbench::geometry

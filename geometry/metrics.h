@@ -1,0 +1,27 @@
+#pragma once
+/// Path metrics of CONTRACTS.md, computed from the path alone (and the World for clearance).
+
+#include "geometry/pose.h"
+
+namespace planbench::geometry {
+
+class World;
+
+/// Sum of the Euclidean lengths of the segments.
+double PathLength(const Path& path);
+
+/// Number of segments (poses minus one; 0 for an empty or single-pose path).
+int PathSteps(const Path& path);
+
+/// Sum of absolute heading changes between consecutive segments, radians. Headings come from
+/// the segments' directions; zero-length segments carry no heading and are skipped.
+double TotalCorner(const Path& path);
+
+/// Smallest World::Clearance along the path: at every pose and along every segment, sampled at
+/// a tenth of the robot radius (exact at the poses, within that resolution between them).
+double MinClearance(const World& world, const Path& path);
+
+/// Every pose valid and every segment a valid straight motion.
+bool IsCollisionFree(const World& world, const Path& path);
+
+}  // namespace planbench::geometry

@@ -1,0 +1,327 @@
+#include "geometry/world.h"
+
+#include <algorithm>
+#include <cmath>
+#include <fcl/broadphase/broadphase_dynamic_AABB_tree.h>
+#include <fcl/geometry/shape/box.h>
+#include <fcl/geometry/shape/convex.h>
+#include <fcl/geometry/shape/cylinder.h>
+#include <fcl/geometry/shape/sphere.h>
+#include <fcl/narrowphase/collision.h>
+#include <fcl/narrowphase/collision_object.h>
+#include <fcl/narrowphase/distance.h>
+#include <limits>
+#include <type_traits>
+
+namespace planbench::geometry {
+namespace {
+
+constexpr double kInf = std::numeric_limits<double>::infinity();
+// Sub-segments shorter than this are not split further: a motion that comes closer than this to
+// an obstacle is reported as colliding (conservative; touching is a collision anyway).
+constexpr double kMinSweepLength = 1e-9;
+
+// The plane is embedded in 3D as the slab |z| <= kHalfHeight: obstacles are prisms through it and
+// the robot is a sphere centred at z = 0. The point of any prism nearest to the sphere centre then
+// has z = 0, so 3D distances equal the planar ones. The slab is far taller than any obstacle is
+// wide, so a penetration depth through the top or bottom face is never the smallest one.
+double SlabHalfHeight(const Bounds& b, double radius) {
+  return 10.0 * (std::max(b.width(), b.height()) + radius) + 1.0;
+}
+
+std::shared_ptr<fcl::CollisionGeometryd> MakeGeometry(const Obstacle& obstacle, double h,
+                                                      fcl::Transform3d* pose) {
+  pose->setIdentity();
+  if (const auto* box = std::get_if<Box>(&obstacle)) {
+    pose->translation() << 0.5 * (box->x_min + box->x_max), 0.5 * (box->y_min + box->y_max), 0.0;
+    return std::make_shared<fcl::Boxd>(box->x_max - box->x_min, box->y_max - box->y_min, 2.0 * h);
+  }
+  if (const auto* c = std::get_if<Circle>(&obstacle)) {
+    pose->translation() << c->cx, c->cy, 0.0;
+    return std::make_shared<fcl::Cylinderd>(c->r, 2.0 * h);  // axis along z
+  }
+  const auto& poly = std::get<Polygon>(obstacle);
+  const auto ccw = CounterClockwise(poly.vertices);
+  const int n = static_cast<int>(ccw.size());
+  auto vertices = std::make_shared<std::vector<fcl::Vector3d>>();
+  for (const auto& v : ccw) vertices->emplace_back(v.x, v.y, -h);
+  for (const auto& v : ccw) vertices->emplace_back(v.x, v.y, h);
+  // Face list: count followed by vertex indices, outward normals by the right-hand rule.
+  auto faces = std::make_shared<std::vector<int>>();
+  faces->push_back(n);  // bottom, seen from below: clockwise in the plane
+  for (int i = n - 1; i >= 0; --i) faces->push_back(i);
+  faces->push_back(n);  // top
+  for (int i = 0; i < n; ++i) faces->push_back(n + i);
+  for (int i = 0; i < n; ++i) {  // sides
+    const int j = (i + 1) % n;
+    faces->insert(faces->end(), {4, i, j, n + j, n + i});
+  }
+  return std::make_shared<fcl::Convexd>(vertices, 2 + n, faces, /*throw_if_invalid=*/false);
+}
+
+// Signed distance from a point to a counter-clockwise convex polygon (negative inside).
+// FCL would treat the prism as a general convex body through GJK/EPA, whose distances are off by
+// up to 1e-6 and whose penetration depths are not the planar ones, so polygons get this exact
+// planar narrow phase while FCL's broadphase still culls them; boxes and discs use FCL's exact
+// sphere-box and sphere-cylinder primitives.
+double PolygonSignedDistance(const std::vector<Vec2>& v, const Vec2& p) {
+  bool inside = true;
+  double best = kInf;
+  for (size_t i = 0; i < v.size(); ++i) {
+    const Vec2& a = v[i];
+    const Vec2& b = v[(i + 1) % v.size()];
+    const double ex = b.x - a.x, ey = b.y - a.y;
+    const double t = std::clamp(((p.x - a.x) * ex + (p.y - a.y) * ey) / (ex * ex + ey * ey), 0.0, 1.0);
+    best = std::min(best, std::hypot(p.x - a.x - t * ex, p.y - a.y - t * ey));
+    if (ex * (p.y - a.y) - ey * (p.x - a.x) < 0.0) inside = false;
+  }
+  return inside ? -best : best;
+}
+
+// Each obstacle's CollisionObject carries a pointer to this as user data.
+struct ObstacleTag {
+  const std::vector<Vec2>* polygon = nullptr;  // null: FCL's narrow phase is exact for it
+};
+
+// The query object is the one without a tag.
+const ObstacleTag* TagOf(fcl::CollisionObjectd* o1, fcl::CollisionObjectd* o2,
+                         fcl::CollisionObjectd** query) {
+  const auto* tag = static_cast<const ObstacleTag*>(o1->getUserData());
+  *query = o2;
+  if (tag == nullptr) {
+    tag = static_cast<const ObstacleTag*>(o2->getUserData());
+    *query = o1;
+  }
+  return tag;
+}
+
+struct QueryData {
+  Vec2 centre;
+  double radius;
+};
+
+struct CollideData : QueryData {
+  fcl::CollisionRequestd request;
+  fcl::CollisionResultd result;
+  bool done = false;
+};
+
+bool CollideCallback(fcl::CollisionObjectd* o1, fcl::CollisionObjectd* o2, void* data) {
+  auto* d = static_cast<CollideData*>(data);
+  if (d->done) return true;
+  fcl::CollisionObjectd* query;
+  const ObstacleTag* tag = TagOf(o1, o2, &query);
+  if (tag->polygon != nullptr) {
+    d->done = PolygonSignedDistance(*tag->polygon, d->centre) <= d->radius;  // touching collides
+  } else {
+    fcl::collide(o1, o2, d->request, d->result);
+    d->done = d->result.isCollision();
+  }
+  return d->done;
+}
+
+struct DistanceData : QueryData {
+  fcl::DistanceRequestd request;
+  double min_distance = kInf;
+  bool penetrating = false;
+};
+
+bool DistanceCallback(fcl::CollisionObjectd* o1, fcl::CollisionObjectd* o2, void* data,
+                      double& dist) {
+  auto* d = static_cast<DistanceData*>(data);
+  fcl::CollisionObjectd* query;
+  const ObstacleTag* tag = TagOf(o1, o2, &query);
+  double distance;
+  if (tag->polygon != nullptr) {
+    distance = PolygonSignedDistance(*tag->polygon, d->centre) - d->radius;
+  } else {
+    fcl::DistanceResultd result;
+    fcl::distance(o1, o2, d->request, result);
+    distance = result.min_distance;  // FCL says -1 when penetrating
+  }
+  d->min_distance = std::min(d->min_distance, distance);
+  // In contact, the depth pass (DepthCallback) measures every overlapping obstacle.
+  d->penetrating = d->min_distance <= 0.0;
+  dist = std::max(d->min_distance, 0.0);
+  return d->penetrating;
+}
+
+struct DepthData : QueryData {
+  fcl::CollisionRequestd request{/*num_max_contacts=*/16, /*enable_contact=*/true};
+  double min_signed = kInf;
+};
+
+bool DepthCallback(fcl::CollisionObjectd* o1, fcl::CollisionObjectd* o2, void* data) {
+  auto* d = static_cast<DepthData*>(data);
+  fcl::CollisionObjectd* query;
+  const ObstacleTag* tag = TagOf(o1, o2, &query);
+  if (tag->polygon != nullptr) {
+    d->min_signed = std::min(d->min_signed, PolygonSignedDistance(*tag->polygon, d->centre) - d->radius);
+    return false;
+  }
+  fcl::CollisionResultd result;
+  fcl::collide(o1, o2, d->request, result);
+  for (size_t i = 0; i < result.numContacts(); ++i) {
+    d->min_signed = std::min(d->min_signed, -result.getContact(i).penetration_depth);
+  }
+  return false;
+}
+
+}  // namespace
+
+struct World::Impl {
+  std::vector<std::unique_ptr<fcl::CollisionObjectd>> objects;
+  std::vector<ObstacleTag> tags;
+  std::vector<std::vector<Vec2>> polygons;  // counter-clockwise vertices
+  fcl::DynamicAABBTreeCollisionManagerd manager;
+  std::shared_ptr<fcl::Sphered> robot;
+
+  // The query object lives on the caller's stack, so concurrent queries share nothing mutable.
+  fcl::CollisionObjectd RobotAt(const Vec2& p) const {
+    fcl::Transform3d tf = fcl::Transform3d::Identity();
+    tf.translation() << p.x, p.y, 0.0;
+    return fcl::CollisionObjectd(robot, tf);
+  }
+};
+
+World::World(Bounds bounds, double robot_radius, std::vector<Obstacle> obstacles)
+    : bounds_(bounds),
+      robot_radius_(robot_radius),
+      obstacles_(std::move(obstacles)),
+      impl_(std::make_unique<Impl>()) {
+  const double h = SlabHalfHeight(bounds_, robot_radius_);
+  impl_->robot = std::make_shared<fcl::Sphered>(robot_radius_);
+  std::vector<fcl::CollisionObjectd*> raw;
+  impl_->tags.resize(obstacles_.size());
+  impl_->polygons.reserve(obstacles_.size());
+  for (size_t i = 0; i < obstacles_.size(); ++i) {
+    fcl::Transform3d tf;
+    auto geometry = MakeGeometry(obstacles_[i], h, &tf);
+    if (const auto* poly = std::get_if<Polygon>(&obstacles_[i])) {
+      impl_->polygons.push_back(CounterClockwise(poly->vertices));
+      impl_->tags[i].polygon = &impl_->polygons.back();
+    }
+    impl_->objects.push_back(std::make_unique<fcl::CollisionObjectd>(geometry, tf));
+    impl_->objects.back()->setUserData(&impl_->tags[i]);
+    impl_->objects.back()->computeAABB();
+    raw.push_back(impl_->objects.back().get());
+  }
+  impl_->manager.registerObjects(raw);
+  impl_->manager.setup();
+}
+
+World::~World() = default;
+
+double World::BoundsClearance(const Vec2& p) const {
+  return std::min({p.x - bounds_.x_min, bounds_.x_max - p.x, p.y - bounds_.y_min,
+                   bounds_.y_max - p.y}) -
+         robot_radius_;
+}
+
+bool World::IsValid(const Vec2& p) const {
+  if (!(BoundsClearance(p) >= 0.0)) return false;  // also rejects NaN
+  if (impl_->objects.empty()) return true;
+  auto query = impl_->RobotAt(p);
+  CollideData data;
+  data.centre = p;
+  data.radius = robot_radius_;
+  impl_->manager.collide(&query, &data, CollideCallback);
+  return !data.done;
+}
+
+double World::ObstacleClearance(const Vec2& p) const {
+  if (impl_->objects.empty()) return kInf;
+  auto query = impl_->RobotAt(p);
+  DistanceData data;
+  data.centre = p;
+  data.radius = robot_radius_;
+  impl_->manager.distance(&query, &data, DistanceCallback);
+  if (!data.penetrating) return data.min_distance;
+  // FCL reports -1 for penetrating pairs; the contacts carry the penetration depth.
+  DepthData depth;
+  depth.centre = p;
+  depth.radius = robot_radius_;
+  impl_->manager.collide(&query, &depth, DepthCallback);
+  return depth.min_signed;
+}
+
+double World::Clearance(const Vec2& p) const {
+  return std::min(ObstacleClearance(p), BoundsClearance(p));
+}
+
+// Why no collision can slip between two checks: the obstacle clearance c(p) is the distance
+// from the robot disc at p to the nearest obstacle, and distance is 1-Lipschitz in the centre, so
+// every centre q with |q - p| < c(p) is collision-free. A piece of the centre's path between two
+// checked centres p1, p2 whose length is below c(p1) + c(p2) has each of its points strictly
+// closer than c(p1) to p1 or than c(p2) to p2, hence is free. Pieces that fail this are halved
+// and the midpoint checked, so the check resolution adapts to the clearance: coarse in the open,
+// fine near obstacles, and never coarser than the clearance allows.
+bool World::IsMotionValid(const Pose2& a, const Pose2& b) const {
+  // The bounds are convex: both discs inside means every disc between is inside.
+  if (!IsValid(a) || !IsValid(b)) return false;
+  if (impl_->objects.empty()) return true;
+  struct Piece {
+    Vec2 p, q;
+    double cp, cq;
+  };
+  std::vector<Piece> stack;
+  stack.push_back({a.position(), b.position(), ObstacleClearance(a.position()),
+                   ObstacleClearance(b.position())});
+  while (!stack.empty()) {
+    Piece s = stack.back();
+    stack.pop_back();
+    const double length = Distance(s.p, s.q);
+    if (s.cp + s.cq > length) continue;
+    if (length < kMinSweepLength) return false;
+    const Vec2 m{0.5 * (s.p.x + s.q.x), 0.5 * (s.p.y + s.q.y)};
+    const double cm = ObstacleClearance(m);
+    if (!(cm > 0.0)) return false;
+    stack.push_back({s.p, m, s.cp, cm});
+    stack.push_back({m, s.q, cm, s.cq});
+  }
+  return true;
+}
+
+// The same argument as IsMotionValid, with the arc length of the centre's path |v| (t2 - t1) in
+// place of the chord: it bounds the distance from any point of the sub-arc to either end. The
+// bounds are not convex along an arc, so the arc's extreme points are checked against them.
+bool World::IsArcValid(const Pose2& start, WheelSpeeds u, double dt,
+                       const DiffDriveModel& model) const {
+  if (!IsValid(start)) return false;
+  const double speed = std::abs(DiffDriveModel::LinearSpeed(u));
+  const double omega = model.AngularSpeed(u);
+  const Pose2 end = model.Propagate(start, u, dt);
+  if (!IsValid(end)) return false;
+  if (speed * dt == 0.0) return true;  // rotation in place: the disc does not move
+  // Extremes of x and y on the arc occur where the heading crosses a multiple of pi/2.
+  if (omega != 0.0) {
+    const double t0 = start.theta, t1 = start.theta + omega * dt;
+    const double lo = std::min(t0, t1), hi = std::max(t0, t1);
+    for (double k = std::ceil(lo / (kPi / 2)); k * (kPi / 2) <= hi; k += 1.0) {
+      const double t = (k * (kPi / 2) - t0) / omega;
+      if (t > 0.0 && t < dt && !(BoundsClearance(model.Propagate(start, u, t).position()) >= 0.0))
+        return false;
+    }
+  }
+  if (impl_->objects.empty()) return true;
+  struct Piece {
+    double t1, t2, c1, c2;
+  };
+  std::vector<Piece> stack;
+  stack.push_back({0.0, dt, ObstacleClearance(start.position()), ObstacleClearance(end.position())});
+  while (!stack.empty()) {
+    Piece s = stack.back();
+    stack.pop_back();
+    const double length = speed * (s.t2 - s.t1);
+    if (s.c1 + s.c2 > length) continue;
+    if (length < kMinSweepLength) return false;
+    const double tm = 0.5 * (s.t1 + s.t2);
+    const double cm = ObstacleClearance(model.Propagate(start, u, tm).position());
+    if (!(cm > 0.0)) return false;
+    stack.push_back({s.t1, tm, s.c1, cm});
+    stack.push_back({tm, s.t2, cm, s.c2});
+  }
+  return true;
+}
+
+}  // namespace planbench::geometry

@@ -1,0 +1,58 @@
+#pragma once
+/// The collision world: a disc robot against boxes, circles and convex polygons, built on FCL.
+/// This header is FCL-free; geometry/world.cc is the only code in planbench that includes FCL.
+
+#include <memory>
+#include <vector>
+
+#include "geometry/diff_drive.h"
+#include "geometry/pose.h"
+#include "geometry/shapes.h"
+
+namespace planbench::geometry {
+
+/// Const, thread-safe collision queries for one disc robot in a static planar world.
+/// Obstacles live in FCL's dynamic AABB tree broadphase, so worlds of thousands of boxes (grid
+/// maps) answer a validity query by visiting only the few leaves near the robot.
+class World {
+ public:
+  World(Bounds bounds, double robot_radius, std::vector<Obstacle> obstacles);
+  ~World();
+  World(const World&) = delete;
+  World& operator=(const World&) = delete;
+
+  /// The robot disc at `p` lies inside the bounds (touching allowed) and is farther than its
+  /// radius from every obstacle (touching an obstacle is a collision).
+  bool IsValid(const Vec2& p) const;
+  bool IsValid(const Pose2& p) const { return IsValid(p.position()); }
+
+  /// Signed clearance of the robot disc at `p`: the distance from the disc to the nearest
+  /// obstacle (negative inside one, by the penetration depth) or to the bounds, whichever is
+  /// smaller. A pose with clearance > 0 is valid; the converse holds up to touching the bounds.
+  double Clearance(const Vec2& p) const;
+  double Clearance(const Pose2& p) const { return Clearance(p.position()); }
+  /// Clearance to obstacles only (ignores the bounds); +infinity in an empty world.
+  double ObstacleClearance(const Vec2& p) const;
+
+  /// The disc swept along the straight segment a -> b never collides (both ends included).
+  bool IsMotionValid(const Pose2& a, const Pose2& b) const;
+
+  /// The disc swept along the arc of the differential-drive model from `start` with wheel
+  /// speeds `u` for `dt` seconds never collides. In-place rotations only check `start`.
+  bool IsArcValid(const Pose2& start, WheelSpeeds u, double dt, const DiffDriveModel& model) const;
+
+  const Bounds& bounds() const { return bounds_; }
+  double robot_radius() const { return robot_radius_; }
+  const std::vector<Obstacle>& obstacles() const { return obstacles_; }
+
+ private:
+  double BoundsClearance(const Vec2& p) const;
+
+  struct Impl;
+  Bounds bounds_;
+  double robot_radius_;
+  std::vector<Obstacle> obstacles_;
+  std::unique_ptr<Impl> impl_;
+};
+
+}  // namespace planbench::geometry

@@ -1,0 +1,78 @@
+#include "maps/generator.h"
+
+#include <deque>
+#include <random>
+
+#include "geometry/errors.h"
+#include "geometry/world.h"
+#include "maps/lattice.h"
+
+namespace planbench::maps {
+
+std::string RandomSceneOptions::Validate() const {
+  if (!(width > 0.0) || !(height > 0.0)) return "width and height must be > 0";
+  if (!(lattice_spacing > 0.0)) return "lattice_spacing must be > 0";
+  if (num_boxes < 0 || num_circles < 0) return "num_boxes and num_circles must be >= 0";
+  if (!(min_size > 0.0) || !(max_size >= min_size)) return "need 0 < min_size <= max_size";
+  if (!(goal_tolerance > 0.0)) return "goal_tolerance must be > 0";
+  if (max_attempts <= 0) return "max_attempts must be > 0";
+  return "";
+}
+
+namespace {
+bool Connected(const Lattice& lattice) {
+  if (lattice.start_cell() < 0 || lattice.goal_cell() < 0) return false;
+  std::vector<uint8_t> seen(lattice.num_cells(), 0);
+  std::deque<int> queue{lattice.start_cell()};
+  seen[lattice.start_cell()] = 1;
+  while (!queue.empty()) {
+    const int c = queue.front();
+    queue.pop_front();
+    if (lattice.IsGoal(c)) return true;
+    for (int d = 0; d < Lattice::kDirections; ++d) {
+      const int n = lattice.Move(c, d);
+      if (n >= 0 && !seen[n]) {
+        seen[n] = 1;
+        queue.push_back(n);
+      }
+    }
+  }
+  return false;
+}
+}  // namespace
+
+Scene GenerateRandomScene(uint64_t seed, const RandomSceneOptions& o) {
+  const std::string bad = o.Validate();
+  if (!bad.empty()) throw geometry::ConfigError("random scene", 0, bad);
+  std::mt19937_64 rng(seed);
+  std::uniform_real_distribution<double> size(o.min_size, o.max_size);
+  std::uniform_real_distribution<double> ux(0.0, o.width), uy(0.0, o.height);
+  for (int attempt = 0; attempt < o.max_attempts; ++attempt) {
+    Scene s;
+    s.name = "random-" + std::to_string(seed);
+    s.source = s.name;
+    s.bounds = {0.0, 0.0, o.width, o.height};
+    s.robot = o.robot;
+    s.start = {o.start.x, o.start.y, 0.0};
+    s.goal = o.goal;
+    s.goal_tolerance = o.goal_tolerance;
+    s.lattice_spacing = o.lattice_spacing;
+    for (int i = 0; i < o.num_boxes; ++i) {
+      const double w = size(rng), h = size(rng), x = ux(rng), y = uy(rng);
+      s.obstacles.push_back(geometry::Box{x - 0.5 * w, y - 0.5 * h, x + 0.5 * w, y + 0.5 * h});
+    }
+    for (int i = 0; i < o.num_circles; ++i) {
+      const double d = size(rng), x = ux(rng), y = uy(rng);
+      s.obstacles.push_back(geometry::Circle{x, y, 0.5 * d});
+    }
+    const auto world = s.BuildWorld();
+    if (!world->IsValid(s.start) || !world->IsValid(s.goal)) continue;
+    const Lattice lattice(s.MakeProblem(world), LatticeOptions{1});
+    if (Connected(lattice)) return s;
+  }
+  throw geometry::ConfigError("random scene", 0,
+                              "no connected scene in " + std::to_string(o.max_attempts) +
+                                  " draws for seed " + std::to_string(seed));
+}
+
+}  // namespace planbench::maps

@@ -1,0 +1,32 @@
+#pragma once
+/// Seeded random scenes: reproducible from their seed, start and goal connected on the lattice.
+
+#include <cstdint>
+#include <string>
+
+#include "maps/scene.h"
+
+namespace planbench::maps {
+
+/// What a random scene holds; every field has a default and Validate() names a bad one.
+struct RandomSceneOptions {
+  double width = 200.0, height = 200.0;
+  geometry::Robot robot{5.0, 8.0, 10.0};
+  double lattice_spacing = 5.0;
+  int num_boxes = 6;
+  int num_circles = 3;
+  double min_size = 10.0, max_size = 50.0;  ///< box side lengths and circle diameters
+  geometry::Vec2 start{5.0, 5.0};
+  geometry::Vec2 goal{195.0, 195.0};
+  double goal_tolerance = 2.5;
+  int max_attempts = 1000;  ///< obstacle draws before giving up
+
+  std::string Validate() const;
+};
+
+/// Draws obstacles until start and goal are valid and connected by 8-direction unit moves on
+/// the lattice. The same seed gives the same scene. Throws geometry::ConfigError on bad options
+/// or when no connected scene is found in max_attempts draws.
+Scene GenerateRandomScene(uint64_t seed, const RandomSceneOptions& options = {});
+
+}  // namespace planbench::maps

@@ -1,0 +1,287 @@
+#include "maps/scene.h"
+
+#include <yaml-cpp/yaml.h>
+
+#include <cmath>
+#include <fstream>
+#include <set>
+#include <sstream>
+
+#include "geometry/errors.h"
+#include "geometry/world.h"
+#include "maps/movingai.h"
+#include "maps/ros_map.h"
+
+#ifndef PLANBENCH_SHARED_DIR
+#define PLANBENCH_SHARED_DIR "../shared"
+#endif
+
+namespace planbench::maps {
+namespace {
+
+using geometry::ConfigError;
+
+int LineOf(const YAML::Node& node, int fallback) {
+  const int line = node.Mark().line;
+  return line >= 0 ? line + 1 : fallback;
+}
+
+/// Walks a YAML tree and raises errors at the right line.
+class Reader {
+ public:
+  explicit Reader(std::string file) : file_(std::move(file)) {}
+
+  [[noreturn]] void Fail(const YAML::Node& node, int fallback, const std::string& what) const {
+    throw ConfigError(file_, LineOf(node, fallback), what);
+  }
+
+  // A mapping with exactly the allowed keys, the required ones present.
+  void ExpectMap(const YAML::Node& node, const std::string& where,
+                 const std::set<std::string>& required, const std::set<std::string>& optional,
+                 int fallback) const {
+    if (!node.IsMap()) Fail(node, fallback, where + " must be a mapping");
+    for (const auto& kv : node) {
+      if (!kv.first.IsScalar()) Fail(kv.first, fallback, where + " has a key that is not a name");
+      const std::string key = kv.first.Scalar();
+      if (!required.count(key) && !optional.count(key)) {
+        Fail(kv.first, fallback, "unknown key '" + key + "' in " + where);
+      }
+    }
+    for (const auto& key : required) {
+      if (!node[key]) Fail(node, fallback, "missing key '" + key + "' in " + where);
+    }
+  }
+
+  double Number(const YAML::Node& node, const std::string& what, int fallback) const {
+    if (!node.IsScalar()) Fail(node, fallback, what + " must be a number");
+    double value = 0.0;
+    try {
+      value = node.as<double>();
+    } catch (const YAML::Exception&) {
+      Fail(node, fallback, what + " must be a number, not '" + node.Scalar() + "'");
+    }
+    if (!std::isfinite(value)) Fail(node, fallback, what + " must be finite, not " + node.Scalar());
+    return value;
+  }
+
+  double Positive(const YAML::Node& node, const std::string& what, int fallback) const {
+    const double v = Number(node, what, fallback);
+    if (!(v > 0.0)) Fail(node, fallback, what + " must be > 0, not " + node.Scalar());
+    return v;
+  }
+
+  std::vector<double> Numbers(const YAML::Node& node, const std::string& what, size_t count,
+                              int fallback) const {
+    if (!node.IsSequence()) Fail(node, fallback, what + " must be a list of numbers");
+    if (count > 0 && node.size() != count) {
+      Fail(node, fallback,
+           what + " needs " + std::to_string(count) + " numbers, has " + std::to_string(node.size()));
+    }
+    std::vector<double> out;
+    for (const auto& item : node) out.push_back(Number(item, what, LineOf(node, fallback)));
+    return out;
+  }
+
+  const std::string& file() const { return file_; }
+
+ private:
+  std::string file_;
+};
+
+geometry::Obstacle ParseObstacle(const Reader& r, const YAML::Node& node, size_t index,
+                                 int fallback) {
+  const std::string where = "obstacle " + std::to_string(index + 1);
+  if (!node.IsMap() || node.size() != 1) {
+    r.Fail(node, fallback, where + " must be one of {box: [...]}, {circle: [...]}, {polygon: [...]}");
+  }
+  const auto kv = *node.begin();
+  const std::string type = kv.first.Scalar();
+  const int line = LineOf(kv.first, fallback);
+  if (type == "box") {
+    const auto v = r.Numbers(kv.second, where + " box [x_min, y_min, x_max, y_max]", 4, line);
+    if (!(v[0] < v[2]) || !(v[1] < v[3])) {
+      r.Fail(kv.second, line, where + " box needs x_min < x_max and y_min < y_max (zero or negative size)");
+    }
+    return geometry::Box{v[0], v[1], v[2], v[3]};
+  }
+  if (type == "circle") {
+    const auto v = r.Numbers(kv.second, where + " circle [cx, cy, r]", 3, line);
+    if (!(v[2] > 0.0)) r.Fail(kv.second, line, where + " circle radius must be > 0");
+    return geometry::Circle{v[0], v[1], v[2]};
+  }
+  if (type == "polygon") {
+    if (!kv.second.IsSequence() || kv.second.size() < 3) {
+      r.Fail(kv.second, line, where + " polygon needs a list of at least 3 [x, y] points");
+    }
+    geometry::Polygon poly;
+    for (const auto& p : kv.second) {
+      const auto xy = r.Numbers(p, where + " polygon point [x, y]", 2, line);
+      poly.vertices.push_back({xy[0], xy[1]});
+    }
+    if (!geometry::IsStrictlyConvex(poly.vertices)) {
+      r.Fail(kv.second, line, where + " polygon must be convex (no repeated or collinear points)");
+    }
+    poly.vertices = geometry::CounterClockwise(poly.vertices);
+    return poly;
+  }
+  r.Fail(kv.first, line, "unknown obstacle type '" + type + "' in " + where +
+                             " (expected box, circle or polygon)");
+}
+
+}  // namespace
+
+std::shared_ptr<const geometry::World> Scene::BuildWorld() const {
+  return std::make_shared<geometry::World>(bounds, robot.radius, obstacles);
+}
+
+geometry::Problem Scene::MakeProblem(std::shared_ptr<const geometry::World> world) const {
+  geometry::Problem p;
+  p.world = std::move(world);
+  p.robot = robot;
+  p.start = start;
+  p.goal = goal;
+  p.goal_tolerance = goal_tolerance;
+  p.lattice_spacing = lattice_spacing;
+  p.lattice_origin = lattice_origin;
+  p.scene_name = name;
+  return p;
+}
+
+Scene ParseScene(const std::string& text, const std::string& file) {
+  if (text.find_first_not_of(" \t\r\n") == std::string::npos) {
+    throw ConfigError(file, 0, "empty file (expected a planbench-scene/1 YAML mapping)");
+  }
+  if (text.find('\0') != std::string::npos) {
+    throw ConfigError(file, 0, "binary data (expected a planbench-scene/1 YAML mapping)");
+  }
+  YAML::Node root;
+  try {
+    root = YAML::Load(text);
+  } catch (const YAML::ParserException& e) {
+    throw ConfigError(file, e.mark.line + 1, "malformed YAML: " + e.msg);
+  } catch (const YAML::Exception& e) {
+    throw ConfigError(file, 0, std::string("malformed YAML: ") + e.what());
+  }
+  Reader r(file);
+  if (!root.IsMap()) r.Fail(root, 1, "a scene must be a YAML mapping with format: planbench-scene/1");
+  r.ExpectMap(root, "the scene", {"format", "name", "bounds", "robot", "start", "goal"},
+              {"lattice", "obstacles"}, 1);
+  const YAML::Node format = root["format"];
+  if (!format.IsScalar() || format.Scalar() != "planbench-scene/1") {
+    r.Fail(format, 1, "format must be planbench-scene/1");
+  }
+  Scene s;
+  s.source = file;
+  const YAML::Node name = root["name"];
+  if (!name.IsScalar() || name.Scalar().empty()) r.Fail(name, 1, "name must be a non-empty string");
+  s.name = name.Scalar();
+
+  const YAML::Node bounds = root["bounds"];
+  r.ExpectMap(bounds, "bounds", {"width", "height"}, {}, LineOf(root, 1));
+  s.bounds = {0.0, 0.0, r.Positive(bounds["width"], "bounds.width", 1),
+              r.Positive(bounds["height"], "bounds.height", 1)};
+
+  const YAML::Node robot = root["robot"];
+  r.ExpectMap(robot, "robot", {"radius", "wheel_base", "max_wheel_speed"}, {}, 1);
+  s.robot.radius = r.Positive(robot["radius"], "robot.radius", 1);
+  s.robot.wheel_base = r.Positive(robot["wheel_base"], "robot.wheel_base", 1);
+  s.robot.max_wheel_speed = r.Positive(robot["max_wheel_speed"], "robot.max_wheel_speed", 1);
+
+  const YAML::Node start = root["start"];
+  r.ExpectMap(start, "start", {"x", "y"}, {"theta"}, 1);
+  s.start = {r.Number(start["x"], "start.x", 1), r.Number(start["y"], "start.y", 1),
+             start["theta"] ? r.Number(start["theta"], "start.theta", 1) : 0.0};
+
+  const YAML::Node lattice = root["lattice"];
+  if (lattice) {
+    r.ExpectMap(lattice, "lattice", {"spacing"}, {}, 1);
+    s.lattice_spacing = r.Positive(lattice["spacing"], "lattice.spacing", 1);
+    if (s.lattice_spacing > std::min(s.bounds.width(), s.bounds.height())) {
+      r.Fail(lattice["spacing"], 1, "lattice.spacing must not exceed the bounds");
+    }
+  } else {
+    s.lattice_spacing = s.robot.radius;  // the paper's 5 px lattice for its 5 px robot radius
+  }
+
+  const YAML::Node goal = root["goal"];
+  r.ExpectMap(goal, "goal", {"x", "y"}, {"tolerance"}, 1);
+  s.goal = {r.Number(goal["x"], "goal.x", 1), r.Number(goal["y"], "goal.y", 1)};
+  s.goal_tolerance = goal["tolerance"] ? r.Positive(goal["tolerance"], "goal.tolerance", 1)
+                                       : 0.5 * s.lattice_spacing;
+
+  const YAML::Node obstacles = root["obstacles"];
+  if (obstacles && !obstacles.IsNull()) {
+    if (!obstacles.IsSequence()) r.Fail(obstacles, 1, "obstacles must be a list");
+    for (size_t i = 0; i < obstacles.size(); ++i) {
+      s.obstacles.push_back(ParseObstacle(r, obstacles[i], i, LineOf(obstacles, 1)));
+    }
+  }
+  // Start and goal are checked against the world they live in.
+  const auto world = s.BuildWorld();
+  try {
+    ValidateQuery(s, *world);
+  } catch (const ConfigError& e) {
+    const std::string what = e.what();
+    const std::string key = what.find("goal") != std::string::npos ? "goal" : "start";
+    throw ConfigError(file, LineOf(root[key], 1), what.substr(file.size() + 2));
+  }
+  return s;
+}
+
+void ValidateQuery(const Scene& s, const geometry::World& world) {
+  auto check = [&](const std::string& what, geometry::Vec2 p) {
+    const auto& b = s.bounds;
+    if (p.x < b.x_min || p.x > b.x_max || p.y < b.y_min || p.y > b.y_max) {
+      std::ostringstream msg;
+      msg << what << " (" << p.x << ", " << p.y << ") is out of bounds [" << b.x_min << ", "
+          << b.x_max << "] x [" << b.y_min << ", " << b.y_max << "]";
+      throw ConfigError(s.source, 0, msg.str());
+    }
+    if (!world.IsValid(p)) {
+      std::ostringstream msg;
+      msg << what << " (" << p.x << ", " << p.y << ") is not a valid pose: the robot disc (radius "
+          << s.robot.radius << ") leaves the bounds or touches an obstacle";
+      throw ConfigError(s.source, 0, msg.str());
+    }
+  };
+  check("start", s.start.position());
+  check("goal", s.goal);
+}
+
+Scene LoadScene(const std::string& given_path, const LoadOptions& options) {
+  const std::string path = ResolveScenePath(given_path);
+  std::ifstream in(path, std::ios::binary);
+  if (!in) throw ConfigError(path, 0, "cannot open file");
+  std::stringstream buffer;
+  buffer << in.rdbuf();
+  const std::string text = buffer.str();
+  auto ends_with = [&](const std::string& suffix) {
+    return path.size() >= suffix.size() && path.compare(path.size() - suffix.size(), suffix.size(), suffix) == 0;
+  };
+  if (ends_with(".map")) return LoadMovingAiScene(path, options);
+  // A ROS map_server file is YAML with an `image:` key and no `format:` key.
+  if (text.find('\0') == std::string::npos) {
+    try {
+      const YAML::Node root = YAML::Load(text);
+      if (root.IsMap() && root["image"] && !root["format"]) return LoadRosScene(path, options);
+    } catch (const YAML::Exception&) {
+      // fall through: ParseScene reports the syntax error with its line
+    }
+  }
+  return ParseScene(text, path);
+}
+
+std::vector<std::string> BuiltinSceneNames() { return {"P1", "P2", "P3"}; }
+
+std::string ResolveScenePath(const std::string& name_or_path) {
+  for (const auto& name : BuiltinSceneNames()) {
+    if (name_or_path == name) {
+      const char* env = std::getenv("PLANBENCH_SHARED_DIR");
+      const std::string dir = env ? env : PLANBENCH_SHARED_DIR;
+      return dir + "/scenes/" + name + ".yaml";
+    }
+  }
+  return name_or_path;
+}
+
+}  // namespace planbench::maps

@@ -1,0 +1,68 @@
+#pragma once
+/// A planning scene: the world, the robot, the query and the lattice of the grid learners.
+
+#include <memory>
+#include <optional>
+#include <string>
+#include <vector>
+
+#include "geometry/pose.h"
+#include "geometry/problem.h"
+#include "geometry/shapes.h"
+
+namespace planbench::geometry {
+class World;
+}
+
+namespace planbench::maps {
+
+/// Everything one scene file says (`planbench-scene/1`, a ROS map or a MovingAI problem).
+struct Scene {
+  std::string name;
+  std::string source;  ///< file it came from
+  geometry::Bounds bounds;
+  geometry::Robot robot;
+  geometry::Pose2 start;
+  geometry::Vec2 goal;
+  double goal_tolerance = 2.5;
+  double lattice_spacing = 5.0;
+  /// World position of lattice point (0, 0); the scene format puts it at the world origin.
+  geometry::Vec2 lattice_origin{0.0, 0.0};
+  std::vector<geometry::Obstacle> obstacles;
+  bool has_query = true;  ///< false for a map loaded without start and goal
+
+  /// Builds the FCL collision world of this scene.
+  std::shared_ptr<const geometry::World> BuildWorld() const;
+  /// The planning problem of this scene over `world` (built by BuildWorld()).
+  geometry::Problem MakeProblem(std::shared_ptr<const geometry::World> world) const;
+};
+
+/// Options for loading maps that carry no robot or query (ROS maps, MovingAI maps).
+struct LoadOptions {
+  std::optional<geometry::Robot> robot;
+  std::optional<geometry::Pose2> start;
+  std::optional<geometry::Vec2> goal;
+  std::optional<double> goal_tolerance;
+  std::optional<double> lattice_spacing;
+  bool unknown_is_free = false;  ///< ROS maps: treat unknown cells as free (default occupied)
+  int scenario_index = 0;        ///< MovingAI: which problem of the .scen file
+  std::string scenario_file;     ///< MovingAI: the .scen file (default: MAP.map.scen if present)
+};
+
+/// Loads a scene from a file, by its kind: a `planbench-scene/1` YAML file, a ROS map_server YAML
+/// (with `image:`) or a MovingAI `.map`. Throws geometry::ConfigError (`FILE:LINE: what`).
+Scene LoadScene(const std::string& path, const LoadOptions& options = {});
+
+/// Parses `planbench-scene/1` text; `file` names it in error messages.
+Scene ParseScene(const std::string& text, const std::string& file);
+
+/// Checks the scene's rules that need geometry (start and goal valid poses, inside the bounds).
+/// Throws geometry::ConfigError naming the problem.
+void ValidateQuery(const Scene& scene, const geometry::World& world);
+
+/// Names of the built-in scenes (the paper's P1, P2, P3 in shared/scenes).
+std::vector<std::string> BuiltinSceneNames();
+/// Resolves a built-in scene name ("P1") to its file, or returns `name_or_path` unchanged.
+std::string ResolveScenePath(const std::string& name_or_path);
+
+}  // namespace planbench::maps

@@ -1,0 +1,7 @@
+#include "planners/registry.h"
+
+namespace planbench::planners {
+
+std::vector<geometry::MethodInfo> PlannerMethods() { return {}; }
+
+}  // namespace planbench::planners

@@ -1,0 +1,27 @@
+include(GoogleTest)
+
+# One test binary per folder; every test gets the shared/ directory and its folder's label.
+function(planbench_test name)
+  cmake_parse_arguments(T "" "" "SOURCES;LIBS" ${ARGN})
+  add_executable(${name} ${T_SOURCES})
+  target_link_libraries(${name} PRIVATE ${T_LIBS} GTest::gtest GTest::gtest_main)
+  target_include_directories(${name} PRIVATE ${PLANBENCH_INCLUDE_ROOT}/tests)
+  target_compile_definitions(${name} PRIVATE PLANBENCH_SHARED_DIR="${PLANBENCH_SHARED_DIR}"
+    PLANBENCH_TEST_RESOURCES="${CMAKE_CURRENT_SOURCE_DIR}/resources"
+    PLANBENCH_BINARY="$<TARGET_FILE:planbench>")
+  gtest_discover_tests(${name} DISCOVERY_TIMEOUT 60 PROPERTIES TIMEOUT 600)
+endfunction()
+
+file(GLOB GEOMETRY_TESTS ${CMAKE_CURRENT_SOURCE_DIR}/geometry/*_test.cc)
+planbench_test(geometry_tests SOURCES ${GEOMETRY_TESTS} LIBS planbench::maps planbench::geometry)
+file(GLOB MAPS_TESTS ${CMAKE_CURRENT_SOURCE_DIR}/maps/*_test.cc)
+planbench_test(maps_tests SOURCES ${MAPS_TESTS} LIBS planbench::maps)
+file(GLOB BENCH_TESTS ${CMAKE_CURRENT_SOURCE_DIR}/bench/*_test.cc)
+planbench_test(bench_tests SOURCES ${BENCH_TESTS} LIBS planbench::maps)
+add_dependencies(bench_tests planbench)
+
+foreach(folder planners learners results)
+  if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/${folder}/CMakeLists.txt)
+    add_subdirectory(${folder})
+  endif()
+endforeach()

@@ -1,0 +1,175 @@
+#include "geometry/world.h"
+
+#include <gtest/gtest.h>
+
+#include <random>
+#include <thread>
+
+#include "maps/scene.h"
+#include "support/exact_geometry.h"
+
+namespace planbench::geometry {
+namespace {
+
+using testing::ExactIsValid;
+using testing::ExactObstacleClearance;
+using testing::ExactSegmentFree;
+
+const std::string kShared = PLANBENCH_SHARED_DIR;
+
+std::vector<Obstacle> MixedObstacles() {
+  return {Box{20, 20, 60, 40}, Circle{120, 60, 15},
+          Polygon{{{100, 120}, {160, 110}, {170, 170}, {110, 180}}},
+          Polygon{{{30, 150}, {10, 100}, {60, 110}}}};  // clockwise on purpose
+}
+
+// Distance of a point from every obstacle boundary, to skip draws on the boundary itself.
+double BoundaryDistance(Vec2 p, double r, const std::vector<Obstacle>& obstacles) {
+  double best = 1e300;
+  for (const auto& o : obstacles) {
+    best = std::min(best, std::abs(testing::SignedDistance(p, o) - r));
+  }
+  return best;
+}
+
+void ExpectAgreesWithExact(const World& world, int draws, uint64_t seed) {
+  std::mt19937_64 rng(seed);
+  const auto& b = world.bounds();
+  std::uniform_real_distribution<double> ux(b.x_min - 5, b.x_max + 5), uy(b.y_min - 5, b.y_max + 5);
+  int disagreements = 0, checked = 0;
+  for (int k = 0; k < draws; ++k) {
+    const Vec2 p{ux(rng), uy(rng)};
+    const bool exact = ExactIsValid(p, world.robot_radius(), b, world.obstacles());
+    if (world.IsValid(p) != exact) {
+      if (BoundaryDistance(p, world.robot_radius(), world.obstacles()) > 1e-9) ++disagreements;
+    } else {
+      ++checked;
+    }
+  }
+  EXPECT_EQ(disagreements, 0);
+  EXPECT_GT(checked, draws * 99 / 100);
+}
+
+TEST(World, IsValidAgreesWithExactTestOnThePaperScenes) {
+  for (const char* name : {"P1", "P2", "P3"}) {
+    const auto scene = maps::LoadScene(kShared + "/scenes/" + name + ".yaml");
+    const auto world = scene.BuildWorld();
+    SCOPED_TRACE(name);
+    ExpectAgreesWithExact(*world, 100000, 42);
+  }
+}
+
+TEST(World, IsValidAgreesWithExactTestOnCirclesAndPolygons) {
+  const World world({0, 0, 200, 200}, 5.0, MixedObstacles());
+  ExpectAgreesWithExact(world, 100000, 7);
+}
+
+TEST(World, ClearanceMatchesExactDistance) {
+  const auto obstacles = MixedObstacles();
+  const World world({0, 0, 200, 200}, 5.0, obstacles);
+  std::mt19937_64 rng(3);
+  std::uniform_real_distribution<double> u(6.0, 194.0);
+  for (int k = 0; k < 5000; ++k) {
+    const Vec2 p{u(rng), u(rng)};
+    const double exact = ExactObstacleClearance(p, 5.0, obstacles);
+    EXPECT_NEAR(world.ObstacleClearance(p), exact, 1e-9) << p.x << "," << p.y;
+  }
+}
+
+TEST(World, ClearanceIsNegativeInsideAnObstacle) {
+  const World world({0, 0, 100, 100}, 2.0, {Box{40, 40, 60, 60}});
+  EXPECT_NEAR(world.ObstacleClearance({50, 50}), -12.0, 1e-9);  // 10 to a face, plus the radius
+  EXPECT_NEAR(world.ObstacleClearance({50, 35}), 3.0, 1e-9);
+  EXPECT_NEAR(world.Clearance(Vec2{50, 4}), 2.0, 1e-9);  // the bounds are nearer
+}
+
+TEST(World, TouchingAnObstacleIsACollisionTouchingTheBoundsIsNot) {
+  const World world({0, 0, 100, 100}, 5.0, {Box{40, 40, 60, 60}});
+  EXPECT_FALSE(world.IsValid(Vec2{50, 35}));  // disc touches the box face
+  EXPECT_TRUE(world.IsValid(Vec2{50, 34.999}));
+  EXPECT_TRUE(world.IsValid(Vec2{5, 5}));   // disc touches two walls
+  EXPECT_FALSE(world.IsValid(Vec2{4.999, 50}));
+}
+
+TEST(World, MotionValidityAgreesWithExactSweep) {
+  const auto obstacles = MixedObstacles();
+  const World world({0, 0, 200, 200}, 5.0, obstacles);
+  std::mt19937_64 rng(11);
+  std::uniform_real_distribution<double> u(0.0, 200.0), len(0.5, 60.0), ang(-kPi, kPi);
+  int free = 0, blocked = 0;
+  for (int k = 0; k < 20000; ++k) {
+    const Vec2 a{u(rng), u(rng)};
+    const double l = len(rng), t = ang(rng);
+    const Vec2 b{a.x + l * std::cos(t), a.y + l * std::sin(t)};
+    const bool exact = ExactSegmentFree(a, b, 5.0, world.bounds(), obstacles);
+    const bool got = world.IsMotionValid({a.x, a.y, 0}, {b.x, b.y, 0});
+    if (got != exact) {
+      // Only grazing motions may differ: a free motion that passes within 1e-6 of an obstacle.
+      EXPECT_FALSE(got) << a.x << "," << a.y << " -> " << b.x << "," << b.y;
+    }
+    (exact ? free : blocked)++;
+  }
+  EXPECT_GT(free, 1000);
+  EXPECT_GT(blocked, 1000);
+}
+
+TEST(World, MotionThroughAThinWallIsCaughtThoughBothEndsAreFree) {
+  const World world({0, 0, 100, 100}, 1.0, {Box{49.9, 0, 50.1, 100}});
+  EXPECT_TRUE(world.IsValid(Vec2{10, 50}));
+  EXPECT_TRUE(world.IsValid(Vec2{90, 50}));
+  EXPECT_FALSE(world.IsMotionValid({10, 50, 0}, {90, 50, 0}));
+}
+
+TEST(World, MotionAlongTheBoundsIsValid) {
+  const World world({0, 0, 200, 200}, 5.0, {Box{0, 40, 120, 55}});
+  EXPECT_TRUE(world.IsMotionValid({5, 5, 0}, {5, 30, 0}));
+  EXPECT_TRUE(world.IsMotionValid({5, 5, 0}, {195, 5, 0}));
+}
+
+TEST(World, ArcValidityChecksTheSweptArcAndTheBounds) {
+  const DiffDriveModel model(8.0);
+  const World world({0, 0, 100, 100}, 2.0, {Box{45, 20, 55, 30}});
+  // Quarter circle of radius 20 around (50, 30) from (30, 30) heading down... passes the box.
+  const Pose2 start{30, 25, -kPi / 2};
+  const WheelSpeeds u = model.FromTwist(10.0, 0.5);  // R = 20, centre (50, 25)
+  const Pose2 end = model.Propagate(start, u, kPi / 0.5);  // half a circle: ends at (70, 25)
+  EXPECT_NEAR(end.x, 70.0, 1e-9);
+  EXPECT_TRUE(world.IsValid(start));
+  EXPECT_TRUE(world.IsValid(end));
+  EXPECT_TRUE(world.IsArcValid(start, u, kPi / 0.5, model));  // the arc dips to y = 5, under the box
+  const Pose2 up{30, 25, kPi / 2};
+  const WheelSpeeds right = model.FromTwist(10.0, -0.5);  // centre (50, 25), over the top: y = 45
+  EXPECT_TRUE(world.IsArcValid(up, right, kPi / 0.5, model));
+  const World low({0, 0, 100, 100}, 2.0, {Box{45, 0, 55, 8}});
+  EXPECT_FALSE(low.IsArcValid(start, u, kPi / 0.5, model));  // dips into the box at (50, 5)
+  const World small({0, 0, 100, 40}, 2.0, {});
+  EXPECT_FALSE(small.IsArcValid(up, right, kPi / 0.5, model));  // y = 45 leaves the bounds
+  EXPECT_TRUE(world.IsArcValid({50, 50, 0}, {-3, 3}, 10.0, model));  // rotation in place
+}
+
+TEST(World, QueriesAreSafeFromManyThreads) {
+  const auto scene = maps::LoadScene(kShared + "/scenes/P1.yaml");
+  const auto world = scene.BuildWorld();
+  std::vector<int> counts(4, 0);
+  std::vector<std::thread> threads;
+  for (int t = 0; t < 4; ++t) {
+    threads.emplace_back([&, t] {
+      std::mt19937_64 rng(99);  // same draws in every thread: the counts must agree
+      std::uniform_real_distribution<double> u(0, 200);
+      for (int k = 0; k < 20000; ++k) counts[t] += world->IsValid(Vec2{u(rng), u(rng)});
+    });
+  }
+  for (auto& th : threads) th.join();
+  for (int t = 1; t < 4; ++t) EXPECT_EQ(counts[t], counts[0]);
+}
+
+TEST(World, EmptyWorldHasOnlyBounds) {
+  const World world({0, 0, 10, 10}, 1.0, {});
+  EXPECT_TRUE(world.IsValid(Vec2{5, 5}));
+  EXPECT_TRUE(std::isinf(world.ObstacleClearance({5, 5})));
+  EXPECT_NEAR(world.Clearance(Vec2{5, 5}), 4.0, 1e-12);
+  EXPECT_TRUE(world.IsMotionValid({1, 1, 0}, {9, 9, 0}));
+}
+
+}  // namespace
+}  // namespace planbench::geometry

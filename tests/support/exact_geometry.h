@@ -1,0 +1,99 @@
+#pragma once
+// Exact planar distances written independently of FCL: the reference the World is tested against.
+
+#include <algorithm>
+#include <cmath>
+#include <limits>
+#include <variant>
+
+#include "geometry/pose.h"
+#include "geometry/shapes.h"
+
+namespace planbench::testing {
+
+using geometry::Box;
+using geometry::Circle;
+using geometry::Polygon;
+using geometry::Vec2;
+
+/// Distance from a point to a segment.
+inline double PointSegmentDistance(Vec2 p, Vec2 a, Vec2 b) {
+  const double dx = b.x - a.x, dy = b.y - a.y;
+  const double len2 = dx * dx + dy * dy;
+  double t = len2 > 0 ? ((p.x - a.x) * dx + (p.y - a.y) * dy) / len2 : 0.0;
+  t = std::clamp(t, 0.0, 1.0);
+  return std::hypot(p.x - (a.x + t * dx), p.y - (a.y + t * dy));
+}
+
+/// Signed distance from a point to an obstacle (negative inside).
+inline double SignedDistance(Vec2 p, const geometry::Obstacle& o) {
+  if (const auto* b = std::get_if<Box>(&o)) {
+    const double dx = std::max({b->x_min - p.x, 0.0, p.x - b->x_max});
+    const double dy = std::max({b->y_min - p.y, 0.0, p.y - b->y_max});
+    if (dx > 0 || dy > 0) return std::hypot(dx, dy);
+    return -std::min({p.x - b->x_min, b->x_max - p.x, p.y - b->y_min, b->y_max - p.y});
+  }
+  if (const auto* c = std::get_if<Circle>(&o)) return std::hypot(p.x - c->cx, p.y - c->cy) - c->r;
+  const auto v = geometry::CounterClockwise(std::get<Polygon>(o).vertices);
+  bool inside = true;
+  double d = std::numeric_limits<double>::infinity();
+  for (size_t i = 0; i < v.size(); ++i) {
+    const Vec2 a = v[i], b = v[(i + 1) % v.size()];
+    d = std::min(d, PointSegmentDistance(p, a, b));
+    if ((b.x - a.x) * (p.y - a.y) - (b.y - a.y) * (p.x - a.x) < 0) inside = false;
+  }
+  return inside ? -d : d;
+}
+
+/// Signed clearance of a disc of radius r at p against a set of obstacles (obstacles only).
+template <class Obstacles>
+double ExactObstacleClearance(Vec2 p, double r, const Obstacles& obstacles) {
+  double best = std::numeric_limits<double>::infinity();
+  for (const auto& o : obstacles) best = std::min(best, SignedDistance(p, o) - r);
+  return best;
+}
+
+/// Validity by the contract: disc inside the bounds (touching allowed), farther than r from
+/// every obstacle.
+template <class Obstacles>
+bool ExactIsValid(Vec2 p, double r, const geometry::Bounds& b, const Obstacles& obstacles) {
+  if (p.x - r < b.x_min || p.x + r > b.x_max || p.y - r < b.y_min || p.y + r > b.y_max) return false;
+  return ExactObstacleClearance(p, r, obstacles) > 0.0;
+}
+
+/// Exact check of a straight motion: the disc's sweep is free when the segment keeps a distance
+/// greater than r from every obstacle. For boxes and polygons the segment-to-convex distance is
+/// the minimum over the segment's ends against the shape and the shape's vertices against the
+/// segment, unless they cross; circles use the point-segment distance of the centre.
+template <class Obstacles>
+bool ExactSegmentFree(Vec2 a, Vec2 b, double r, const geometry::Bounds& bounds,
+                      const Obstacles& obstacles) {
+  if (!ExactIsValid(a, r, bounds, obstacles) || !ExactIsValid(b, r, bounds, obstacles)) return false;
+  for (const auto& o : obstacles) {
+    if (const auto* c = std::get_if<Circle>(&o)) {
+      if (PointSegmentDistance({c->cx, c->cy}, a, b) <= c->r + r) return false;
+      continue;
+    }
+    std::vector<Vec2> v;
+    if (const auto* bx = std::get_if<Box>(&o)) {
+      v = {{bx->x_min, bx->y_min}, {bx->x_max, bx->y_min}, {bx->x_max, bx->y_max}, {bx->x_min, bx->y_max}};
+    } else {
+      v = geometry::CounterClockwise(std::get<Polygon>(o).vertices);
+    }
+    double d = std::min(SignedDistance(a, o), SignedDistance(b, o));
+    for (size_t i = 0; i < v.size(); ++i) {
+      const Vec2 p = v[i], q = v[(i + 1) % v.size()];
+      d = std::min(d, PointSegmentDistance(p, a, b));
+      // Proper crossing of the motion segment with an edge means distance 0.
+      auto cross = [](Vec2 o1, Vec2 o2, Vec2 o3) {
+        return (o2.x - o1.x) * (o3.y - o1.y) - (o2.y - o1.y) * (o3.x - o1.x);
+      };
+      const double d1 = cross(a, b, p), d2 = cross(a, b, q), d3 = cross(p, q, a), d4 = cross(p, q, b);
+      if (((d1 > 0) != (d2 > 0)) && ((d3 > 0) != (d4 > 0))) d = 0.0;
+    }
+    if (d <= r) return false;
+  }
+  return true;
+}
+
+}  // namespace planbench::testing
