@@ -137,4 +137,6 @@ void RegisterCommands(CLI::App* app) {
 
 int ExitCode() { return g_exit_code; }
 
+void SetExitCode(int code) { g_exit_code = code; }
+
 }  // namespace planbench::bench

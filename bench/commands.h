@@ -12,5 +12,7 @@ void RegisterCommands(CLI::App* app);
 
 /// Exit status of the command that ran (0 done/solved, 1 not solved, 2 bad input).
 int ExitCode();
+/// Sets the exit status (for commands defined in their own files).
+void SetExitCode(int code);
 
 }  // namespace planbench::bench
