@@ -23,7 +23,8 @@ int g_exit_code = 0;
 void AddList(CLI::App* app) {
   auto* cmd = app->add_subcommand("list", "every method and built-in scene, one a line");
   cmd->callback([] {
-    for (const auto& m : AllMethods()) std::cout << "method " << m.name << "  " << m.summary << "\n";
+    for (const auto& m : AllMethods())
+      std::cout << "method " << m.name << "  " << m.summary << "\n";
     for (const auto& name : maps::BuiltinSceneNames()) std::cout << "scene " << name << "\n";
     g_exit_code = 0;
   });
@@ -81,12 +82,14 @@ void AddPlan(CLI::App* app) {
   cmd->add_option("--json", args->json_file, "write the run record to FILE (- for stdout)");
   cmd->add_option("--label", args->label, "label of this configuration in the record");
   cmd->add_option("--save", args->save, "learners: save the learned policy to FILE");
-  cmd->add_option("--policy", args->policy, "learners: load a policy from FILE instead of training");
+  cmd->add_option("--policy", args->policy,
+                  "learners: load a policy from FILE instead of training");
   cmd->callback([args] {
     try {
       const maps::Scene scene = args->scene.Load();
       if (!scene.has_query) {
-        throw geometry::ConfigError(scene.source, 0, "this map has no start and goal: give --start and --goal");
+        throw geometry::ConfigError(scene.source, 0,
+                                    "this map has no start and goal: give --start and --goal");
       }
       auto settings = args->settings;
       if (!args->save.empty()) settings.push_back("save=" + args->save);
@@ -101,7 +104,8 @@ void AddPlan(CLI::App* app) {
       if (!bad.empty()) throw geometry::ConfigError("budget", 0, bad);
       const auto world = scene.BuildWorld();
       const auto problem = scene.MakeProblem(world);
-      RunSpec spec{args->method, args->label, scene.name, args->seed, budget, method->params().Values()};
+      RunSpec spec{args->method, args->label, scene.name,
+                   args->seed,   budget,      method->params().Values()};
       geometry::MethodResult result = method->Solve(problem, budget, args->seed);
       if (args->smooth) {
         throw geometry::ConfigError("--smooth", 0, "the smoother is not built yet");
@@ -110,7 +114,8 @@ void AddPlan(CLI::App* app) {
       std::cout << record["label"].get<std::string>() << " on " << scene.name << ": "
                 << record["status"].get<std::string>()
                 << (record["solved"].get<bool>() ? ", solved" : ", not solved");
-      if (!record["path_length"].is_null()) std::cout << ", length " << record["path_length"].dump();
+      if (!record["path_length"].is_null())
+        std::cout << ", length " << record["path_length"].dump();
       std::cout << ", " << result.planning_time_s << " s\n";
       if (args->json_file == "-") {
         std::cout << record.dump() << "\n";

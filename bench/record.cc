@@ -41,7 +41,8 @@ json MakeRecord(const RunSpec& spec, const geometry::MethodResult& result,
   r["reaches_goal"] = reaches;
   r["planning_time_s"] = result.planning_time_s;
   r["convergence_time_s"] = Optional(result.convergence_time_s);
-  r["convergence_episodes"] = result.convergence_episodes ? json(*result.convergence_episodes) : json();
+  r["convergence_episodes"] =
+      result.convergence_episodes ? json(*result.convergence_episodes) : json();
   r["last_improvement_s"] = Optional(result.last_improvement_s);
   json p = json::array();
   for (const auto& pose : path) p.push_back({pose.x, pose.y, pose.theta});

@@ -24,8 +24,9 @@ std::vector<double> ParseList(const std::string& text, const std::string& what, 
     }
   }
   if (out.size() < min || out.size() > max) {
-    throw geometry::ConfigError("--" + what, 0, "expected " + std::to_string(min) + " to " +
-                                                    std::to_string(max) + " comma-separated numbers");
+    throw geometry::ConfigError("--" + what, 0,
+                                "expected " + std::to_string(min) + " to " + std::to_string(max) +
+                                    " comma-separated numbers");
   }
   return out;
 }
@@ -40,10 +41,12 @@ void SceneArgs::AddTo(CLI::App* app) {
   app->add_option("--goal", goal, "goal x,y for maps without a query");
   app->add_option("--robot-radius", robot_radius, "robot radius for maps without a robot");
   app->add_option("--wheel-base", wheel_base, "wheel separation for maps without a robot");
-  app->add_option("--max-wheel-speed", max_wheel_speed, "wheel speed bound for maps without a robot");
+  app->add_option("--max-wheel-speed", max_wheel_speed,
+                  "wheel speed bound for maps without a robot");
   app->add_option("--tolerance", tolerance, "goal tolerance for maps without a query");
   app->add_option("--spacing", spacing, "lattice spacing for maps");
-  app->add_flag("--unknown-free", unknown_free, "ROS maps: unknown cells are free (default occupied)");
+  app->add_flag("--unknown-free", unknown_free,
+                "ROS maps: unknown cells are free (default occupied)");
   app->add_option("--scenario", scenario, "MovingAI: index of the .scen problem (default 0)");
 }
 

@@ -32,8 +32,8 @@ struct ProgressSample {
 /// One training episode of a learner.
 struct EpisodeSample {
   long episode = 0;
-  double time_s = 0.0;     ///< wall time since training started, at the episode's end
-  double return_ = 0.0;    ///< undiscounted sum of rewards
+  double time_s = 0.0;   ///< wall time since training started, at the episode's end
+  double return_ = 0.0;  ///< undiscounted sum of rewards
   int steps = 0;
   bool reached_goal = false;
 };
@@ -41,16 +41,16 @@ struct EpisodeSample {
 /// What one Solve returns. The metrics of the run record are computed from `path` by the caller.
 struct MethodResult {
   Status status = Status::kCrash;
-  Path path;                          ///< start to goal region, every segment collision-free
-  double planning_time_s = 0.0;       ///< query to returned path (learners: training + rollout)
-  std::optional<double> convergence_time_s;  ///< planners: first solution; learners: rule held
-  std::optional<long> convergence_episodes;  ///< learners: first episode of the K-run
-  std::optional<double> last_improvement_s;  ///< anytime planners: time of the last improvement
-  std::optional<double> cumulative_reward;   ///< learners: return of the greedy rollout
-  std::vector<ProgressSample> progress;      ///< anytime planners
-  std::vector<EpisodeSample> learning_curve; ///< learners
-  std::map<std::string, double> extra;       ///< method-specific numbers (graph states, ...)
-  std::string note;                          ///< anything the record should say (fallbacks)
+  Path path;                     ///< start to goal region, every segment collision-free
+  double planning_time_s = 0.0;  ///< query to returned path (learners: training + rollout)
+  std::optional<double> convergence_time_s;   ///< planners: first solution; learners: rule held
+  std::optional<long> convergence_episodes;   ///< learners: first episode of the K-run
+  std::optional<double> last_improvement_s;   ///< anytime planners: time of the last improvement
+  std::optional<double> cumulative_reward;    ///< learners: return of the greedy rollout
+  std::vector<ProgressSample> progress;       ///< anytime planners
+  std::vector<EpisodeSample> learning_curve;  ///< learners
+  std::map<std::string, double> extra;        ///< method-specific numbers (graph states, ...)
+  std::string note;                           ///< anything the record should say (fallbacks)
 };
 
 /// A planning method. Implementations hold their parameters as members and register them in

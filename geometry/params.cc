@@ -26,7 +26,8 @@ void ParamSet::Declare(const std::string& name, double* value, const std::string
   entries_[name] = {description,
                     [=](const std::string& text) -> std::string {
                       double v;
-                      if (!ParseWhole(text, &v) || !std::isfinite(v)) return "expects a finite number";
+                      if (!ParseWhole(text, &v) || !std::isfinite(v))
+                        return "expects a finite number";
                       if (check) {
                         const std::string bad = check(v);
                         if (!bad.empty()) return bad;
@@ -120,7 +121,8 @@ std::map<std::string, std::string> ParamSet::Values() const {
 
 std::string ParamSet::Describe() const {
   std::ostringstream ss;
-  for (const auto& [name, e] : entries_) ss << "  " << name << " = " << e.get() << "  " << e.description << "\n";
+  for (const auto& [name, e] : entries_)
+    ss << "  " << name << " = " << e.get() << "  " << e.description << "\n";
   return ss.str();
 }
 

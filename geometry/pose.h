@@ -37,9 +37,7 @@ inline double WrapAngle(double a) {
 inline double Distance(const Vec2& a, const Vec2& b) { return std::hypot(b.x - a.x, b.y - a.y); }
 
 /// Euclidean distance between the positions of two poses (heading ignored).
-inline double Distance(const Pose2& a, const Pose2& b) {
-  return std::hypot(b.x - a.x, b.y - a.y);
-}
+inline double Distance(const Pose2& a, const Pose2& b) { return std::hypot(b.x - a.x, b.y - a.y); }
 
 /// Sets each pose's heading to the direction of the segment that leaves it (the last pose keeps
 /// the heading of the segment that arrives). Zero-length segments inherit the previous heading.

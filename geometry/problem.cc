@@ -16,7 +16,7 @@ std::string Budget::Validate() const {
 }
 
 namespace {
-constexpr const char* kNames[] = {"exact",       "approximate",   "timeout", "infeasible",
+constexpr const char* kNames[] = {"exact",         "approximate",  "timeout", "infeasible",
                                   "invalid_start", "invalid_goal", "crash"};
 }
 

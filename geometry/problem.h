@@ -20,8 +20,8 @@ struct Problem {
   Pose2 start;
   Vec2 goal;
   double goal_tolerance = 2.5;
-  double lattice_spacing = 5.0;    ///< the grid of the lattice methods (maps::Lattice)
-  Vec2 lattice_origin{0.0, 0.0};   ///< world position of lattice point (0, 0)
+  double lattice_spacing = 5.0;   ///< the grid of the lattice methods (maps::Lattice)
+  Vec2 lattice_origin{0.0, 0.0};  ///< world position of lattice point (0, 0)
   std::string scene_name;
 
   /// Whether a pose is within the goal tolerance.
@@ -39,7 +39,15 @@ struct Budget {
 };
 
 /// How a query ended, after OMPL's PlannerStatus, with `infeasible` for proven-unreachable goals.
-enum class Status { kExact, kApproximate, kTimeout, kInfeasible, kInvalidStart, kInvalidGoal, kCrash };
+enum class Status {
+  kExact,
+  kApproximate,
+  kTimeout,
+  kInfeasible,
+  kInvalidStart,
+  kInvalidGoal,
+  kCrash
+};
 
 /// Lower-case name used in run records: exact, approximate, timeout, ...
 const char* ToString(Status status);

@@ -35,9 +35,9 @@ struct Bounds {
 
 /// The disc robot with differential drive.
 struct Robot {
-  double radius = 5.0;           ///< disc radius, world units
-  double wheel_base = 8.0;       ///< wheel separation L, world units
-  double max_wheel_speed = 10.0; ///< |v_l|, |v_r| bound, world units per second
+  double radius = 5.0;            ///< disc radius, world units
+  double wheel_base = 8.0;        ///< wheel separation L, world units
+  double max_wheel_speed = 10.0;  ///< |v_l|, |v_r| bound, world units per second
 };
 
 /// Axis-aligned bounding box of an obstacle.

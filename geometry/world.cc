@@ -1,7 +1,5 @@
 #include "geometry/world.h"
 
-#include <algorithm>
-#include <cmath>
 #include <fcl/broadphase/broadphase_dynamic_AABB_tree.h>
 #include <fcl/geometry/shape/box.h>
 #include <fcl/geometry/shape/convex.h>
@@ -10,6 +8,9 @@
 #include <fcl/narrowphase/collision.h>
 #include <fcl/narrowphase/collision_object.h>
 #include <fcl/narrowphase/distance.h>
+
+#include <algorithm>
+#include <cmath>
 #include <limits>
 #include <type_traits>
 
@@ -71,7 +72,8 @@ double PolygonSignedDistance(const std::vector<Vec2>& v, const Vec2& p) {
     const Vec2& a = v[i];
     const Vec2& b = v[(i + 1) % v.size()];
     const double ex = b.x - a.x, ey = b.y - a.y;
-    const double t = std::clamp(((p.x - a.x) * ex + (p.y - a.y) * ey) / (ex * ex + ey * ey), 0.0, 1.0);
+    const double t =
+        std::clamp(((p.x - a.x) * ex + (p.y - a.y) * ey) / (ex * ex + ey * ey), 0.0, 1.0);
     best = std::min(best, std::hypot(p.x - a.x - t * ex, p.y - a.y - t * ey));
     if (ex * (p.y - a.y) - ey * (p.x - a.x) < 0.0) inside = false;
   }
@@ -156,7 +158,8 @@ bool DepthCallback(fcl::CollisionObjectd* o1, fcl::CollisionObjectd* o2, void* d
   fcl::CollisionObjectd* query;
   const ObstacleTag* tag = TagOf(o1, o2, &query);
   if (tag->polygon != nullptr) {
-    d->min_signed = std::min(d->min_signed, PolygonSignedDistance(*tag->polygon, d->centre) - d->radius);
+    d->min_signed =
+        std::min(d->min_signed, PolygonSignedDistance(*tag->polygon, d->centre) - d->radius);
     return false;
   }
   fcl::CollisionResultd result;
@@ -213,8 +216,8 @@ World::World(Bounds bounds, double robot_radius, std::vector<Obstacle> obstacles
 World::~World() = default;
 
 double World::BoundsClearance(const Vec2& p) const {
-  return std::min({p.x - bounds_.x_min, bounds_.x_max - p.x, p.y - bounds_.y_min,
-                   bounds_.y_max - p.y}) -
+  return std::min(
+             {p.x - bounds_.x_min, bounds_.x_max - p.x, p.y - bounds_.y_min, bounds_.y_max - p.y}) -
          robot_radius_;
 }
 
@@ -308,7 +311,8 @@ bool World::IsArcValid(const Pose2& start, WheelSpeeds u, double dt,
     double t1, t2, c1, c2;
   };
   std::vector<Piece> stack;
-  stack.push_back({0.0, dt, ObstacleClearance(start.position()), ObstacleClearance(end.position())});
+  stack.push_back(
+      {0.0, dt, ObstacleClearance(start.position()), ObstacleClearance(end.position())});
   while (!stack.empty()) {
     Piece s = stack.back();
     stack.pop_back();

@@ -12,7 +12,8 @@ using geometry::ConfigError;
 
 int ParseHeaderInt(std::istream& in, const std::string& key, const std::string& path, int line) {
   std::string text;
-  if (!std::getline(in, text)) throw ConfigError(path, line, "truncated header: missing '" + key + "'");
+  if (!std::getline(in, text))
+    throw ConfigError(path, line, "truncated header: missing '" + key + "'");
   if (!text.empty() && text.back() == '\r') text.pop_back();
   std::istringstream ss(text);
   std::string word;
@@ -30,7 +31,8 @@ GridMap LoadMovingAiMap(const std::string& path) {
   std::string line;
   if (!std::getline(in, line)) throw ConfigError(path, 1, "empty file (expected 'type octile')");
   if (!line.empty() && line.back() == '\r') line.pop_back();
-  if (line.rfind("type ", 0) != 0) throw ConfigError(path, 1, "expected 'type octile', got '" + line + "'");
+  if (line.rfind("type ", 0) != 0)
+    throw ConfigError(path, 1, "expected 'type octile', got '" + line + "'");
   GridMap grid;
   grid.height = ParseHeaderInt(in, "height", path, 2);
   grid.width = ParseHeaderInt(in, "width", path, 3);
@@ -41,24 +43,35 @@ GridMap LoadMovingAiMap(const std::string& path) {
   for (int row = 0; row < grid.height; ++row) {
     const int file_line = 5 + row;
     if (!std::getline(in, line)) {
-      throw ConfigError(path, file_line, "truncated map: " + std::to_string(grid.height) +
-                                             " rows declared, " + std::to_string(row) + " present");
+      throw ConfigError(path, file_line,
+                        "truncated map: " + std::to_string(grid.height) + " rows declared, " +
+                            std::to_string(row) + " present");
     }
     if (!line.empty() && line.back() == '\r') line.pop_back();
     if (static_cast<int>(line.size()) != grid.width) {
-      throw ConfigError(path, file_line, "row " + std::to_string(row) + " has " +
-                                             std::to_string(line.size()) + " cells, width is " +
-                                             std::to_string(grid.width));
+      throw ConfigError(path, file_line,
+                        "row " + std::to_string(row) + " has " + std::to_string(line.size()) +
+                            " cells, width is " + std::to_string(grid.width));
     }
     for (int x = 0; x < grid.width; ++x) {
       const char c = line[x];
       uint8_t blocked = 0;
       switch (c) {
-        case '.': case 'G': blocked = 0; break;
-        case '@': case 'O': case 'T': case 'S': case 'W': blocked = 1; break;
+        case '.':
+        case 'G':
+          blocked = 0;
+          break;
+        case '@':
+        case 'O':
+        case 'T':
+        case 'S':
+        case 'W':
+          blocked = 1;
+          break;
         default:
-          throw ConfigError(path, file_line, std::string("unknown map character '") + c +
-                                                 "' at column " + std::to_string(x));
+          throw ConfigError(
+              path, file_line,
+              std::string("unknown map character '") + c + "' at column " + std::to_string(x));
       }
       grid.blocked[static_cast<size_t>(row) * grid.width + x] = blocked;
     }
@@ -83,7 +96,8 @@ std::vector<MovingAiProblem> LoadMovingAiScenarios(const std::string& path) {
     MovingAiProblem p;
     if (!(ss >> p.bucket >> p.map >> p.map_width >> p.map_height >> p.start_x >> p.start_y >>
           p.goal_x >> p.goal_y >> p.optimal_length)) {
-      throw ConfigError(path, number, "expected 9 fields: bucket map width height sx sy gx gy optimal_length");
+      throw ConfigError(path, number,
+                        "expected 9 fields: bucket map width height sx sy gx gy optimal_length");
     }
     problems.push_back(p);
   }
@@ -111,8 +125,9 @@ Scene LoadMovingAiScene(const std::string& path, const LoadOptions& options) {
   } else if (std::ifstream(scen).good()) {
     const auto problems = LoadMovingAiScenarios(scen);
     if (options.scenario_index < 0 || options.scenario_index >= static_cast<int>(problems.size())) {
-      throw ConfigError(scen, 0, "scenario index " + std::to_string(options.scenario_index) +
-                                     " out of range (" + std::to_string(problems.size()) + " problems)");
+      throw ConfigError(scen, 0,
+                        "scenario index " + std::to_string(options.scenario_index) +
+                            " out of range (" + std::to_string(problems.size()) + " problems)");
     }
     const auto& p = problems[options.scenario_index];
     const auto a = MovingAiCellCentre(p.start_x, p.start_y, grid.height);

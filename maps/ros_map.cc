@@ -73,7 +73,8 @@ RosMapInfo LoadRosMapInfo(const std::string& path) {
   }
   info.origin = {Number(origin[0], path, "origin x"), Number(origin[1], path, "origin y")};
   if (root["negate"]) info.negate = Number(root["negate"], path, "negate") != 0.0;
-  if (root["occupied_thresh"]) info.occupied_thresh = Number(root["occupied_thresh"], path, "occupied_thresh");
+  if (root["occupied_thresh"])
+    info.occupied_thresh = Number(root["occupied_thresh"], path, "occupied_thresh");
   if (root["free_thresh"]) info.free_thresh = Number(root["free_thresh"], path, "free_thresh");
   if (!(info.free_thresh < info.occupied_thresh)) {
     throw ConfigError(path, 1, "free_thresh must be below occupied_thresh");

@@ -75,7 +75,8 @@ class Reader {
     if (!node.IsSequence()) Fail(node, fallback, what + " must be a list of numbers");
     if (count > 0 && node.size() != count) {
       Fail(node, fallback,
-           what + " needs " + std::to_string(count) + " numbers, has " + std::to_string(node.size()));
+           what + " needs " + std::to_string(count) + " numbers, has " +
+               std::to_string(node.size()));
     }
     std::vector<double> out;
     for (const auto& item : node) out.push_back(Number(item, what, LineOf(node, fallback)));
@@ -92,7 +93,8 @@ geometry::Obstacle ParseObstacle(const Reader& r, const YAML::Node& node, size_t
                                  int fallback) {
   const std::string where = "obstacle " + std::to_string(index + 1);
   if (!node.IsMap() || node.size() != 1) {
-    r.Fail(node, fallback, where + " must be one of {box: [...]}, {circle: [...]}, {polygon: [...]}");
+    r.Fail(node, fallback,
+           where + " must be one of {box: [...]}, {circle: [...]}, {polygon: [...]}");
   }
   const auto kv = *node.begin();
   const std::string type = kv.first.Scalar();
@@ -100,7 +102,8 @@ geometry::Obstacle ParseObstacle(const Reader& r, const YAML::Node& node, size_t
   if (type == "box") {
     const auto v = r.Numbers(kv.second, where + " box [x_min, y_min, x_max, y_max]", 4, line);
     if (!(v[0] < v[2]) || !(v[1] < v[3])) {
-      r.Fail(kv.second, line, where + " box needs x_min < x_max and y_min < y_max (zero or negative size)");
+      r.Fail(kv.second, line,
+             where + " box needs x_min < x_max and y_min < y_max (zero or negative size)");
     }
     return geometry::Box{v[0], v[1], v[2], v[3]};
   }
@@ -124,8 +127,8 @@ geometry::Obstacle ParseObstacle(const Reader& r, const YAML::Node& node, size_t
     poly.vertices = geometry::CounterClockwise(poly.vertices);
     return poly;
   }
-  r.Fail(kv.first, line, "unknown obstacle type '" + type + "' in " + where +
-                             " (expected box, circle or polygon)");
+  r.Fail(kv.first, line,
+         "unknown obstacle type '" + type + "' in " + where + " (expected box, circle or polygon)");
 }
 
 }  // namespace
@@ -163,7 +166,8 @@ Scene ParseScene(const std::string& text, const std::string& file) {
     throw ConfigError(file, 0, std::string("malformed YAML: ") + e.what());
   }
   Reader r(file);
-  if (!root.IsMap()) r.Fail(root, 1, "a scene must be a YAML mapping with format: planbench-scene/1");
+  if (!root.IsMap())
+    r.Fail(root, 1, "a scene must be a YAML mapping with format: planbench-scene/1");
   r.ExpectMap(root, "the scene", {"format", "name", "bounds", "robot", "start", "goal"},
               {"lattice", "obstacles"}, 1);
   const YAML::Node format = root["format"];
@@ -256,7 +260,8 @@ Scene LoadScene(const std::string& given_path, const LoadOptions& options) {
   buffer << in.rdbuf();
   const std::string text = buffer.str();
   auto ends_with = [&](const std::string& suffix) {
-    return path.size() >= suffix.size() && path.compare(path.size() - suffix.size(), suffix.size(), suffix) == 0;
+    return path.size() >= suffix.size() &&
+           path.compare(path.size() - suffix.size(), suffix.size(), suffix) == 0;
   };
   if (ends_with(".map")) return LoadMovingAiScene(path, options);
   // A ROS map_server file is YAML with an `image:` key and no `format:` key.

@@ -8,7 +8,8 @@
 namespace {
 
 void BM_LatticeBuildP1(benchmark::State& state) {
-  const auto scene = planbench::maps::LoadScene(std::string(PLANBENCH_SHARED_DIR) + "/scenes/P1.yaml");
+  const auto scene =
+      planbench::maps::LoadScene(std::string(PLANBENCH_SHARED_DIR) + "/scenes/P1.yaml");
   const auto problem = scene.MakeProblem(scene.BuildWorld());
   for (auto _ : state) {
     planbench::maps::Lattice lattice(problem, {static_cast<int>(state.range(0))});

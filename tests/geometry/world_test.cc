@@ -87,7 +87,7 @@ TEST(World, TouchingAnObstacleIsACollisionTouchingTheBoundsIsNot) {
   const World world({0, 0, 100, 100}, 5.0, {Box{40, 40, 60, 60}});
   EXPECT_FALSE(world.IsValid(Vec2{50, 35}));  // disc touches the box face
   EXPECT_TRUE(world.IsValid(Vec2{50, 34.999}));
-  EXPECT_TRUE(world.IsValid(Vec2{5, 5}));   // disc touches two walls
+  EXPECT_TRUE(world.IsValid(Vec2{5, 5}));  // disc touches two walls
   EXPECT_FALSE(world.IsValid(Vec2{4.999, 50}));
 }
 
@@ -131,19 +131,20 @@ TEST(World, ArcValidityChecksTheSweptArcAndTheBounds) {
   const World world({0, 0, 100, 100}, 2.0, {Box{45, 20, 55, 30}});
   // Quarter circle of radius 20 around (50, 30) from (30, 30) heading down... passes the box.
   const Pose2 start{30, 25, -kPi / 2};
-  const WheelSpeeds u = model.FromTwist(10.0, 0.5);  // R = 20, centre (50, 25)
+  const WheelSpeeds u = model.FromTwist(10.0, 0.5);        // R = 20, centre (50, 25)
   const Pose2 end = model.Propagate(start, u, kPi / 0.5);  // half a circle: ends at (70, 25)
   EXPECT_NEAR(end.x, 70.0, 1e-9);
   EXPECT_TRUE(world.IsValid(start));
   EXPECT_TRUE(world.IsValid(end));
-  EXPECT_TRUE(world.IsArcValid(start, u, kPi / 0.5, model));  // the arc dips to y = 5, under the box
+  EXPECT_TRUE(
+      world.IsArcValid(start, u, kPi / 0.5, model));  // the arc dips to y = 5, under the box
   const Pose2 up{30, 25, kPi / 2};
   const WheelSpeeds right = model.FromTwist(10.0, -0.5);  // centre (50, 25), over the top: y = 45
   EXPECT_TRUE(world.IsArcValid(up, right, kPi / 0.5, model));
   const World low({0, 0, 100, 100}, 2.0, {Box{45, 0, 55, 8}});
   EXPECT_FALSE(low.IsArcValid(start, u, kPi / 0.5, model));  // dips into the box at (50, 5)
   const World small({0, 0, 100, 40}, 2.0, {});
-  EXPECT_FALSE(small.IsArcValid(up, right, kPi / 0.5, model));  // y = 45 leaves the bounds
+  EXPECT_FALSE(small.IsArcValid(up, right, kPi / 0.5, model));       // y = 45 leaves the bounds
   EXPECT_TRUE(world.IsArcValid({50, 50, 0}, {-3, 3}, 10.0, model));  // rotation in place
 }
 

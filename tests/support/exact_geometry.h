@@ -57,7 +57,8 @@ double ExactObstacleClearance(Vec2 p, double r, const Obstacles& obstacles) {
 /// every obstacle.
 template <class Obstacles>
 bool ExactIsValid(Vec2 p, double r, const geometry::Bounds& b, const Obstacles& obstacles) {
-  if (p.x - r < b.x_min || p.x + r > b.x_max || p.y - r < b.y_min || p.y + r > b.y_max) return false;
+  if (p.x - r < b.x_min || p.x + r > b.x_max || p.y - r < b.y_min || p.y + r > b.y_max)
+    return false;
   return ExactObstacleClearance(p, r, obstacles) > 0.0;
 }
 
@@ -68,7 +69,8 @@ bool ExactIsValid(Vec2 p, double r, const geometry::Bounds& b, const Obstacles& 
 template <class Obstacles>
 bool ExactSegmentFree(Vec2 a, Vec2 b, double r, const geometry::Bounds& bounds,
                       const Obstacles& obstacles) {
-  if (!ExactIsValid(a, r, bounds, obstacles) || !ExactIsValid(b, r, bounds, obstacles)) return false;
+  if (!ExactIsValid(a, r, bounds, obstacles) || !ExactIsValid(b, r, bounds, obstacles))
+    return false;
   for (const auto& o : obstacles) {
     if (const auto* c = std::get_if<Circle>(&o)) {
       if (PointSegmentDistance({c->cx, c->cy}, a, b) <= c->r + r) return false;
@@ -76,7 +78,10 @@ bool ExactSegmentFree(Vec2 a, Vec2 b, double r, const geometry::Bounds& bounds,
     }
     std::vector<Vec2> v;
     if (const auto* bx = std::get_if<Box>(&o)) {
-      v = {{bx->x_min, bx->y_min}, {bx->x_max, bx->y_min}, {bx->x_max, bx->y_max}, {bx->x_min, bx->y_max}};
+      v = {{bx->x_min, bx->y_min},
+           {bx->x_max, bx->y_min},
+           {bx->x_max, bx->y_max},
+           {bx->x_min, bx->y_max}};
     } else {
       v = geometry::CounterClockwise(std::get<Polygon>(o).vertices);
     }
@@ -88,7 +93,8 @@ bool ExactSegmentFree(Vec2 a, Vec2 b, double r, const geometry::Bounds& bounds,
       auto cross = [](Vec2 o1, Vec2 o2, Vec2 o3) {
         return (o2.x - o1.x) * (o3.y - o1.y) - (o2.y - o1.y) * (o3.x - o1.x);
       };
-      const double d1 = cross(a, b, p), d2 = cross(a, b, q), d3 = cross(p, q, a), d4 = cross(p, q, b);
+      const double d1 = cross(a, b, p), d2 = cross(a, b, q), d3 = cross(p, q, a),
+                   d4 = cross(p, q, b);
       if (((d1 > 0) != (d2 > 0)) && ((d3 > 0) != (d4 > 0))) d = 0.0;
     }
     if (d <= r) return false;
