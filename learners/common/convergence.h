@@ -1,0 +1,70 @@
+#pragma once
+/// The one convergence rule of every planbench learner (the paper never defines its
+/// "convergence round"; PAPER.md asks for one explicit rule, the same for all learners).
+///
+/// Rule. After every training episode the learner rolls out its greedy policy from the start
+/// (no exploration, no learning) and reports whether that rollout reached the goal without a
+/// collision, and the rollout's signature: the sequence of discrete states it visited (for a
+/// continuous learner, the sequence of lattice cells its path passes). The learner has
+/// converged when K consecutive episodes (K = `window`, default 20) end with a rollout that
+/// reaches the goal with the same signature.
+///  - convergence episode: the first of those K episodes (episodes count from 1), i.e. the
+///    number of training episodes the learner needed to reach its final greedy path;
+///  - convergence time: training wall time at the end of that episode;
+///  - training stops at the K-th episode, when the rule is confirmed.
+/// A learner whose budget runs out first reports status timeout and how far it got (Summary()).
+
+#include <cstdint>
+#include <optional>
+#include <string>
+#include <vector>
+
+namespace planbench::learners {
+
+/// Parameters of the rule.
+struct ConvergenceOptions {
+  int window = 20;  ///< K: consecutive episodes with the same goal-reaching greedy path
+  /// Returns "" when valid, else the bad field and why.
+  std::string Validate() const;
+};
+
+/// Applies the rule to the stream of greedy rollouts, one per training episode.
+class ConvergenceMonitor {
+ public:
+  explicit ConvergenceMonitor(ConvergenceOptions options = {}) : options_(options) {}
+
+  /// Records the greedy rollout after training episode `episode` (1-based, increasing), which
+  /// ended `time_s` seconds into training. Returns true once the rule holds (and from then on).
+  bool Observe(long episode, double time_s, bool reached_goal,
+               const std::vector<int64_t>& signature);
+
+  bool converged() const { return converged_; }
+  /// The first episode of the K-run, once converged.
+  std::optional<long> convergence_episode() const;
+  /// Training time at the end of the convergence episode, once converged.
+  std::optional<double> convergence_time_s() const;
+  /// Length of the current run of identical goal-reaching rollouts.
+  int current_run() const { return run_; }
+  /// Longest such run seen.
+  int longest_run() const { return longest_run_; }
+  /// First episode whose greedy rollout reached the goal.
+  std::optional<long> first_goal_episode() const { return first_goal_episode_; }
+  long episodes_observed() const { return episodes_; }
+  const ConvergenceOptions& options() const { return options_; }
+
+  /// One line for a run record: where it converged, or how far it got.
+  std::string Summary() const;
+
+ private:
+  ConvergenceOptions options_;
+  std::vector<int64_t> signature_;
+  int run_ = 0;
+  int longest_run_ = 0;
+  long run_start_episode_ = 0;
+  double run_start_time_s_ = 0.0;
+  long episodes_ = 0;
+  std::optional<long> first_goal_episode_;
+  bool converged_ = false;
+};
+
+}  // namespace planbench::learners

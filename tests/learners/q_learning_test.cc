@@ -1,0 +1,280 @@
+#include "learners/tabular/q_learning.h"
+
+#include <gtest/gtest.h>
+
+#include <cstdio>
+#include <cstdlib>
+#include <fstream>
+#include <string>
+
+#include "geometry/errors.h"
+#include "geometry/world.h"
+#include "learners/registry.h"
+#include "learners/tabular/q_table.h"
+#include "maps/scene.h"
+#include "support/exact_geometry.h"
+#include "test_world.h"
+
+namespace planbench::learners {
+namespace {
+
+struct Loaded {
+  maps::Scene scene;
+  geometry::Problem problem;
+};
+
+Loaded Load(const std::string& name) {
+  Loaded l;
+  l.scene = maps::LoadScene(std::string(PLANBENCH_SHARED_DIR) + "/scenes/" + name + ".yaml");
+  l.problem = l.scene.MakeProblem(l.scene.BuildWorld());
+  return l;
+}
+
+std::unique_ptr<QLearningMethod> Make(const std::vector<std::pair<std::string, std::string>>& set) {
+  auto m = std::make_unique<QLearningMethod>();
+  for (const auto& [k, v] : set) EXPECT_EQ(m->params().Set(k, v), "") << k << "=" << v;
+  return m;
+}
+
+geometry::Budget Budget(long episodes = 5000) {
+  geometry::Budget b;
+  b.time_limit_s = 30;
+  b.max_episodes = episodes;
+  return b;
+}
+
+// The returned path starts at the start, ends in the goal region, and every segment is free by
+// the exact, FCL-independent distance check.
+void ExpectValidPath(const Loaded& l, const geometry::Path& path) {
+  ASSERT_GE(path.size(), 2u);
+  EXPECT_NEAR(geometry::Distance(path.front(), l.problem.start), 0.0, 1e-9);
+  EXPECT_TRUE(l.problem.InGoal(path.back()));
+  for (size_t i = 0; i + 1 < path.size(); ++i) {
+    EXPECT_TRUE(testing::ExactSegmentFree(path[i].position(), path[i + 1].position(),
+                                          l.scene.robot.radius, l.scene.bounds, l.scene.obstacles))
+        << "segment " << i << " of " << l.scene.name;
+  }
+}
+
+const std::vector<std::pair<std::string, std::vector<std::pair<std::string, std::string>>>> kRows =
+    {
+        {"M1", {{"actions", "4"}, {"step", "1"}, {"headings", "1"}, {"potential_field", "off"}}},
+        {"M2", {{"actions", "8"}, {"step", "1"}, {"headings", "1"}, {"potential_field", "off"}}},
+        {"M3", {{"actions", "8"}, {"step", "3"}, {"headings", "1"}, {"potential_field", "off"}}},
+        {"M4", {{"actions", "4"}, {"step", "3"}, {"headings", "8"}, {"potential_field", "off"}}},
+        {"M5",
+         {{"actions", "4"}, {"step", "1"}, {"headings", "1"}, {"potential_field", "reward+init"}}},
+        {"M6",
+         {{"actions", "4"}, {"step", "3"}, {"headings", "8"}, {"potential_field", "reward+init"}}},
+};
+
+TEST(QLearning, IsRegisteredWithTheTableConditionsAsParameters) {
+  const auto methods = LearnerMethods();
+  ASSERT_FALSE(methods.empty());
+  EXPECT_EQ(methods[0].name, "q-learning");
+  auto m = methods[0].make();
+  for (const char* p : {"actions", "step", "headings", "potential_field", "save", "policy",
+                        "exploration", "learning_rate", "discount", "convergence_window"}) {
+    EXPECT_TRUE(m->params().Has(p)) << p;
+  }
+  EXPECT_NE(m->params().Set("actions", "6"), "");
+  EXPECT_NE(m->params().Set("potential_field", "maybe"), "");
+  EXPECT_TRUE(m->capabilities().learns);
+}
+
+// Every Table 1 condition on P1, two fixed seeds: converged, the greedy path reaches the goal
+// collision-free, and the result carries the learner's numbers.
+TEST(QLearningOutcome, EveryTable1ConditionConvergesOnP1) {
+  const Loaded l = Load("P1");
+  for (const auto& [label, set] : kRows) {
+    for (uint64_t seed : {1u, 2u}) {
+      auto m = Make(set);
+      const auto r = m->Solve(l.problem, Budget(), seed);
+      ASSERT_EQ(r.status, geometry::Status::kExact) << label << " seed " << seed << ": " << r.note;
+      ExpectValidPath(l, r.path);
+      ASSERT_TRUE(r.convergence_episodes.has_value());
+      EXPECT_GE(*r.convergence_episodes, 1);
+      EXPECT_LE(*r.convergence_time_s, r.planning_time_s);
+      EXPECT_EQ(static_cast<long>(r.learning_curve.size()), *r.convergence_episodes + 19);
+      EXPECT_LT(*r.cumulative_reward, 0.0);  // costs only, as the paper's returns
+    }
+  }
+}
+
+// P2 and P3 with the same conditions. Step 3 keeps the robot on the lattice points congruent
+// to the start modulo 3, and our P2 and P3 each have a one-point corridor off that sub-lattice:
+// those runs must say infeasible, with no path.
+TEST(QLearningOutcome, P2AndP3ConvergeOrAreProvedInfeasible) {
+  for (const char* scene : {"P2", "P3"}) {
+    const Loaded l = Load(scene);
+    for (const auto& [label, set] : kRows) {
+      auto m = Make(set);
+      const auto r = m->Solve(l.problem, Budget(), 3);
+      if (set[1].second == "3") {
+        EXPECT_EQ(r.status, geometry::Status::kInfeasible) << scene << " " << label;
+        EXPECT_TRUE(r.path.empty());
+        continue;
+      }
+      ASSERT_EQ(r.status, geometry::Status::kExact) << scene << " " << label << ": " << r.note;
+      ExpectValidPath(l, r.path);
+    }
+  }
+}
+
+TEST(QLearningOutcome, M6WithStepOneSolvesP2AndP3) {
+  for (const char* scene : {"P2", "P3"}) {
+    const Loaded l = Load(scene);
+    auto m = Make(
+        {{"actions", "4"}, {"step", "1"}, {"headings", "8"}, {"potential_field", "reward+init"}});
+    const auto r = m->Solve(l.problem, Budget(), 5);
+    ASSERT_EQ(r.status, geometry::Status::kExact) << scene << ": " << r.note;
+    ExpectValidPath(l, r.path);
+  }
+}
+
+TEST(QLearning, TheSameSeedGivesTheSameRun) {
+  const Loaded l = Load("P1");
+  auto a = Make(kRows[0].second)->Solve(l.problem, Budget(), 9);
+  auto b = Make(kRows[0].second)->Solve(l.problem, Budget(), 9);
+  EXPECT_EQ(a.convergence_episodes, b.convergence_episodes);
+  ASSERT_EQ(a.path.size(), b.path.size());
+  for (size_t i = 0; i < a.path.size(); ++i) EXPECT_EQ(a.path[i].x, b.path[i].x);
+}
+
+TEST(QLearning, BoltzmannExplorationAlsoConverges) {
+  const Loaded l = Load("P1");
+  auto m = Make({{"exploration", "boltzmann"},
+                 {"temperature_start", "0.5"},
+                 {"temperature_end", "0"},
+                 {"temperature_decay", "20"},
+                 {"step", "3"},
+                 {"headings", "8"},
+                 {"potential_field", "reward+init"}});
+  const auto r = m->Solve(l.problem, Budget(), 4);
+  ASSERT_EQ(r.status, geometry::Status::kExact) << r.note;
+  ExpectValidPath(l, r.path);
+}
+
+TEST(QLearning, AnExhaustedBudgetIsATimeoutThatSaysHowFarItGot) {
+  const Loaded l = Load("P1");
+  auto m = Make(kRows[0].second);
+  const auto r = m->Solve(l.problem, Budget(10), 1);
+  EXPECT_EQ(r.status, geometry::Status::kTimeout);
+  EXPECT_FALSE(r.convergence_episodes.has_value());
+  EXPECT_EQ(r.learning_curve.size(), 10u);
+  EXPECT_NE(r.note.find("not converged after 10 episodes"), std::string::npos) << r.note;
+  EXPECT_EQ(r.extra.at("episodes"), 10.0);
+  // Whatever it returns reaches the goal; here, after 10 episodes, nothing.
+  EXPECT_TRUE(r.path.empty());
+}
+
+TEST(QLearning, AWalledOffGoalIsInfeasible) {
+  // A wall across the small world at y in [30, 35].
+  const auto problem = testing::SmallProblem(0.0, {geometry::Box{0, 30, 50, 35}});
+  auto m = Make({});
+  const auto r = m->Solve(problem, Budget(), 1);
+  EXPECT_EQ(r.status, geometry::Status::kInfeasible);
+  EXPECT_TRUE(r.path.empty());
+}
+
+TEST(QTable, SaveAndLoadRoundTripExactly) {
+  const std::string file = ::testing::TempDir() + "/qtable_roundtrip.txt";
+  QTableFile t;
+  t.method = "q-learning";
+  t.scene = "P1";
+  t.shape = {2, 1, 1, 4, 3};
+  t.settings = {{"actions", "4"}, {"reward", "progress"}};
+  t.values = {0.1, -1.0 / 3.0, 1e-300, -200.5, 0.0, 2.0, -7.25, 1.0 / 7.0};
+  SaveQTable(file, t);
+  const QTableFile u = LoadQTable(file, t.shape);
+  EXPECT_EQ(u.values, t.values);
+  EXPECT_EQ(u.scene, "P1");
+  EXPECT_EQ(u.settings.at("reward"), "progress");
+  std::remove(file.c_str());
+}
+
+TEST(QTable, AWrongShapeIsRefusedNamingBothShapes) {
+  const std::string file = ::testing::TempDir() + "/qtable_shape.txt";
+  QTableFile t;
+  t.shape = {2, 1, 1, 4, 1};
+  t.values.assign(8, 0.0);
+  SaveQTable(file, t);
+  try {
+    LoadQTable(file, QTableShape{2, 1, 8, 4, 1});
+    FAIL() << "a wrong shape was accepted";
+  } catch (const geometry::ConfigError& e) {
+    const std::string what = e.what();
+    EXPECT_NE(what.find("headings=1"), std::string::npos) << what;
+    EXPECT_NE(what.find("headings=8"), std::string::npos) << what;
+  }
+  std::remove(file.c_str());
+}
+
+TEST(QTable, MalformedFilesAreRefusedWithTheLine) {
+  const std::string file = ::testing::TempDir() + "/qtable_bad.txt";
+  {
+    std::ofstream out(file);
+    out << "planbench-qtable/1\nshape 1 1 1 4 1\nvalues 4\n0 1 2\n";
+  }
+  try {
+    LoadQTable(file);
+    FAIL();
+  } catch (const geometry::ConfigError& e) {
+    EXPECT_EQ(e.line(), 4);
+  }
+  {
+    std::ofstream out(file);
+    out << "hello\n";
+  }
+  EXPECT_THROW(LoadQTable(file), geometry::ConfigError);
+  EXPECT_THROW(LoadQTable(file + ".missing"), geometry::ConfigError);
+  std::remove(file.c_str());
+}
+
+TEST(QLearning, ASavedPolicyReplaysItsPathWithoutTraining) {
+  const Loaded l = Load("P1");
+  const std::string file = ::testing::TempDir() + "/qtable_policy.txt";
+  auto trained =
+      Make({{"step", "3"}, {"headings", "8"}, {"potential_field", "reward+init"}, {"save", file}});
+  const auto a = trained->Solve(l.problem, Budget(), 1);
+  ASSERT_EQ(a.status, geometry::Status::kExact);
+  auto loaded = Make(
+      {{"step", "3"}, {"headings", "8"}, {"potential_field", "reward+init"}, {"policy", file}});
+  const auto b = loaded->Solve(l.problem, Budget(), 2);
+  ASSERT_EQ(b.status, geometry::Status::kExact) << b.note;
+  EXPECT_TRUE(b.learning_curve.empty());
+  EXPECT_NE(b.note.find("policy loaded"), std::string::npos);
+  ASSERT_EQ(a.path.size(), b.path.size());
+  for (size_t i = 0; i < a.path.size(); ++i) {
+    EXPECT_EQ(a.path[i].x, b.path[i].x);
+    EXPECT_EQ(a.path[i].y, b.path[i].y);
+  }
+  // The same table under another action set has another shape: refused.
+  auto wrong = Make({{"step", "3"}, {"headings", "1"}, {"policy", file}});
+  EXPECT_THROW(wrong->Solve(l.problem, Budget(), 1), geometry::ConfigError);
+  std::remove(file.c_str());
+}
+
+TEST(QLearningCli, AWrongShapePolicyExitsWithStatusTwo) {
+  const std::string file = ::testing::TempDir() + "/qtable_cli.txt";
+  const std::string bin = PLANBENCH_BINARY;
+  const std::string log = ::testing::TempDir() + "/qtable_cli.log";
+  ASSERT_EQ(std::system((bin + " plan P1 --method q-learning --set step=3 --save " + file + " > " +
+                         log + " 2>&1")
+                            .c_str()),
+            0);
+  const int status = std::system(
+      (bin + " plan P1 --method q-learning --set step=1 --policy " + file + " > " + log + " 2>&1")
+          .c_str());
+  ASSERT_TRUE(WIFEXITED(status));
+  EXPECT_EQ(WEXITSTATUS(status), 2);
+  std::ifstream in(log);
+  const std::string text((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
+  EXPECT_NE(text.find("step=3"), std::string::npos) << text;
+  EXPECT_NE(text.find("step=1"), std::string::npos) << text;
+  std::remove(file.c_str());
+  std::remove(log.c_str());
+}
+
+}  // namespace
+}  // namespace planbench::learners
