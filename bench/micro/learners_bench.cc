@@ -57,6 +57,36 @@ void BM_LatticeMdpStep(benchmark::State& state) {
 // {actions, step, headings}: Table 1's M1, M2, M3 and M4/M6.
 BENCHMARK(BM_LatticeMdpStep)->Args({4, 1, 1})->Args({8, 1, 1})->Args({8, 3, 1})->Args({4, 3, 8});
 
+// The same, but a terminal step restarts at a random valid state, so that the walk covers the
+// whole table instead of the few states near the start (the harder case for the caches).
+void BM_LatticeMdpStepSpread(benchmark::State& state) {
+  const auto problem = P1();
+  const LatticeMdp mdp(problem,
+                       Condition(static_cast<int>(state.range(0)), static_cast<int>(state.range(1)),
+                                 static_cast<int>(state.range(2))));
+  std::mt19937_64 rng(1);
+  std::vector<uint8_t> actions(1 << 16);
+  for (auto& a : actions) a = static_cast<uint8_t>(rng() % mdp.num_actions());
+  std::vector<int> valid;
+  for (int s = 0; s < mdp.num_states(); ++s) {
+    if (mdp.IsValid(s) && !mdp.IsGoal(s)) valid.push_back(s);
+  }
+  std::vector<int> restarts(1 << 12);
+  for (auto& r : restarts) r = valid[rng() % valid.size()];
+  int s = restarts[0];
+  double total = 0.0;
+  size_t i = 0, j = 0;
+  for (auto _ : state) {
+    const LatticeMdp::Transition& t = mdp.Step(s, actions[i++ & 0xffff]);
+    total += t.reward;
+    s = t.outcome == LatticeMdp::kMoved ? t.next : restarts[j++ & 0xfff];
+    benchmark::DoNotOptimize(s);
+  }
+  benchmark::DoNotOptimize(total);
+  state.SetItemsProcessed(state.iterations());
+}
+BENCHMARK(BM_LatticeMdpStepSpread)->Args({4, 1, 1})->Args({8, 3, 1})->Args({4, 3, 8});
+
 // Training episodes of the learner (exploration, the update and the step), in steps a second.
 void BM_QLearningEpisodes(benchmark::State& state) {
   const auto problem = P1();

@@ -93,6 +93,21 @@ TEST(LatticeMdp, HeadingsMakeTheActionsRelative) {
   EXPECT_NEAR(mdp.StatePose(north).theta, geometry::kPi / 2, kEps);
 }
 
+TEST(LatticeMdp, EightRelativeActionsTurnUpTo135DegreesPlusReverse) {
+  const auto problem = SmallProblem(0.0);
+  const LatticeMdp mdp(problem, Bare(8, 1, 8));
+  const int s = mdp.State(CellOf(mdp, 2, 2), 0);  // facing east in the open
+  // forward, +45, -45, +90, -90, +135, -135, reverse.
+  const int expected_heading[8] = {0, 1, 7, 2, 6, 3, 5, 4};
+  for (int a = 0; a < 8; ++a) {
+    EXPECT_EQ(mdp.NextHeading(s, a), expected_heading[a]) << a;
+    const int d = expected_heading[a];
+    EXPECT_EQ(mdp.Step(s, a).next,
+              mdp.State(CellOf(mdp, 2 + maps::Lattice::kDx[d], 2 + maps::Lattice::kDy[d]), d))
+        << a;
+  }
+}
+
 TEST(LatticeMdp, StartHeadingIsTheNearestCompassDirection) {
   const auto problem = SmallProblem(geometry::kPi / 2 - 0.1);
   const LatticeMdp mdp(problem, Bare(4, 1, 8));
