@@ -22,9 +22,15 @@ int g_exit_code = 0;
 
 void AddList(CLI::App* app) {
   auto* cmd = app->add_subcommand("list", "every method and built-in scene, one a line");
-  cmd->callback([] {
-    for (const auto& m : AllMethods())
+  auto params = std::make_shared<bool>(false);
+  cmd->add_flag(
+      "--params", *params,
+      "also list each method's parameters (name = default, description), as --set takes them");
+  cmd->callback([params] {
+    for (const auto& m : AllMethods()) {
       std::cout << "method " << m.name << "  " << m.summary << "\n";
+      if (*params) std::cout << m.make()->params().Describe();
+    }
     for (const auto& name : maps::BuiltinSceneNames()) std::cout << "scene " << name << "\n";
     g_exit_code = 0;
   });
@@ -74,7 +80,8 @@ void AddPlan(CLI::App* app) {
       "plan", "one run of one method on one scene; exit 0 solved, 1 not solved, 2 bad input");
   args->scene.AddTo(cmd);
   cmd->add_option("--method,-m", args->method, "method name (see planbench list)")->required();
-  cmd->add_option("--set", args->settings, "method parameter key=value (repeatable)");
+  cmd->add_option("--set", args->settings,
+                  "method parameter key=value (repeatable; `planbench list --params` lists them)");
   cmd->add_option("--seed", args->seed, "seed of every random stream (default 1)");
   cmd->add_option("--time-limit", args->time_limit, "wall-time budget in seconds (default 1)");
   cmd->add_option("--episodes", args->episodes, "learners: training episode budget");

@@ -5,11 +5,15 @@
 
 namespace planbench::geometry {
 namespace {
+// Shortest of 15 or 17 significant digits that reads back as the same double.
 std::string FormatDouble(double v) {
-  std::ostringstream ss;
-  ss.precision(17);
-  ss << v;
-  return ss.str();
+  for (int precision : {15, 17}) {
+    std::ostringstream ss;
+    ss.precision(precision);
+    ss << v;
+    if (precision == 17 || std::stod(ss.str()) == v) return ss.str();
+  }
+  return "";
 }
 template <class T>
 bool ParseWhole(const std::string& text, T* out) {
