@@ -12,6 +12,8 @@
 #include "geometry/method.h"
 #include "learners/common/convergence.h"
 #include "learners/common/exploration.h"
+#include "learners/common/lattice_learning.h"
+#include "learners/common/lattice_params.h"
 #include "learners/env/lattice_mdp.h"
 
 namespace planbench::learners {
@@ -31,32 +33,15 @@ struct QLearningOptions {
   std::string Validate() const;
 };
 
-/// The greedy policy's path from the start.
-struct Rollout {
-  std::vector<int> states;  ///< start state first
-  bool reached_goal = false;
-  bool collided = false;
-  bool looped = false;   ///< revisited a state (a deterministic policy then cycles forever)
-  double return_ = 0.0;  ///< undiscounted sum of rewards
-};
-
-/// One training episode's account.
-struct EpisodeStats {
-  double return_ = 0.0;
-  int steps = 0;
-  bool reached_goal = false;
-  bool collided = false;
-};
-
 /// The Q-learning agent on one lattice MDP. Holds the table and the run's random stream.
-class QLearner {
+class QLearner : public LatticeLearner {
  public:
   QLearner(const LatticeMdp& mdp, QLearningOptions options, uint64_t seed);
 
   /// Runs training episode `episode` (0-based: it sets the exploration schedule) from the start.
-  EpisodeStats TrainEpisode(long episode);
+  EpisodeStats TrainEpisode(long episode) override;
   /// The greedy (lowest-index tie-break) rollout from the start; no learning.
-  const Rollout& GreedyRollout();
+  const Rollout& GreedyRollout() override;
 
   /// One Q-learning update of (s, a) from the MDP's table.
   void Update(int s, int a);
@@ -64,7 +49,7 @@ class QLearner {
   std::vector<double>& q() { return q_; }
   const std::vector<double>& q() const { return q_; }
   long max_episode_steps() const { return max_steps_; }
-  double exploration_value() const { return exploration_.value(); }
+  double exploration_value() const override { return exploration_.value(); }
 
  private:
   const LatticeMdp& mdp_;
@@ -73,10 +58,8 @@ class QLearner {
   ExplorationPolicy exploration_;
   std::vector<double> q_;
   long max_steps_;
-  Rollout rollout_;
+  GreedyRoller roller_;
   std::vector<std::pair<int, int>> episode_;  ///< (state, action) of the current episode
-  std::vector<uint32_t> visit_stamp_;
-  uint32_t stamp_ = 0;
 };
 
 /// The `q-learning` method: builds the lattice MDP from its parameters, trains (or loads a
@@ -98,21 +81,11 @@ class QLearningMethod : public geometry::Method {
   QLearningOptions LearnerOptions() const;
 
  private:
-  // Parameters (declared in the constructor).
-  int actions_ = 4, step_ = 1, headings_ = 1;
-  std::string reward_ = "progress";
-  double progress_gain_ = 1.1, discrete_gain_ = 1.0;
-  double goal_reward_ = 0.0, collision_penalty_ = 200.0, step_cost_ = 0.0, distance_cost_ = 1.0;
-  std::string potential_field_ = "off";
-  double attractive_gain_ = 1.0, repulsive_gain_ = 1.0, repulsive_range_ = 2.0;
-  double field_reward_gain_ = -0.5, shaping_gain_ = 10.0, init_gain_ = 10.0, q_init_ = 0.0;
-  std::string exploration_ = "epsilon-greedy", schedule_ = "exponential";
-  double epsilon_start_ = 0.0, epsilon_end_ = 0.0, epsilon_decay_ = 100.0;
-  double temperature_start_ = 0.1, temperature_end_ = 0.001, temperature_decay_ = 100.0;
-  double learning_rate_ = 1.0, discount_ = 0.99;
-  long max_episode_steps_ = 0;
+  // Parameters (declared in the constructor): the shared lattice-learner ones (their defaults
+  // are this learner's tuned setting, learners/README.md), then Q-learning's own.
+  LatticeLearnerParams lattice_;
+  double learning_rate_ = 1.0;
   int replay_sweeps_ = 1;
-  int convergence_window_ = 20;
   std::string save_, policy_;
 };
 

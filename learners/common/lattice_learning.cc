@@ -1,0 +1,110 @@
+#include "learners/common/lattice_learning.h"
+
+#include "geometry/world.h"
+
+namespace planbench::learners {
+
+std::optional<Refusal> CheckLatticeProblem(const geometry::Problem& problem,
+                                           const LatticeMdp& mdp) {
+  if (mdp.start_state() < 0) {
+    return Refusal{geometry::Status::kInvalidStart,
+                   "no valid lattice point within half a spacing of the start"};
+  }
+  if (mdp.lattice().goal_cell() < 0) {
+    return Refusal{geometry::Status::kInvalidGoal, "no valid lattice point in the goal region"};
+  }
+  const geometry::Pose2 start_point = mdp.StatePose(mdp.start_state());
+  const bool start_on_lattice = geometry::Distance(start_point, problem.start) <= 1e-9;
+  if (!start_on_lattice && !problem.world->IsMotionValid(problem.start, start_point)) {
+    return Refusal{geometry::Status::kInvalidStart,
+                   "the start cannot reach its nearest lattice point collision-free"};
+  }
+  if (!mdp.GoalReachable()) {
+    // A property of the MDP, not of learning: no amount of training can reach the goal, so say
+    // so instead of spending the budget.
+    return Refusal{
+        geometry::Status::kInfeasible,
+        "the goal is not reachable on this lattice MDP (step " +
+            std::to_string(mdp.options().step) +
+            ": the robot only stands on lattice points congruent to the start modulo the "
+            "step, and every route to the goal leaves them)"};
+  }
+  return std::nullopt;
+}
+
+bool TrainUntilConverged(LatticeLearner& learner, const LatticeMdp& mdp,
+                         const ConvergenceOptions& convergence, const geometry::Budget& budget,
+                         Clock::time_point t0, geometry::MethodResult* result) {
+  ConvergenceMonitor monitor(convergence);
+  std::vector<int64_t> signature;
+  const auto t_train = Clock::now();
+  long episode = 0, total_steps = 0, collisions = 0, goals = 0;
+  const bool start_in_goal = mdp.IsGoal(mdp.start_state());
+  bool converged = false;
+  if (start_in_goal) {
+    converged = true;  // nothing to learn: the start lies in the goal region
+    result->convergence_episodes = 0;
+    result->convergence_time_s = 0.0;
+  }
+  while (!converged && episode < budget.max_episodes && SecondsSince(t0) < budget.time_limit_s) {
+    const EpisodeStats stats = learner.TrainEpisode(episode);
+    ++episode;
+    total_steps += stats.steps;
+    collisions += stats.collided;
+    goals += stats.reached_goal;
+    const double t = SecondsSince(t_train);
+    result->learning_curve.push_back({episode, t, stats.return_, stats.steps, stats.reached_goal});
+    const Rollout& rollout = learner.GreedyRollout();
+    signature.assign(rollout.states.begin(), rollout.states.end());
+    converged = monitor.Observe(episode, t, rollout.reached_goal, signature);
+  }
+  if (monitor.converged()) {
+    result->convergence_episodes = *monitor.convergence_episode();
+    result->convergence_time_s = *monitor.convergence_time_s();
+  }
+  auto& extra = result->extra;
+  extra["episodes"] = static_cast<double>(episode);
+  extra["train_s"] = SecondsSince(t_train);
+  extra["total_steps"] = static_cast<double>(total_steps);
+  extra["collision_episodes"] = static_cast<double>(collisions);
+  extra["goal_episodes"] = static_cast<double>(goals);
+  extra["longest_stable_run"] = monitor.longest_run();
+  extra["final_exploration"] = learner.exploration_value();
+  if (monitor.first_goal_episode()) {
+    extra["first_goal_episode"] = static_cast<double>(*monitor.first_goal_episode());
+  }
+  if (!start_in_goal) result->note = monitor.Summary();
+  return converged;
+}
+
+void AttachGreedyPath(const geometry::Problem& problem, const LatticeMdp& mdp,
+                      const Rollout& rollout, geometry::MethodResult* result) {
+  result->cumulative_reward = rollout.return_;
+  result->extra["greedy_moves"] = static_cast<double>(rollout.states.size() - 1);
+  if (!rollout.reached_goal) return;
+  const geometry::Pose2 start_point = mdp.StatePose(mdp.start_state());
+  geometry::Path path{problem.start};
+  if (geometry::Distance(start_point, problem.start) > 1e-9) path.push_back(start_point);
+  for (size_t i = 1; i < rollout.states.size(); ++i) {
+    path.push_back(mdp.StatePose(rollout.states[i]));
+  }
+  geometry::AssignSegmentHeadings(path);
+  path.front().theta = problem.start.theta;
+  result->path = std::move(path);
+}
+
+void AppendNote(const std::string& note, geometry::MethodResult* result) {
+  if (note.empty()) return;
+  result->note += (result->note.empty() ? "" : "; ") + note;
+}
+
+void FinishTrainedResult(bool converged, const Rollout& rollout, Clock::time_point t0,
+                         geometry::MethodResult* result) {
+  result->status = converged ? geometry::Status::kExact : geometry::Status::kTimeout;
+  if (!converged && !rollout.reached_goal) {
+    AppendNote("the greedy rollout does not reach the goal", result);
+  }
+  result->planning_time_s = SecondsSince(t0);
+}
+
+}  // namespace planbench::learners

@@ -1,0 +1,144 @@
+#pragma once
+/// What every learner on the lattice MDP shares, so that q-learning and the DQN family differ
+/// only in how they learn: the greedy rollout, the checks before training, the episode loop
+/// under the one convergence rule (convergence.h) and the budget, and the filling of the
+/// MethodResult (path, cumulative reward, learning curve, status and note).
+
+#include <chrono>
+#include <cstdint>
+#include <optional>
+#include <string>
+#include <vector>
+
+#include "geometry/method.h"
+#include "geometry/problem.h"
+#include "learners/common/convergence.h"
+#include "learners/env/lattice_mdp.h"
+
+namespace planbench::learners {
+
+/// The clock of every learner's timings.
+using Clock = std::chrono::steady_clock;
+/// Seconds since t.
+inline double SecondsSince(Clock::time_point t) {
+  return std::chrono::duration<double>(Clock::now() - t).count();
+}
+
+/// A deterministic policy's path from the start.
+struct Rollout {
+  std::vector<int> states;  ///< start state first
+  bool reached_goal = false;
+  bool collided = false;
+  bool looped = false;   ///< revisited a state (a deterministic policy then cycles forever)
+  double return_ = 0.0;  ///< undiscounted sum of rewards
+};
+
+/// One training episode's account.
+struct EpisodeStats {
+  double return_ = 0.0;
+  int steps = 0;
+  bool reached_goal = false;
+  bool collided = false;
+};
+
+/// Rolls a deterministic policy out from the start: it stops at the goal, at a collision, or at
+/// the first revisited state (a deterministic policy would cycle for ever). Reuses its buffers.
+class GreedyRoller {
+ public:
+  explicit GreedyRoller(const LatticeMdp& mdp) : mdp_(mdp), visit_stamp_(mdp.num_states(), 0) {}
+
+  /// `action_of(state)` gives the policy's action; returns the rollout (valid until the next Run).
+  template <class Policy>
+  const Rollout& Run(Policy&& action_of) {
+    rollout_.states.clear();
+    rollout_.reached_goal = rollout_.collided = rollout_.looped = false;
+    rollout_.return_ = 0.0;
+    if (++stamp_ == 0) {
+      std::fill(visit_stamp_.begin(), visit_stamp_.end(), 0);
+      stamp_ = 1;
+    }
+    int s = mdp_.start_state();
+    rollout_.states.push_back(s);
+    visit_stamp_[s] = stamp_;
+    if (mdp_.IsGoal(s)) {
+      rollout_.reached_goal = true;
+      return rollout_;
+    }
+    // A loop-free rollout visits each state at most once, so this bound never decides the end.
+    for (int t = 0; t <= mdp_.num_valid_states(); ++t) {
+      const LatticeMdp::Transition& tr = mdp_.Step(s, action_of(s));
+      rollout_.return_ += tr.reward;
+      if (tr.outcome == LatticeMdp::kCollision) {
+        rollout_.collided = true;
+        break;
+      }
+      rollout_.states.push_back(tr.next);
+      if (tr.outcome == LatticeMdp::kGoal) {
+        rollout_.reached_goal = true;
+        break;
+      }
+      if (visit_stamp_[tr.next] == stamp_) {
+        rollout_.looped = true;
+        break;
+      }
+      visit_stamp_[tr.next] = stamp_;
+      s = tr.next;
+    }
+    return rollout_;
+  }
+
+ private:
+  const LatticeMdp& mdp_;
+  Rollout rollout_;
+  std::vector<uint32_t> visit_stamp_;
+  uint32_t stamp_ = 0;
+};
+
+/// What the shared episode loop needs from a learner on the lattice MDP.
+class LatticeLearner {
+ public:
+  virtual ~LatticeLearner() = default;
+  /// Runs training episode `episode` (0-based: it sets the exploration schedule) from the start.
+  virtual EpisodeStats TrainEpisode(long episode) = 0;
+  /// The greedy policy's rollout from the start (no exploration, no learning).
+  virtual const Rollout& GreedyRollout() = 0;
+  /// The current epsilon or temperature, for the record.
+  virtual double exploration_value() const = 0;
+};
+
+/// Why a lattice learner cannot train on a problem.
+struct Refusal {
+  geometry::Status status;
+  std::string note;
+};
+
+/// The checks before training: a start state, a goal cell, a collision-free move from the start
+/// to its lattice point, and a goal that some action sequence reaches (with step k the robot
+/// only stands on lattice points congruent to the start modulo k). Nothing when all hold.
+std::optional<Refusal> CheckLatticeProblem(const geometry::Problem& problem, const LatticeMdp& mdp);
+
+/// Trains `learner` episode after episode until the convergence rule holds or the budget is
+/// spent (budget.max_episodes; budget.time_limit_s counted from `t0`, the query's start).
+/// Fills result->learning_curve, convergence_episodes / convergence_time_s (training time, from
+/// the loop's start), note (the rule's summary) and extra (episodes, train_s, total_steps,
+/// collision_episodes, goal_episodes, longest_stable_run, final_exploration, first_goal_episode).
+/// Returns whether the rule held. A start inside the goal region converges at episode 0.
+bool TrainUntilConverged(LatticeLearner& learner, const LatticeMdp& mdp,
+                         const ConvergenceOptions& convergence, const geometry::Budget& budget,
+                         Clock::time_point t0, geometry::MethodResult* result);
+
+/// Sets result->cumulative_reward (the rollout's return), extra["greedy_moves"] and, when the
+/// rollout reaches the goal, result->path: the problem's start, its lattice point when they
+/// differ, then the rollout's lattice points, with segment headings. No path otherwise.
+void AttachGreedyPath(const geometry::Problem& problem, const LatticeMdp& mdp,
+                      const Rollout& rollout, geometry::MethodResult* result);
+
+/// The status of a trained learner: exact when converged, else timeout, with the note "the
+/// greedy rollout does not reach the goal" appended when it does not. Sets planning_time_s.
+void FinishTrainedResult(bool converged, const Rollout& rollout, Clock::time_point t0,
+                         geometry::MethodResult* result);
+
+/// Appends `note` to result->note ("; "-separated).
+void AppendNote(const std::string& note, geometry::MethodResult* result);
+
+}  // namespace planbench::learners
