@@ -5,3 +5,6 @@ add_library(planbench_learners
   env/lattice_mdp.cc env/potential_field.cc
   tabular/q_learning.cc tabular/q_table.cc)
 add_library(planbench::learners ALIAS planbench_learners)
+target_link_libraries(planbench_learners PUBLIC planbench::maps)
+# Small Eigen networks (nn/) and the DQN family (dqn/).
+target_sources(planbench_learners PRIVATE nn/mlp.cc nn/loss.cc nn/optimizer.cc)
