@@ -11,3 +11,5 @@ target_compile_definitions(planbench-micro PRIVATE PLANBENCH_SHARED_DIR="${PLANB
 # The learners' micro-benchmarks (the lattice MDP step, Q-learning episodes).
 target_sources(planbench-micro PRIVATE micro/learners_bench.cc)
 target_link_libraries(planbench-micro PRIVATE planbench::learners)
+# The networks' micro-benchmarks (forward + backward pass, one DQN training step).
+target_sources(planbench-micro PRIVATE micro/nn_bench.cc)

@@ -1,9 +1,12 @@
 #include "learners/registry.h"
 
+#include "learners/dqn/dqn_method.h"
 #include "learners/tabular/q_learning.h"
 
 namespace planbench::learners {
 
-std::vector<geometry::MethodInfo> LearnerMethods() { return {QLearningInfo()}; }
+std::vector<geometry::MethodInfo> LearnerMethods() {
+  return {QLearningInfo(), DqnInfo(), DdqnInfo(), PdqnInfo()};
+}
 
 }  // namespace planbench::learners

@@ -96,6 +96,12 @@ void Mlp<Scalar>::Initialize(std::mt19937_64& rng) {
 }
 
 template <typename Scalar>
+void Mlp<Scalar>::ZeroOutputLayer() {
+  const int l = num_layers() - 1;
+  params_.segment(w_offset_[l], params_.size() - w_offset_[l]).setZero();
+}
+
+template <typename Scalar>
 Eigen::Map<const typename Mlp<Scalar>::Matrix> Mlp<Scalar>::weights(int l) const {
   return {params_.data() + w_offset_[l], sizes_[l + 1], sizes_[l]};
 }

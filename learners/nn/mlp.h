@@ -51,6 +51,10 @@ class Mlp {
   /// Glorot-uniform weights, U(-a, a) with a = sqrt(6 / (fan_in + fan_out)) (Glorot & Bengio
   /// 2010: the scale that keeps tanh units out of saturation), zero biases.
   void Initialize(std::mt19937_64& rng);
+  /// Zeroes the output layer's weights and bias, so that the network starts at y = 0 for every
+  /// input (a Q-network then starts as q-learning's zero table; the hidden layers' gradients
+  /// become non-zero from the second step on).
+  void ZeroOutputLayer();
 
   /// Forward pass of a batch x (inputs x batch), keeping the activations for Backward.
   const Matrix& Forward(const Eigen::Ref<const Matrix>& x);

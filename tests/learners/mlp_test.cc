@@ -136,6 +136,18 @@ TEST(Mlp, GlorotInitialisationIsBoundedAndSeeded) {
   EXPECT_EQ(a.bias(0).cwiseAbs().maxCoeff(), 0.0);
 }
 
+TEST(Mlp, AZeroedOutputLayerOutputsZeroAndStillLearns) {
+  std::mt19937_64 rng(2);
+  Mlp<double> net({3, {4}, 2});
+  net.Initialize(rng);
+  net.ZeroOutputLayer();
+  const MatrixD x = MatrixD::Random(3, 5);
+  EXPECT_EQ(net.Forward(x).cwiseAbs().maxCoeff(), 0.0);
+  EXPECT_GT(net.weights(0).cwiseAbs().maxCoeff(), 0.0);  // the hidden layer keeps Glorot's
+  net.Backward(MatrixD::Ones(2, 5));
+  EXPECT_GT(net.gradients().cwiseAbs().maxCoeff(), 0.0);  // the output layer's gradient
+}
+
 TEST(Mlp, PolyakUpdateAveragesAndCopyCopies) {
   Mlp<double> a({1, {}, 1}), b({1, {}, 1});
   a.parameters() << 1.0, 2.0;

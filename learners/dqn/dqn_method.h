@@ -1,0 +1,61 @@
+#pragma once
+/// The `dqn`, `ddqn` and `pdqn` methods (Yu, Su & Liao 2020, Sec. 2.4-2.5, Eq. 23-25 and 27):
+/// one Method class over DqnAgent with the variant's defaults. `ddqn` is `dqn` with
+/// double_q=true; `pdqn` is `dqn` with the potential field of learners/env (its reward term
+/// and the network pre-trained on the field-seeded Q-values, potential_field=on).
+
+#include <cstdint>
+#include <string>
+
+#include "geometry/method.h"
+#include "learners/common/lattice_params.h"
+#include "learners/dqn/dqn_agent.h"
+
+namespace planbench::learners {
+
+/// Which of the paper's deep Q-learners.
+enum class DqnVariant { kDqn, kDdqn, kPdqn };
+
+/// A deep Q-learner as a planbench Method: builds the lattice MDP from the shared lattice
+/// parameters (the same names as q-learning's), trains DqnAgent until the convergence rule
+/// holds, and returns the greedy path.
+class DqnMethod : public geometry::Method {
+ public:
+  explicit DqnMethod(DqnVariant variant);
+  std::string name() const override;
+  geometry::Capabilities capabilities() const override;
+  /// Throws geometry::ConfigError on inconsistent parameters.
+  geometry::MethodResult Solve(const geometry::Problem& problem, const geometry::Budget& budget,
+                               uint64_t seed) override;
+
+  /// The options the parameters currently describe (throw ConfigError when inconsistent).
+  LatticeMdpOptions MdpOptions() const;
+  DqnOptions AgentOptions() const;
+
+ private:
+  DqnVariant variant_;
+  LatticeLearnerParams lattice_;
+  std::string hidden_ = "64,64", optimizer_ = "adam", loss_ = "huber";
+  double learning_rate_ = 3e-3, momentum_ = 0.9, huber_delta_ = 1.0;
+  bool adaptive_lr_ = false;
+  int batch_size_ = 32, buffer_size_ = 20000, warmup_steps_ = 32;
+  double updates_per_step_ = 4.0;
+  bool distinct_replay_ = true;
+  int target_update_ = 0;
+  double target_tau_ = 0.01, max_grad_norm_ = 10.0;
+  double greedy_tolerance_ = 0.0, eval_tau_ = 1e-3;
+  int optimism_visits_ = 1;
+  bool double_q_ = false;
+  bool feature_position_ = true, feature_heading_ = true, feature_rays_ = true;
+  bool feature_clearance_ = true;
+  int ray_length_ = 3;
+  int pretrain_epochs_ = 0;
+  double pretrain_goal_ = 1e-4;
+};
+
+/// Registry entries.
+geometry::MethodInfo DqnInfo();
+geometry::MethodInfo DdqnInfo();
+geometry::MethodInfo PdqnInfo();
+
+}  // namespace planbench::learners
