@@ -9,4 +9,5 @@ target_link_libraries(planbench_learners PUBLIC planbench::maps)
 # Small Eigen networks (nn/) and the DQN family (dqn/).
 target_sources(planbench_learners PRIVATE nn/mlp.cc nn/loss.cc nn/optimizer.cc)
 target_sources(planbench_learners PRIVATE
-  dqn/dqn_agent.cc dqn/dqn_method.cc dqn/lattice_features.cc dqn/replay_buffer.cc)
+  dqn/dqn_agent.cc dqn/dqn_method.cc dqn/lattice_features.cc dqn/q_network_file.cc
+  dqn/replay_buffer.cc)

@@ -95,6 +95,15 @@ void DqnAgent::GreedyValues(int state, double* q) {
   for (int a = 0; a < mdp_.num_actions(); ++a) q[a] = static_cast<double>(out(a, 0));
 }
 
+void DqnAgent::LoadParameters(const nn::VectorT<Real>& parameters) {
+  if (parameters.size() != online_.parameters().size()) {
+    throw std::invalid_argument("dqn: loaded parameters of the wrong size");
+  }
+  online_.parameters() = parameters;
+  target_.parameters() = parameters;
+  average_.parameters() = parameters;
+}
+
 double DqnAgent::recent_loss() const {
   if (losses_.empty()) return 0.0;
   double sum = 0.0;

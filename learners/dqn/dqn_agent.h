@@ -59,8 +59,9 @@ struct DqnOptions {
   /// lattice MDP is deterministic, so one visit (m = 1) tells a pair's reward and next state
   /// exactly. This is q-learning's table initialisation carried over: its zeros are optimistic
   /// (learners/README.md) and its field-seeded values are the paper's "influence value".
-  /// Epsilon-greedy alone does not find P1's goal within minutes (README). The network only
-  /// ever fits known pairs; the greedy rollouts use it alone. 0 = off.
+  /// With epsilon-greedy alone (epsilon 1 -> 0.01) some seeds never find P1's goal within 30 s
+  /// (learners/README.md). The network only ever fits known pairs; the greedy rollouts use it
+  /// alone. 0 = off.
   int optimism_visits = 1;
   /// Start the network at Q = 0 everywhere (output layer zeroed), like q-learning's table;
   /// otherwise Glorot's random outputs can rank a known pair above an unknown one.
@@ -114,6 +115,12 @@ class DqnAgent : public LatticeLearner {
   /// Fits the online network to the MDP's initial Q-values (see DqnOptions::pretrain_epochs)
   /// and copies it to the target; returns the final mean squared error.
   double Pretrain(int epochs, double goal);
+
+  /// The parameters of the network the greedy rollouts use (the average, or the online one).
+  const Network& greedy_network() const { return options_.eval_tau > 0 ? average_ : online_; }
+  /// Loads trained parameters into every network (online, target, average): the agent then
+  /// acts as the one that was saved.
+  void LoadParameters(const nn::VectorT<Real>& parameters);
 
   /// Q(s, .; theta) of the online network, num_actions values.
   void QValues(int state, double* q);

@@ -1,6 +1,7 @@
 #include "learners/dqn/dqn_method.h"
 
 #include "geometry/errors.h"
+#include "learners/dqn/q_network_file.h"
 
 namespace planbench::learners {
 
@@ -80,6 +81,8 @@ DqnMethod::DqnMethod(DqnVariant variant) : variant_(variant) {
             [](int v) { return v >= 0 ? "" : "must be >= 0"; });
   p.Declare("pretrain_goal", &pretrain_goal_, "pre-training stops below this mean squared error",
             AtLeast(0.0));
+  p.Declare("save", &save_, "save the trained network to this file (planbench plan --save)");
+  p.Declare("policy", &policy_, "load the network from this file instead of training (--policy)");
 }
 
 std::string DqnMethod::name() const {
@@ -162,12 +165,39 @@ geometry::MethodResult DqnMethod::Solve(const geometry::Problem& problem,
   result.extra["features"] = agent.features().size();
   result.extra["network_parameters"] = static_cast<double>(agent.online().parameters().size());
   result.extra["max_episode_steps"] = static_cast<double>(agent.max_episode_steps());
-  // The initial Q-values are the potential field's (or a constant q_init): seed the network with
-  // them, as q-learning seeds its table.
-  if (mdp_options.field_use.init || mdp_options.q_init != 0.0) {
-    if (pretrain_epochs_ > 0) {
-      result.extra["pretrain_mse"] = agent.Pretrain(pretrain_epochs_, pretrain_goal_);
+  const maps::Lattice& lattice = mdp.lattice();
+  QNetworkFile file;
+  file.method = name();
+  file.scene = problem.scene_name;
+  file.shape = {lattice.nx(), lattice.ny(), mdp.headings(), mdp.num_actions(), lattice.step()};
+  file.network = agent.online().shape().ToString();
+  for (const std::string& f : agent.features().names()) {
+    file.features += (file.features.empty() ? "" : ",") + f;
+  }
+
+  if (!policy_.empty()) {
+    const QNetworkFile loaded = LoadQNetwork(policy_, file);
+    agent.LoadParameters(Eigen::Map<const nn::VectorT<float>>(
+        loaded.parameters.data(), static_cast<Eigen::Index>(loaded.parameters.size())));
+    result.note = "policy loaded from " + policy_ + ", no training";
+    if (loaded.scene != problem.scene_name) {
+      result.note += " (trained on scene '" + loaded.scene + "')";
     }
+    const Rollout& rollout = agent.GreedyRollout();
+    AttachGreedyPath(problem, mdp, rollout, &result);
+    result.status =
+        rollout.reached_goal ? geometry::Status::kExact : geometry::Status::kApproximate;
+    if (!rollout.reached_goal) {
+      AppendNote("the loaded policy's greedy rollout does not reach the goal", &result);
+    }
+    result.planning_time_s = SecondsSince(t0);
+    return result;
+  }
+
+  // The initial Q-values are the potential field's (or a constant q_init): with pretrain_epochs
+  // the network is fitted to them before training (the optimism rule uses them either way).
+  if ((mdp_options.field_use.init || mdp_options.q_init != 0.0) && pretrain_epochs_ > 0) {
+    result.extra["pretrain_mse"] = agent.Pretrain(pretrain_epochs_, pretrain_goal_);
   }
   result.extra["setup_s"] = SecondsSince(t0);
 
@@ -179,6 +209,14 @@ geometry::MethodResult DqnMethod::Solve(const geometry::Problem& problem,
 
   const Rollout& rollout = agent.GreedyRollout();
   AttachGreedyPath(problem, mdp, rollout, &result);
+  if (!save_.empty()) {
+    file.settings = params().Values();
+    file.settings.erase("save");
+    file.settings.erase("policy");
+    const auto& theta = agent.greedy_network().parameters();
+    file.parameters.assign(theta.data(), theta.data() + theta.size());
+    SaveQNetwork(save_, file);
+  }
   FinishTrainedResult(converged, rollout, t0, &result);
   return result;
 }

@@ -18,13 +18,16 @@ enum class DqnVariant { kDqn, kDdqn, kPdqn };
 
 /// A deep Q-learner as a planbench Method: builds the lattice MDP from the shared lattice
 /// parameters (the same names as q-learning's), trains DqnAgent until the convergence rule
-/// holds, and returns the greedy path.
+/// holds, and returns the greedy path. `save=FILE` writes the trained network (the one the
+/// greedy rollouts use) and `policy=FILE` replays a saved one without training
+/// (`planbench plan --save/--policy`, q_network_file.h).
 class DqnMethod : public geometry::Method {
  public:
   explicit DqnMethod(DqnVariant variant);
   std::string name() const override;
   geometry::Capabilities capabilities() const override;
-  /// Throws geometry::ConfigError on inconsistent parameters.
+  /// Throws geometry::ConfigError on inconsistent parameters, an unreadable `policy` file or a
+  /// network of another shape (the plan command turns it into exit status 2).
   geometry::MethodResult Solve(const geometry::Problem& problem, const geometry::Budget& budget,
                                uint64_t seed) override;
 
@@ -51,6 +54,7 @@ class DqnMethod : public geometry::Method {
   int ray_length_ = 3;
   int pretrain_epochs_ = 0;
   double pretrain_goal_ = 1e-4;
+  std::string save_, policy_;
 };
 
 /// Registry entries.

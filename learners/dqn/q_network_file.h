@@ -1,0 +1,47 @@
+#pragma once
+/// A trained Q-network and its file format (`planbench-qnet/1`, text), so that a trained agent
+/// can be saved and replayed without training, as the paper does with its networks:
+///
+///   planbench-qnet/1
+///   method dqn
+///   scene P1
+///   shape NX NY HEADINGS ACTIONS STEP      (the lattice MDP, as a Q-table's shape)
+///   network 19-64-64-4                     (inputs, hidden widths, outputs)
+///   features x,y,heading0,...,clearance    (the input rows, in order)
+///   setting KEY VALUE                      (any number: the parameters it was trained with)
+///   parameters N
+///   N values, eight a line, each float written exactly
+///
+/// The shape, the network and the features are what make a network usable by a run: a file
+/// that differs in any of them is refused, naming both.
+
+#include <map>
+#include <string>
+#include <vector>
+
+#include "learners/tabular/q_table.h"
+
+namespace planbench::learners {
+
+/// A saved network with what it was trained on.
+struct QNetworkFile {
+  std::string method;
+  std::string scene;
+  QTableShape shape;
+  std::string network;   ///< nn::MlpShape::ToString()
+  std::string features;  ///< the feature names joined by ','
+  std::map<std::string, std::string> settings;
+  std::vector<float> parameters;  ///< nn::Mlp's flat layout
+};
+
+/// Writes the file; throws geometry::ConfigError(path, 0, ...) when it cannot be written.
+void SaveQNetwork(const std::string& path, const QNetworkFile& file);
+
+/// Reads a file; throws geometry::ConfigError(path, line, ...) on a missing or malformed file.
+QNetworkFile LoadQNetwork(const std::string& path);
+
+/// Reads a file and checks its shape, network and features against `expected`'s; a mismatch
+/// throws geometry::ConfigError naming both.
+QNetworkFile LoadQNetwork(const std::string& path, const QNetworkFile& expected);
+
+}  // namespace planbench::learners

@@ -1,0 +1,124 @@
+#include "learners/dqn/q_network_file.h"
+
+#include <gtest/gtest.h>
+
+#include <cstdio>
+#include <fstream>
+
+#include "geometry/errors.h"
+#include "learners/registry.h"
+#include "test_world.h"
+
+namespace planbench::learners {
+namespace {
+
+QNetworkFile Example() {
+  QNetworkFile f;
+  f.method = "dqn";
+  f.scene = "P1";
+  f.shape = {40, 40, 8, 4, 3};
+  f.network = "3-2-1";
+  f.features = "x,y,clearance";
+  f.settings = {{"hidden", "2"}, {"step", "3"}};
+  f.parameters = {0.1f,   -1.0f / 3.0f, 1e-30f, -200.5f, 0.0f, 2.0f,
+                  -7.25f, 1.0f / 7.0f,  3.0f,   4.0f,    5.0f};
+  return f;
+}
+
+TEST(QNetworkFile, SaveAndLoadRoundTripExactly) {
+  const std::string path = ::testing::TempDir() + "/qnet_roundtrip.txt";
+  const QNetworkFile f = Example();
+  SaveQNetwork(path, f);
+  const QNetworkFile g = LoadQNetwork(path, f);
+  EXPECT_EQ(g.parameters, f.parameters);
+  EXPECT_EQ(g.scene, "P1");
+  EXPECT_EQ(g.settings.at("step"), "3");
+  std::remove(path.c_str());
+}
+
+TEST(QNetworkFile, AnotherShapeNetworkOrFeatureSetIsRefusedNamingBoth) {
+  const std::string path = ::testing::TempDir() + "/qnet_shape.txt";
+  SaveQNetwork(path, Example());
+  QNetworkFile wrong = Example();
+  wrong.network = "3-4-1";
+  try {
+    LoadQNetwork(path, wrong);
+    FAIL() << "another network was accepted";
+  } catch (const geometry::ConfigError& e) {
+    const std::string what = e.what();
+    EXPECT_NE(what.find("3-2-1"), std::string::npos) << what;
+    EXPECT_NE(what.find("3-4-1"), std::string::npos) << what;
+  }
+  wrong = Example();
+  wrong.shape.headings = 1;
+  EXPECT_THROW(LoadQNetwork(path, wrong), geometry::ConfigError);
+  wrong = Example();
+  wrong.features = "x,y";
+  EXPECT_THROW(LoadQNetwork(path, wrong), geometry::ConfigError);
+  std::remove(path.c_str());
+}
+
+TEST(QNetworkFile, MalformedFilesAreRefusedWithTheLine) {
+  const std::string path = ::testing::TempDir() + "/qnet_bad.txt";
+  {
+    std::ofstream out(path);
+    out << "planbench-qnet/1\nshape 1 1 1 4 1\nnetwork 1-4\nparameters 3\n0 1\n";
+  }
+  try {
+    LoadQNetwork(path);
+    FAIL();
+  } catch (const geometry::ConfigError& e) {
+    EXPECT_EQ(e.line(), 5);  // the end of file after it
+  }
+  {
+    std::ofstream out(path);
+    out << "planbench-qtable/1\n";
+  }
+  EXPECT_THROW(LoadQNetwork(path), geometry::ConfigError);
+  EXPECT_THROW(LoadQNetwork(path + ".missing"), geometry::ConfigError);
+  std::remove(path.c_str());
+}
+
+std::unique_ptr<geometry::Method> Make(
+    const std::string& name, const std::vector<std::pair<std::string, std::string>>& set) {
+  for (const auto& info : LearnerMethods()) {
+    if (info.name != name) continue;
+    auto m = info.make();
+    for (const auto& [k, v] : set) EXPECT_EQ(m->params().Set(k, v), "") << k << "=" << v;
+    return m;
+  }
+  return nullptr;
+}
+
+// Trained on the small world, saved, and replayed without training: the same greedy path. The
+// same file under another action set has another shape: refused.
+TEST(QNetworkFile, ASavedNetworkReplaysItsPathWithoutTraining) {
+  const auto problem = testing::SmallProblem();
+  const std::string path = ::testing::TempDir() + "/qnet_policy.txt";
+  const std::vector<std::pair<std::string, std::string>> set = {
+      {"step", "1"}, {"headings", "1"}, {"hidden", "32,32"}};
+  auto with = [&](const std::string& key, const std::string& value) {
+    auto s = set;
+    s.emplace_back(key, value);
+    return s;
+  };
+  geometry::Budget budget;
+  budget.time_limit_s = 30;
+  const auto a = Make("ddqn", with("save", path))->Solve(problem, budget, 3);
+  ASSERT_EQ(a.status, geometry::Status::kExact) << a.note;
+  const auto b = Make("ddqn", with("policy", path))->Solve(problem, budget, 4);
+  ASSERT_EQ(b.status, geometry::Status::kExact) << b.note;
+  EXPECT_TRUE(b.learning_curve.empty());
+  EXPECT_NE(b.note.find("policy loaded"), std::string::npos) << b.note;
+  ASSERT_EQ(a.path.size(), b.path.size());
+  for (size_t i = 0; i < a.path.size(); ++i) {
+    EXPECT_EQ(a.path[i].x, b.path[i].x);
+    EXPECT_EQ(a.path[i].y, b.path[i].y);
+  }
+  auto wrong = Make("ddqn", {{"step", "1"}, {"headings", "8"}, {"policy", path}});
+  EXPECT_THROW(wrong->Solve(problem, budget, 1), geometry::ConfigError);
+  std::remove(path.c_str());
+}
+
+}  // namespace
+}  // namespace planbench::learners
