@@ -45,6 +45,7 @@ std::string DqnOptions::Validate() const {
   if (!(greedy_tolerance >= 0)) return "greedy_tolerance must be >= 0";
   if (!(eval_tau >= 0 && eval_tau <= 1)) return "eval_tau must be in [0, 1]";
   if (optimism_visits < 0) return "optimism_visits must be >= 0";
+  if (!(optimism_margin >= 0)) return "optimism_margin must be >= 0";
   if (max_episode_steps < 0) return "max_episode_steps must be >= 0";
   if (pretrain_epochs < 0) return "pretrain_epochs must be >= 0";
   if (!(pretrain_goal >= 0)) return "pretrain_goal must be >= 0";
@@ -151,17 +152,17 @@ double DqnAgent::TrainStep() {
       Real value[kMaxActions] = {};
       for (int a = 0; a < num_actions; ++a) {
         value[a] =
-            Unknown(e.next, a) ? static_cast<Real>(InitialValue(e.next, a)) : next_target(a, i);
+            Unknown(e.next, a) ? Optimistic(e.next, a, next_target(a, i)) : next_target(a, i);
       }
       Real bootstrap;
       if (options_.double_q) {
         // Eq. 27: the online network chooses, the target network evaluates.
         int best = 0;
         Real best_online =
-            Unknown(e.next, 0) ? static_cast<Real>(InitialValue(e.next, 0)) : next_online(0, i);
+            Unknown(e.next, 0) ? Optimistic(e.next, 0, next_online(0, i)) : next_online(0, i);
         for (int a = 1; a < num_actions; ++a) {
           const Real online =
-              Unknown(e.next, a) ? static_cast<Real>(InitialValue(e.next, a)) : next_online(a, i);
+              Unknown(e.next, a) ? Optimistic(e.next, a, next_online(a, i)) : next_online(a, i);
           if (online > best_online) {
             best = a;
             best_online = online;
@@ -205,7 +206,7 @@ EpisodeStats DqnAgent::TrainEpisode(long episode) {
   for (long t = 0; t < max_steps_; ++t) {
     QValues(s, q);
     for (int b = 0; b < num_actions; ++b) {
-      if (Unknown(s, b)) q[b] = InitialValue(s, b);
+      if (Unknown(s, b)) q[b] = Optimistic(s, b, static_cast<Real>(q[b]));
     }
     const int a = exploration_.Select(q, num_actions, rng_);
     const LatticeMdp::Transition& tr = mdp_.Step(s, a);

@@ -63,6 +63,11 @@ struct DqnOptions {
   /// (learners/README.md). The network only ever fits known pairs; the greedy rollouts use it
   /// alone. 0 = off.
   int optimism_visits = 1;
+  /// > 0: an unknown pair is worth min(Q0, Q(s, a) + optimism_margin), Q the network's own
+  /// estimate, so that what the network has generalised (a ray that says "wall ahead") spares
+  /// the agent from trying every colliding move once; 0 = off (Q0 alone, R-max). Fewer episodes,
+  /// sometimes longer paths (learners/README.md).
+  double optimism_margin = 0.0;
   /// Start the network at Q = 0 everywhere (output layer zeroed), like q-learning's table;
   /// otherwise Glorot's random outputs can rank a known pair above an unknown one.
   bool zero_output_init = true;
@@ -139,6 +144,14 @@ class DqnAgent : public LatticeLearner {
   /// Q0(s, a), the value of an unknown pair.
   double InitialValue(int state, int action) const {
     return initial_q_[static_cast<size_t>(state) * mdp_.num_actions() + action];
+  }
+  /// The value of an unknown pair: Q0, capped at the network's estimate plus
+  /// optimism_margin when that is on.
+  Real Optimistic(int state, int action, Real estimate) const {
+    const Real q0 = static_cast<Real>(InitialValue(state, action));
+    if (options_.optimism_margin <= 0) return q0;
+    const Real cap = estimate + static_cast<Real>(options_.optimism_margin);
+    return cap < q0 ? cap : q0;
   }
   /// Whether (s, a) is unknown to the optimism rule (tried fewer than optimism_visits times).
   bool Unknown(int state, int action) const {

@@ -58,6 +58,10 @@ DqnMethod::DqnMethod(DqnVariant variant) : variant_(variant) {
             "initial value Q0 (q_init, or the field's with potential_field init) when acting and "
             "in the bootstrap (0 = off: epsilon-greedy alone)",
             [](int v) { return v >= 0 ? "" : "must be >= 0"; });
+  p.Declare("optimism_margin", &optimism_margin_,
+            "> 0: an unknown pair is worth min(Q0, the network's estimate + this), so that what "
+            "the network generalised spares trying every colliding move (0 = off: Q0 alone)",
+            AtLeast(0.0));
   p.Declare("greedy_tolerance", &greedy_tolerance_,
             "greedy rollouts take the lowest-index action within this of the best value",
             AtLeast(0.0));
@@ -129,6 +133,7 @@ DqnOptions DqnMethod::AgentOptions() const {
   o.target_tau = target_tau_;
   o.max_grad_norm = max_grad_norm_;
   o.optimism_visits = optimism_visits_;
+  o.optimism_margin = optimism_margin_;
   o.greedy_tolerance = greedy_tolerance_;
   o.eval_tau = eval_tau_;
   o.exploration = lattice_.Exploration();

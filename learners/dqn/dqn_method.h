@@ -48,6 +48,7 @@ class DqnMethod : public geometry::Method {
   double target_tau_ = 0.01, max_grad_norm_ = 10.0;
   double greedy_tolerance_ = 0.0, eval_tau_ = 1e-3;
   int optimism_visits_ = 1;
+  double optimism_margin_ = 0.0;
   bool double_q_ = false;
   bool feature_position_ = true, feature_heading_ = true, feature_rays_ = true;
   bool feature_clearance_ = true;

@@ -140,6 +140,28 @@ TEST_F(DqnTargets, AnUnknownNextStateBootstrapsFromItsInitialValues) {
   EXPECT_NEAR(agent.TrainStep(), 0.5 * (q - y) * (q - y), 1e-5);
 }
 
+// With optimism_margin m an unknown pair is worth min(Q0, Q(s', a'; theta^-) + m).
+TEST_F(DqnTargets, AMarginCapsTheOptimismAtTheNetworksEstimate) {
+  DqnOptions o = Options(false, 1);
+  o.optimism_margin = 0.05;
+  DqnAgent agent(problem_, mdp_, o, 1);
+  std::mt19937_64 rng(5);
+  agent.target().Initialize(rng);
+  DqnAgent::Network online = agent.online(), target = agent.target();
+  const double q = online.Predict(agent.features().Of(s_))(a_, 0);
+  const auto qt = target.Predict(agent.features().Of(tr_.next));
+  double best = -1e300;
+  bool capped = false;
+  for (int a = 0; a < mdp_.num_actions(); ++a) {
+    best = std::max(best, std::min(0.0, qt(a, 0) + 0.05));
+    capped = capped || qt(a, 0) + 0.05 < 0.0;
+  }
+  ASSERT_TRUE(capped) << "the test needs an estimate below Q0 - m";
+  const double y = tr_.reward + 0.9 * best;
+  agent.Remember({s_, tr_.next, static_cast<float>(tr_.reward), static_cast<uint8_t>(a_), false});
+  EXPECT_NEAR(agent.TrainStep(), 0.5 * (q - y) * (q - y), 1e-5);
+}
+
 TEST_F(DqnTargets, ATerminalTransitionDoesNotBootstrap) {
   const int into_wall = 3;  // south from (1, 1): off the valid lattice
   const LatticeMdp::Transition t = mdp_.Step(s_, into_wall);
