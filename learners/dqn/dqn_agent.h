@@ -28,8 +28,9 @@
 
 namespace planbench::learners {
 
-/// Every setting of the agent (the MDP's are LatticeMdpOptions). Defaults are the documented
-/// setting of learners/README.md.
+/// Every setting of the agent (the MDP's are LatticeMdpOptions). The defaults here are plain
+/// values; DqnMethod's parameters carry the documented setting of learners/README.md (learning
+/// rate 3e-3, 4 updates a move, eval_tau 1e-3, gamma 0.95, ...).
 struct DqnOptions {
   std::vector<int> hidden = {64, 64};  ///< tanh hidden layers
   nn::OptimizerOptions optimizer;      ///< Adam, lr 1e-3 unless set
@@ -84,7 +85,7 @@ struct DqnOptions {
   double eval_tau = 0.0;
   FeatureOptions features;
   /// Pre-training on the MDP's initial Q-values (the potential field's "influence value" when
-  /// its init use is on): full-batch regression on every valid (state, action), MSE, until
+  /// its init use is on): full-batch regression on every reachable (state, action), MSE, until
   /// the mean squared error is below pretrain_goal or pretrain_epochs have passed (the paper's
   /// BPNN: up to 1000 epochs, goal 1e-4). 0 epochs = off.
   int pretrain_epochs = 0;
@@ -108,7 +109,7 @@ class DqnAgent : public LatticeLearner {
   /// One episode from the start: act, store, and (after the warm-up) take updates_per_step
   /// gradient steps per move.
   EpisodeStats TrainEpisode(long episode) override;
-  /// The greedy rollout of the online network (lowest-index ties).
+  /// The greedy rollout of greedy_network() (lowest index among ties, see greedy_tolerance).
   const Rollout& GreedyRollout() override;
   double exploration_value() const override { return exploration_.value(); }
 

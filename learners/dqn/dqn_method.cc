@@ -256,8 +256,8 @@ geometry::MethodInfo DdqnInfo() {
 
 geometry::MethodInfo PdqnInfo() {
   return {"pdqn",
-          "DQN with the potential field (Eq. 24-25): its reward term and the network pre-trained "
-          "on the field-seeded Q-values (potential_field=on; default M6)",
+          "DQN with the potential field (Eq. 24-25): its reward term, and its seeded Q-values for "
+          "untried moves (potential_field=on; default M6)",
           MakePdqn};
 }
 

@@ -1,8 +1,8 @@
 #pragma once
 /// The `dqn`, `ddqn` and `pdqn` methods (Yu, Su & Liao 2020, Sec. 2.4-2.5, Eq. 23-25 and 27):
 /// one Method class over DqnAgent with the variant's defaults. `ddqn` is `dqn` with
-/// double_q=true; `pdqn` is `dqn` with the potential field of learners/env (its reward term
-/// and the network pre-trained on the field-seeded Q-values, potential_field=on).
+/// double_q=true; `pdqn` is `dqn` with the potential field of learners/env (potential_field=on:
+/// the reward term of Eq. 25, and the field-seeded Q0 as the value of untried pairs).
 
 #include <cstdint>
 #include <string>
