@@ -133,6 +133,9 @@ void RegisterCommands(CLI::App* app) {
   AddList(app);
   AddCheck(app);
   AddPlan(app);
+  AddRunCommand(app);
+  AddReportCommand(app);
+  AddVerifyCommand(app);
 }
 
 int ExitCode() { return g_exit_code; }

@@ -10,6 +10,13 @@ namespace planbench::bench {
 /// Adds every sub-command to the application; the chosen one runs from its parse callback.
 void RegisterCommands(CLI::App* app);
 
+/// `planbench run EXPERIMENT.yaml --out DIR` (bench/run_command.cc).
+void AddRunCommand(CLI::App* app);
+/// `planbench report DIR`: the report of a run directory, again (bench/run_command.cc).
+void AddReportCommand(CLI::App* app);
+/// `planbench verify DIR`: the invariants CI checks on a run directory (bench/verify_command.cc).
+void AddVerifyCommand(CLI::App* app);
+
 /// Exit status of the command that ran (0 done/solved, 1 not solved, 2 bad input).
 int ExitCode();
 /// Sets the exit status (for commands defined in their own files).

@@ -1,5 +1,6 @@
 #include "bench/registry.h"
 
+#include "bench/test_methods.h"
 #include "learners/registry.h"
 #include "planners/registry.h"
 
@@ -9,6 +10,9 @@ const std::vector<geometry::MethodInfo>& AllMethods() {
   static const std::vector<geometry::MethodInfo> all = [] {
     auto methods = planners::PlannerMethods();
     for (auto& m : learners::LearnerMethods()) methods.push_back(m);
+    if (TestMethodsEnabled()) {
+      for (auto& m : TestMethods()) methods.push_back(m);
+    }
     return methods;
   }();
   return all;

@@ -17,7 +17,7 @@ planbench_test(geometry_tests SOURCES ${GEOMETRY_TESTS} LIBS planbench::maps pla
 file(GLOB MAPS_TESTS ${CMAKE_CURRENT_SOURCE_DIR}/maps/*_test.cc)
 planbench_test(maps_tests SOURCES ${MAPS_TESTS} LIBS planbench::maps)
 file(GLOB BENCH_TESTS ${CMAKE_CURRENT_SOURCE_DIR}/bench/*_test.cc)
-planbench_test(bench_tests SOURCES ${BENCH_TESTS} LIBS planbench::maps)
+planbench_test(bench_tests SOURCES ${BENCH_TESTS} LIBS planbench::bench)
 add_dependencies(bench_tests planbench)
 
 foreach(folder planners learners results)

@@ -1,0 +1,544 @@
+#include "bench/experiment.h"
+
+#include <limits.h>
+#include <stdlib.h>
+#include <yaml-cpp/yaml.h>
+
+#include <algorithm>
+#include <cctype>
+#include <cerrno>
+#include <cmath>
+#include <fstream>
+#include <optional>
+#include <set>
+#include <sstream>
+#include <tuple>
+
+#include "bench/registry.h"
+#include "geometry/errors.h"
+#include "maps/generator.h"
+
+namespace planbench::bench {
+namespace {
+
+using geometry::ConfigError;
+
+constexpr const char* kFormat = "planbench-experiment/1";
+
+std::string Directory(const std::string& path) {
+  const auto slash = path.rfind('/');
+  return slash == std::string::npos ? "." : path.substr(0, slash);
+}
+
+std::string Relative(const std::string& base_file, const std::string& path) {
+  return !path.empty() && path[0] == '/' ? path : Directory(base_file) + "/" + path;
+}
+
+std::string Canonical(const std::string& path) {
+  char buf[PATH_MAX];
+  return ::realpath(path.c_str(), buf) ? std::string(buf) : path;
+}
+
+/// Walks one file's YAML tree; every failure names the file and the node's line.
+class Reader {
+ public:
+  explicit Reader(std::string file) : file_(std::move(file)) {}
+
+  int Line(const YAML::Node& node) const {
+    const int line = node.Mark().line;
+    return line >= 0 ? line + 1 : 0;
+  }
+  std::string Where(const YAML::Node& node) const {
+    return file_ + ":" + std::to_string(std::max(1, Line(node)));
+  }
+  [[noreturn]] void Fail(const YAML::Node& node, const std::string& what) const {
+    throw ConfigError(file_, Line(node), what);
+  }
+
+  void ExpectMap(const YAML::Node& node, const std::string& where,
+                 const std::set<std::string>& required,
+                 const std::set<std::string>& optional) const {
+    if (!node.IsMap()) Fail(node, where + " must be a mapping");
+    for (const auto& kv : node) {
+      if (!kv.first.IsScalar()) Fail(kv.first, where + " has a key that is not a name");
+      const std::string key = kv.first.Scalar();
+      if (!required.count(key) && !optional.count(key)) {
+        std::string valid;
+        for (const auto* set : {&required, &optional}) {
+          for (const auto& k : *set) valid += (valid.empty() ? "" : ", ") + k;
+        }
+        Fail(kv.first, "unknown key '" + key + "' in " + where + " (valid: " + valid + ")");
+      }
+    }
+    for (const auto& key : required) {
+      if (!node[key]) Fail(node, "missing key '" + key + "' in " + where);
+    }
+  }
+
+  std::string Text(const YAML::Node& node, const std::string& what) const {
+    if (!node.IsScalar() || node.Scalar().empty()) Fail(node, what + " must be a non-empty string");
+    return node.Scalar();
+  }
+
+  double Number(const YAML::Node& node, const std::string& what) const {
+    if (!node.IsScalar()) Fail(node, what + " must be a number");
+    const std::string& s = node.Scalar();
+    char* end = nullptr;
+    const double v = std::strtod(s.c_str(), &end);
+    if (s.empty() || end != s.c_str() + s.size())
+      Fail(node, what + " must be a number, not '" + s + "'");
+    if (!std::isfinite(v)) Fail(node, what + " must be finite, not " + s);
+    return v;
+  }
+
+  double Positive(const YAML::Node& node, const std::string& what) const {
+    const double v = Number(node, what);
+    if (!(v > 0.0)) Fail(node, what + " must be > 0, not " + node.Scalar());
+    return v;
+  }
+
+  long long Integer(const YAML::Node& node, const std::string& what, long long min) const {
+    if (!node.IsScalar()) Fail(node, what + " must be an integer");
+    const std::string& s = node.Scalar();
+    char* end = nullptr;
+    errno = 0;
+    const long long v = std::strtoll(s.c_str(), &end, 10);
+    if (s.empty() || end != s.c_str() + s.size() || errno == ERANGE) {
+      Fail(node, what + " must be an integer, not '" + s + "'");
+    }
+    if (v < min) Fail(node, what + " must be >= " + std::to_string(min) + ", not " + s);
+    return v;
+  }
+
+  bool Bool(const YAML::Node& node, const std::string& what) const {
+    if (node.IsScalar()) {
+      const std::string& s = node.Scalar();
+      if (s == "true") return true;
+      if (s == "false") return false;
+    }
+    Fail(node, what + " must be true or false");
+  }
+
+  const std::string& file() const { return file_; }
+
+ private:
+  std::string file_;
+};
+
+bool SafeLabel(const std::string& label) {
+  return !label.empty() && std::all_of(label.begin(), label.end(), [](char c) {
+    return std::isalnum(static_cast<unsigned char>(c)) || c == '-' || c == '_' || c == '.' ||
+           c == '+';
+  });
+}
+
+geometry::Budget ReadBudget(const Reader& r, const YAML::Node& node, geometry::Budget budget,
+                            const std::string& where) {
+  r.ExpectMap(node, where, {}, {"time_limit_s", "max_episodes", "memory_limit_mb"});
+  if (node["time_limit_s"])
+    budget.time_limit_s = r.Positive(node["time_limit_s"], where + ".time_limit_s");
+  if (node["max_episodes"])
+    budget.max_episodes = r.Integer(node["max_episodes"], where + ".max_episodes", 1);
+  if (node["memory_limit_mb"]) {
+    budget.memory_limit_mb = r.Positive(node["memory_limit_mb"], where + ".memory_limit_mb");
+    if (budget.memory_limit_mb < 16)
+      r.Fail(node["memory_limit_mb"], where + ".memory_limit_mb must be >= 16");
+  }
+  const std::string bad = budget.Validate();
+  if (!bad.empty()) r.Fail(node, where + ": " + bad);
+  return budget;
+}
+
+std::vector<uint64_t> ReadSeeds(const Reader& r, const YAML::Node& node) {
+  std::vector<uint64_t> seeds;
+  if (node.IsScalar()) {
+    const long long n = r.Integer(node, "seeds", 1);
+    if (n > 100000) r.Fail(node, "seeds must be at most 100000, not " + node.Scalar());
+    for (long long i = 1; i <= n; ++i) seeds.push_back(static_cast<uint64_t>(i));
+    return seeds;
+  }
+  if (!node.IsSequence() || node.size() == 0) {
+    r.Fail(node, "seeds must be a count N (seeds 1..N) or a non-empty list of integers");
+  }
+  std::set<uint64_t> seen;
+  for (const auto& item : node) {
+    const auto seed = static_cast<uint64_t>(r.Integer(item, "a seed", 0));
+    if (!seen.insert(seed).second) r.Fail(item, "seed " + item.Scalar() + " is listed twice");
+    seeds.push_back(seed);
+  }
+  return seeds;
+}
+
+geometry::Vec2 ReadPoint(const Reader& r, const YAML::Node& node, const std::string& what) {
+  if (!node.IsSequence() || node.size() != 2) r.Fail(node, what + " must be [x, y]");
+  return {r.Number(node[0], what + " x"), r.Number(node[1], what + " y")};
+}
+
+SceneEntry ReadGenerated(const Reader& r, const YAML::Node& node) {
+  r.ExpectMap(node, "a generated scene", {"generate"}, {"name"});
+  const YAML::Node g = node["generate"];
+  r.ExpectMap(g, "generate", {"seed"},
+              {"width", "height", "num_boxes", "num_circles", "min_size", "max_size", "start",
+               "goal", "goal_tolerance", "lattice_spacing", "max_attempts", "robot"});
+  maps::RandomSceneOptions o;
+  const auto seed = static_cast<uint64_t>(r.Integer(g["seed"], "generate.seed", 0));
+  if (g["width"]) o.width = r.Positive(g["width"], "generate.width");
+  if (g["height"]) o.height = r.Positive(g["height"], "generate.height");
+  if (g["num_boxes"])
+    o.num_boxes = static_cast<int>(r.Integer(g["num_boxes"], "generate.num_boxes", 0));
+  if (g["num_circles"])
+    o.num_circles = static_cast<int>(r.Integer(g["num_circles"], "generate.num_circles", 0));
+  if (g["min_size"]) o.min_size = r.Positive(g["min_size"], "generate.min_size");
+  if (g["max_size"]) o.max_size = r.Positive(g["max_size"], "generate.max_size");
+  if (g["start"]) o.start = ReadPoint(r, g["start"], "generate.start");
+  if (g["goal"]) o.goal = ReadPoint(r, g["goal"], "generate.goal");
+  if (g["goal_tolerance"])
+    o.goal_tolerance = r.Positive(g["goal_tolerance"], "generate.goal_tolerance");
+  if (g["lattice_spacing"])
+    o.lattice_spacing = r.Positive(g["lattice_spacing"], "generate.lattice_spacing");
+  if (g["max_attempts"])
+    o.max_attempts = static_cast<int>(r.Integer(g["max_attempts"], "generate.max_attempts", 1));
+  if (g["robot"]) {
+    const YAML::Node robot = g["robot"];
+    r.ExpectMap(robot, "generate.robot", {}, {"radius", "wheel_base", "max_wheel_speed"});
+    if (robot["radius"]) o.robot.radius = r.Positive(robot["radius"], "generate.robot.radius");
+    if (robot["wheel_base"])
+      o.robot.wheel_base = r.Positive(robot["wheel_base"], "generate.robot.wheel_base");
+    if (robot["max_wheel_speed"]) {
+      o.robot.max_wheel_speed =
+          r.Positive(robot["max_wheel_speed"], "generate.robot.max_wheel_speed");
+    }
+  }
+  const std::string bad = o.Validate();
+  if (!bad.empty()) r.Fail(g, "generate: " + bad);
+  SceneEntry e;
+  try {
+    e.scene = maps::GenerateRandomScene(seed, o);
+  } catch (const ConfigError& err) {
+    r.Fail(g, std::string("generate: ") + err.what());
+  }
+  if (node["name"]) {
+    e.scene.name = r.Text(node["name"], "name");
+    e.scene.source = e.scene.name;
+  }
+  std::ostringstream id;
+  id << "generate seed=" << seed << " width=" << o.width << " height=" << o.height
+     << " num_boxes=" << o.num_boxes << " num_circles=" << o.num_circles
+     << " min_size=" << o.min_size << " max_size=" << o.max_size << " start=" << o.start.x << ","
+     << o.start.y << " goal=" << o.goal.x << "," << o.goal.y
+     << " goal_tolerance=" << o.goal_tolerance << " lattice_spacing=" << o.lattice_spacing
+     << " max_attempts=" << o.max_attempts << " robot=" << o.robot.radius << ","
+     << o.robot.wheel_base << "," << o.robot.max_wheel_speed;
+  e.identity = id.str();
+  e.source = e.identity;
+  e.where = r.Where(node);
+  return e;
+}
+
+SceneEntry ReadScene(const Reader& r, const YAML::Node& node) {
+  if (node.IsMap()) return ReadGenerated(r, node);
+  const std::string given = r.Text(node, "a scene");
+  const auto& builtin = maps::BuiltinSceneNames();
+  const bool is_builtin = std::find(builtin.begin(), builtin.end(), given) != builtin.end();
+  const std::string path = is_builtin ? maps::ResolveScenePath(given) : Relative(r.file(), given);
+  SceneEntry e;
+  try {
+    e.scene = maps::LoadScene(path);
+  } catch (const ConfigError& err) {
+    r.Fail(node, "scene '" + given + "': " + err.what());
+  }
+  if (!e.scene.has_query) r.Fail(node, "scene '" + given + "' has no start and goal");
+  e.source = is_builtin ? "built-in " + given : given;
+  e.identity = Canonical(path);
+  e.where = r.Where(node);
+  return e;
+}
+
+/// Builds the experiment as files are read: scenes by name, configurations by label, runs by key.
+class Builder {
+ public:
+  explicit Builder(const ExperimentLoadOptions& options) : options_(options) {}
+
+  std::optional<size_t> AddScene(SceneEntry e, const Reader& r, const YAML::Node& node) {
+    for (size_t i = 0; i < x_.scenes.size(); ++i) {
+      if (x_.scenes[i].scene.name != e.scene.name) continue;
+      if (x_.scenes[i].identity != e.identity) {
+        r.Fail(node, "scene name '" + e.scene.name + "' already names another scene (" +
+                         x_.scenes[i].where + ")");
+      }
+      return i;
+    }
+    x_.scenes.push_back(std::move(e));
+    return x_.scenes.size() - 1;
+  }
+
+  /// Null for a skipped unknown method.
+  std::optional<size_t> AddMethod(const Reader& r, const YAML::Node& node,
+                                  const geometry::Budget& file_budget) {
+    r.ExpectMap(node, "a method entry", {"method"}, {"label", "set", "smooth", "budget"});
+    MethodEntry m;
+    m.method = r.Text(node["method"], "method");
+    m.label = node["label"] ? r.Text(node["label"], "label") : m.method;
+    if (!SafeLabel(m.label)) {
+      r.Fail(node["label"] ? node["label"] : node,
+             "label '" + m.label + "' may hold only letters, digits and - _ . +");
+    }
+    if (node["set"]) {
+      const YAML::Node set = node["set"];
+      if (!set.IsMap()) r.Fail(set, "set must be a mapping of parameter: value");
+      for (const auto& kv : set) {
+        const std::string key = r.Text(kv.first, "a parameter name");
+        if (!kv.second.IsScalar())
+          r.Fail(kv.second, "parameter " + key + " must be a single value");
+        m.settings.push_back(key + "=" + kv.second.Scalar());
+      }
+    }
+    if (node["smooth"]) m.smooth = r.Bool(node["smooth"], "smooth");
+    m.budget = node["budget"] ? ReadBudget(r, node["budget"], file_budget, "budget") : file_budget;
+    m.where = r.Where(node);
+    if (m.smooth) {
+      r.Fail(node["smooth"],
+             "smooth: true needs the Ceres smoother, which this build does not have");
+    }
+
+    const auto& all = AllMethods();
+    const bool known = std::any_of(
+        all.begin(), all.end(), [&](const geometry::MethodInfo& i) { return i.name == m.method; });
+    if (!known) {
+      if (options_.allow_missing_methods) {
+        if (!missing_labels_.insert(m.label).second) return std::nullopt;
+        x_.missing.push_back({m.label, m.method, m.where});
+        return std::nullopt;
+      }
+      std::string error;
+      MakeMethod(m.method, {}, &error);  // the registry's message lists the valid names
+      unknown_.push_back(m.where + ": " + error);
+      if (unknown_line_ == 0) {
+        unknown_file_ = r.file();
+        unknown_line_ = r.Line(node["method"]);
+      }
+      return std::nullopt;
+    }
+    std::string error;
+    const auto method = MakeMethod(m.method, m.settings, &error);
+    if (!method) r.Fail(node["set"] ? node["set"] : node, error);
+    m.params = method->params().Values();
+    m.capabilities = method->capabilities();
+
+    for (size_t i = 0; i < x_.methods.size(); ++i) {
+      const MethodEntry& o = x_.methods[i];
+      if (o.label != m.label) continue;
+      auto settings = [](std::vector<std::string> s) {
+        std::sort(s.begin(), s.end());
+        return s;
+      };
+      const bool same = o.method == m.method && settings(o.settings) == settings(m.settings) &&
+                        o.smooth == m.smooth && o.budget.time_limit_s == m.budget.time_limit_s &&
+                        o.budget.max_episodes == m.budget.max_episodes &&
+                        o.budget.memory_limit_mb == m.budget.memory_limit_mb;
+      if (!same) {
+        r.Fail(node, "label '" + m.label + "' already names a different configuration (" + o.where +
+                         "): give this one another label");
+      }
+      return i;
+    }
+    x_.methods.push_back(std::move(m));
+    return x_.methods.size() - 1;
+  }
+
+  void AddRun(size_t method, size_t scene, uint64_t seed) {
+    if (seen_.insert({method, scene, seed}).second) x_.runs.push_back({method, scene, seed});
+  }
+
+  /// Reads one file (and what it includes); `seeds_override` comes from an including file.
+  void ReadFile(const std::string& path, const std::optional<std::vector<uint64_t>>& seeds_override,
+                std::vector<std::string>& stack, const Reader* includer,
+                const YAML::Node* include_node) {
+    const std::string canonical = Canonical(path);
+    if (std::find(stack.begin(), stack.end(), canonical) != stack.end()) {
+      includer->Fail(*include_node, "include cycle: " + path + " includes itself");
+    }
+    std::ifstream in(path, std::ios::binary);
+    if (!in) {
+      if (includer) includer->Fail(*include_node, "cannot open included file " + path);
+      throw ConfigError(path, 0, "cannot open file");
+    }
+    std::stringstream buffer;
+    buffer << in.rdbuf();
+    const std::string text = buffer.str();
+    if (text.find_first_not_of(" \t\r\n") == std::string::npos) {
+      throw ConfigError(path, 0,
+                        std::string("empty file (expected a ") + kFormat + " YAML mapping)");
+    }
+    YAML::Node root;
+    try {
+      root = YAML::Load(text);
+    } catch (const YAML::ParserException& e) {
+      throw ConfigError(path, e.mark.line + 1, "malformed YAML: " + e.msg);
+    } catch (const YAML::Exception& e) {
+      throw ConfigError(path, 0, std::string("malformed YAML: ") + e.what());
+    }
+    const Reader r(path);
+    if (!root.IsMap())
+      r.Fail(root, std::string("an experiment must be a YAML mapping with format: ") + kFormat);
+    r.ExpectMap(root, "the experiment", {"format", "name", "seeds"},
+                {"description", "budget", "scenes", "methods", "include"});
+    if (!root["format"].IsScalar() || root["format"].Scalar() != kFormat) {
+      r.Fail(root["format"], std::string("format must be ") + kFormat);
+    }
+    const std::string name = r.Text(root["name"], "name");
+    if (root["description"] && !root["description"].IsScalar())
+      r.Fail(root["description"], "description must be text");
+    const auto own_seeds = ReadSeeds(r, root["seeds"]);
+    const auto& seeds = seeds_override ? *seeds_override : own_seeds;
+    const geometry::Budget budget =
+        root["budget"] ? ReadBudget(r, root["budget"], geometry::Budget{}, "budget")
+                       : geometry::Budget{};
+    if (stack.empty()) {
+      x_.name = name;
+      x_.file = path;
+    }
+
+    const bool has_include = static_cast<bool>(root["include"]);
+    const bool has_scenes = static_cast<bool>(root["scenes"]);
+    const bool has_methods = static_cast<bool>(root["methods"]);
+    if (!has_include && (!has_scenes || !has_methods)) {
+      r.Fail(root, std::string("missing key '") + (has_scenes ? "methods" : "scenes") +
+                       "' in the experiment (or give include)");
+    }
+    if (has_scenes != has_methods) {
+      r.Fail(root, std::string("scenes and methods go together: missing key '") +
+                       (has_scenes ? "methods" : "scenes") + "'");
+    }
+
+    stack.push_back(canonical);
+    if (has_include) {
+      const YAML::Node inc = root["include"];
+      if (!inc.IsSequence() || inc.size() == 0)
+        r.Fail(inc, "include must be a non-empty list of files");
+      for (const auto& item : inc) {
+        const std::string file = r.Text(item, "an included file");
+        ReadFile(Relative(path, file), seeds, stack, &r, &item);
+      }
+    }
+    if (has_scenes) {
+      const YAML::Node scenes = root["scenes"];
+      if (!scenes.IsSequence() || scenes.size() == 0)
+        r.Fail(scenes, "scenes must be a non-empty list");
+      std::vector<size_t> scene_ids;
+      std::set<std::string> names;
+      for (const auto& item : scenes) {
+        SceneEntry e = item.IsMap() ? ReadGenerated(r, item) : ReadScene(r, item);
+        if (!names.insert(e.scene.name).second)
+          r.Fail(item, "scene '" + e.scene.name + "' is listed twice");
+        scene_ids.push_back(*AddScene(std::move(e), r, item));
+      }
+      const YAML::Node methods = root["methods"];
+      if (!methods.IsSequence() || methods.size() == 0)
+        r.Fail(methods, "methods must be a non-empty list");
+      std::vector<size_t> method_ids;
+      std::set<std::string> labels;
+      for (const auto& item : methods) {
+        const std::string label = item.IsMap() && item["label"] && item["label"].IsScalar()
+                                      ? item["label"].Scalar()
+                                      : (item.IsMap() && item["method"] && item["method"].IsScalar()
+                                             ? item["method"].Scalar()
+                                             : "");
+        if (!label.empty() && !labels.insert(label).second) {
+          r.Fail(item, "label '" + label +
+                           "' is listed twice in this file: give each configuration its own label");
+        }
+        if (const auto id = AddMethod(r, item, budget)) method_ids.push_back(*id);
+      }
+      for (size_t s : scene_ids) {
+        for (size_t m : method_ids) {
+          for (uint64_t seed : seeds) AddRun(m, s, seed);
+        }
+      }
+    }
+    stack.pop_back();
+  }
+
+  Experiment Finish() {
+    if (!unknown_.empty()) {
+      std::string what = unknown_.front().substr(unknown_.front().find(": ") + 2);
+      for (size_t i = 1; i < unknown_.size(); ++i) what += "\n" + unknown_[i];
+      throw ConfigError(unknown_file_, unknown_line_, what);
+    }
+    if (x_.runs.empty()) {
+      throw ConfigError(
+          x_.file, 0,
+          "the experiment has no runs (no configuration whose method is in this build)");
+    }
+    return std::move(x_);
+  }
+
+ private:
+  ExperimentLoadOptions options_;
+  Experiment x_;
+  std::set<std::tuple<size_t, size_t, uint64_t>> seen_;
+  std::set<std::string> missing_labels_;
+  std::vector<std::string> unknown_;
+  std::string unknown_file_;
+  int unknown_line_ = 0;
+};
+
+}  // namespace
+
+Experiment LoadExperiment(const std::string& path, const ExperimentLoadOptions& options) {
+  Builder builder(options);
+  std::vector<std::string> stack;
+  builder.ReadFile(path, std::nullopt, stack, nullptr, nullptr);
+  return builder.Finish();
+}
+
+std::string MethodFamily(const std::string& method, const geometry::Capabilities& capabilities) {
+  if (method.rfind("test-", 0) == 0) return "test";
+  if (capabilities.learns) return "learner";
+  if (method == "astar" || method == "theta-star") return "grid";
+  return "sampling";
+}
+
+results::ExperimentInfo MakeExperimentInfo(const Experiment& x) {
+  results::ExperimentInfo info;
+  info.name = x.name;
+  info.file = x.file;
+  for (const auto& e : x.scenes) {
+    results::SceneInfo s;
+    const maps::Scene& sc = e.scene;
+    s.name = sc.name;
+    s.source = e.source;
+    s.bounds = sc.bounds;
+    s.robot = sc.robot;
+    s.start = sc.start;
+    s.goal = sc.goal;
+    s.goal_tolerance = sc.goal_tolerance;
+    s.lattice_spacing = sc.lattice_spacing;
+    s.lattice_origin = sc.lattice_origin;
+    s.obstacles = sc.obstacles;
+    info.scenes.push_back(std::move(s));
+  }
+  for (const auto& m : x.methods) {
+    results::ConfigInfo c;
+    c.label = m.label;
+    c.method = m.method;
+    c.family = MethodFamily(m.method, m.capabilities);
+    c.anytime = m.capabilities.anytime;
+    c.kinematic = m.capabilities.kinematic;
+    for (const auto& kv : m.settings) {
+      const auto eq = kv.find('=');
+      c.settings[kv.substr(0, eq)] = kv.substr(eq + 1);
+    }
+    c.params = m.params;
+    c.smooth = m.smooth;
+    c.budget = m.budget;
+    info.configs.push_back(std::move(c));
+  }
+  info.missing = x.missing;
+  for (const auto& r : x.runs) {
+    info.runs.push_back({x.methods[r.method].label, x.scenes[r.scene].scene.name, r.seed});
+  }
+  return info;
+}
+
+}  // namespace planbench::bench

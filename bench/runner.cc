@@ -1,0 +1,622 @@
+#include "bench/runner.h"
+
+#include <fcntl.h>
+#include <poll.h>
+#include <sys/prctl.h>
+#include <sys/resource.h>
+#include <sys/stat.h>
+#include <sys/types.h>
+#include <sys/wait.h>
+#include <unistd.h>
+
+#include <algorithm>
+#include <cerrno>
+#include <chrono>
+#include <cmath>
+#include <csignal>
+#include <cstdio>
+#include <cstring>
+#include <ctime>
+#include <fstream>
+#include <iostream>
+#include <map>
+#include <new>
+#include <nlohmann/json.hpp>
+#include <set>
+#include <sstream>
+#include <tuple>
+
+#include "bench/record.h"
+#include "bench/registry.h"
+#include "geometry/errors.h"
+#include "geometry/world.h"
+#include "results/ompl_log.h"
+#include "results/report.h"
+#include "results/tools.h"
+
+namespace planbench::bench {
+namespace {
+
+using Clock = std::chrono::steady_clock;
+using geometry::ConfigError;
+using nlohmann::json;
+
+volatile std::sig_atomic_t g_interrupted = 0;
+void OnSignal(int) { g_interrupted = 1; }
+
+double Seconds(Clock::duration d) { return std::chrono::duration<double>(d).count(); }
+
+void MakeDirectory(const std::string& path) {
+  std::string partial;
+  std::stringstream parts(path);
+  std::string part;
+  if (!path.empty() && path[0] == '/') partial = "/";
+  while (std::getline(parts, part, '/')) {
+    if (part.empty()) continue;
+    partial += part + "/";
+    if (::mkdir(partial.c_str(), 0777) != 0 && errno != EEXIST) {
+      throw ConfigError(path, 0,
+                        std::string("cannot create the directory: ") + std::strerror(errno));
+    }
+  }
+}
+
+/// Writes a whole buffer, retrying short writes.
+bool WriteAll(int fd, const std::string& data) {
+  size_t done = 0;
+  while (done < data.size()) {
+    const ssize_t n = ::write(fd, data.data() + done, data.size() - done);
+    if (n < 0 && errno == EINTR) continue;
+    if (n <= 0) return false;
+    done += static_cast<size_t>(n);
+  }
+  return true;
+}
+
+void WriteFile(const std::string& path, const std::string& text) {
+  const std::string tmp = path + ".tmp";
+  {
+    std::ofstream out(tmp);
+    out << text;
+    if (!out) throw ConfigError(path, 0, "cannot write the file");
+  }
+  if (std::rename(tmp.c_str(), path.c_str()) != 0)
+    throw ConfigError(path, 0, "cannot write the file");
+}
+
+std::string Clock2(double s) {
+  if (!std::isfinite(s) || s < 0) return "--:--";
+  const long t = std::lround(s);
+  char buf[32];
+  if (t >= 3600) {
+    std::snprintf(buf, sizeof buf, "%ld:%02ld:%02ld", t / 3600, (t / 60) % 60, t % 60);
+  } else {
+    std::snprintf(buf, sizeof buf, "%02ld:%02ld", t / 60, t % 60);
+  }
+  return buf;
+}
+
+/// Progress on stderr: a bar redrawn in place on a terminal, one line per run otherwise. The
+/// ETA uses each label's mean duration so far (the overall mean for labels not seen yet).
+class Progress {
+ public:
+  Progress(ProgressStyle style, int total, int jobs) : total_(total), jobs_(std::max(1, jobs)) {
+    style_ = style == ProgressStyle::kAuto
+                 ? (::isatty(STDERR_FILENO) ? ProgressStyle::kBar : ProgressStyle::kLines)
+                 : style;
+  }
+
+  void Start(const std::vector<std::string>& remaining_labels) {
+    remaining_ = remaining_labels;
+    Draw();
+  }
+
+  void Finished(const std::string& label, const std::string& scene, uint64_t seed,
+                const std::string& status, bool solved, double seconds) {
+    ++done_;
+    if (status == "crash" || status == "timeout") ++failures_;
+    if (!solved) ++unsolved_;
+    auto& d = durations_[label];
+    d.first += seconds;
+    d.second += 1;
+    const auto it = std::find(remaining_.begin(), remaining_.end(), label);
+    if (it != remaining_.end()) remaining_.erase(it);
+    if (style_ == ProgressStyle::kLines) {
+      char buf[64];
+      std::snprintf(buf, sizeof buf, "%.3g s", seconds);
+      std::cerr << "[" << done_ << "/" << total_ << "] " << label << " on " << scene << " seed "
+                << seed << ": " << status << (solved ? ", solved" : "") << ", " << buf << " | "
+                << failures_ << " failed | elapsed " << Clock2(Elapsed()) << " | ETA "
+                << Clock2(Eta()) << "\n";
+    } else {
+      Draw();
+    }
+  }
+
+  void Tick() {
+    if (style_ == ProgressStyle::kBar) Draw();
+  }
+
+  void End() {
+    if (style_ == ProgressStyle::kBar) std::cerr << "\n";
+  }
+
+ private:
+  double Elapsed() const { return Seconds(Clock::now() - start_); }
+
+  double Eta() const {
+    if (remaining_.empty()) return 0.0;
+    double total = 0.0;
+    int n = 0;
+    for (const auto& [label, d] : durations_) {
+      total += d.first;
+      n += d.second;
+    }
+    if (n == 0) return -1.0;
+    const double overall = total / n;
+    double eta = 0.0;
+    for (const auto& label : remaining_) {
+      const auto it = durations_.find(label);
+      eta += it == durations_.end() ? overall : it->second.first / it->second.second;
+    }
+    return eta / jobs_;
+  }
+
+  void Draw() {
+    if (style_ != ProgressStyle::kBar) return;
+    constexpr int kWidth = 30;
+    const int filled = total_ > 0 ? kWidth * done_ / total_ : kWidth;
+    std::string bar(filled, '#');
+    bar += std::string(kWidth - filled, '-');
+    std::cerr << "\r[" << bar << "] " << done_ << "/" << total_ << " runs, " << failures_
+              << " failed, " << unsolved_ << " unsolved, elapsed " << Clock2(Elapsed()) << ", ETA "
+              << Clock2(Eta()) << "\033[K" << std::flush;
+  }
+
+  ProgressStyle style_;
+  int total_, jobs_;
+  int done_ = 0, failures_ = 0, unsolved_ = 0;
+  Clock::time_point start_ = Clock::now();
+  std::map<std::string, std::pair<double, int>> durations_;
+  std::vector<std::string> remaining_;
+};
+
+/// A run in flight.
+struct Child {
+  pid_t pid = -1;
+  size_t run = 0;
+  int record_fd = -1, output_fd = -1;
+  std::string record, output;
+  Clock::time_point start, deadline;
+  bool timed_out = false;
+};
+
+constexpr size_t kOutputKeep = 64 * 1024;  // bytes of a child's output kept for runs.log
+
+RunSpec SpecOf(const Experiment& x, const PlannedRun& run) {
+  const MethodEntry& m = x.methods[run.method];
+  return RunSpec{m.method, m.label, x.scenes[run.scene].scene.name, run.seed, m.budget, m.params};
+}
+
+/// The child: builds the method, solves, sends the record and leaves without running any of
+/// the parent's exit handlers.
+[[noreturn]] void RunChild(const Experiment& x, const PlannedRun& run,
+                           const geometry::Problem& problem, int record_fd, int output_fd,
+                           pid_t parent) {
+  ::prctl(PR_SET_PDEATHSIG, SIGKILL);  // a killed runner leaves no orphan behind
+  if (::getppid() != parent) ::_exit(111);
+  std::signal(SIGINT, SIG_DFL);
+  std::signal(SIGTERM, SIG_DFL);
+  ::dup2(output_fd, STDOUT_FILENO);
+  ::dup2(output_fd, STDERR_FILENO);
+  ::close(output_fd);
+  const int null = ::open("/dev/null", O_RDONLY);
+  if (null >= 0) ::dup2(null, STDIN_FILENO);
+  const MethodEntry& m = x.methods[run.method];
+  struct rlimit core = {0, 0};
+  ::setrlimit(RLIMIT_CORE, &core);
+  const rlim_t bytes = static_cast<rlim_t>(m.budget.memory_limit_mb * 1024.0 * 1024.0);
+  struct rlimit as = {bytes, bytes};
+  ::setrlimit(RLIMIT_AS, &as);
+
+  const RunSpec spec = SpecOf(x, run);
+  const auto t0 = Clock::now();
+  std::string text;
+  try {
+    std::string error;
+    auto method = MakeMethod(m.method, m.settings, &error);
+    if (!method) throw std::runtime_error(error);
+    const geometry::MethodResult result = method->Solve(problem, m.budget, run.seed);
+    text = MakeRecord(spec, result, problem).dump();
+  } catch (const std::bad_alloc&) {
+    text =
+        MakeFailureRecord(spec, geometry::Status::kCrash, Seconds(Clock::now() - t0),
+                          "out of memory: the run exceeded its memory limit of " +
+                              std::to_string(static_cast<long>(m.budget.memory_limit_mb)) + " MB")
+            .dump();
+  } catch (const std::exception& e) {
+    text = MakeFailureRecord(spec, geometry::Status::kCrash, Seconds(Clock::now() - t0),
+                             std::string("the method threw: ") + e.what())
+               .dump();
+  } catch (...) {
+    text = MakeFailureRecord(spec, geometry::Status::kCrash, Seconds(Clock::now() - t0),
+                             "the method threw an unknown exception")
+               .dump();
+  }
+  std::cout.flush();
+  std::cerr.flush();
+  std::fflush(nullptr);
+  ::_exit(WriteAll(record_fd, text) ? 0 : 112);
+}
+
+std::string Tail(const std::string& s, size_t n) {
+  std::string t = s.size() > n ? s.substr(s.size() - n) : s;
+  while (!t.empty() && (t.back() == '\n' || t.back() == ' ')) t.pop_back();
+  return t;
+}
+
+/// The record of a finished child: its own, or a failure record saying what happened.
+json Conclude(const Experiment& x, const PlannedRun& run, const Child& c, int status,
+              const struct rusage& usage, double grace_s) {
+  const RunSpec spec = SpecOf(x, run);
+  const double wall = Seconds(Clock::now() - c.start);
+  const std::string said = Tail(c.output, 400);
+  json record;
+  if (c.timed_out) {
+    char note[160];
+    std::snprintf(note, sizeof note,
+                  "killed by the runner after %.3g s (time limit %.3g s + grace %.3g s)", wall,
+                  spec.budget.time_limit_s, grace_s);
+    record = MakeFailureRecord(spec, geometry::Status::kTimeout, wall, note);
+  } else if (WIFEXITED(status) && WEXITSTATUS(status) == 0) {
+    try {
+      record = json::parse(c.record);
+    } catch (const json::exception&) {
+      record = MakeFailureRecord(spec, geometry::Status::kCrash, wall,
+                                 "the run sent a malformed record");
+    }
+  } else if (WIFSIGNALED(status)) {
+    const int sig = WTERMSIG(status);
+    record = MakeFailureRecord(spec, geometry::Status::kCrash, wall,
+                               "killed by signal " + std::to_string(sig) + " (" + ::strsignal(sig) +
+                                   ")" + (said.empty() ? "" : ": " + said));
+  } else {
+    record = MakeFailureRecord(spec, geometry::Status::kCrash, wall,
+                               "exited with status " + std::to_string(WEXITSTATUS(status)) +
+                                   " without a record" + (said.empty() ? "" : ": " + said));
+  }
+  // Peak resident set of the child (Linux reports kilobytes), like OMPL's "memory" column.
+  record["memory_mb"] = static_cast<double>(usage.ru_maxrss) / 1024.0;
+  return record;
+}
+
+std::tuple<std::string, std::string, uint64_t> KeyOf(const json& r) {
+  return {r.at("label").get<std::string>(), r.at("scene").get<std::string>(),
+          r.at("seed").get<uint64_t>()};
+}
+
+}  // namespace
+
+std::string RunnerOptions::Validate() const {
+  if (out_dir.empty()) return "--out must name a directory";
+  if (jobs < 1 || jobs > 256) return "--jobs must be in [1, 256]";
+  if (!(grace_s >= 0.0) || !std::isfinite(grace_s)) return "grace_s must be >= 0";
+  if (!(grace_fraction >= 0.0) || !std::isfinite(grace_fraction))
+    return "grace_fraction must be >= 0";
+  return "";
+}
+
+std::vector<json> ReadRecordFile(const std::string& path, bool repair, std::string* warning) {
+  std::vector<json> records;
+  std::ifstream in(path, std::ios::binary);
+  if (!in) return records;
+  std::stringstream buffer;
+  buffer << in.rdbuf();
+  const std::string text = buffer.str();
+  size_t pos = 0;
+  int line = 0;
+  while (pos < text.size()) {
+    ++line;
+    const size_t nl = text.find('\n', pos);
+    if (nl == std::string::npos) {
+      // A record is written with its newline in one write: no newline means it was cut short.
+      if (warning)
+        *warning = path + ":" + std::to_string(line) + ": dropped an incomplete last record";
+      if (repair && ::truncate(path.c_str(), static_cast<off_t>(pos)) != 0) {
+        throw ConfigError(path, line, "cannot cut the incomplete last record");
+      }
+      break;
+    }
+    const std::string row = text.substr(pos, nl - pos);
+    pos = nl + 1;
+    if (row.find_first_not_of(" \t\r") == std::string::npos) continue;
+    try {
+      json r = json::parse(row);
+      KeyOf(r);
+      records.push_back(std::move(r));
+    } catch (const json::exception& e) {
+      throw ConfigError(path, line, std::string("malformed record: ") + e.what());
+    }
+  }
+  return records;
+}
+
+results::ExperimentInfo ReadExperimentInfo(const std::string& dir) {
+  const std::string path = dir + "/experiment.json";
+  std::ifstream in(path);
+  if (!in) throw ConfigError(path, 0, "cannot open file (is this the --out of a planbench run?)");
+  try {
+    return results::ExperimentInfoFromJson(json::parse(in));
+  } catch (const std::exception& e) {
+    throw ConfigError(path, 0, e.what());
+  }
+}
+
+ReportSummary GenerateReport(const std::string& dir, const results::ExperimentInfo& info,
+                             double wall_s) {
+  ReportSummary summary;
+  const std::string records_path = dir + "/records.jsonl";
+  std::string warning;
+  std::vector<results::Run> all;
+  int line = 0;
+  for (const auto& r : ReadRecordFile(records_path, false, &warning)) {
+    ++line;
+    try {
+      all.push_back(results::RunFromJson(r));
+    } catch (const std::exception& e) {
+      throw ConfigError(records_path, line, e.what());
+    }
+  }
+  const auto runs = results::SelectRuns(info, all);
+  summary.records = static_cast<int>(runs.size());
+
+  results::OmplLogOptions log_options;
+  char host[256] = "localhost";
+  ::gethostname(host, sizeof host - 1);
+  log_options.hostname = host;
+  const std::time_t now = std::time(nullptr);
+  char date[64];
+  std::strftime(date, sizeof date, "%Y-%m-%d %H:%M:%S", std::localtime(&now));
+  log_options.date = date;
+  {
+    std::ifstream cpu("/proc/cpuinfo");
+    std::string l;
+    while (std::getline(cpu, l)) {
+      if (l.rfind("model name", 0) == 0) {
+        log_options.cpu_info = l + "\n";
+        break;
+      }
+    }
+  }
+  std::vector<std::string> logs;
+  try {
+    logs = results::WriteOmplLogs(dir, info, runs, log_options);
+  } catch (const std::exception& e) {
+    throw ConfigError(dir + "/ompl", 0, e.what());
+  }
+  const auto db = results::BuildDatabase(dir, logs);
+  summary.notes.push_back(db.message);
+
+  results::ReportOptions options;
+  options.wall_time_s = wall_s;
+  try {
+    // Twice: the figures read the tables' CSV files, and the report shows the figures.
+    results::WriteReport(dir, info, runs, options);
+    const auto figures = results::DrawFigures(dir);
+    summary.notes.push_back(figures.message);
+    options.figures = figures.files;
+    options.notes = summary.notes;
+    results::WriteReport(dir, info, runs, options);
+  } catch (const std::exception& e) {
+    throw ConfigError(dir + "/report.md", 0, e.what());
+  }
+  if (!warning.empty()) summary.notes.push_back(warning);
+  return summary;
+}
+
+RunnerSummary RunExperiment(const Experiment& x, const RunnerOptions& options) {
+  const std::string bad = options.Validate();
+  if (!bad.empty()) throw ConfigError("planbench run", 0, bad);
+  MakeDirectory(options.out_dir);
+  const std::string records_path = options.out_dir + "/records.jsonl";
+
+  // What is already recorded.
+  std::string warning;
+  const auto existing = ReadRecordFile(records_path, options.resume, &warning);
+  if (!existing.empty() && !options.resume) {
+    throw ConfigError(records_path, 0,
+                      "holds " + std::to_string(existing.size()) +
+                          " records of an earlier run: pass --resume to finish that experiment, or "
+                          "choose an empty --out");
+  }
+  if (!warning.empty()) std::cerr << "planbench run: " << warning << "\n";
+  std::set<std::tuple<std::string, std::string, uint64_t>> done;
+  for (const auto& r : existing) done.insert(KeyOf(r));
+
+  const results::ExperimentInfo info = MakeExperimentInfo(x);
+  WriteFile(options.out_dir + "/experiment.json", results::ToJson(info).dump(1) + "\n");
+
+  RunnerSummary summary;
+  summary.planned = static_cast<int>(x.runs.size());
+  std::vector<size_t> todo;
+  for (size_t i = 0; i < x.runs.size(); ++i) {
+    const auto& r = x.runs[i];
+    if (done.count({x.methods[r.method].label, x.scenes[r.scene].scene.name, r.seed})) {
+      ++summary.skipped;
+    } else {
+      todo.push_back(i);
+    }
+  }
+
+  // One collision world per scene, built here and shared with every child by fork.
+  std::vector<geometry::Problem> problems;
+  for (const auto& s : x.scenes) problems.push_back(s.scene.MakeProblem(s.scene.BuildWorld()));
+
+  const int records_fd =
+      ::open(records_path.c_str(), O_WRONLY | O_CREAT | O_APPEND | O_CLOEXEC, 0644);
+  if (records_fd < 0)
+    throw ConfigError(records_path, 0, std::string("cannot open: ") + std::strerror(errno));
+  const int log_fd = ::open((options.out_dir + "/runs.log").c_str(),
+                            O_WRONLY | O_CREAT | O_APPEND | O_CLOEXEC, 0644);
+
+  struct sigaction sa = {};
+  sa.sa_handler = OnSignal;
+  sigemptyset(&sa.sa_mask);
+  struct sigaction old_int = {}, old_term = {};
+  ::sigaction(SIGINT, &sa, &old_int);
+  ::sigaction(SIGTERM, &sa, &old_term);
+  g_interrupted = 0;
+
+  Progress progress(options.progress, static_cast<int>(todo.size()), options.jobs);
+  {
+    std::vector<std::string> labels;
+    for (size_t i : todo) labels.push_back(x.methods[x.runs[i].method].label);
+    progress.Start(labels);
+  }
+  const auto t0 = Clock::now();
+  const pid_t parent = ::getpid();
+  std::vector<Child> active;
+  size_t next = 0;
+
+  auto finish = [&](Child& c, int status, const struct rusage& usage) {
+    const PlannedRun& run = x.runs[c.run];
+    const double grace =
+        options.grace_s + options.grace_fraction * x.methods[run.method].budget.time_limit_s;
+    json record = Conclude(x, run, c, status, usage, grace);
+    if (!WriteAll(records_fd, record.dump() + "\n")) {
+      throw ConfigError(records_path, 0,
+                        std::string("cannot append a record: ") + std::strerror(errno));
+    }
+    ::fdatasync(records_fd);
+    if (log_fd >= 0 && !c.output.empty()) {
+      WriteAll(log_fd, "== " + x.methods[run.method].label + " on " +
+                           x.scenes[run.scene].scene.name + " seed " + std::to_string(run.seed) +
+                           "\n" + c.output + (c.output.back() == '\n' ? "" : "\n"));
+    }
+    const std::string status_name = record.value("status", "crash");
+    ++summary.ran;
+    if (status_name == "crash" || status_name == "timeout") ++summary.failures;
+    progress.Finished(x.methods[run.method].label, x.scenes[run.scene].scene.name, run.seed,
+                      status_name, record.value("solved", false), Seconds(Clock::now() - c.start));
+  };
+
+  while ((next < todo.size() || !active.empty()) && !g_interrupted) {
+    while (active.size() < static_cast<size_t>(options.jobs) && next < todo.size()) {
+      Child c;
+      c.run = todo[next++];
+      int rec[2], out[2];
+      if (::pipe2(rec, O_CLOEXEC) != 0 || ::pipe2(out, O_CLOEXEC) != 0) {
+        throw ConfigError("planbench run", 0, std::string("pipe: ") + std::strerror(errno));
+      }
+      std::cout.flush();
+      std::cerr.flush();
+      std::fflush(nullptr);
+      c.start = Clock::now();
+      const pid_t pid = ::fork();
+      if (pid < 0)
+        throw ConfigError("planbench run", 0, std::string("fork: ") + std::strerror(errno));
+      if (pid == 0) {
+        ::close(rec[0]);
+        ::close(out[0]);
+        for (const Child& other : active) {
+          ::close(other.record_fd);
+          ::close(other.output_fd);
+        }
+        RunChild(x, x.runs[c.run], problems[x.runs[c.run].scene], rec[1], out[1], parent);
+      }
+      ::close(rec[1]);
+      ::close(out[1]);
+      c.pid = pid;
+      c.record_fd = rec[0];
+      c.output_fd = out[0];
+      const double limit = x.methods[x.runs[c.run].method].budget.time_limit_s;
+      const double margin = limit * (1.0 + options.grace_fraction) + options.grace_s;
+      c.deadline = c.start + std::chrono::duration_cast<Clock::duration>(
+                                 std::chrono::duration<double>(margin));
+      active.push_back(std::move(c));
+    }
+
+    // Wait for output, an exit (its pipes close) or the nearest deadline.
+    std::vector<pollfd> fds;
+    std::vector<std::pair<size_t, bool>> owner;  // (child, is record pipe)
+    auto wake = Clock::now() + std::chrono::milliseconds(250);
+    for (size_t i = 0; i < active.size(); ++i) {
+      wake = std::min(wake, active[i].deadline);
+      if (active[i].record_fd >= 0) {
+        fds.push_back({active[i].record_fd, POLLIN, 0});
+        owner.push_back({i, true});
+      }
+      if (active[i].output_fd >= 0) {
+        fds.push_back({active[i].output_fd, POLLIN, 0});
+        owner.push_back({i, false});
+      }
+    }
+    const int timeout_ms =
+        std::max(0, static_cast<int>(std::ceil(Seconds(wake - Clock::now()) * 1000.0)));
+    const int ready = ::poll(fds.data(), fds.size(), timeout_ms);
+    if (ready < 0 && errno != EINTR)
+      throw ConfigError("planbench run", 0, std::string("poll: ") + std::strerror(errno));
+    for (size_t k = 0; ready > 0 && k < fds.size(); ++k) {
+      if (!(fds[k].revents & (POLLIN | POLLHUP | POLLERR))) continue;
+      Child& c = active[owner[k].first];
+      int& fd = owner[k].second ? c.record_fd : c.output_fd;
+      char buf[65536];
+      const ssize_t n = ::read(fd, buf, sizeof buf);
+      if (n > 0) {
+        std::string& sink = owner[k].second ? c.record : c.output;
+        sink.append(buf, static_cast<size_t>(n));
+        if (!owner[k].second && sink.size() > 2 * kOutputKeep)
+          sink.erase(0, sink.size() - kOutputKeep);
+      } else if (n == 0 || (errno != EINTR && errno != EAGAIN)) {
+        ::close(fd);
+        fd = -1;
+      }
+    }
+    // Deadlines, then the children whose pipes are both closed (or that were killed).
+    const auto now = Clock::now();
+    for (auto it = active.begin(); it != active.end();) {
+      if (!it->timed_out && now >= it->deadline) {
+        ::kill(it->pid, SIGKILL);
+        it->timed_out = true;
+      }
+      const bool closed = it->record_fd < 0 && it->output_fd < 0;
+      if (!closed && !it->timed_out) {
+        ++it;
+        continue;
+      }
+      int status = 0;
+      struct rusage usage = {};
+      if (!closed) {
+        // Killed: collect it now rather than wait on pipes that a grandchild might hold.
+        if (it->record_fd >= 0) ::close(it->record_fd);
+        if (it->output_fd >= 0) ::close(it->output_fd);
+        it->record_fd = it->output_fd = -1;
+      }
+      while (::wait4(it->pid, &status, 0, &usage) < 0 && errno == EINTR) {
+      }
+      finish(*it, status, usage);
+      it = active.erase(it);
+    }
+    progress.Tick();
+  }
+
+  if (g_interrupted) {
+    for (Child& c : active) {
+      ::kill(c.pid, SIGKILL);
+      if (c.record_fd >= 0) ::close(c.record_fd);
+      if (c.output_fd >= 0) ::close(c.output_fd);
+      ::waitpid(c.pid, nullptr, 0);
+    }
+    summary.interrupted = true;
+  }
+  progress.End();
+  ::close(records_fd);
+  if (log_fd >= 0) ::close(log_fd);
+  ::sigaction(SIGINT, &old_int, nullptr);
+  ::sigaction(SIGTERM, &old_term, nullptr);
+  summary.wall_s = Seconds(Clock::now() - t0);
+  if (!summary.interrupted && options.report) GenerateReport(options.out_dir, info, summary.wall_s);
+  return summary;
+}
+
+}  // namespace planbench::bench

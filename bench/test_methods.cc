@@ -1,0 +1,129 @@
+#include "bench/test_methods.h"
+
+#include <chrono>
+#include <csignal>
+#include <cstdlib>
+#include <cstring>
+#include <memory>
+#include <stdexcept>
+#include <thread>
+
+#include "geometry/world.h"
+
+namespace planbench::bench {
+namespace {
+
+using Clock = std::chrono::steady_clock;
+
+double Since(Clock::time_point t0) {
+  return std::chrono::duration<double>(Clock::now() - t0).count();
+}
+
+/// The straight segment from start to goal when it is collision-free; no path otherwise. An
+/// optional delay lets tests interrupt an experiment between runs.
+class StraightLine : public geometry::Method {
+ public:
+  StraightLine() {
+    params().Declare("delay_s", &delay_s_, "seconds to sleep before answering",
+                     [](double v) { return v >= 0.0 && v <= 60.0 ? "" : "must be in [0, 60]"; });
+  }
+  std::string name() const override { return "test-straight"; }
+  geometry::Capabilities capabilities() const override { return {}; }
+  geometry::MethodResult Solve(const geometry::Problem& problem, const geometry::Budget&,
+                               uint64_t) override {
+    const auto t0 = Clock::now();
+    if (delay_s_ > 0) std::this_thread::sleep_for(std::chrono::duration<double>(delay_s_));
+    geometry::MethodResult r;
+    const geometry::Pose2 goal{problem.goal.x, problem.goal.y, problem.start.theta};
+    if (problem.world->IsMotionValid(problem.start, goal)) {
+      r.status = geometry::Status::kExact;
+      r.path = {problem.start, goal};
+      geometry::AssignSegmentHeadings(r.path);
+      r.path.front() = problem.start;
+    } else {
+      r.status = geometry::Status::kInfeasible;
+      r.note = "the straight line from start to goal collides";
+    }
+    r.planning_time_s = Since(t0);
+    return r;
+  }
+
+ private:
+  double delay_s_ = 0.0;
+};
+
+/// Dies the way a buggy method would: a segmentation fault, an abort, an exception or exit(3).
+class Crash : public geometry::Method {
+ public:
+  Crash() {
+    params().Declare("mode", &mode_, "how to die", {"segfault", "abort", "throw", "exit"});
+  }
+  std::string name() const override { return "test-crash"; }
+  geometry::Capabilities capabilities() const override { return {}; }
+  geometry::MethodResult Solve(const geometry::Problem&, const geometry::Budget&,
+                               uint64_t) override {
+    if (mode_ == "abort") {
+      std::fputs("test-crash: aborting on purpose\n", stderr);
+      std::abort();
+    }
+    if (mode_ == "throw") throw std::runtime_error("test-crash: thrown on purpose");
+    if (mode_ == "exit") std::exit(3);
+    std::raise(SIGSEGV);
+    return {};
+  }
+
+ private:
+  std::string mode_ = "segfault";
+};
+
+/// Loops forever, ignoring its budget: only the runner's timer ends it.
+class Hang : public geometry::Method {
+ public:
+  std::string name() const override { return "test-hang"; }
+  geometry::Capabilities capabilities() const override { return {}; }
+  geometry::MethodResult Solve(const geometry::Problem&, const geometry::Budget&,
+                               uint64_t) override {
+    for (;;) std::this_thread::sleep_for(std::chrono::milliseconds(20));
+  }
+};
+
+/// Allocates and touches memory in 8 MB blocks until the allocation fails (the runner's
+/// address-space limit) or the process is killed.
+class Hog : public geometry::Method {
+ public:
+  std::string name() const override { return "test-hog"; }
+  geometry::Capabilities capabilities() const override { return {}; }
+  geometry::MethodResult Solve(const geometry::Problem&, const geometry::Budget&,
+                               uint64_t) override {
+    std::vector<std::unique_ptr<char[]>> blocks;
+    constexpr size_t kBlock = size_t{8} << 20;
+    for (;;) {
+      blocks.emplace_back(new char[kBlock]);
+      std::memset(blocks.back().get(), 1, kBlock);
+    }
+  }
+};
+
+template <typename T>
+std::unique_ptr<geometry::Method> Make() {
+  return std::make_unique<T>();
+}
+
+}  // namespace
+
+bool TestMethodsEnabled() {
+  const char* v = std::getenv("PLANBENCH_TEST_METHODS");
+  return v && std::strcmp(v, "1") == 0;
+}
+
+std::vector<geometry::MethodInfo> TestMethods() {
+  return {
+      {"test-straight", "(test only) the straight start-goal segment when it is free",
+       &Make<StraightLine>},
+      {"test-crash", "(test only) crashes: segfault, abort, throw or exit", &Make<Crash>},
+      {"test-hang", "(test only) loops forever, ignoring its budget", &Make<Hang>},
+      {"test-hog", "(test only) allocates memory until it fails", &Make<Hog>},
+  };
+}
+
+}  // namespace planbench::bench

@@ -1,0 +1,165 @@
+#include "results/experiment_info.h"
+
+#include <nlohmann/json.hpp>
+#include <stdexcept>
+#include <type_traits>
+
+namespace planbench::results {
+namespace {
+using nlohmann::json;
+
+json ObstacleToJson(const geometry::Obstacle& o) {
+  return std::visit(
+      [](const auto& shape) -> json {
+        using T = std::decay_t<decltype(shape)>;
+        if constexpr (std::is_same_v<T, geometry::Box>) {
+          return {{"box", {shape.x_min, shape.y_min, shape.x_max, shape.y_max}}};
+        } else if constexpr (std::is_same_v<T, geometry::Circle>) {
+          return {{"circle", {shape.cx, shape.cy, shape.r}}};
+        } else {
+          json points = json::array();
+          for (const auto& v : shape.vertices) points.push_back({v.x, v.y});
+          return {{"polygon", points}};
+        }
+      },
+      o);
+}
+
+geometry::Obstacle ObstacleFromJson(const json& j) {
+  if (j.contains("box")) {
+    const auto& v = j.at("box");
+    return geometry::Box{v.at(0), v.at(1), v.at(2), v.at(3)};
+  }
+  if (j.contains("circle")) {
+    const auto& v = j.at("circle");
+    return geometry::Circle{v.at(0), v.at(1), v.at(2)};
+  }
+  geometry::Polygon p;
+  for (const auto& v : j.at("polygon")) p.vertices.push_back({v.at(0), v.at(1)});
+  return p;
+}
+
+json BudgetToJson(const geometry::Budget& b) {
+  return {{"time_limit_s", b.time_limit_s},
+          {"max_episodes", b.max_episodes},
+          {"memory_limit_mb", b.memory_limit_mb}};
+}
+
+geometry::Budget BudgetFromJson(const json& j) {
+  geometry::Budget b;
+  b.time_limit_s = j.at("time_limit_s");
+  b.max_episodes = j.at("max_episodes");
+  b.memory_limit_mb = j.at("memory_limit_mb");
+  return b;
+}
+
+}  // namespace
+
+const ConfigInfo* ExperimentInfo::Config(const std::string& label) const {
+  for (const auto& c : configs) {
+    if (c.label == label) return &c;
+  }
+  return nullptr;
+}
+
+const SceneInfo* ExperimentInfo::Scene(const std::string& name) const {
+  for (const auto& s : scenes) {
+    if (s.name == name) return &s;
+  }
+  return nullptr;
+}
+
+json ToJson(const ExperimentInfo& info) {
+  json j;
+  j["format"] = "planbench-experiment-info/1";
+  j["name"] = info.name;
+  j["file"] = info.file;
+  j["scenes"] = json::array();
+  for (const auto& s : info.scenes) {
+    json obstacles = json::array();
+    for (const auto& o : s.obstacles) obstacles.push_back(ObstacleToJson(o));
+    j["scenes"].push_back({
+        {"name", s.name},
+        {"source", s.source},
+        {"bounds", {s.bounds.x_min, s.bounds.y_min, s.bounds.x_max, s.bounds.y_max}},
+        {"robot",
+         {{"radius", s.robot.radius},
+          {"wheel_base", s.robot.wheel_base},
+          {"max_wheel_speed", s.robot.max_wheel_speed}}},
+        {"start", {s.start.x, s.start.y, s.start.theta}},
+        {"goal", {s.goal.x, s.goal.y}},
+        {"goal_tolerance", s.goal_tolerance},
+        {"lattice_spacing", s.lattice_spacing},
+        {"lattice_origin", {s.lattice_origin.x, s.lattice_origin.y}},
+        {"obstacles", obstacles},
+    });
+  }
+  j["configs"] = json::array();
+  for (const auto& c : info.configs) {
+    j["configs"].push_back({{"label", c.label},
+                            {"method", c.method},
+                            {"family", c.family},
+                            {"anytime", c.anytime},
+                            {"kinematic", c.kinematic},
+                            {"settings", c.settings},
+                            {"params", c.params},
+                            {"smooth", c.smooth},
+                            {"budget", BudgetToJson(c.budget)}});
+  }
+  j["missing"] = json::array();
+  for (const auto& m : info.missing) {
+    j["missing"].push_back({{"label", m.label}, {"method", m.method}, {"where", m.where}});
+  }
+  j["runs"] = json::array();
+  for (const auto& r : info.runs) j["runs"].push_back({r.label, r.scene, r.seed});
+  return j;
+}
+
+ExperimentInfo ExperimentInfoFromJson(const json& j) {
+  try {
+    if (j.value("format", "") != "planbench-experiment-info/1") {
+      throw std::runtime_error("format is not planbench-experiment-info/1");
+    }
+    ExperimentInfo info;
+    info.name = j.at("name");
+    info.file = j.at("file");
+    for (const auto& s : j.at("scenes")) {
+      SceneInfo scene;
+      scene.name = s.at("name");
+      scene.source = s.at("source");
+      const auto& b = s.at("bounds");
+      scene.bounds = {b.at(0), b.at(1), b.at(2), b.at(3)};
+      const auto& robot = s.at("robot");
+      scene.robot = {robot.at("radius"), robot.at("wheel_base"), robot.at("max_wheel_speed")};
+      scene.start = {s.at("start").at(0), s.at("start").at(1), s.at("start").at(2)};
+      scene.goal = {s.at("goal").at(0), s.at("goal").at(1)};
+      scene.goal_tolerance = s.at("goal_tolerance");
+      scene.lattice_spacing = s.at("lattice_spacing");
+      scene.lattice_origin = {s.at("lattice_origin").at(0), s.at("lattice_origin").at(1)};
+      for (const auto& o : s.at("obstacles")) scene.obstacles.push_back(ObstacleFromJson(o));
+      info.scenes.push_back(std::move(scene));
+    }
+    for (const auto& c : j.at("configs")) {
+      ConfigInfo config;
+      config.label = c.at("label");
+      config.method = c.at("method");
+      config.family = c.at("family");
+      config.anytime = c.at("anytime");
+      config.kinematic = c.at("kinematic");
+      config.settings = c.at("settings").get<std::map<std::string, std::string>>();
+      config.params = c.at("params").get<std::map<std::string, std::string>>();
+      config.smooth = c.at("smooth");
+      config.budget = BudgetFromJson(c.at("budget"));
+      info.configs.push_back(std::move(config));
+    }
+    for (const auto& m : j.at("missing")) {
+      info.missing.push_back({m.at("label"), m.at("method"), m.at("where")});
+    }
+    for (const auto& r : j.at("runs")) info.runs.push_back({r.at(0), r.at(1), r.at(2)});
+    return info;
+  } catch (const json::exception& e) {
+    throw std::runtime_error(std::string("malformed experiment information: ") + e.what());
+  }
+}
+
+}  // namespace planbench::results

@@ -1,0 +1,80 @@
+#pragma once
+/// What the report knows about an experiment besides its records: the scenes (for the maps in
+/// the figures and the OMPL logs), the configurations with their families and parameters, the
+/// planned runs and the methods that were asked for but are not in this build. The runner writes
+/// it to DIR/experiment.json so that a report can be rebuilt from DIR alone.
+
+#include <cstdint>
+#include <map>
+#include <nlohmann/json_fwd.hpp>
+#include <string>
+#include <vector>
+
+#include "geometry/pose.h"
+#include "geometry/problem.h"
+#include "geometry/shapes.h"
+
+namespace planbench::results {
+
+/// One scene, as the figures draw it.
+struct SceneInfo {
+  std::string name;
+  std::string source;  ///< where it came from (file, built-in name, generator options)
+  geometry::Bounds bounds;
+  geometry::Robot robot;
+  geometry::Pose2 start;
+  geometry::Vec2 goal;
+  double goal_tolerance = 2.5;
+  double lattice_spacing = 5.0;
+  geometry::Vec2 lattice_origin{0.0, 0.0};
+  std::vector<geometry::Obstacle> obstacles;
+};
+
+/// One configuration of the experiment: a method with its options, under its label.
+struct ConfigInfo {
+  std::string label;
+  std::string method;
+  /// "grid" (lattice search), "sampling" (sampling-based planners), "learner", or "test".
+  std::string family;
+  bool anytime = false;
+  bool kinematic = false;
+  std::map<std::string, std::string> settings;  ///< what the experiment set
+  std::map<std::string, std::string> params;    ///< every parameter the method runs with
+  bool smooth = false;
+  geometry::Budget budget;
+};
+
+/// A configuration the experiment asked for whose method is not in this build.
+struct MissingConfig {
+  std::string label;
+  std::string method;
+  std::string where;  ///< FILE:LINE of its entry
+};
+
+/// One planned run.
+struct PlannedRun {
+  std::string label;
+  std::string scene;
+  uint64_t seed = 0;
+};
+
+/// The experiment as the report sees it.
+struct ExperimentInfo {
+  std::string name;
+  std::string file;
+  std::vector<SceneInfo> scenes;
+  std::vector<ConfigInfo> configs;
+  std::vector<MissingConfig> missing;
+  std::vector<PlannedRun> runs;
+
+  /// The configuration of a label, or null.
+  const ConfigInfo* Config(const std::string& label) const;
+  /// The scene of a name, or null.
+  const SceneInfo* Scene(const std::string& name) const;
+};
+
+/// DIR/experiment.json and back. FromJson throws std::runtime_error on a malformed file.
+nlohmann::json ToJson(const ExperimentInfo& info);
+ExperimentInfo ExperimentInfoFromJson(const nlohmann::json& json);
+
+}  // namespace planbench::results

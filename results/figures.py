@@ -1,0 +1,291 @@
+#!/usr/bin/python3
+"""Figures of a `planbench run` output directory (Debian's matplotlib, Agg backend).
+
+Usage: figures.py DIR
+
+Reads DIR/experiment.json (scenes with their obstacles, configurations, planned runs),
+DIR/records.jsonl (one run record a line) and the report's CSV tables, and writes DIR/figures/:
+  paths_SCENE.png     every configuration's paths over the map (the paper's Figures 7 and 10)
+  learning_SCENE.png  learners' return and steps per episode, mean and 95% CI band over seeds
+  metrics_SCENE.png   per-metric box plots of every configuration (the paper's Figures 8 and 9)
+  table1.png          Table 1's columns, ours (mean, 95% CI) beside the paper's values
+  learners.png        the Figures 8-9 learners, ours beside the paper's values
+Every figure is drawn from the records; nothing is drawn for data that is not there.
+"""
+
+import csv
+import json
+import math
+import os
+import sys
+
+import matplotlib
+
+matplotlib.use("Agg")
+import matplotlib.pyplot as plt  # noqa: E402
+from matplotlib.patches import Circle, Polygon, Rectangle  # noqa: E402
+
+METRICS = [
+    ("planning_time_s", "planning time (s)"),
+    ("path_length", "path length (world units)"),
+    ("path_steps", "path steps"),
+    ("total_corner_rad", "total corner (rad)"),
+    ("min_clearance", "min clearance (world units)"),
+    ("convergence_time_s", "convergence time (s)"),
+    ("convergence_episodes", "convergence episodes"),
+    ("cumulative_reward", "cumulative reward"),
+]
+
+
+def load(out_dir):
+    with open(os.path.join(out_dir, "experiment.json")) as f:
+        info = json.load(f)
+    planned = {(label, scene, seed) for label, scene, seed in info["runs"]}
+    records, seen = [], set()
+    path = os.path.join(out_dir, "records.jsonl")
+    if os.path.exists(path):
+        with open(path) as f:
+            for line in f:
+                if not line.endswith("\n") or not line.strip():
+                    continue  # a record cut short by a kill
+                r = json.loads(line)
+                key = (r["label"], r["scene"], r["seed"])
+                if key in planned and key not in seen:
+                    seen.add(key)
+                    records.append(r)
+    return info, records
+
+
+def labels_on(info, scene):
+    on = {label for label, s, _ in info["runs"] if s == scene}
+    return [c["label"] for c in info["configs"] if c["label"] in on]
+
+
+def draw_map(ax, scene):
+    x0, y0, x1, y1 = scene["bounds"]
+    ax.add_patch(Rectangle((x0, y0), x1 - x0, y1 - y0, fill=False, lw=1.0, ec="black"))
+    for o in scene["obstacles"]:
+        if "box" in o:
+            a, b, c, d = o["box"]
+            ax.add_patch(Rectangle((a, b), c - a, d - b, fc="0.25", ec="none"))
+        elif "circle" in o:
+            cx, cy, r = o["circle"]
+            ax.add_patch(Circle((cx, cy), r, fc="0.25", ec="none"))
+        else:
+            ax.add_patch(Polygon(o["polygon"], closed=True, fc="0.25", ec="none"))
+    sx, sy, _ = scene["start"]
+    gx, gy = scene["goal"]
+    ax.plot([sx], [sy], marker="o", color="tab:green", ms=5, zorder=5)
+    ax.add_patch(Circle((gx, gy), max(scene["goal_tolerance"], 0.01 * (x1 - x0)), fc="tab:red",
+                        ec="none", alpha=0.8, zorder=5))
+    ax.set_xlim(x0, x1)
+    ax.set_ylim(y0, y1)
+    ax.set_aspect("equal")
+    ax.set_xticks([])
+    ax.set_yticks([])
+
+
+def paths_figure(info, records, scene, out):
+    labels = labels_on(info, scene["name"])
+    if not labels:
+        return None
+    cols = min(4, len(labels))
+    rows = math.ceil(len(labels) / cols)
+    fig, axes = plt.subplots(rows, cols, figsize=(3.2 * cols, 3.6 * rows), squeeze=False,
+                             constrained_layout=True)
+    for ax in axes.flat[len(labels):]:
+        ax.axis("off")
+    for ax, label in zip(axes.flat, labels):
+        draw_map(ax, scene)
+        runs = sorted((r for r in records if r["scene"] == scene["name"] and r["label"] == label),
+                      key=lambda r: r["seed"])
+        solved = [r for r in runs if r["solved"] and r["path"]]
+        for r in solved[1:]:
+            xs, ys = zip(*[(p[0], p[1]) for p in r["path"]])
+            ax.plot(xs, ys, color="tab:blue", lw=0.8, alpha=0.25)
+        if solved:
+            xs, ys = zip(*[(p[0], p[1]) for p in solved[0]["path"]])
+            ax.plot(xs, ys, color="tab:blue", lw=1.8)
+            title = "%s\n%d/%d solved (bold: seed %d)" % (label, len(solved), len(runs), solved[0]["seed"])
+        else:
+            title = "%s\nno path (%d/%d solved)" % (label, 0, len(runs))
+        ax.set_title(title, fontsize=9)
+    fig.suptitle("Paths on %s" % scene["name"])
+    name = "paths_%s.png" % safe(scene["name"])
+    fig.savefig(os.path.join(out, name), dpi=110)
+    plt.close(fig)
+    return name
+
+
+def mean_band(series):
+    """Per episode index: mean and a 95% normal band over the runs that reached that episode."""
+    length = max(len(s) for s in series)
+    mean, low, high = [], [], []
+    for i in range(length):
+        v = [s[i] for s in series if i < len(s) and s[i] is not None and math.isfinite(s[i])]
+        if not v:
+            mean.append(float("nan"))
+            low.append(float("nan"))
+            high.append(float("nan"))
+            continue
+        m = sum(v) / len(v)
+        half = 0.0
+        if len(v) > 1:
+            sd = math.sqrt(sum((x - m) ** 2 for x in v) / (len(v) - 1))
+            half = 1.96 * sd / math.sqrt(len(v))
+        mean.append(m)
+        low.append(m - half)
+        high.append(m + half)
+    return mean, low, high
+
+
+def learning_figure(info, records, scene, out):
+    curves = {}
+    for label in labels_on(info, scene["name"]):
+        runs = [r for r in records if r["scene"] == scene["name"] and r["label"] == label
+                and r.get("learning_curve")]
+        if runs:
+            curves[label] = runs
+    if not curves:
+        return None
+    fig, (ax_r, ax_s) = plt.subplots(1, 2, figsize=(12, 4.4), constrained_layout=True)
+    for label, runs in curves.items():
+        for ax, index, what in ((ax_r, 2, "return"), (ax_s, 3, "steps")):
+            series = [[e[index] for e in r["learning_curve"]] for r in runs]
+            mean, low, high = mean_band(series)
+            x = list(range(1, len(mean) + 1))
+            line, = ax.plot(x, mean, lw=1.0, label="%s (%d runs)" % (label, len(runs)))
+            ax.fill_between(x, low, high, color=line.get_color(), alpha=0.2, lw=0)
+    ax_r.set_xlabel("episode")
+    ax_r.set_ylabel("return (undiscounted)")
+    ax_s.set_xlabel("episode")
+    ax_s.set_ylabel("steps per episode")
+    ax_r.legend(fontsize=8)
+    fig.suptitle("Learning curves on %s: mean and 95%% CI band over seeds" % scene["name"])
+    name = "learning_%s.png" % safe(scene["name"])
+    fig.savefig(os.path.join(out, name), dpi=110)
+    plt.close(fig)
+    return name
+
+
+def metrics_figure(info, records, scene, out):
+    labels = labels_on(info, scene["name"])
+    panels = []
+    for key, title in METRICS:
+        data = []
+        for label in labels:
+            v = [r[key] for r in records if r["scene"] == scene["name"] and r["label"] == label
+                 and r.get(key) is not None]
+            data.append(v)
+        if any(data):
+            panels.append((title, data))
+    if not panels:
+        return None
+    cols = min(3, len(panels))
+    rows = math.ceil(len(panels) / cols)
+    fig, axes = plt.subplots(rows, cols, figsize=(max(4.5, 0.45 * len(labels) + 2) * cols, 3.8 * rows),
+                             squeeze=False, constrained_layout=True)
+    for ax in axes.flat[len(panels):]:
+        ax.axis("off")
+    for ax, (title, data) in zip(axes.flat, panels):
+        positions = [i + 1 for i, d in enumerate(data) if d]
+        ax.boxplot([d for d in data if d], positions=positions, widths=0.6)
+        ax.set_xticks(range(1, len(labels) + 1))
+        ax.set_xticklabels(labels, rotation=60, ha="right", fontsize=7)
+        ax.set_xlim(0.4, len(labels) + 0.6)
+        ax.set_title(title, fontsize=9)
+        for i, d in enumerate(data):
+            if not d:
+                ax.text(i + 1, 0.5, "none", transform=ax.get_xaxis_transform(), ha="center",
+                        fontsize=6, color="0.5")
+    fig.suptitle("Metrics on %s (boxes over the runs that have a value)" % scene["name"])
+    name = "metrics_%s.png" % safe(scene["name"])
+    fig.savefig(os.path.join(out, name), dpi=110)
+    plt.close(fig)
+    return name
+
+
+def read_csv(path):
+    if not os.path.exists(path):
+        return []
+    with open(path) as f:
+        return list(csv.DictReader(f))
+
+
+def number(text):
+    try:
+        return float(text)
+    except (TypeError, ValueError):
+        return float("nan")
+
+
+def ours_beside_paper(rows, key_field, keys, metrics, title, out, name):
+    """Bars of our means with CI whiskers; the paper's values as black diamonds."""
+    present = [k for k in keys if any(r[key_field] == k and number(r["ours_mean"]) == number(r["ours_mean"])
+                                      for r in rows)]
+    if not present:
+        return None
+    fig, axes = plt.subplots(1, len(metrics), figsize=(3.6 * len(metrics), 3.8), squeeze=False,
+                             constrained_layout=True)
+    for ax, (metric, label) in zip(axes.flat, metrics):
+        for i, k in enumerate(keys):
+            row = next((r for r in rows if r[key_field] == k and r["metric"] == metric), None)
+            if row is None:
+                continue
+            m, lo, hi, paper = (number(row[c]) for c in ("ours_mean", "ours_ci_low", "ours_ci_high", "paper"))
+            if math.isfinite(m):
+                err = [[m - lo if math.isfinite(lo) else 0], [hi - m if math.isfinite(hi) else 0]]
+                ax.bar(i, m, color="tab:blue", alpha=0.7, yerr=err, capsize=3)
+            if math.isfinite(paper):
+                ax.plot(i, paper, marker="D", color="black", ms=5, ls="none")
+        ax.set_xticks(range(len(keys)))
+        ax.set_xticklabels(keys, rotation=45, ha="right", fontsize=8)
+        ax.set_title(label, fontsize=9)
+    fig.suptitle(title + " (bars: ours, mean and 95% CI; diamonds: the paper)")
+    fig.savefig(os.path.join(out, name), dpi=110)
+    plt.close(fig)
+    return name
+
+
+def safe(name):
+    s = "".join(c if c.isalnum() or c in "-_." else "_" for c in name)
+    return "_" + s if not s or s[0] == "." else s
+
+
+def main():
+    if len(sys.argv) != 2:
+        print(__doc__.strip().splitlines()[2], file=sys.stderr)
+        return 2
+    out_dir = sys.argv[1]
+    info, records = load(out_dir)
+    out = os.path.join(out_dir, "figures")
+    os.makedirs(out, exist_ok=True)
+    made = []
+    for scene in info["scenes"]:
+        for draw in (paths_figure, learning_figure, metrics_figure):
+            name = draw(info, records, scene, out)
+            if name:
+                made.append(name)
+    table1 = read_csv(os.path.join(out_dir, "table1.csv"))
+    name = ours_beside_paper(table1, "row", ["M1", "M2", "M3", "M4", "M5", "M6"],
+                             [("convergence_time_s", "convergence time (s)"),
+                              ("convergence_episodes", "rounds"),
+                              ("path_length_lattice", "path length (lattice units)"),
+                              ("total_corner_rad", "total corner (rad)")],
+                             "Table 1", out, "table1.png")
+    if name:
+        made.append(name)
+    learners = read_csv(os.path.join(out_dir, "learners.csv"))
+    name = ours_beside_paper(learners, "label", ["q-learning", "dqn", "pdqn", "a3c", "ddqn", "hrl-ddpg"],
+                             [("planning_time_s", "planning time (s)"), ("path_steps", "path steps"),
+                              ("convergence_time_s", "convergence time (s)"),
+                              ("cumulative_reward", "cumulative reward")],
+                             "Figures 8-9: learners", out, "learners.png")
+    if name:
+        made.append(name)
+    print("figures.py: %d figures in %s" % (len(made), out))
+    return 0
+
+
+if __name__ == "__main__":
+    sys.exit(main())

@@ -1,0 +1,799 @@
+#include "results/report.h"
+
+#include <algorithm>
+#include <cmath>
+#include <cstdio>
+#include <fstream>
+#include <map>
+#include <set>
+#include <sstream>
+#include <stdexcept>
+#include <tuple>
+
+#include "results/paper.h"
+
+namespace planbench::results {
+namespace {
+
+using Group = std::vector<const Run*>;
+
+/// Runs by (scene, label).
+class Index {
+ public:
+  explicit Index(const std::vector<Run>& runs) {
+    for (const auto& r : runs) groups_[{r.scene, r.label}].push_back(&r);
+  }
+  const Group& Find(const std::string& scene, const std::string& label) const {
+    static const Group empty;
+    const auto it = groups_.find({scene, label});
+    return it == groups_.end() ? empty : it->second;
+  }
+
+ private:
+  std::map<std::pair<std::string, std::string>, Group> groups_;
+};
+
+std::vector<std::optional<double>> Values(const Group& group, const std::string& key) {
+  std::vector<std::optional<double>> out;
+  for (const Run* r : group) out.push_back(r->Value(key));
+  return out;
+}
+
+std::vector<double> Present(const Group& group, const std::string& key) {
+  std::vector<double> out;
+  for (const Run* r : group) {
+    if (const auto v = r->Value(key)) out.push_back(*v);
+  }
+  return out;
+}
+
+int Successes(const Group& group) {
+  return static_cast<int>(
+      std::count_if(group.begin(), group.end(), [](const Run* r) { return r->solved; }));
+}
+
+/// Four significant digits, no exponent for the magnitudes a report shows.
+std::string Fmt(double v) {
+  if (!std::isfinite(v)) return "nan";
+  char buf[64];
+  const double a = std::abs(v);
+  if (a >= 1e4 && a < 1e9) {
+    std::snprintf(buf, sizeof buf, "%.0f", v);
+  } else if (a != 0.0 && (a < 1e-4 || a >= 1e9)) {
+    std::snprintf(buf, sizeof buf, "%.3e", v);
+  } else {
+    std::snprintf(buf, sizeof buf, "%.4g", v);
+  }
+  return buf;
+}
+
+std::string Percent(double fraction) {
+  if (!std::isfinite(fraction)) return "nan";
+  char buf[64];
+  std::snprintf(buf, sizeof buf, "%+.1f%%", 100.0 * fraction);
+  return buf;
+}
+
+std::string PValue(double p) {
+  if (!std::isfinite(p)) return "nan";
+  if (p < 1e-4) return "<0.0001";
+  char buf[32];
+  std::snprintf(buf, sizeof buf, "%.4f", p);
+  return buf;
+}
+
+/// "mean [low, high]", with "(values/runs)" when some runs had no value; "-" without values.
+std::string Cell(const Summary& s) {
+  if (s.values == 0) return s.runs == 0 ? "not run" : "- (0/" + std::to_string(s.runs) + ")";
+  std::string cell = Fmt(s.mean);
+  if (s.values > 1) cell += " [" + Fmt(s.ci.low) + ", " + Fmt(s.ci.high) + "]";
+  if (s.missing > 0) cell += " (" + std::to_string(s.values) + "/" + std::to_string(s.runs) + ")";
+  return cell;
+}
+
+std::string MetricTitle(const MetricInfo& m) {
+  return std::string(m.title) + (m.unit[0] ? std::string(", ") + m.unit : std::string());
+}
+
+/// A Markdown table.
+std::string Table(const std::vector<std::string>& header,
+                  const std::vector<std::vector<std::string>>& rows) {
+  auto line = [](const std::vector<std::string>& cells) {
+    std::string s = "|";
+    for (const auto& c : cells) {
+      std::string escaped;
+      for (char ch : c) escaped += ch == '|' ? std::string("\\|") : std::string(1, ch);
+      s += " " + escaped + " |";
+    }
+    return s + "\n";
+  };
+  std::string out = line(header);
+  out += "|";
+  for (size_t i = 0; i < header.size(); ++i) out += "---|";
+  out += "\n";
+  for (const auto& r : rows) out += line(r);
+  return out + "\n";
+}
+
+/// A CSV file, fields quoted when they need it (RFC 4180).
+class Csv {
+ public:
+  Csv(const std::string& path, const std::vector<std::string>& header) : path_(path), out_(path) {
+    if (!out_) throw std::runtime_error("cannot write " + path);
+    Row(header);
+  }
+  void Row(const std::vector<std::string>& fields) {
+    for (size_t i = 0; i < fields.size(); ++i) {
+      const std::string& f = fields[i];
+      if (f.find_first_of(",\"\n") != std::string::npos) {
+        std::string q = "\"";
+        for (char c : f) q += c == '"' ? std::string("\"\"") : std::string(1, c);
+        out_ << q << "\"";
+      } else {
+        out_ << f;
+      }
+      out_ << (i + 1 == fields.size() ? "\n" : ",");
+    }
+    if (!out_) throw std::runtime_error("cannot write " + path_);
+  }
+
+ private:
+  std::string path_;
+  std::ofstream out_;
+};
+
+std::string Num(double v) {
+  if (!std::isfinite(v)) return "";
+  char buf[64];
+  std::snprintf(buf, sizeof buf, "%.10g", v);
+  return buf;
+}
+
+/// Labels of the experiment that have planned runs on a scene, in configuration order.
+std::vector<const ConfigInfo*> ConfigsOn(const ExperimentInfo& info, const std::string& scene) {
+  std::set<std::string> labels;
+  for (const auto& r : info.runs) {
+    if (r.scene == scene) labels.insert(r.label);
+  }
+  std::vector<const ConfigInfo*> out;
+  for (const auto& c : info.configs) {
+    if (labels.count(c.label)) out.push_back(&c);
+  }
+  return out;
+}
+
+int Planned(const ExperimentInfo& info, const std::string& scene, const std::string& label) {
+  return static_cast<int>(
+      std::count_if(info.runs.begin(), info.runs.end(),
+                    [&](const PlannedRun& r) { return r.scene == scene && r.label == label; }));
+}
+
+std::string Settings(const ConfigInfo& c) {
+  std::string s = c.method;
+  for (const auto& [k, v] : c.settings) s += " " + k + "=" + v;
+  if (c.smooth) s += " smooth";
+  return s;
+}
+
+/// Why a label has no runs: missing from this build or not asked for.
+std::string Absence(const ExperimentInfo& info, const std::string& label) {
+  for (const auto& m : info.missing) {
+    if (m.label == label) return "method " + m.method + " not in this build (" + m.where + ")";
+  }
+  return "not in this experiment";
+}
+
+std::string SolvedCell(const ExperimentInfo& info, const Group& g, const std::string& scene,
+                       const std::string& label) {
+  const int planned = Planned(info, scene, label);
+  std::string s = std::to_string(Successes(g)) + "/" + std::to_string(g.size());
+  if (static_cast<int>(g.size()) < planned) s += " (of " + std::to_string(planned) + " planned)";
+  return s;
+}
+
+std::string LatticePoint(const SceneInfo& s) {
+  const long i = std::lround((s.goal.x - s.lattice_origin.x) / s.lattice_spacing);
+  const long j = std::lround((s.goal.y - s.lattice_origin.y) / s.lattice_spacing);
+  return "(" + std::to_string(i) + ", " + std::to_string(j) + ")";
+}
+
+Verdict Combine(const std::vector<TestResult>& tests) {
+  bool untestable = false;
+  for (const auto& t : tests) {
+    if (t.verdict == Verdict::kDoesNotHold) return Verdict::kDoesNotHold;
+    if (t.verdict == Verdict::kNotTestable) untestable = true;
+  }
+  return untestable ? Verdict::kNotTestable : Verdict::kHolds;
+}
+
+std::vector<std::string> TestRow(const TestResult& t, const paper::Test& pt) {
+  const std::string ours = t.n_base > 0 && t.n_other > 0
+                               ? Percent(t.change.estimate) + " [" + Percent(t.change.ci.low) +
+                                     ", " + Percent(t.change.ci.high) + "]"
+                               : "-";
+  const bool tested = t.n_base >= 2 && t.n_other >= 2;
+  return {std::string(pt.other) + " vs " + pt.base + ", " + Metric(pt.metric).title,
+          pt.paper_change ? Percent(*pt.paper_change) : "(direction only)",
+          ours,
+          tested ? Fmt(t.test.cliffs_delta) : "-",
+          tested ? PValue(t.test.p) : "-",
+          std::to_string(t.n_other) + " / " + std::to_string(t.n_base),
+          std::string(ToString(t.verdict)) + (t.why.empty() ? "" : ": " + t.why)};
+}
+
+void ClaimCsvRows(Csv& csv, const paper::Claim& claim, const std::vector<TestResult>& results) {
+  for (size_t i = 0; i < results.size(); ++i) {
+    const auto& t = results[i];
+    const auto& pt = claim.tests[i];
+    csv.Row({claim.id, claim.text, t.scene, pt.base, pt.other, pt.metric,
+             std::to_string(pt.expected_sign), pt.paper_change ? Num(*pt.paper_change) : "",
+             Num(t.change.estimate), Num(t.change.ci.low), Num(t.change.ci.high),
+             Num(t.test.cliffs_delta), Num(t.test.p), std::to_string(t.n_base),
+             std::to_string(t.n_other), ToString(t.verdict), t.why});
+  }
+}
+
+const std::vector<std::string> kClaimCsvHeader = {
+    "claim",        "text",       "scene",  "base",    "other",        "metric", "expected_sign",
+    "paper_change", "our_change", "ci_low", "ci_high", "cliffs_delta", "p",      "n_base",
+    "n_other",      "verdict",    "why"};
+
+/// The family comparison of one scene: per family the fastest, shortest and smoothest label.
+struct FamilyPick {
+  std::string label;
+  double value = 0.0;
+};
+
+std::optional<FamilyPick> Best(const std::vector<const ConfigInfo*>& configs, const Index& index,
+                               const std::string& scene, const std::string& key, bool median) {
+  std::optional<FamilyPick> best;
+  for (const ConfigInfo* c : configs) {
+    const Group& g = index.Find(scene, c->label);
+    // Only configurations that solve at least half of their runs compete.
+    if (g.empty() || 2 * Successes(g) < static_cast<int>(g.size())) continue;
+    std::vector<double> v;
+    for (const Run* r : g) {
+      const auto x = r->Value(key);
+      if (r->solved && x) v.push_back(*x);
+    }
+    if (v.empty()) continue;
+    const double value = median ? Median(v) : Mean(v);
+    if (!best || value < best->value) best = FamilyPick{c->label, value};
+  }
+  return best;
+}
+
+std::vector<double> SolvedValues(const Group& g, const std::string& key) {
+  std::vector<double> v;
+  for (const Run* r : g) {
+    const auto x = r->Value(key);
+    if (r->solved && x) v.push_back(*x);
+  }
+  return v;
+}
+
+}  // namespace
+
+std::string ReportOptions::Validate() const {
+  const std::string bad = stats.Validate();
+  if (!bad.empty()) return "stats: " + bad;
+  if (!(alpha > 0.0 && alpha < 1.0)) return "alpha must be in (0, 1)";
+  return "";
+}
+
+const char* ToString(Verdict v) {
+  switch (v) {
+    case Verdict::kHolds:
+      return "holds";
+    case Verdict::kDoesNotHold:
+      return "does not hold";
+    case Verdict::kNotTestable:
+      break;
+  }
+  return "not testable yet";
+}
+
+std::vector<Run> SelectRuns(const ExperimentInfo& info, const std::vector<Run>& records) {
+  std::set<std::tuple<std::string, std::string, uint64_t>> planned, seen;
+  for (const auto& r : info.runs) planned.insert({r.label, r.scene, r.seed});
+  std::vector<Run> out;
+  for (const auto& r : records) {
+    const auto key = std::make_tuple(r.label, r.scene, r.seed);
+    if (planned.count(key) && seen.insert(key).second) out.push_back(r);
+  }
+  return out;
+}
+
+std::string Table1Scene(const ExperimentInfo& info) {
+  std::set<std::string> m_labels;
+  for (const auto& row : paper::Table1()) m_labels.insert(row.label);
+  std::string first;
+  for (const auto& r : info.runs) {
+    if (!m_labels.count(r.label)) continue;
+    if (r.scene == "P1") return "P1";
+    if (first.empty()) first = r.scene;
+  }
+  return first;
+}
+
+std::string LearnerScene(const ExperimentInfo& info) {
+  std::set<std::string> labels;
+  for (const auto& l : paper::Learners()) labels.insert(l.label);
+  std::string first;
+  for (const auto& r : info.runs) {
+    if (!labels.count(r.label)) continue;
+    if (r.scene == "P1") return "P1";
+    if (first.empty()) first = r.scene;
+  }
+  return first;
+}
+
+TestResult EvaluateTest(const std::string& base, const std::string& other,
+                        const std::string& metric, int expected_sign, const std::string& scene,
+                        const std::vector<Run>& runs, const ExperimentInfo& info,
+                        const ReportOptions& options) {
+  TestResult t;
+  t.base = base;
+  t.other = other;
+  t.metric = metric;
+  t.scene = scene;
+  for (const auto& label : {base, other}) {
+    if (!info.Config(label) || scene.empty() || Planned(info, scene, label) == 0) {
+      t.absent.push_back(label + " (" + Absence(info, label) + ")");
+    }
+  }
+  if (!t.absent.empty()) {
+    t.why = "missing " + t.absent.front() + (t.absent.size() > 1 ? ", " + t.absent.back() : "");
+    return t;
+  }
+  Index index(runs);
+  const auto a = Present(index.Find(scene, base), metric);
+  const auto b = Present(index.Find(scene, other), metric);
+  t.n_base = static_cast<int>(a.size());
+  t.n_other = static_cast<int>(b.size());
+  t.change = RelativeChangeOfMeans(a, b, options.stats);
+  if (a.size() < 2 || b.size() < 2) {
+    t.why = "too few runs with a " + std::string(Metric(metric).title) + " (" +
+            std::to_string(b.size()) + " and " + std::to_string(a.size()) + ")";
+    return t;
+  }
+  t.test = MannWhitneyU(b, a);
+  const int sign = t.change.estimate > 0 ? 1 : (t.change.estimate < 0 ? -1 : 0);
+  if (t.test.p < options.alpha && sign == expected_sign) {
+    t.verdict = Verdict::kHolds;
+  } else if (t.test.p < options.alpha) {
+    t.verdict = Verdict::kDoesNotHold;
+    t.why = "significant in the opposite direction";
+  } else {
+    t.verdict = Verdict::kDoesNotHold;
+    t.why = std::string(sign == expected_sign ? "direction as claimed but " : "") +
+            "no significant difference at " + Fmt(options.alpha) + " (Mann-Whitney)";
+  }
+  return t;
+}
+
+void WriteReport(const std::string& dir, const ExperimentInfo& info, const std::vector<Run>& runs,
+                 const ReportOptions& options) {
+  const std::string bad = options.Validate();
+  if (!bad.empty()) throw std::runtime_error("report options: " + bad);
+  const Index index(runs);
+  std::ostringstream md;
+
+  // Header and how to read.
+  md << "# planbench report: " << info.name << "\n\n";
+  md << "Experiment `" << info.file << "`: " << info.runs.size() << " planned runs, " << runs.size()
+     << " recorded, " << info.scenes.size() << " scenes, " << info.configs.size()
+     << " configurations";
+  if (options.wall_time_s >= 0) md << ", " << Fmt(options.wall_time_s) << " s wall time";
+  md << ".\n\n";
+  if (runs.size() < info.runs.size()) {
+    md << "**" << info.runs.size() - runs.size()
+       << " planned runs have no record yet** (an interrupted experiment: `planbench run ... "
+          "--resume` finishes it).\n\n";
+  }
+  if (!info.missing.empty()) {
+    md << "**Asked for but not in this build** (left out of every table, and the claims that "
+          "need them are not testable yet):\n\n";
+    for (const auto& m : info.missing) {
+      md << "- `" << m.label << "` (method `" << m.method << "`, " << m.where << ")\n";
+    }
+    md << "\n";
+  }
+  md << "How to read: every cell is the mean over the runs that have a value, with its "
+     << Fmt(100 * options.stats.confidence) << "% percentile-bootstrap confidence interval ("
+     << options.stats.resamples << " resamples, seed " << options.stats.seed
+     << ") in brackets. A run without a value (not solved, not converged, no reward) is "
+        "counted, never averaged: the cell then ends with (values/runs). `solved` counts runs "
+        "whose path was re-checked from start to goal, collision-free. Path length is given in "
+        "world units (the paper's px) and in lattice units (world units / lattice spacing, the "
+        "unit of the paper's tables). Planning time of a learner includes its training. "
+        "Standard deviations and medians are in `summary.csv`.\n\n";
+
+  // Statuses.
+  {
+    const std::vector<std::string> statuses = {
+        "exact", "approximate", "timeout", "infeasible", "invalid_start", "invalid_goal", "crash"};
+    std::vector<std::vector<std::string>> rows;
+    Csv csv(dir + "/statuses.csv", {"scene", "label", "method", "status", "count"});
+    for (const auto& scene : info.scenes) {
+      for (const ConfigInfo* c : ConfigsOn(info, scene.name)) {
+        const Group& g = index.Find(scene.name, c->label);
+        std::vector<std::string> row = {scene.name, c->label, std::to_string(g.size())};
+        for (const auto& s : statuses) {
+          const int n = static_cast<int>(
+              std::count_if(g.begin(), g.end(), [&](const Run* r) { return r->status == s; }));
+          row.push_back(n ? std::to_string(n) : "");
+          if (n) csv.Row({scene.name, c->label, c->method, s, std::to_string(n)});
+        }
+        rows.push_back(row);
+      }
+    }
+    md << "## Statuses\n\n";
+    std::vector<std::string> header = {"scene", "label", "runs"};
+    header.insert(header.end(), statuses.begin(), statuses.end());
+    md << Table(header, rows);
+  }
+
+  // Per scene: every metric of every configuration.
+  {
+    Csv csv(dir + "/summary.csv",
+            {"scene", "label", "method", "family", "metric", "unit", "runs", "values", "missing",
+             "solved", "mean", "sd", "median", "ci_low", "ci_high"});
+    for (const auto& scene : info.scenes) {
+      const auto configs = ConfigsOn(info, scene.name);
+      md << "## Scene " << scene.name << "\n\n";
+      md << "Source: " << scene.source << "; " << scene.obstacles.size() << " obstacles; start ("
+         << Fmt(scene.start.x) << ", " << Fmt(scene.start.y) << "), goal (" << Fmt(scene.goal.x)
+         << ", " << Fmt(scene.goal.y) << ") = lattice point " << LatticePoint(scene)
+         << ", tolerance " << Fmt(scene.goal_tolerance) << ", lattice spacing "
+         << Fmt(scene.lattice_spacing) << ".\n\n";
+      const std::string figure = "figures/paths_" + scene.name + ".png";
+      if (std::find(options.figures.begin(), options.figures.end(), figure) !=
+          options.figures.end()) {
+        md << "![paths on " << scene.name << "](" << figure << ")\n\n";
+      }
+      // Columns for the metrics that some configuration has a value of.
+      std::vector<const MetricInfo*> metrics;
+      for (const auto& m : Metrics()) {
+        for (const ConfigInfo* c : configs) {
+          if (!Present(index.Find(scene.name, c->label), m.key).empty()) {
+            metrics.push_back(&m);
+            break;
+          }
+        }
+      }
+      std::vector<std::string> header = {"label", "method", "solved"};
+      for (const MetricInfo* m : metrics) header.push_back(MetricTitle(*m));
+      std::vector<std::vector<std::string>> rows;
+      for (const ConfigInfo* c : configs) {
+        const Group& g = index.Find(scene.name, c->label);
+        std::vector<std::string> row = {c->label, Settings(*c),
+                                        SolvedCell(info, g, scene.name, c->label)};
+        for (const MetricInfo* m : metrics)
+          row.push_back(Cell(Summarize(Values(g, m->key), options.stats)));
+        rows.push_back(row);
+        for (const auto& m : Metrics()) {
+          const Summary s = Summarize(Values(g, m.key), options.stats);
+          csv.Row({scene.name, c->label, c->method, c->family, m.key, m.unit,
+                   std::to_string(s.runs), std::to_string(s.values), std::to_string(s.missing),
+                   std::to_string(Successes(g)), Num(s.mean), Num(s.sd), Num(s.median),
+                   Num(s.ci.low), Num(s.ci.high)});
+        }
+      }
+      md << Table(header, rows);
+      for (const char* kind : {"metrics_", "learning_"}) {
+        const std::string f = std::string("figures/") + kind + scene.name + ".png";
+        if (std::find(options.figures.begin(), options.figures.end(), f) != options.figures.end()) {
+          md << "![" << kind << scene.name << "](" << f << ")\n\n";
+        }
+      }
+    }
+  }
+
+  // Tables 1 and 2 of the paper beside ours.
+  {
+    const std::string scene = Table1Scene(info);
+    Csv csv1(dir + "/table1.csv", {"row", "scene", "metric", "paper", "ours_mean", "ours_ci_low",
+                                   "ours_ci_high", "values", "runs"});
+    Csv csv2(dir + "/table2.csv", {"scene", "label", "metric", "paper", "ours_mean", "ours_ci_low",
+                                   "ours_ci_high", "values", "runs"});
+    const std::vector<std::pair<const char*, const char*>> cols = {
+        {"convergence_time_s", "convergence time, s"},
+        {"convergence_episodes", "rounds"},
+        {"path_length_lattice", "path length, lattice units"},
+        {"total_corner_rad", "total corner, rad"}};
+    if (scene.empty()) {
+      md << "## Tables 1 and 2 of the paper\n\nNot in this experiment: they need the q-learning "
+            "configurations labelled M1..M6 (experiments/table1.yaml, table2.yaml).\n\n";
+    } else {
+      md << "## Table 1: the paper beside ours, scene " << scene << "\n\n";
+      md << "Paper: Yu, Su & Liao (2020), Table 1, each row the mean of 30 runs. Ours: mean "
+            "[95% CI] of our runs with the row's label; path length in lattice units. The "
+            "paper's lengths below 38 cannot be reached from (1, 1) to (1, 39) (PAPER.md), so "
+            "compare the trends between rows, not the absolute values.\n\n";
+      std::vector<std::string> header = {"row", "paper: states, actions, step, potential field",
+                                         "ours", "solved"};
+      for (const auto& [key, title] : cols) {
+        header.push_back(std::string(title) + ": paper");
+        header.push_back("ours");
+      }
+      std::vector<std::vector<std::string>> rows;
+      for (const auto& p : paper::Table1()) {
+        const ConfigInfo* c = info.Config(p.label);
+        const Group& g = index.Find(scene, p.label);
+        std::vector<std::string> row = {p.label,
+                                        std::string(p.states) + ", " + std::to_string(p.actions) +
+                                            ", " + std::to_string(p.step) + ", " +
+                                            (p.potential_field ? "yes" : "no"),
+                                        c ? Settings(*c) : Absence(info, p.label),
+                                        c ? SolvedCell(info, g, scene, p.label) : "-"};
+        const double paper_values[] = {p.convergence_time_s, p.rounds, p.path_length,
+                                       p.total_corner};
+        for (size_t i = 0; i < cols.size(); ++i) {
+          const Summary s = Summarize(Values(g, cols[i].first), options.stats);
+          row.push_back(Fmt(paper_values[i]));
+          row.push_back(c ? Cell(s) : "not run");
+          csv1.Row({p.label, scene, cols[i].first, Num(paper_values[i]), Num(s.mean), Num(s.ci.low),
+                    Num(s.ci.high), std::to_string(s.values), std::to_string(s.runs)});
+        }
+        rows.push_back(row);
+      }
+      md << Table(header, rows);
+
+      md << "## Table 2: the paper beside ours, " << paper::kTable2Label << " on three scenes\n\n";
+      header = {"scene", "goal: paper", "ours", "solved"};
+      for (const auto& [key, title] : cols) {
+        header.push_back(std::string(title) + ": paper");
+        header.push_back("ours");
+      }
+      rows.clear();
+      for (const auto& p : paper::Table2()) {
+        const SceneInfo* s = info.Scene(p.scene);
+        const Group& g = index.Find(p.scene, paper::kTable2Label);
+        const bool ran = s && Planned(info, p.scene, paper::kTable2Label) > 0;
+        std::vector<std::string> row = {
+            p.scene, "(" + std::to_string(p.goal_i) + ", " + std::to_string(p.goal_j) + ")",
+            s ? LatticePoint(*s) : "scene not in this experiment",
+            ran ? SolvedCell(info, g, p.scene, paper::kTable2Label) : "not run"};
+        const double paper_values[] = {p.convergence_time_s, p.rounds, p.path_length,
+                                       p.total_corner};
+        for (size_t i = 0; i < cols.size(); ++i) {
+          const Summary sum = Summarize(Values(g, cols[i].first), options.stats);
+          row.push_back(Fmt(paper_values[i]));
+          row.push_back(ran ? Cell(sum) : "not run");
+          csv2.Row({p.scene, paper::kTable2Label, cols[i].first, Num(paper_values[i]),
+                    Num(sum.mean), Num(sum.ci.low), Num(sum.ci.high), std::to_string(sum.values),
+                    std::to_string(sum.runs)});
+        }
+        rows.push_back(row);
+      }
+      md << Table(header, rows);
+    }
+  }
+
+  // Figures 8-9: the learners compared.
+  Csv claims_csv(dir + "/claims.csv", kClaimCsvHeader);
+  {
+    const std::string scene = LearnerScene(info);
+    Csv csv(dir + "/learners.csv", {"learner", "label", "scene", "metric", "paper", "paper_derived",
+                                    "ours_mean", "ours_ci_low", "ours_ci_high", "values", "runs"});
+    md << "## Figures 8-9: the learners compared";
+    if (!scene.empty()) md << ", scene " << scene;
+    md << "\n\n";
+    if (scene.empty()) {
+      md << "No learner of the paper's comparison (";
+      for (const auto& l : paper::Learners())
+        md << l.label << (&l == &paper::Learners().back() ? "" : ", ");
+      md << ") ran in this experiment.\n\n";
+    }
+    const std::vector<std::string> keys = {"planning_time_s", "path_steps", "convergence_time_s",
+                                           "cumulative_reward"};
+    std::vector<std::string> header = {"learner (paper)", "label", "solved"};
+    for (const auto& k : keys) {
+      header.push_back(MetricTitle(Metric(k)) + ": paper");
+      header.push_back("ours");
+    }
+    std::vector<std::vector<std::string>> rows;
+    std::vector<std::string> absent;
+    for (const auto& l : paper::Learners()) {
+      const bool ran = !scene.empty() && info.Config(l.label) && Planned(info, scene, l.label) > 0;
+      if (!ran) absent.push_back(std::string(l.label) + " (" + Absence(info, l.label) + ")");
+      const Group& g = index.Find(scene, l.label);
+      std::vector<std::string> row = {l.paper_name, l.label,
+                                      ran ? SolvedCell(info, g, scene, l.label) : "not run"};
+      for (const auto& k : keys) {
+        std::string paper_cell = "-";
+        const paper::LearnerValue* pv = nullptr;
+        for (const auto& v : paper::LearnerValues()) {
+          if (v.label == std::string(l.label) && v.metric == k) pv = &v;
+        }
+        if (pv) paper_cell = (pv->derived ? "~" : "") + Fmt(pv->value);
+        const Summary s = Summarize(Values(g, k), options.stats);
+        row.push_back(paper_cell);
+        row.push_back(ran ? Cell(s) : "not run");
+        csv.Row({l.paper_name, l.label, scene, k, pv ? Num(pv->value) : "",
+                 pv ? (pv->derived ? "1" : "0") : "", Num(s.mean), Num(s.ci.low), Num(s.ci.high),
+                 std::to_string(s.values), std::to_string(s.runs)});
+      }
+      rows.push_back(row);
+    }
+    md << Table(header, rows);
+    md << "Paper values read from the text on Figures 8-9; ~ marks a value derived from a stated "
+          "percentage. PDQN is stated to be the fastest without a value.\n\n";
+    if (!absent.empty()) {
+      md << "Missing from this comparison: ";
+      for (size_t i = 0; i < absent.size(); ++i) md << (i ? "; " : "") << absent[i];
+      md << ".\n\n";
+    }
+    header = {"statement",     "test", "paper change",     "ours [95% CI]",
+              "Cliff's delta", "p",    "n (other / base)", "verdict"};
+    rows.clear();
+    for (const auto& claim : paper::FigureComparisons()) {
+      std::vector<TestResult> results;
+      for (const auto& pt : claim.tests) {
+        results.push_back(EvaluateTest(pt.base, pt.other, pt.metric, pt.expected_sign, scene, runs,
+                                       info, options));
+        auto row = TestRow(results.back(), pt);
+        row.insert(row.begin(), std::string(claim.id) + ": " + claim.text);
+        rows.push_back(row);
+      }
+      ClaimCsvRows(claims_csv, claim, results);
+    }
+    md << Table(header, rows);
+  }
+
+  // Sampling planners against learners, per scene.
+  {
+    Csv csv(dir + "/families.csv", {"scene", "family", "configurations", "runs", "solved",
+                                    "fastest", "median_planning_time_s", "shortest",
+                                    "mean_path_length", "smoothest", "mean_total_corner_rad"});
+    md << "## Sampling planners against learners\n\n";
+    md << "Per scene and family: the configurations that solve at least half of their runs "
+          "compete for fastest (median planning time of solved runs, training included for "
+          "learners), shortest (mean path length, world units) and smoothest (mean total "
+          "corner). Head-to-head lines compare the winners of two families with a Mann-Whitney "
+          "U test on their solved runs (Cliff's delta < 0: the first is lower).\n\n";
+    for (const auto& scene : info.scenes) {
+      std::map<std::string, std::vector<const ConfigInfo*>> families;
+      for (const ConfigInfo* c : ConfigsOn(info, scene.name)) families[c->family].push_back(c);
+      std::vector<std::vector<std::string>> rows;
+      std::map<std::string, std::optional<FamilyPick>> fastest, shortest;
+      for (const auto& [family, configs] : families) {
+        int total = 0, solved = 0;
+        for (const ConfigInfo* c : configs) {
+          const Group& g = index.Find(scene.name, c->label);
+          total += static_cast<int>(g.size());
+          solved += Successes(g);
+        }
+        fastest[family] = Best(configs, index, scene.name, "planning_time_s", true);
+        shortest[family] = Best(configs, index, scene.name, "path_length", false);
+        const auto smoothest = Best(configs, index, scene.name, "total_corner_rad", false);
+        auto show = [](const std::optional<FamilyPick>& p) {
+          return p ? p->label + " (" + Fmt(p->value) + ")" : std::string("-");
+        };
+        rows.push_back({family, std::to_string(configs.size()),
+                        std::to_string(solved) + "/" + std::to_string(total), show(fastest[family]),
+                        show(shortest[family]), show(smoothest)});
+        csv.Row({scene.name, family, std::to_string(configs.size()), std::to_string(total),
+                 std::to_string(solved), fastest[family] ? fastest[family]->label : "",
+                 fastest[family] ? Num(fastest[family]->value) : "",
+                 shortest[family] ? shortest[family]->label : "",
+                 shortest[family] ? Num(shortest[family]->value) : "",
+                 smoothest ? smoothest->label : "", smoothest ? Num(smoothest->value) : ""});
+      }
+      md << "### " << scene.name << "\n\n";
+      md << Table({"family", "configurations", "solved", "fastest (median s)",
+                   "shortest (mean length)", "smoothest (mean corner rad)"},
+                  rows);
+      bool compared = false;
+      for (const char* planner_family : {"grid", "sampling"}) {
+        if (!families.count(planner_family) || !families.count("learner")) continue;
+        for (const auto& [what, picks, key] :
+             {std::make_tuple("planning time", &fastest, "planning_time_s"),
+              std::make_tuple("path length", &shortest, "path_length")}) {
+          const auto& p = (*picks)[planner_family];
+          const auto& l = (*picks)["learner"];
+          if (!p || !l) continue;
+          const auto a = SolvedValues(index.Find(scene.name, p->label), key);
+          const auto b = SolvedValues(index.Find(scene.name, l->label), key);
+          const MannWhitney mw = MannWhitneyU(a, b);
+          const RelativeChange ch = RelativeChangeOfMeans(b, a, options.stats);
+          md << "- " << what << ": " << planner_family << " `" << p->label << "` against learner `"
+             << l->label << "`: mean " << Fmt(Mean(a)) << " vs " << Fmt(Mean(b)) << " ("
+             << Percent(ch.estimate) << " [" << Percent(ch.ci.low) << ", " << Percent(ch.ci.high)
+             << "] relative to the learner), Cliff's delta " << Fmt(mw.cliffs_delta) << ", p "
+             << PValue(mw.p) << ", n " << a.size() << " / " << b.size() << "\n";
+          compared = true;
+        }
+      }
+      if (!compared) {
+        md << "No head-to-head on this scene: it needs a learner and a grid or sampling planner "
+              "that each solve at least half of their runs.\n";
+      }
+      md << "\n";
+    }
+    const std::string fig = "figures/learners.png";
+    if (std::find(options.figures.begin(), options.figures.end(), fig) != options.figures.end()) {
+      md << "![learners compared](" << fig << ")\n\n";
+    }
+  }
+
+  // The paper's directional claims.
+  {
+    md << "## The paper's directional claims\n\n";
+    md << "A test holds when our relative change of the means has the claimed sign and a "
+          "two-sided Mann-Whitney U test finds the difference significant at "
+       << Fmt(options.alpha)
+       << "; a claim holds when all its tests hold. The relative change is "
+          "(other - base) / |base| with a bootstrap interval; Cliff's delta is P(other > base) - "
+          "P(other < base).\n\n";
+    const std::string t1 = Table1Scene(info), learners = LearnerScene(info);
+    std::vector<std::vector<std::string>> rows;
+    std::vector<std::string> verdicts;
+    for (const auto& claim : paper::DirectionalClaims()) {
+      const std::string scene = std::string(claim.id) == "6" ? learners : t1;
+      std::vector<TestResult> results;
+      for (const auto& pt : claim.tests) {
+        results.push_back(EvaluateTest(pt.base, pt.other, pt.metric, pt.expected_sign, scene, runs,
+                                       info, options));
+        auto row = TestRow(results.back(), pt);
+        row.insert(row.begin(), claim.id);
+        rows.push_back(row);
+      }
+      ClaimCsvRows(claims_csv, claim, results);
+      const Verdict v = Combine(results);
+      std::string line =
+          "- **Claim " + std::string(claim.id) + "** (" + claim.text + "): **" + ToString(v) + "**";
+      if (v == Verdict::kNotTestable) {
+        // Name each missing label once, in the order the tests meet them.
+        std::vector<std::string> missing, other;
+        for (const auto& r : results) {
+          if (r.verdict != Verdict::kNotTestable) continue;
+          for (const auto& a : r.absent) {
+            if (std::find(missing.begin(), missing.end(), a) == missing.end()) missing.push_back(a);
+          }
+          if (r.absent.empty() && std::find(other.begin(), other.end(), r.why) == other.end())
+            other.push_back(r.why);
+        }
+        line += ": ";
+        if (!missing.empty()) line += "missing ";
+        for (size_t i = 0; i < missing.size(); ++i) line += (i ? ", " : "") + missing[i];
+        for (size_t i = 0; i < other.size(); ++i)
+          line += (i || !missing.empty() ? "; " : "") + other[i];
+      } else {
+        for (const auto& r : results) {
+          line += "; " + r.other + " vs " + r.base + " " + Metric(r.metric).title + " " +
+                  Percent(r.change.estimate) + " [" + Percent(r.change.ci.low) + ", " +
+                  Percent(r.change.ci.high) + "], p " + PValue(r.test.p);
+        }
+        if (!scene.empty()) line += " (scene " + scene + ")";
+      }
+      verdicts.push_back(line);
+    }
+    for (const auto& v : verdicts) md << v << "\n";
+    md << "\n";
+    md << Table({"claim", "test", "paper change", "ours [95% CI]", "Cliff's delta", "p",
+                 "n (other / base)", "verdict"},
+                rows);
+  }
+
+  // Files.
+  md << "## Files\n\n";
+  md << "- `records.jsonl`: one run record a line (CONTRACTS.md)\n";
+  md << "- `summary.csv` (every metric: runs, values, missing, mean, sd, median, CI), "
+        "`statuses.csv`, `table1.csv`, `table2.csv`, `learners.csv`, `families.csv`, "
+        "`claims.csv`\n";
+  md << "- `ompl/*.log`: OMPL benchmark logs, one a scene\n";
+  for (const auto& n : options.notes) md << "- " << n << "\n";
+  if (!options.figures.empty()) {
+    md << "- figures:";
+    for (const auto& f : options.figures) md << " `" << f << "`";
+    md << "\n";
+  }
+
+  std::ofstream out(dir + "/report.md");
+  out << md.str();
+  if (!out) throw std::runtime_error("cannot write " + dir + "/report.md");
+}
+
+}  // namespace planbench::results

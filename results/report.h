@@ -1,0 +1,66 @@
+#pragma once
+/// The experiment report: DIR/report.md and the same tables as DIR/*.csv (CONTRACTS.md,
+/// "Experiment output"). Per scene and configuration, every metric's mean, sd, median, 95%
+/// bootstrap interval and value count; the paper's Table 1 and Table 2 beside ours; the Figures
+/// 8-9 comparisons of the learners; sampling planners against learners on each scene; and a
+/// verdict on each directional claim of the paper, with Mann-Whitney U tests and Cliff's delta.
+
+#include <string>
+#include <vector>
+
+#include "results/experiment_info.h"
+#include "results/run.h"
+#include "results/stats.h"
+
+namespace planbench::results {
+
+/// What the report says beyond the records: the artefacts the runner made.
+struct ReportOptions {
+  StatsOptions stats;
+  double alpha = 0.05;               ///< significance level of the verdicts
+  std::vector<std::string> figures;  ///< figure files, relative to DIR
+  std::vector<std::string> notes;    ///< lines for the "Files" section (database, figures, ...)
+  double wall_time_s = -1.0;         ///< time the experiment took (negative: unknown)
+
+  /// Returns "" when valid, else the bad field and why.
+  std::string Validate() const;
+};
+
+/// A verdict on one test or claim.
+enum class Verdict { kHolds, kDoesNotHold, kNotTestable };
+/// "holds", "does not hold", "not testable yet".
+const char* ToString(Verdict v);
+
+/// The evaluation of one paper::Test on our runs.
+struct TestResult {
+  std::string base, other, metric, scene;
+  Verdict verdict = Verdict::kNotTestable;
+  std::string why;                  ///< missing labels, reversed direction, not significant, ...
+  std::vector<std::string> absent;  ///< "label (why)" for each label without runs here
+  int n_base = 0, n_other = 0;
+  RelativeChange change;
+  MannWhitney test;
+};
+
+/// Evaluates one test on the runs of `scene` (n_base, n_other: runs with a value).
+TestResult EvaluateTest(const std::string& base, const std::string& other,
+                        const std::string& metric, int expected_sign, const std::string& scene,
+                        const std::vector<Run>& runs, const ExperimentInfo& info,
+                        const ReportOptions& options);
+
+/// The runs of the report: those of the experiment's planned runs, first record per run.
+std::vector<Run> SelectRuns(const ExperimentInfo& info, const std::vector<Run>& records);
+
+/// Writes DIR/report.md and DIR/summary.csv, statuses.csv, table1.csv, table2.csv,
+/// learners.csv, families.csv, claims.csv. Throws std::runtime_error when a file cannot be written.
+void WriteReport(const std::string& dir, const ExperimentInfo& info, const std::vector<Run>& runs,
+                 const ReportOptions& options);
+
+/// The scene the Table 1 rows (M1..M6) ran on: P1 when they ran there, else the first scene
+/// with an M row; "" when no M row ran.
+std::string Table1Scene(const ExperimentInfo& info);
+/// The scene of the learner comparison: P1 when a paper learner ran there, else the first one
+/// with a paper learner; "" when none ran.
+std::string LearnerScene(const ExperimentInfo& info);
+
+}  // namespace planbench::results

@@ -1,0 +1,51 @@
+#pragma once
+/// Run records read back for the report (CONTRACTS.md, "Run record"), and the catalogue of the
+/// metrics every table prints.
+
+#include <cstdint>
+#include <map>
+#include <nlohmann/json_fwd.hpp>
+#include <optional>
+#include <string>
+#include <vector>
+
+#include "geometry/method.h"
+#include "geometry/pose.h"
+
+namespace planbench::results {
+
+/// One metric of the run record, as the report names it.
+struct MetricInfo {
+  const char* key;    ///< key in the run record ("path_length")
+  const char* title;  ///< column title ("path length")
+  const char* unit;   ///< unit for the column title ("world units"; "" for counts)
+  bool higher_is_better;
+};
+
+/// Every metric the report summarises, in column order.
+const std::vector<MetricInfo>& Metrics();
+/// The catalogue entry of a record key; throws std::out_of_range for an unknown key.
+const MetricInfo& Metric(const std::string& key);
+
+/// One run as the report sees it.
+struct Run {
+  std::string method, label, scene, status, note;
+  uint64_t seed = 0;
+  bool solved = false;
+  std::optional<bool> path_valid;  ///< null when the run returned no path
+  bool reaches_goal = false;
+  geometry::Path path;
+  std::map<std::string, std::optional<double>> metrics;  ///< by MetricInfo::key; null = missing
+  std::map<std::string, std::string> params;
+  std::map<std::string, double> extra;  ///< method-specific numbers (finite ones)
+  std::vector<geometry::ProgressSample> progress;
+  std::vector<geometry::EpisodeSample> learning_curve;
+
+  /// The value of a metric, or nullopt when the record has none.
+  std::optional<double> Value(const std::string& key) const;
+};
+
+/// Reads a run record; throws std::runtime_error naming the bad field.
+Run RunFromJson(const nlohmann::json& record);
+
+}  // namespace planbench::results

@@ -1,0 +1,53 @@
+#include <gtest/gtest.h>
+#include <sys/stat.h>
+
+#include <fstream>
+
+#include "fixture.h"
+#include "results/report.h"
+#include "results/tools.h"
+
+namespace planbench::results {
+namespace {
+
+using testing::MakeFixture;
+using testing::TempDir;
+
+bool Exists(const std::string& path) {
+  struct stat st;
+  return ::stat(path.c_str(), &st) == 0 && st.st_size > 1000;
+}
+
+TEST(Figures, DrawsPathsLearningCurvesMetricsAndTheTables) {
+  if (std::system("/usr/bin/python3 -c 'import matplotlib' >/dev/null 2>&1") != 0) {
+    GTEST_SKIP() << "/usr/bin/python3 with matplotlib (Debian python3-matplotlib) is not installed";
+  }
+  const auto f = MakeFixture(3);
+  TempDir dir;
+  std::ofstream(dir.path() + "/experiment.json") << ToJson(f.info).dump();
+  {
+    std::ofstream records(dir.path() + "/records.jsonl");
+    for (const auto& r : f.records) records << r.dump() << "\n";
+  }
+  WriteReport(dir.path(), f.info, f.runs, ReportOptions{});  // the tables the figures read
+  const ToolOutcome out = DrawFigures(dir.path());
+  ASSERT_TRUE(out.ok) << out.message << "\n" << testing::ReadText(dir.path() + "/tools.log");
+  for (const char* name : {"paths_P1.png", "paths_P2.png", "learning_P1.png", "metrics_P1.png",
+                           "table1.png", "learners.png"}) {
+    EXPECT_TRUE(Exists(dir.path() + "/figures/" + name)) << name;
+  }
+  EXPECT_EQ(out.files.size(), 3u * 3u + 2u);  // paths, learning, metrics on each scene; two tables
+}
+
+TEST(Figures, ExperimentInfoRoundTripsThroughJson) {
+  const auto f = MakeFixture(2);
+  const ExperimentInfo back = ExperimentInfoFromJson(ToJson(f.info));
+  EXPECT_EQ(ToJson(back), ToJson(f.info));
+  ASSERT_EQ(back.scenes.size(), 3u);
+  EXPECT_EQ(back.scenes[0].obstacles.size(), 5u);
+  EXPECT_EQ(back.Config("rrt-star")->anytime, true);
+  EXPECT_EQ(back.missing.size(), 2u);
+}
+
+}  // namespace
+}  // namespace planbench::results
