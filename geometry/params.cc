@@ -5,11 +5,15 @@
 
 namespace planbench::geometry {
 namespace {
+// Shortest of 15 or 17 significant digits that reads back as the same double.
 std::string FormatDouble(double v) {
-  std::ostringstream ss;
-  ss.precision(17);
-  ss << v;
-  return ss.str();
+  for (int precision : {15, 17}) {
+    std::ostringstream ss;
+    ss.precision(precision);
+    ss << v;
+    if (precision == 17 || std::stod(ss.str()) == v) return ss.str();
+  }
+  return "";
 }
 template <class T>
 bool ParseWhole(const std::string& text, T* out) {
@@ -26,7 +30,8 @@ void ParamSet::Declare(const std::string& name, double* value, const std::string
   entries_[name] = {description,
                     [=](const std::string& text) -> std::string {
                       double v;
-                      if (!ParseWhole(text, &v) || !std::isfinite(v)) return "expects a finite number";
+                      if (!ParseWhole(text, &v) || !std::isfinite(v))
+                        return "expects a finite number";
                       if (check) {
                         const std::string bad = check(v);
                         if (!bad.empty()) return bad;
@@ -120,7 +125,8 @@ std::map<std::string, std::string> ParamSet::Values() const {
 
 std::string ParamSet::Describe() const {
   std::ostringstream ss;
-  for (const auto& [name, e] : entries_) ss << "  " << name << " = " << e.get() << "  " << e.description << "\n";
+  for (const auto& [name, e] : entries_)
+    ss << "  " << name << " = " << e.get() << "  " << e.description << "\n";
   return ss.str();
 }
 
