@@ -161,7 +161,8 @@ def learning_figure(info, records, scene, out):
     ax_s.set_xlabel("episode")
     ax_s.set_ylabel("steps per episode")
     ax_r.legend(fontsize=8)
-    fig.suptitle("Learning curves on %s: mean and 95%% CI band over seeds" % scene["name"])
+    fig.suptitle("Learning curves on %s: mean and 95%% CI band over the seeds still training at each episode"
+                 % scene["name"])
     name = "learning_%s.png" % safe(scene["name"])
     fig.savefig(os.path.join(out, name), dpi=110)
     plt.close(fig)

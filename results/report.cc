@@ -358,6 +358,15 @@ TestResult EvaluateTest(const std::string& base, const std::string& other,
     return t;
   }
   t.test = MannWhitneyU(b, a);
+  // With few runs no outcome can be significant (3 against 3: the smallest two-sided p is
+  // 2 / C(6, 3) = 0.1): that is a claim not yet testable, not one that fails.
+  double orderings = 1.0;
+  for (int i = 1; i <= t.n_base; ++i) orderings = orderings * (t.n_other + i) / i;
+  if (2.0 / orderings >= options.alpha) {
+    t.why = "too few runs (" + std::to_string(t.n_other) + " and " + std::to_string(t.n_base) +
+            ") for a Mann-Whitney test to reach p < " + Fmt(options.alpha);
+    return t;
+  }
   const int sign = t.change.estimate > 0 ? 1 : (t.change.estimate < 0 ? -1 : 0);
   if (t.test.p < options.alpha && sign == expected_sign) {
     t.verdict = Verdict::kHolds;
@@ -366,8 +375,8 @@ TestResult EvaluateTest(const std::string& base, const std::string& other,
     t.why = "significant in the opposite direction";
   } else {
     t.verdict = Verdict::kDoesNotHold;
-    t.why = std::string(sign == expected_sign ? "direction as claimed but " : "") +
-            "no significant difference at " + Fmt(options.alpha) + " (Mann-Whitney)";
+    t.why = std::string(sign == expected_sign ? "direction as claimed, but " : "") +
+            "no significant difference (Mann-Whitney p >= " + Fmt(options.alpha) + ")";
   }
   return t;
 }
@@ -764,7 +773,8 @@ void WriteReport(const std::string& dir, const ExperimentInfo& info, const std::
         for (const auto& r : results) {
           line += "; " + r.other + " vs " + r.base + " " + Metric(r.metric).title + " " +
                   Percent(r.change.estimate) + " [" + Percent(r.change.ci.low) + ", " +
-                  Percent(r.change.ci.high) + "], p " + PValue(r.test.p);
+                  Percent(r.change.ci.high) + "], p " + PValue(r.test.p) +
+                  (r.verdict == Verdict::kDoesNotHold ? " (" + r.why + ")" : "");
         }
         if (!scene.empty()) line += " (scene " + scene + ")";
       }

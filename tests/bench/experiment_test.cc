@@ -3,6 +3,7 @@
 #include <gtest/gtest.h>
 
 #include <cstdlib>
+#include <set>
 
 #include "geometry/errors.h"
 #include "test_support.h"
@@ -209,6 +210,35 @@ INSTANTIATE_TEST_SUITE_P(
                           "test-straight, label: X}\n",
                   7, "already names a different configuration"}),
     [](const ::testing::TestParamInfo<Malformed>& info) { return std::string(info.param.name); });
+
+}  // namespace
+}  // namespace planbench::bench
+
+namespace planbench::bench {
+namespace {
+
+// The experiment files of the repository stay loadable as the methods arrive: every key and
+// value is valid, and the only configurations skipped are methods that other branches add.
+TEST(Experiment, TheRepositorysExperimentsAreValid) {
+  const std::string dir = std::string(PLANBENCH_TEST_RESOURCES) + "/../../experiments/";
+  const std::set<std::string> coming = {
+      "astar",    "theta-star", "rrt",      "rrt-connect", "rrt-star", "informed-rrt-star",
+      "prm-star", "bit-star",   "sst",      "dqn",         "ddqn",     "pdqn",
+      "a3c",      "ddpg",       "hrl-ddpg", "q-learning"};
+  ExperimentLoadOptions allow;
+  allow.allow_missing_methods = true;
+  for (const char* name : {"paper.yaml", "ci.yaml"}) {
+    const Experiment x = LoadExperiment(dir + name, allow);
+    for (const auto& m : x.missing)
+      EXPECT_TRUE(coming.count(m.method)) << name << ": " << m.where << " " << m.method;
+    std::set<std::string> labels;
+    for (const auto& m : x.methods) labels.insert(m.label);
+    for (const auto& m : x.missing) labels.insert(m.label);
+    for (const char* row : {"M1", "M2", "M3", "M4", "M5", "M6"}) {
+      EXPECT_TRUE(labels.count(row)) << name << " lacks the Table 1 row " << row;
+    }
+  }
+}
 
 }  // namespace
 }  // namespace planbench::bench

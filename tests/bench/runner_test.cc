@@ -191,9 +191,14 @@ TEST(Runner, ResumeDropsARecordCutShortByAKill) {
   // Two complete records and the first half of the third, as a kill inside write() leaves it.
   WriteText(out + "/records.jsonl",
             lines[0] + "\n" + lines[1] + "\n" + lines[2].substr(0, lines[2].size() / 2));
-  const auto r = Planbench({"run", file, "--out", out, "--resume"});
+  const auto r = Planbench({"run", file, "--out", out, "--resume", "--progress", "bar"});
   ASSERT_EQ(r.status, 0) << r.err;
   EXPECT_NE(r.err.find("dropped an incomplete last record"), std::string::npos) << r.err;
+  // The bar redraws one line: runs done, failures, elapsed time and ETA.
+  EXPECT_NE(r.err.find("\r[##############################] 1/1 runs, 0 failed, 0 unsolved, elapsed "
+                       "00:00, ETA 00:00"),
+            std::string::npos)
+      << r.err;
   EXPECT_EQ(Records(out).size(), 3u);
 }
 

@@ -88,6 +88,22 @@ TEST(Report, EvaluatesOneTestWithItsEffectAndInterval) {
   ASSERT_EQ(missing.absent.size(), 1u);
 }
 
+TEST(Report, ClaimsAreNotTestableWithTooFewRunsForSignificance) {
+  // Three seeds, one M1 run unsolved: 3 against 2 values, where the smallest two-sided exact
+  // p-value is 2 / C(5, 2) = 0.2, so no data could make the claim hold.
+  const auto f = MakeFixture(3);
+  const TestResult t =
+      EvaluateTest("M1", "M2", "total_corner_rad", -1, "P1", f.runs, f.info, ReportOptions{});
+  EXPECT_EQ(t.verdict, Verdict::kNotTestable);
+  EXPECT_EQ(t.why, "too few runs (3 and 2) for a Mann-Whitney test to reach p < 0.05");
+  EXPECT_LT(t.change.estimate, -0.4);  // the effect is still reported
+  // Four against four can reach p = 2 / 70 < 0.05.
+  const auto g = MakeFixture(5);
+  EXPECT_EQ(EvaluateTest("M1", "M2", "total_corner_rad", -1, "P1", g.runs, g.info, ReportOptions{})
+                .verdict,
+            Verdict::kHolds);
+}
+
 TEST(Report, SaysWhenTheTablesAreNotInTheExperiment) {
   auto f = MakeFixture(3);
   ExperimentInfo planners_only = f.info;
