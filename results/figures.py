@@ -7,6 +7,7 @@ Reads DIR/experiment.json (scenes with their obstacles, configurations, planned 
 DIR/records.jsonl (one run record a line) and the report's CSV tables, and writes DIR/figures/:
   paths_SCENE.png     every configuration's paths over the map (the paper's Figures 7 and 10)
   learning_SCENE.png  learners' return and steps per episode, mean and 95% CI band over seeds
+  anytime_SCENE.png   anytime planners' best cost over time, every run and the median
   metrics_SCENE.png   per-metric box plots of every configuration (the paper's Figures 8 and 9)
   table1.png          Table 1's columns, ours (mean, 95% CI) beside the paper's values
   learners.png        the Figures 8-9 learners, ours beside the paper's values
@@ -169,6 +170,40 @@ def learning_figure(info, records, scene, out):
     return name
 
 
+def anytime_figure(info, records, scene, out):
+    progress = {}
+    for label in labels_on(info, scene["name"]):
+        runs = [r["progress"] for r in records if r["scene"] == scene["name"] and r["label"] == label
+                and r.get("progress")]
+        if runs:
+            progress[label] = runs
+    if not progress:
+        return None
+    fig, ax = plt.subplots(figsize=(7, 4.4), constrained_layout=True)
+    for label, runs in progress.items():
+        end = max(s[0] for run in runs for s in run)
+        grid = [end * i / 200.0 for i in range(201)]
+        medians = []
+        for t in grid:
+            # Each run's best cost at time t (none before its first solution).
+            at = [next((c for time, c in reversed(run) if time <= t and c is not None), None) for run in runs]
+            at = sorted(c for c in at if c is not None)
+            medians.append(at[len(at) // 2] if 2 * len(at) > len(runs) else float("nan"))
+        line, = ax.plot(grid, medians, lw=1.6, label="%s (median of %d runs)" % (label, len(runs)))
+        for run in runs:
+            ax.step([s[0] for s in run], [s[1] for s in run], where="post", color=line.get_color(),
+                    lw=0.6, alpha=0.25)
+    ax.set_xlabel("time (s)")
+    ax.set_ylabel("best path cost (world units)")
+    ax.legend(fontsize=8)
+    ax.set_title("Anytime planners on %s: best cost over time (median where most runs have a path)"
+                 % scene["name"], fontsize=10)
+    name = "anytime_%s.png" % safe(scene["name"])
+    fig.savefig(os.path.join(out, name), dpi=110)
+    plt.close(fig)
+    return name
+
+
 def metrics_figure(info, records, scene, out):
     labels = labels_on(info, scene["name"])
     panels = []
@@ -263,7 +298,7 @@ def main():
     os.makedirs(out, exist_ok=True)
     made = []
     for scene in info["scenes"]:
-        for draw in (paths_figure, learning_figure, metrics_figure):
+        for draw in (paths_figure, learning_figure, anytime_figure, metrics_figure):
             name = draw(info, records, scene, out)
             if name:
                 made.append(name)

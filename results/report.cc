@@ -490,7 +490,7 @@ void WriteReport(const std::string& dir, const ExperimentInfo& info, const std::
         }
       }
       md << Table(header, rows);
-      for (const char* kind : {"metrics_", "learning_"}) {
+      for (const char* kind : {"metrics_", "learning_", "anytime_"}) {
         const std::string f = std::string("figures/") + kind + scene.name + ".png";
         if (std::find(options.figures.begin(), options.figures.end(), f) != options.figures.end()) {
           md << "![" << kind << scene.name << "](" << f << ")\n\n";
@@ -549,32 +549,48 @@ void WriteReport(const std::string& dir, const ExperimentInfo& info, const std::
       }
       md << Table(header, rows);
 
+      // The paper's row is M6; variants an experiment adds under "M6-..." labels (M6 with
+      // another step, say) stand beside it, against the same paper values.
+      std::vector<std::string> labels = {paper::kTable2Label};
+      for (const auto& c : info.configs) {
+        if (c.label.rfind(std::string(paper::kTable2Label) + "-", 0) == 0)
+          labels.push_back(c.label);
+      }
       md << "## Table 2: the paper beside ours, " << paper::kTable2Label << " on three scenes\n\n";
-      header = {"scene", "goal: paper", "ours", "solved"};
+      if (labels.size() > 1) {
+        md << "Rows labelled " << paper::kTable2Label << "-... are variants of "
+           << paper::kTable2Label << " in this experiment, beside the paper's "
+           << paper::kTable2Label << ".\n\n";
+      }
+      header = {"scene", "label", "goal: paper", "ours", "solved"};
       for (const auto& [key, title] : cols) {
         header.push_back(std::string(title) + ": paper");
         header.push_back("ours");
       }
       rows.clear();
       for (const auto& p : paper::Table2()) {
-        const SceneInfo* s = info.Scene(p.scene);
-        const Group& g = index.Find(p.scene, paper::kTable2Label);
-        const bool ran = s && Planned(info, p.scene, paper::kTable2Label) > 0;
-        std::vector<std::string> row = {
-            p.scene, "(" + std::to_string(p.goal_i) + ", " + std::to_string(p.goal_j) + ")",
-            s ? LatticePoint(*s) : "scene not in this experiment",
-            ran ? SolvedCell(info, g, p.scene, paper::kTable2Label) : "not run"};
-        const double paper_values[] = {p.convergence_time_s, p.rounds, p.path_length,
-                                       p.total_corner};
-        for (size_t i = 0; i < cols.size(); ++i) {
-          const Summary sum = Summarize(Values(g, cols[i].first), options.stats);
-          row.push_back(Fmt(paper_values[i]));
-          row.push_back(ran ? Cell(sum) : "not run");
-          csv2.Row({p.scene, paper::kTable2Label, cols[i].first, Num(paper_values[i]),
-                    Num(sum.mean), Num(sum.ci.low), Num(sum.ci.high), std::to_string(sum.values),
-                    std::to_string(sum.runs)});
+        for (const auto& label : labels) {
+          const SceneInfo* s = info.Scene(p.scene);
+          const Group& g = index.Find(p.scene, label);
+          const bool ran = s && Planned(info, p.scene, label) > 0;
+          if (!ran && label != paper::kTable2Label) continue;
+          std::vector<std::string> row = {
+              p.scene, label,
+              "(" + std::to_string(p.goal_i) + ", " + std::to_string(p.goal_j) + ")",
+              s ? LatticePoint(*s) : "scene not in this experiment",
+              ran ? SolvedCell(info, g, p.scene, label) : "not run"};
+          const double paper_values[] = {p.convergence_time_s, p.rounds, p.path_length,
+                                         p.total_corner};
+          for (size_t i = 0; i < cols.size(); ++i) {
+            const Summary sum = Summarize(Values(g, cols[i].first), options.stats);
+            row.push_back(Fmt(paper_values[i]));
+            row.push_back(ran ? Cell(sum) : "not run");
+            csv2.Row({p.scene, label, cols[i].first, Num(paper_values[i]), Num(sum.mean),
+                      Num(sum.ci.low), Num(sum.ci.high), std::to_string(sum.values),
+                      std::to_string(sum.runs)});
+          }
+          rows.push_back(row);
         }
-        rows.push_back(row);
       }
       md << Table(header, rows);
     }

@@ -36,7 +36,8 @@ TEST(Figures, DrawsPathsLearningCurvesMetricsAndTheTables) {
                            "table1.png", "learners.png"}) {
     EXPECT_TRUE(Exists(dir.path() + "/figures/" + name)) << name;
   }
-  EXPECT_EQ(out.files.size(), 3u * 3u + 2u);  // paths, learning, metrics on each scene; two tables
+  // Paths, learning curves and metrics on each scene, rrt-star's best cost on P1, two tables.
+  EXPECT_EQ(out.files.size(), 3u * 3u + 1u + 2u);
 }
 
 TEST(Figures, ExperimentInfoRoundTripsThroughJson) {

@@ -32,7 +32,7 @@ TEST(Report, PutsThePapersTablesBesideOursAndCountsMissingValues) {
   EXPECT_NE(m1.find("(9/10)"), std::string::npos) << m1;
   EXPECT_NE(m1.find("| 9/10 |"), std::string::npos) << m1;  // solved
   // Table 2 rows for the three scenes, with our goal as a lattice point.
-  EXPECT_NE(Line(md, "| P3 | (39, 39) | (39, 39) |"), "");
+  EXPECT_NE(Line(md, "| P3 | M6 | (39, 39) | (39, 39) |"), "");
   const std::string summary = ReadText(dir.path() + "/summary.csv");
   EXPECT_NE(summary.find("P1,M1,q-learning,learner,path_length,world units,10,9,1,9,"),
             std::string::npos);
