@@ -84,7 +84,7 @@ void WriteFile(const std::string& path, const std::string& text) {
     throw ConfigError(path, 0, "cannot write the file");
 }
 
-std::string Clock2(double s) {
+std::string FormatClock(double s) {
   if (!std::isfinite(s) || s < 0) return "--:--";
   const long t = std::lround(s);
   char buf[32];
@@ -126,8 +126,8 @@ class Progress {
       std::snprintf(buf, sizeof buf, "%.3g s", seconds);
       std::cerr << "[" << done_ << "/" << total_ << "] " << label << " on " << scene << " seed "
                 << seed << ": " << status << (solved ? ", solved" : "") << ", " << buf << " | "
-                << failures_ << " failed | elapsed " << Clock2(Elapsed()) << " | ETA "
-                << Clock2(Eta()) << "\n";
+                << failures_ << " failed | elapsed " << FormatClock(Elapsed()) << " | ETA "
+                << FormatClock(Eta()) << "\n";
     } else {
       Draw();
     }
@@ -169,8 +169,8 @@ class Progress {
     std::string bar(filled, '#');
     bar += std::string(kWidth - filled, '-');
     std::cerr << "\r[" << bar << "] " << done_ << "/" << total_ << " runs, " << failures_
-              << " failed, " << unsolved_ << " unsolved, elapsed " << Clock2(Elapsed()) << ", ETA "
-              << Clock2(Eta()) << "\033[K" << std::flush;
+              << " failed, " << unsolved_ << " unsolved, elapsed " << FormatClock(Elapsed())
+              << ", ETA " << FormatClock(Eta()) << "\033[K" << std::flush;
   }
 
   ProgressStyle style_;
@@ -421,14 +421,14 @@ RunnerSummary RunExperiment(const Experiment& x, const RunnerOptions& options) {
   const std::string records_path = options.out_dir + "/records.jsonl";
 
   // What is already recorded.
+  struct stat st;
+  if (!options.resume && ::stat(records_path.c_str(), &st) == 0 && st.st_size > 0) {
+    throw ConfigError(records_path, 0,
+                      "holds the records of an earlier run: pass --resume to finish that "
+                      "experiment, or choose an empty --out");
+  }
   std::string warning;
   const auto existing = ReadRecordFile(records_path, options.resume, &warning);
-  if (!existing.empty() && !options.resume) {
-    throw ConfigError(records_path, 0,
-                      "holds " + std::to_string(existing.size()) +
-                          " records of an earlier run: pass --resume to finish that experiment, or "
-                          "choose an empty --out");
-  }
   if (!warning.empty()) std::cerr << "planbench run: " << warning << "\n";
   std::set<std::tuple<std::string, std::string, uint64_t>> done;
   for (const auto& r : existing) done.insert(KeyOf(r));
