@@ -28,7 +28,7 @@ void BM_IsolatedRun(benchmark::State& state) {
     options.out_dir = dir + "/out" + std::to_string(i++);
     benchmark::DoNotOptimize(planbench::bench::RunExperiment(experiment, options));
   }
-  state.SetLabel("fork + record + fdatasync per run");
+  state.SetLabel("a one-run experiment: directory, fork, record, fdatasync");
   const std::string cleanup = "rm -rf '" + dir + "'";
   if (std::system(cleanup.c_str()) != 0)
     state.SkipWithError("cannot remove the temporary directory");
