@@ -13,6 +13,7 @@
 #include <tuple>
 
 #include "bench/commands.h"
+#include "bench/experiment.h"
 #include "bench/runner.h"
 #include "geometry/errors.h"
 #include "geometry/metrics.h"
@@ -83,16 +84,8 @@ struct Verifier {
     std::map<std::string, geometry::Problem> scene_problems;
     std::map<std::string, double> optimum_cache;
     for (const auto& s : info.scenes) {
-      geometry::Problem p;
-      p.world = std::make_shared<geometry::World>(s.bounds, s.robot.radius, s.obstacles);
-      p.robot = s.robot;
-      p.start = s.start;
-      p.goal = s.goal;
-      p.goal_tolerance = s.goal_tolerance;
-      p.lattice_spacing = s.lattice_spacing;
-      p.lattice_origin = s.lattice_origin;
-      p.scene_name = s.name;
-      scene_problems[s.name] = p;
+      const maps::Scene scene = FromSceneInfo(s);
+      scene_problems[s.name] = scene.MakeProblem(scene.BuildWorld());
     }
     const std::string records_path = dir + "/records.jsonl";
     std::ifstream probe(records_path);
