@@ -59,8 +59,9 @@ double LatticeOptimum(const geometry::Problem& problem, int directions) {
   return std::numeric_limits<double>::quiet_NaN();
 }
 
+/// The lattice A*'s neighbourhood from its run parameters (planners' astar: `neighbours`).
 int Directions(const json& params) {
-  for (const char* key : {"connectivity", "neighbors", "directions", "actions"}) {
+  for (const char* key : {"neighbours", "neighbors", "connectivity"}) {
     if (params.contains(key) && params[key].is_string() && params[key].get<std::string>() == "4")
       return 4;
   }

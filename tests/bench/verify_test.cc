@@ -105,6 +105,7 @@ TEST(Verify, ChecksAStarLengthsAgainstTheLatticeOptimum) {
   // 190 sqrt 2); seed 2 along the bounds, 380 world units.
   for (auto& r : records) {
     r["method"] = "astar";
+    r["params"] = {{"neighbours", "8"}};
     if (r["seed"] == 2) r["path"] = {{5, 5, 0}, {195, 5, 0}, {195, 195, 1.5707963267948966}};
   }
   WriteRecords(out + "/records.jsonl", records);
@@ -115,6 +116,14 @@ TEST(Verify, ChecksAStarLengthsAgainstTheLatticeOptimum) {
                    "lattice optimum 268.70"))
       << r.out;
   EXPECT_FALSE(Says(r, "seed 1")) << r.out;
+  // With 4 neighbours the optimum is 76 axis moves, 380: the path along the bounds is optimal and
+  // the diagonal (which no 4-neighbour search returns) is off.
+  for (auto& rec : records) rec["params"] = {{"neighbours", "4"}};
+  WriteRecords(out + "/records.jsonl", records);
+  const auto four = Planbench({"verify", out});
+  EXPECT_TRUE(Says(four, "seed 1: A* path length 268.70")) << four.out;
+  EXPECT_TRUE(Says(four, "off the 4-connected lattice optimum 380")) << four.out;
+  EXPECT_FALSE(Says(four, "seed 2")) << four.out;
 }
 
 TEST(Verify, RequiresTheTablesCiAsksForAndRefusesADirectoryWithoutARun) {
