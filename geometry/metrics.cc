@@ -35,14 +35,15 @@ double MinClearance(const World& world, const Path& path) {
   double best = std::numeric_limits<double>::infinity();
   const double step = 0.1 * world.robot_radius();
   for (size_t i = 0; i < path.size(); ++i) {
-    best = std::min(best, world.Clearance(path[i]));
+    best = std::min(best, world.ObstacleClearance(path[i].position()));
     if (i + 1 == path.size()) break;
     const double length = Distance(path[i], path[i + 1]);
     const int n = static_cast<int>(std::ceil(length / step));
     for (int k = 1; k < n; ++k) {
       const double t = static_cast<double>(k) / n;
-      best = std::min(best, world.Clearance(Vec2{path[i].x + t * (path[i + 1].x - path[i].x),
-                                                 path[i].y + t * (path[i + 1].y - path[i].y)}));
+      best = std::min(best,
+                      world.ObstacleClearance(Vec2{path[i].x + t * (path[i + 1].x - path[i].x),
+                                                   path[i].y + t * (path[i + 1].y - path[i].y)}));
     }
   }
   return best;

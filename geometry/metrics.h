@@ -17,8 +17,10 @@ int PathSteps(const Path& path);
 /// the segments' directions; zero-length segments carry no heading and are skipped.
 double TotalCorner(const Path& path);
 
-/// Smallest World::Clearance along the path: at every pose and along every segment, sampled at
-/// a tenth of the robot radius (exact at the poses, within that resolution between them).
+/// Smallest World::ObstacleClearance along the path (distance from the robot disc to the
+/// nearest obstacle; the bounds, which a valid disc may touch, do not count): at every pose and
+/// along every segment, sampled at a tenth of the robot radius (exact at the poses, within that
+/// resolution between them). +infinity in a world without obstacles.
 double MinClearance(const World& world, const Path& path);
 
 /// Every pose valid and every segment a valid straight motion.

@@ -45,6 +45,10 @@ TEST(Metrics, ClearanceAndCollisionFreedom) {
   EXPECT_FALSE(IsCollisionFree(world, through));
   EXPECT_LT(MinClearance(world, through), 0.0);
   EXPECT_FALSE(IsCollisionFree(world, {}));
+  // Touching the bounds is allowed and says nothing about obstacles: the bounds do not count.
+  const Path along_wall{{2, 2, 0}, {2, 30, 0}};
+  EXPECT_TRUE(IsCollisionFree(world, along_wall));
+  EXPECT_NEAR(MinClearance(world, along_wall), std::hypot(38.0, 10.0) - 2.0, 1e-9);
 }
 
 TEST(Metrics, SegmentHeadingsFollowTheSegments) {
