@@ -1,0 +1,152 @@
+#include "planners/grid/astar.h"
+
+#include <algorithm>
+#include <chrono>
+#include <cmath>
+#include <limits>
+#include <queue>
+
+#include "planners/grid/lattice_query.h"
+
+namespace planbench::planners {
+namespace {
+
+constexpr double kSqrt2 = 1.41421356237309504880;
+constexpr double kInf = std::numeric_limits<double>::infinity();
+
+struct OpenEntry {
+  double f;
+  double g;
+  int cell;
+};
+
+// Smallest f first; among equal f the deeper entry (larger g), which reaches the goal sooner
+// without changing which cost is found.
+struct Later {
+  bool operator()(const OpenEntry& a, const OpenEntry& b) const {
+    return a.f > b.f || (a.f == b.f && a.g < b.g);
+  }
+};
+
+}  // namespace
+
+std::string AStarOptions::Validate() const {
+  if (neighbours != 4 && neighbours != 8) return "neighbours must be 4 or 8";
+  return "";
+}
+
+LatticeSearchResult LatticeAStarSearch(const maps::Lattice& lattice, int start_cell,
+                                       const AStarOptions& options,
+                                       std::chrono::steady_clock::time_point start,
+                                       double deadline_s) {
+  LatticeSearchResult result;
+  const int n = lattice.num_cells();
+  if (start_cell < 0 || start_cell >= n || !lattice.IsState(start_cell)) return result;
+  int gi0 = lattice.nx(), gj0 = lattice.ny(), gi1 = -1, gj1 = -1;
+  for (int c = 0; c < n; ++c) {
+    if (!lattice.IsGoal(c)) continue;
+    gi0 = std::min(gi0, lattice.I(c));
+    gj0 = std::min(gj0, lattice.J(c));
+    gi1 = std::max(gi1, lattice.I(c));
+    gj1 = std::max(gj1, lattice.J(c));
+  }
+  if (gi1 < 0) return result;
+  const double s = lattice.spacing();
+  const bool eight = options.neighbours == 8;
+  // Distance, in moves, to the goal cells' box; every goal cell lies inside it.
+  auto heuristic = [&](int c) {
+    const int i = lattice.I(c), j = lattice.J(c);
+    const int dx = std::max({gi0 - i, 0, i - gi1});
+    const int dy = std::max({gj0 - j, 0, j - gj1});
+    if (!eight) return s * (dx + dy);
+    return s * (std::max(dx, dy) + (kSqrt2 - 1.0) * std::min(dx, dy));
+  };
+  std::vector<double> g(n, kInf);
+  std::vector<int> parent(n, -1);
+  std::vector<uint8_t> closed(n, 0);
+  std::priority_queue<OpenEntry, std::vector<OpenEntry>, Later> open;
+  g[start_cell] = 0.0;
+  open.push({heuristic(start_cell), 0.0, start_cell});
+  const int step = eight ? 1 : 2;
+  while (!open.empty()) {
+    const OpenEntry top = open.top();
+    open.pop();
+    if (closed[top.cell]) continue;  // a stale duplicate
+    closed[top.cell] = 1;
+    if (++result.expanded % 64 == 0 &&
+        std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count() >
+            deadline_s) {
+      result.timed_out = true;
+      return result;
+    }
+    if (lattice.IsGoal(top.cell)) {
+      result.found = true;
+      result.cost = g[top.cell];
+      for (int c = top.cell; c >= 0; c = parent[c]) result.cells.push_back(c);
+      std::reverse(result.cells.begin(), result.cells.end());
+      return result;
+    }
+    for (int d = 0; d < maps::Lattice::kDirections; d += step) {
+      const int32_t next = lattice.Move(top.cell, d);
+      if (next == maps::Lattice::kBlocked || closed[next]) continue;
+      const double cost = (d % 2 == 0) ? s : s * kSqrt2;
+      const double candidate = g[top.cell] + cost;
+      if (candidate < g[next]) {
+        g[next] = candidate;
+        parent[next] = top.cell;
+        open.push({candidate + heuristic(next), candidate, next});
+      }
+    }
+  }
+  return result;
+}
+
+AStarMethod::AStarMethod() {
+  params().Declare("neighbours", &options_.neighbours,
+                   "moves per lattice point: 4 (axis-aligned) or 8 (with diagonals)",
+                   [](int v) { return AStarOptions{v}.Validate(); });
+}
+
+geometry::Capabilities AStarMethod::capabilities() const {
+  geometry::Capabilities c;
+  c.optimizing = true;  // optimal over the lattice's move graph
+  return c;
+}
+
+geometry::MethodResult AStarMethod::Solve(const geometry::Problem& problem,
+                                          const geometry::Budget& budget, uint64_t /*seed*/) {
+  const auto t0 = std::chrono::steady_clock::now();
+  auto seconds = [&] {
+    return std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+  };
+  const maps::Lattice lattice(problem, maps::LatticeOptions{1});
+  const double build_s = seconds();
+  grid::LatticeEnds ends = grid::FindLatticeEnds(problem, lattice);
+  if (ends.failure) {
+    ends.failure->planning_time_s = seconds();
+    return *ends.failure;
+  }
+  const LatticeSearchResult search =
+      LatticeAStarSearch(lattice, ends.start_cell, options_, t0, budget.time_limit_s);
+  geometry::MethodResult result;
+  result.extra["expanded"] = static_cast<double>(search.expanded);
+  result.extra["lattice_states"] = lattice.num_states();
+  result.extra["lattice_build_s"] = build_s;
+  if (search.timed_out) {
+    result.status = geometry::Status::kTimeout;
+    result.note = "the budget ended before the search did";
+  } else if (!search.found) {
+    result.status = geometry::Status::kInfeasible;
+    result.note =
+        "no lattice path reaches the goal region (every reachable lattice state expanded)";
+  } else {
+    result.status = geometry::Status::kExact;
+    result.path = grid::LatticePath(problem, lattice, search.cells);
+  }
+  result.planning_time_s = seconds();
+  result.convergence_time_s =
+      result.path.empty() ? std::nullopt : std::optional<double>(result.planning_time_s);
+  return result;
+}
+
+}  // namespace planbench::planners

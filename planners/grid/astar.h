@@ -1,0 +1,57 @@
+#pragma once
+/// A* on the scene's lattice (Hart, Nilsson & Raphael, "A Formal Basis for the Heuristic
+/// Determination of Minimum Cost Paths", IEEE Trans. SSC 4(2), 1968).
+
+#include <chrono>
+#include <limits>
+#include <memory>
+#include <string>
+#include <vector>
+
+#include "geometry/method.h"
+#include "maps/lattice.h"
+
+namespace planbench::planners {
+
+/// Options of the lattice A*.
+struct AStarOptions {
+  int neighbours = 8;  ///< 4 (even compass directions) or 8
+  /// Returns an empty string when valid, else the bad field and why.
+  std::string Validate() const;
+};
+
+/// A search over lattice cells: the cells from the start cell to the first goal cell popped.
+struct LatticeSearchResult {
+  bool found = false;
+  std::vector<int> cells;  ///< start cell first, a goal cell last; empty when not found
+  double cost = 0.0;       ///< world units along the cells
+  long expanded = 0;       ///< cells taken off the open list
+  bool timed_out = false;  ///< the deadline ended the search
+};
+
+/// Shortest path over the lattice's move graph from `start_cell` to any goal cell. An edge is a
+/// move of Lattice::Move (swept-checked, so no corner is ever cut); its cost is the spacing
+/// times 1 or sqrt(2). The heuristic is the octile (8 neighbours) or Manhattan (4) distance to
+/// the goal cells' bounding box: admissible and consistent, so the first goal popped is optimal.
+/// The search gives up (found false, timed_out true) once `deadline_s` seconds have passed
+/// since `start`, checked every 64 expansions.
+LatticeSearchResult LatticeAStarSearch(
+    const maps::Lattice& lattice, int start_cell, const AStarOptions& options,
+    std::chrono::steady_clock::time_point start = std::chrono::steady_clock::now(),
+    double deadline_s = std::numeric_limits<double>::infinity());
+
+/// `astar`: the lattice A* as a Method. The path runs from the real start to its lattice cell,
+/// then through lattice points to a goal cell; a goal the lattice cannot reach is kInfeasible.
+class AStarMethod : public geometry::Method {
+ public:
+  AStarMethod();
+  std::string name() const override { return "astar"; }
+  geometry::Capabilities capabilities() const override;
+  geometry::MethodResult Solve(const geometry::Problem& problem, const geometry::Budget& budget,
+                               uint64_t seed) override;
+
+ private:
+  AStarOptions options_;
+};
+
+}  // namespace planbench::planners

@@ -1,0 +1,215 @@
+#include "planners/grid/theta_star.h"
+
+#include <algorithm>
+#include <chrono>
+#include <cmath>
+#include <limits>
+#include <queue>
+#include <unordered_map>
+
+#include "geometry/world.h"
+#include "maps/lattice.h"
+#include "planners/grid/lattice_query.h"
+
+namespace planbench::planners {
+namespace {
+
+constexpr double kInf = std::numeric_limits<double>::infinity();
+
+struct OpenEntry {
+  double f;
+  double g;
+  int vertex;
+};
+
+struct Later {
+  bool operator()(const OpenEntry& a, const OpenEntry& b) const {
+    return a.f > b.f || (a.f == b.f && a.g < b.g);
+  }
+};
+
+}  // namespace
+
+ThetaStarMethod::ThetaStarMethod() {
+  params().Declare("resolution", &resolution_,
+                   "lattice points per scene lattice spacing along each axis (1: the scene's "
+                   "lattice)",
+                   [](int v) { return v >= 1 && v <= 16 ? "" : "must be in [1, 16]"; });
+}
+
+geometry::Capabilities ThetaStarMethod::capabilities() const {
+  geometry::Capabilities c;
+  c.optimizing = true;  // minimises length over any-angle paths between lattice points
+  return c;
+}
+
+geometry::MethodResult ThetaStarMethod::Solve(const geometry::Problem& problem,
+                                              const geometry::Budget& budget, uint64_t /*seed*/) {
+  const auto t0 = std::chrono::steady_clock::now();
+  auto seconds = [&] {
+    return std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+  };
+  const geometry::World& world = *problem.world;
+  // The refined lattice: each scene lattice cell split resolution x resolution, its points at
+  // the centres of the small cells. Off the scene lattice's lines, lines of sight between
+  // lattice points do not run exactly tangent to the corners of obstacles aligned with it,
+  // which the World's sweep resolves only slowly (it refines towards the touching point).
+  geometry::Problem fine = problem;
+  fine.lattice_spacing = problem.lattice_spacing / resolution_;
+  if (resolution_ > 1) {
+    fine.lattice_origin.x += 0.5 * fine.lattice_spacing;
+    fine.lattice_origin.y += 0.5 * fine.lattice_spacing;
+  }
+  const maps::Lattice lattice(fine, maps::LatticeOptions{1});
+  const double spacing = lattice.spacing();
+  const int n = lattice.num_cells();
+  const int root = n;        // the real start
+  const int target = n + 1;  // the goal point itself
+  const bool goal_valid = world.IsValid(problem.goal);
+  auto position = [&](int v) -> geometry::Vec2 {
+    if (v == root) return problem.start.position();
+    if (v == target) return problem.goal;
+    return lattice.Point(v);
+  };
+  auto is_goal = [&](int v) { return v == target || (v < n && lattice.IsGoal(v)); };
+  auto segment_free = [&](const geometry::Vec2& p, const geometry::Vec2& q) {
+    return world.IsMotionValid({p.x, p.y, 0.0}, {q.x, q.y, 0.0});
+  };
+  // The lattice points around a position (within one diagonal of the lattice).
+  auto cells_near = [&](const geometry::Vec2& p) {
+    std::vector<int> cells;
+    const int c = lattice.NearestCell(p);
+    if (c < 0) return cells;
+    for (int dj = -1; dj <= 1; ++dj) {
+      for (int di = -1; di <= 1; ++di) {
+        const int i = lattice.I(c) + di, j = lattice.J(c) + dj;
+        if (i < 0 || j < 0 || i >= lattice.nx() || j >= lattice.ny()) continue;
+        const int cell = lattice.Cell(i, j);
+        if (lattice.IsState(cell) && geometry::Distance(p, lattice.Point(cell)) <= 1.5 * spacing) {
+          cells.push_back(cell);
+        }
+      }
+    }
+    return cells;
+  };
+  std::vector<uint8_t> near_goal(n, 0);
+  if (goal_valid) {
+    for (int c : cells_near(problem.goal)) near_goal[c] = 1;
+  }
+  bool any_goal = goal_valid;
+  for (int c = 0; c < n && !any_goal; ++c) any_goal = lattice.IsGoal(c);
+  if (!world.IsValid(problem.start)) {
+    auto r = grid::FailedResult(geometry::Status::kInvalidStart, "the start is not a valid pose");
+    r.planning_time_s = seconds();
+    return r;
+  }
+  if (!any_goal) {
+    auto r = grid::FailedResult(geometry::Status::kInvalidGoal,
+                                "no valid pose at the goal or lattice point within its tolerance");
+    r.planning_time_s = seconds();
+    return r;
+  }
+  // Euclidean distance to the goal disc: admissible for every target, and consistent.
+  auto heuristic = [&](int v) {
+    return std::max(0.0, geometry::Distance(position(v), problem.goal) - problem.goal_tolerance);
+  };
+  // Basic Theta* asks for the same pair again whenever a vertex is re-opened; the swept check
+  // is the search's whole cost, so answers are kept.
+  long line_of_sight_checks = 0;
+  std::unordered_map<int64_t, bool> seen;
+  auto line_of_sight = [&](int a, int b) {
+    const int64_t key = static_cast<int64_t>(std::min(a, b)) * (n + 2) + std::max(a, b);
+    const auto it = seen.find(key);
+    if (it != seen.end()) return it->second;
+    ++line_of_sight_checks;
+    const bool visible = segment_free(position(a), position(b));
+    seen.emplace(key, visible);
+    return visible;
+  };
+  std::vector<double> g(n + 2, kInf);
+  std::vector<int> parent(n + 2, -1);
+  std::vector<uint8_t> closed(n + 2, 0);
+  std::priority_queue<OpenEntry, std::vector<OpenEntry>, Later> open;
+  g[root] = 0.0;
+  closed[root] = 1;
+  for (int c : cells_near(problem.start.position())) {
+    if (!line_of_sight(root, c)) continue;
+    g[c] = geometry::Distance(problem.start.position(), lattice.Point(c));
+    parent[c] = root;
+    open.push({g[c] + heuristic(c), g[c], c});
+  }
+  if (open.empty()) {
+    auto r = grid::FailedResult(geometry::Status::kInvalidStart,
+                                "no lattice point around the start is reachable from it");
+    r.planning_time_s = seconds();
+    return r;
+  }
+  // Path 2 of Theta*: straight from s's parent when it sees `next`; else path 1 via s, along a
+  // swept lattice move (or the checked segment to the goal point).
+  auto update = [&](int s, int next) {
+    const int p = parent[s];
+    double candidate;
+    int via;
+    if (line_of_sight(p, next)) {
+      candidate = g[p] + geometry::Distance(position(p), position(next));
+      via = p;
+    } else {
+      candidate = g[s] + geometry::Distance(position(s), position(next));
+      via = s;
+    }
+    if (candidate < g[next]) {
+      g[next] = candidate;
+      parent[next] = via;
+      open.push({candidate + heuristic(next), candidate, next});
+    }
+  };
+  long expanded = 0;
+  int reached = -1;
+  bool timed_out = false;
+  while (!open.empty()) {
+    const OpenEntry top = open.top();
+    open.pop();
+    const int s = top.vertex;
+    if (closed[s]) continue;
+    closed[s] = 1;
+    if (++expanded % 64 == 0 && seconds() > budget.time_limit_s) {
+      timed_out = true;
+      break;
+    }
+    if (is_goal(s)) {
+      reached = s;
+      break;
+    }
+    for (int d = 0; d < maps::Lattice::kDirections; ++d) {
+      const int32_t next = lattice.Move(s, d);
+      if (next != maps::Lattice::kBlocked && !closed[next]) update(s, next);
+    }
+    if (near_goal[s] && !closed[target] && segment_free(lattice.Point(s), problem.goal)) {
+      update(s, target);
+    }
+  }
+  geometry::MethodResult result;
+  result.extra["expanded"] = static_cast<double>(expanded);
+  result.extra["line_of_sight_checks"] = static_cast<double>(line_of_sight_checks);
+  result.extra["lattice_spacing"] = spacing;
+  if (reached < 0) {
+    result.status = timed_out ? geometry::Status::kTimeout : geometry::Status::kInfeasible;
+    result.note = timed_out ? "the budget ended before the search did"
+                            : "no lattice path reaches the goal region (every reachable "
+                              "lattice state expanded)";
+  } else {
+    result.status = geometry::Status::kExact;
+    for (int v = reached; v != root; v = parent[v]) {
+      const geometry::Vec2 p = position(v);
+      result.path.push_back({p.x, p.y, 0.0});
+    }
+    result.path.push_back(problem.start);
+    std::reverse(result.path.begin(), result.path.end());
+    geometry::AssignSegmentHeadings(result.path);
+  }
+  result.planning_time_s = seconds();
+  if (!result.path.empty()) result.convergence_time_s = result.planning_time_s;
+  return result;
+}
+
+}  // namespace planbench::planners

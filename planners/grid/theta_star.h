@@ -1,0 +1,33 @@
+#pragma once
+/// Theta*: any-angle search on the scene's lattice (Nash, Daniel, Koenig & Felner, "Theta*:
+/// Any-Angle Path Planning on Grids", AAAI 2007), with the World's swept check as line of sight.
+
+#include <string>
+
+#include "geometry/method.h"
+
+namespace planbench::planners {
+
+/// `theta-star`: Basic Theta* over the move graph of a lattice `resolution` times finer than the
+/// scene's (its points at the centres of the scene lattice's cells split resolution x
+/// resolution; resolution 1 is the scene's lattice). A vertex's parent may be any vertex it sees
+/// (World::IsMotionValid), so paths leave the lattice's 45-degree headings. The real start is
+/// the root vertex, joined to the lattice points around it, and the goal point is a vertex
+/// joined to the lattice points around it, so paths run from the start to the goal itself (or
+/// to a lattice point within the tolerance). Not guaranteed shortest: vertices are lattice
+/// points, which keep their distance from obstacle corners. On the paper's scenes the shortest
+/// path through the 5 px lattice's points is 2-4 % longer than the true shortest path, through
+/// a 2.5 px lattice's points within 1 %: hence the default resolution 2.
+class ThetaStarMethod : public geometry::Method {
+ public:
+  ThetaStarMethod();
+  std::string name() const override { return "theta-star"; }
+  geometry::Capabilities capabilities() const override;
+  geometry::MethodResult Solve(const geometry::Problem& problem, const geometry::Budget& budget,
+                               uint64_t seed) override;
+
+ private:
+  int resolution_ = 2;
+};
+
+}  // namespace planbench::planners
