@@ -1,0 +1,357 @@
+#include "planners/sampling/control_planner.h"
+
+#include <ompl/base/ProblemDefinition.h>
+#include <ompl/base/StateValidityChecker.h>
+#include <ompl/base/goals/GoalSampleableRegion.h>
+#include <ompl/base/objectives/PathLengthOptimizationObjective.h>
+#include <ompl/base/spaces/SE2StateSpace.h>
+#include <ompl/control/PathControl.h>
+#include <ompl/control/SimpleDirectedControlSampler.h>
+#include <ompl/control/SpaceInformation.h>
+#include <ompl/control/StatePropagator.h>
+#include <ompl/control/planners/rrt/RRT.h>
+#include <ompl/control/planners/sst/SST.h>
+#include <ompl/control/spaces/RealVectorControlSpace.h>
+#include <ompl/util/RandomNumbers.h>
+
+#include <cmath>
+#include <cstdlib>
+#include <limits>
+
+#include "geometry/diff_drive.h"
+#include "geometry/metrics.h"
+#include "geometry/world.h"
+#include "planners/sampling/ompl_support.h"
+
+namespace planbench::planners {
+namespace {
+
+namespace ob = ompl::base;
+namespace oc = ompl::control;
+using geometry::Status;
+
+constexpr double kNaN = std::numeric_limits<double>::quiet_NaN();
+
+geometry::Pose2 PoseOf(const ob::State* s) {
+  const auto* se2 = s->as<ob::SE2StateSpace::StateType>();
+  return {se2->getX(), se2->getY(), se2->getYaw()};
+}
+
+void SetPose(ob::State* s, const geometry::Pose2& p) {
+  auto* se2 = s->as<ob::SE2StateSpace::StateType>();
+  se2->setXY(p.x, p.y);
+  se2->setYaw(std::isnan(p.theta) ? p.theta : geometry::WrapAngle(p.theta));
+}
+
+geometry::WheelSpeeds SpeedsOf(const oc::Control* c) {
+  const double* u = c->as<oc::RealVectorControlSpace::ControlType>()->values;
+  return {u[0], u[1]};
+}
+
+class PoseValidityChecker : public ob::StateValidityChecker {
+ public:
+  PoseValidityChecker(const ob::SpaceInformationPtr& si, const geometry::World& world)
+      : ob::StateValidityChecker(si), world_(world) {}
+  // A NaN position (a step whose arc collides, see ArcPropagator) is invalid: IsValid rejects it.
+  bool isValid(const ob::State* s) const override { return world_.IsValid(PoseOf(s)); }
+
+ private:
+  const geometry::World& world_;
+};
+
+/// The exact differential-drive arc. OMPL's control layer validates only the state at the end of
+/// each propagation step, so the propagator sweeps the step's arc itself (World::IsArcValid) and
+/// reports a colliding step by returning a NaN position, which the validity checker rejects:
+/// propagateWhileValid then stops before that step and keeps the last valid state.
+class ArcPropagator : public oc::StatePropagator {
+ public:
+  ArcPropagator(const oc::SpaceInformationPtr& si, const geometry::World& world,
+                const geometry::DiffDriveModel& model)
+      : oc::StatePropagator(si), world_(world), model_(model) {}
+
+  void propagate(const ob::State* state, const oc::Control* control, double duration,
+                 ob::State* result) const override {
+    const geometry::Pose2 start = PoseOf(state);
+    const geometry::WheelSpeeds u = SpeedsOf(control);
+    if (duration > 0.0 && world_.IsArcValid(start, u, duration, model_)) {
+      SetPose(result, model_.Propagate(start, u, duration));
+    } else {
+      SetPose(result, {kNaN, kNaN, 0.0});
+    }
+  }
+  bool canPropagateBackward() const override { return false; }
+
+ private:
+  const geometry::World& world_;
+  const geometry::DiffDriveModel& model_;
+};
+
+/// The goal disc, heading free. Sampleable (uniform valid positions in the disc, uniform
+/// heading) so that the planners' goal bias can steer towards it.
+class GoalDisc : public ob::GoalSampleableRegion {
+ public:
+  GoalDisc(const ob::SpaceInformationPtr& si, const geometry::World& world, geometry::Vec2 centre,
+           double tolerance)
+      : ob::GoalSampleableRegion(si), world_(world), centre_(centre) {
+    setThreshold(tolerance);
+  }
+  double distanceGoal(const ob::State* s) const override {
+    return geometry::Distance(PoseOf(s).position(), centre_);
+  }
+  void sampleGoal(ob::State* s) const override {
+    for (int attempt = 0; attempt < 100; ++attempt) {
+      const double r = threshold_ * std::sqrt(rng_.uniform01());
+      const double a = rng_.uniformReal(-geometry::kPi, geometry::kPi);
+      const geometry::Pose2 p{centre_.x + r * std::cos(a), centre_.y + r * std::sin(a),
+                              rng_.uniformReal(-geometry::kPi, geometry::kPi)};
+      if (world_.IsValid(p)) {
+        SetPose(s, p);
+        return;
+      }
+    }
+    SetPose(s, {centre_.x, centre_.y, rng_.uniformReal(-geometry::kPi, geometry::kPi)});
+  }
+  unsigned int maxSampleCount() const override { return std::numeric_limits<unsigned int>::max(); }
+
+ private:
+  const geometry::World& world_;
+  geometry::Vec2 centre_;
+  mutable ompl::RNG rng_;  // created after OmplRun seeded OMPL: reproducible
+};
+
+/// Arc length of the motion between two poses joined by one constant control. The heading
+/// change d = wrap(theta2 - theta1) is the arc's turning angle when |omega t| < pi, which the
+/// control duration limit guarantees; then length = chord (d/2) / sin(d/2) (R d = chord at d=0).
+class ArcLengthObjective : public ob::PathLengthOptimizationObjective {
+ public:
+  using ob::PathLengthOptimizationObjective::PathLengthOptimizationObjective;
+  ob::Cost motionCost(const ob::State* s1, const ob::State* s2) const override {
+    const geometry::Pose2 a = PoseOf(s1), b = PoseOf(s2);
+    const double chord = geometry::Distance(a, b);
+    const double half = 0.5 * std::abs(geometry::WrapAngle(b.theta - a.theta));
+    return ob::Cost(half < 1e-9 ? chord : chord * half / std::sin(half));
+  }
+  ob::Cost motionCostHeuristic(const ob::State* s1, const ob::State* s2) const override {
+    return ob::Cost(geometry::Distance(PoseOf(s1), PoseOf(s2)));
+  }
+};
+
+// Appends the arc from `from` (excluded) to the pose after `duration`, sampled every `n`-th of
+// it; a chord that the World rejects (it can cut inside a valid arc by the arc's sagitta) is
+// split until its chords are valid, up to a resolution far below any clearance that matters.
+bool AppendArc(const geometry::World& world, const geometry::DiffDriveModel& model,
+               const geometry::Pose2& from, geometry::WheelSpeeds u, double t0, double t1,
+               geometry::Path* path, int depth = 0) {
+  const geometry::Pose2 a = model.Propagate(from, u, t0), b = model.Propagate(from, u, t1);
+  if (world.IsMotionValid(a, b)) {
+    path->push_back({b.x, b.y, geometry::WrapAngle(b.theta)});
+    return true;
+  }
+  if (depth >= 16) return false;
+  const double tm = 0.5 * (t0 + t1);
+  return AppendArc(world, model, from, u, t0, tm, path, depth + 1) &&
+         AppendArc(world, model, from, u, tm, t1, path, depth + 1);
+}
+
+}  // namespace
+
+OmplControlMethod::OmplControlMethod(ControlPlanner planner) : planner_(planner) {
+  auto positive = [](double v) { return v > 0.0 ? "" : "must be > 0"; };
+  auto fraction = [](double v) { return v >= 0.0 && v <= 1.0 ? "" : "must be in [0, 1]"; };
+  params().Declare("step", &step_, "propagation step, seconds", positive);
+  params().Declare("min_steps", &min_steps_, "fewest steps a control is held",
+                   [](int v) { return v >= 1 ? "" : "must be >= 1"; });
+  params().Declare("max_steps", &max_steps_,
+                   "most steps a control is held (0: as many as keep a turn below 0.9 pi at "
+                   "full wheel speed, so that one control never loops)",
+                   [](int v) { return v >= 0 ? "" : "must be >= 0"; });
+  params().Declare("goal_bias", &goal_bias_, "probability of sampling the goal disc", fraction);
+  if (planner_ == ControlPlanner::kSst) {
+    params().Declare("selection_radius", &selection_radius_,
+                     "SST's best-near selection radius, in robot radii (SE(2) distance)", positive);
+    params().Declare("pruning_radius", &pruning_radius_,
+                     "SST's witness (pruning) radius, in robot radii (SE(2) distance)", positive);
+    params().Declare("stop_on_first_solution", &stop_on_first_solution_,
+                     "stop at the first solution instead of improving it until the budget ends");
+  } else {
+    params().Declare("control_samples", &control_samples_,
+                     "random controls tried per extension; the one ending nearest the sample wins",
+                     [](int v) { return v >= 1 ? "" : "must be >= 1"; });
+    params().Declare("intermediate_states", &intermediate_states_,
+                     "add the state after every propagation step to the tree");
+  }
+}
+
+geometry::Capabilities OmplControlMethod::capabilities() const {
+  geometry::Capabilities c;
+  c.kinematic = true;
+  c.optimizing = c.anytime = planner_ == ControlPlanner::kSst;
+  return c;
+}
+
+geometry::MethodResult OmplControlMethod::Solve(const geometry::Problem& problem,
+                                                const geometry::Budget& budget, uint64_t seed) {
+  const sampling::OmplRun run(seed);
+  const auto t0 = sampling::AnytimeMonitor::Clock::now();
+  auto elapsed = [&] {
+    return std::chrono::duration<double>(sampling::AnytimeMonitor::Clock::now() - t0).count();
+  };
+  const geometry::World& world = *problem.world;
+  const geometry::DiffDriveModel model(problem.robot.wheel_base);
+  geometry::MethodResult result;
+  result.extra["ompl_seed"] = run.ompl_seed();
+  if (!world.IsValid(problem.start) || !world.IsValid(problem.goal)) {
+    result.status = world.IsValid(problem.start) ? Status::kInvalidGoal : Status::kInvalidStart;
+    result.note = "the start or the goal point is not a valid pose";
+    result.planning_time_s = elapsed();
+    return result;
+  }
+  const double v_max = problem.robot.max_wheel_speed;
+  const double omega_max = 2.0 * v_max / problem.robot.wheel_base;
+  int max_steps = max_steps_;
+  if (max_steps == 0) {
+    max_steps = std::max(min_steps_, static_cast<int>(0.9 * geometry::kPi / (omega_max * step_)));
+  }
+  if (max_steps < min_steps_) {
+    result.status = Status::kCrash;
+    result.note = "max_steps is below min_steps";
+    return result;
+  }
+  result.extra["max_steps"] = max_steps;
+
+  auto space = std::make_shared<ob::SE2StateSpace>();
+  const geometry::Bounds& b = world.bounds();
+  const double r = world.robot_radius();
+  ob::RealVectorBounds bounds(2);
+  bounds.setLow(0, b.x_min + r);
+  bounds.setHigh(0, b.x_max - r);
+  bounds.setLow(1, b.y_min + r);
+  bounds.setHigh(1, b.y_max - r);
+  space->setBounds(bounds);
+  auto cspace = std::make_shared<oc::RealVectorControlSpace>(space, 2);
+  ob::RealVectorBounds cbounds(2);
+  cbounds.setLow(-v_max);
+  cbounds.setHigh(v_max);
+  cspace->setBounds(cbounds);
+  auto si = std::make_shared<oc::SpaceInformation>(space, cspace);
+  si->setStateValidityChecker(std::make_shared<PoseValidityChecker>(si, world));
+  si->setStatePropagator(std::make_shared<ArcPropagator>(si, world, model));
+  si->setPropagationStepSize(step_);
+  si->setMinMaxControlDuration(static_cast<unsigned>(min_steps_), static_cast<unsigned>(max_steps));
+  const unsigned k = static_cast<unsigned>(control_samples_);
+  si->setDirectedControlSamplerAllocator([k](const oc::SpaceInformation* s) {
+    auto sampler = std::make_shared<oc::SimpleDirectedControlSampler>(s, k);
+    return sampler;
+  });
+  si->setup();
+
+  auto pdef = std::make_shared<ob::ProblemDefinition>(si);
+  ob::ScopedState<ob::SE2StateSpace> start(space);
+  start->setXY(problem.start.x, problem.start.y);
+  start->setYaw(geometry::WrapAngle(problem.start.theta));
+  pdef->addStartState(start);
+  pdef->setGoal(std::make_shared<GoalDisc>(si, world, problem.goal, problem.goal_tolerance));
+  pdef->setOptimizationObjective(std::make_shared<ArcLengthObjective>(si));
+
+  ob::PlannerPtr planner;
+  if (planner_ == ControlPlanner::kSst) {
+    auto p = std::make_shared<oc::SST>(si);
+    p->setGoalBias(goal_bias_);
+    p->setSelectionRadius(selection_radius_ * r);
+    p->setPruningRadius(pruning_radius_ * r);
+    planner = p;
+  } else {
+    auto p = std::make_shared<oc::RRT>(si);
+    p->setGoalBias(goal_bias_);
+    p->setIntermediateStates(intermediate_states_);
+    planner = p;
+  }
+  planner->setProblemDefinition(pdef);
+  planner->setup();
+
+  sampling::AnytimeMonitor monitor(t0, budget.time_limit_s, nullptr,
+                                   stop_on_first_solution_ && planner_ == ControlPlanner::kSst);
+  auto solution_cost = [&] {
+    const auto& path = *pdef->getSolutionPath()->as<oc::PathControl>();
+    double cost = 0.0;
+    for (std::size_t i = 0; i + 1 < path.getStateCount(); ++i) {
+      cost += pdef->getOptimizationObjective()
+                  ->motionCost(path.getState(i), path.getState(i + 1))
+                  .value();
+    }
+    return cost;
+  };
+  ob::PlannerStatus status = ob::PlannerStatus::CRASH;
+  try {
+    if (planner_ == ControlPlanner::kRrt) {
+      status =
+          planner->solve(ob::PlannerTerminationCondition([&] { return monitor.ShouldStop(); }));
+    } else {
+      // OMPL 1.5's SST neither exposes its best cost nor calls back on improvements, and it
+      // publishes its solution only when solve() returns. It keeps its tree between calls, so
+      // it runs in short slices and the best exact solution is read after each one.
+      constexpr double kSlice = 0.005;
+      while (!monitor.ShouldStop()) {
+        const double slice_end = monitor.Elapsed() + kSlice;
+        status = planner->solve(ob::PlannerTerminationCondition(
+            [&] { return monitor.ShouldStop() || monitor.Elapsed() >= slice_end; }));
+        if (pdef->hasExactSolution()) monitor.Report(solution_cost());
+      }
+      if (pdef->hasExactSolution()) status = ob::PlannerStatus::EXACT_SOLUTION;
+    }
+  } catch (const ompl::Exception& e) {
+    result.note = std::string("OMPL: ") + e.what();
+  }
+  const double solve_s = elapsed();
+  const bool exact = status == ob::PlannerStatus::EXACT_SOLUTION && pdef->hasExactSolution();
+  if (exact) {
+    result.status = Status::kExact;
+  } else if (status == ob::PlannerStatus::APPROXIMATE_SOLUTION ||
+             status == ob::PlannerStatus::EXACT_SOLUTION) {
+    result.status = Status::kApproximate;
+    result.extra["approximate_distance"] = pdef->getSolutionDifference();
+    result.note = "approximate solution only: its end is " +
+                  std::to_string(pdef->getSolutionDifference()) +
+                  " beyond the goal tolerance; no path returned";
+  } else if (status == ob::PlannerStatus::TIMEOUT) {
+    result.status = Status::kTimeout;
+  } else if (status == ob::PlannerStatus::INVALID_START) {
+    result.status = Status::kInvalidStart;
+  } else if (status == ob::PlannerStatus::INVALID_GOAL) {
+    result.status = Status::kInvalidGoal;
+  } else {
+    result.status = Status::kCrash;
+  }
+
+  double final_cost = std::numeric_limits<double>::infinity();
+  if (exact) {
+    const auto& solution = *pdef->getSolutionPath()->as<oc::PathControl>();
+    geometry::Path path{problem.start};
+    bool ok = true;
+    for (std::size_t i = 0; ok && i + 1 < solution.getStateCount(); ++i) {
+      const geometry::Pose2 from = PoseOf(solution.getState(i));
+      const geometry::WheelSpeeds u = SpeedsOf(solution.getControl(i));
+      const double duration = solution.getControlDuration(i);
+      const double arc = std::abs(geometry::DiffDriveModel::LinearSpeed(u)) * duration;
+      const int steps = std::max(1, static_cast<int>(std::lround(duration / step_)));
+      const int n = std::max(steps, static_cast<int>(std::ceil(arc / 1.0)));
+      for (int j = 0; ok && j < n; ++j) {
+        ok = AppendArc(world, model, from, u, duration * j / n, duration * (j + 1) / n, &path);
+      }
+    }
+    const bool reaches = ok && problem.InGoal(path.back());
+    if (reaches && geometry::IsCollisionFree(world, path)) {
+      result.path = std::move(path);
+      final_cost = solution_cost();  // the objective's (arc length), as reported in progress
+      result.extra["controls"] = static_cast<double>(solution.getControlCount());
+    } else {
+      result.status = Status::kCrash;
+      result.note = "the densely sampled trajectory failed the World's re-check";
+    }
+  }
+  monitor.Finish(final_cost, solve_s, &result);
+  result.planning_time_s = elapsed();
+  return result;
+}
+
+}  // namespace planbench::planners

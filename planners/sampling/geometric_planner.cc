@@ -1,0 +1,397 @@
+#include "planners/sampling/geometric_planner.h"
+
+#include <ompl/base/MotionValidator.h>
+#include <ompl/base/ProblemDefinition.h>
+#include <ompl/base/SpaceInformation.h>
+#include <ompl/base/StateValidityChecker.h>
+#include <ompl/base/objectives/PathLengthOptimizationObjective.h>
+#include <ompl/base/spaces/RealVectorStateSpace.h>
+#include <ompl/geometric/PathGeometric.h>
+#include <ompl/geometric/PathSimplifier.h>
+#include <ompl/geometric/planners/fmt/FMT.h>
+#include <ompl/geometric/planners/informedtrees/ABITstar.h>
+#include <ompl/geometric/planners/informedtrees/BITstar.h>
+#include <ompl/geometric/planners/prm/PRMstar.h>
+#include <ompl/geometric/planners/rrt/InformedRRTstar.h>
+#include <ompl/geometric/planners/rrt/RRT.h>
+#include <ompl/geometric/planners/rrt/RRTConnect.h>
+#include <ompl/geometric/planners/rrt/RRTstar.h>
+
+#include <cmath>
+#include <cstdlib>
+#include <limits>
+
+#include "geometry/metrics.h"
+#include "geometry/world.h"
+#include "planners/sampling/ompl_support.h"
+
+namespace planbench::planners {
+namespace {
+
+namespace ob = ompl::base;
+namespace og = ompl::geometric;
+using geometry::Status;
+
+geometry::Pose2 PoseOf(const ob::State* s) {
+  const double* v = s->as<ob::RealVectorStateSpace::StateType>()->values;
+  return {v[0], v[1], 0.0};
+}
+
+/// States are valid exactly when the World says so; clearance is the World's signed clearance.
+class WorldValidityChecker : public ob::StateValidityChecker {
+ public:
+  WorldValidityChecker(const ob::SpaceInformationPtr& si, const geometry::World& world)
+      : ob::StateValidityChecker(si), world_(world) {
+    specs_.clearanceComputationType = ob::StateValidityCheckerSpecs::EXACT;
+  }
+  bool isValid(const ob::State* s) const override { return world_.IsValid(PoseOf(s)); }
+  double clearance(const ob::State* s) const override {
+    return world_.Clearance(PoseOf(s).position());
+  }
+
+ private:
+  const geometry::World& world_;
+};
+
+/// Straight motions are checked by World::IsMotionValid, whose clearance-adaptive sweep cannot
+/// miss a collision, instead of OMPL's default of checking states at a fixed resolution.
+class WorldMotionValidator : public ob::MotionValidator {
+ public:
+  WorldMotionValidator(const ob::SpaceInformationPtr& si, const geometry::World& world)
+      : ob::MotionValidator(si), world_(world) {}
+
+  bool checkMotion(const ob::State* s1, const ob::State* s2) const override {
+    const bool ok = world_.IsMotionValid(PoseOf(s1), PoseOf(s2));
+    (ok ? valid_ : invalid_)++;
+    return ok;
+  }
+
+  // The last valid state is found by bisection on the fraction t of the motion: the prefix
+  // s1 -> s(t_lo) is always a verified valid motion, so lastValid never lies past a collision.
+  // It is then backed off until its clearance is at least a twentieth of the robot radius (or
+  // back to s1): a state grazing an obstacle would make every later motion from it that runs
+  // along that obstacle expensive to sweep (the sweep's pieces shrink with the clearance).
+  bool checkMotion(const ob::State* s1, const ob::State* s2,
+                   std::pair<ob::State*, double>& last_valid) const override {
+    if (checkMotion(s1, s2)) return true;
+    const geometry::Pose2 a = PoseOf(s1), b = PoseOf(s2);
+    auto at = [&](double t) {
+      return geometry::Pose2{a.x + t * (b.x - a.x), a.y + t * (b.y - a.y), 0.0};
+    };
+    const double length = geometry::Distance(a, b);
+    const double margin = 0.05 * world_.robot_radius();
+    double lo = 0.0, hi = 1.0;
+    if (world_.IsValid(a) && length > 0.0) {
+      while ((hi - lo) * length > 0.25 * margin) {
+        const double mid = 0.5 * (lo + hi);
+        (world_.IsMotionValid(a, at(mid)) ? lo : hi) = mid;
+      }
+      while (lo > 0.0 && world_.Clearance(at(lo).position()) < margin) {
+        lo = std::max(0.0, lo - margin / length);
+      }
+    }
+    if (last_valid.first != nullptr) {
+      si_->getStateSpace()->interpolate(s1, s2, lo, last_valid.first);
+    }
+    last_valid.second = lo;
+    return false;
+  }
+
+ private:
+  const geometry::World& world_;
+};
+
+bool IsAnytime(GeometricPlanner p) {
+  switch (p) {
+    case GeometricPlanner::kRrt:
+    case GeometricPlanner::kRrtConnect:
+    case GeometricPlanner::kFmt:
+      return false;
+    default:
+      return true;
+  }
+}
+
+bool HasRange(GeometricPlanner p) {
+  return p == GeometricPlanner::kRrt || p == GeometricPlanner::kRrtConnect ||
+         p == GeometricPlanner::kRrtStar || p == GeometricPlanner::kInformedRrtStar;
+}
+
+bool HasGoalBias(GeometricPlanner p) {
+  return p == GeometricPlanner::kRrt || p == GeometricPlanner::kRrtStar ||
+         p == GeometricPlanner::kInformedRrtStar;
+}
+
+bool HasRewireFactor(GeometricPlanner p) {
+  return p == GeometricPlanner::kRrtStar || p == GeometricPlanner::kInformedRrtStar ||
+         p == GeometricPlanner::kBitStar || p == GeometricPlanner::kAbitStar ||
+         p == GeometricPlanner::kFmt;
+}
+
+bool HasBatches(GeometricPlanner p) {
+  return p == GeometricPlanner::kBitStar || p == GeometricPlanner::kAbitStar;
+}
+
+Status FromOmpl(ob::PlannerStatus status) {
+  switch (static_cast<ob::PlannerStatus::StatusType>(status)) {
+    case ob::PlannerStatus::EXACT_SOLUTION:
+      return Status::kExact;
+    case ob::PlannerStatus::APPROXIMATE_SOLUTION:
+      return Status::kApproximate;
+    case ob::PlannerStatus::TIMEOUT:
+      return Status::kTimeout;
+    case ob::PlannerStatus::INVALID_START:
+      return Status::kInvalidStart;
+    case ob::PlannerStatus::INVALID_GOAL:
+    case ob::PlannerStatus::UNRECOGNIZED_GOAL_TYPE:
+      return Status::kInvalidGoal;
+    default:
+      return Status::kCrash;
+  }
+}
+
+geometry::Path ToPath(const og::PathGeometric& p, const geometry::Problem& problem) {
+  geometry::Path path;
+  for (std::size_t i = 0; i < p.getStateCount(); ++i) path.push_back(PoseOf(p.getState(i)));
+  // OMPL's first state is a copy of the start; make it the start itself, heading included.
+  if (!path.empty() && geometry::Distance(path.front(), problem.start) <= 1e-9) {
+    path.front() = problem.start;
+  }
+  geometry::AssignSegmentHeadings(path);
+  return path;
+}
+
+// The checks of the run record, made before a path is returned.
+bool PassesWorldCheck(const geometry::Path& path, const geometry::Problem& problem) {
+  return !path.empty() && geometry::Distance(path.front(), problem.start) <= 1e-6 &&
+         problem.InGoal(path.back()) && geometry::IsCollisionFree(*problem.world, path);
+}
+
+}  // namespace
+
+OmplGeometricMethod::OmplGeometricMethod(GeometricPlanner planner) : planner_(planner) {
+  auto non_negative = [](double v) { return v >= 0.0 ? "" : "must be >= 0"; };
+  auto fraction = [](double v) { return v >= 0.0 && v <= 1.0 ? "" : "must be in [0, 1]"; };
+  auto positive = [](double v) { return v > 0.0 ? "" : "must be > 0"; };
+  auto positive_int = [](int v) { return v > 0 ? "" : "must be > 0"; };
+  if (HasRange(planner_)) {
+    params().Declare("range", &range_,
+                     "longest tree extension in world units (0: OMPL's default, a fifth of the "
+                     "space's diagonal)",
+                     non_negative);
+  }
+  if (HasGoalBias(planner_)) {
+    params().Declare("goal_bias", &goal_bias_, "probability of sampling the goal", fraction);
+  }
+  if (HasRewireFactor(planner_)) {
+    params().Declare("rewire_factor", &rewire_factor_,
+                     planner_ == GeometricPlanner::kFmt
+                         ? "multiplier of FMT*'s connection radius"
+                         : "multiplier of the rewiring radius (k-nearest) over its optimal bound",
+                     positive);
+  }
+  if (HasBatches(planner_)) {
+    params().Declare("samples_per_batch", &samples_per_batch_, "samples added per batch",
+                     positive_int);
+  }
+  if (planner_ == GeometricPlanner::kFmt) {
+    params().Declare("num_samples", &num_samples_, "samples of FMT*'s first batch", positive_int);
+  }
+  params().Declare("simplify", &simplify_,
+                   "shortcut the solution with OMPL's PathSimplifier (re-checked by the World)");
+  if (IsAnytime(planner_)) {
+    params().Declare("stop_on_first_solution", &stop_on_first_solution_,
+                     "stop at the first solution instead of improving it until the budget ends");
+  }
+}
+
+std::string OmplGeometricMethod::name() const {
+  switch (planner_) {
+    case GeometricPlanner::kRrt:
+      return "rrt";
+    case GeometricPlanner::kRrtConnect:
+      return "rrt-connect";
+    case GeometricPlanner::kRrtStar:
+      return "rrt-star";
+    case GeometricPlanner::kInformedRrtStar:
+      return "informed-rrt-star";
+    case GeometricPlanner::kPrmStar:
+      return "prm-star";
+    case GeometricPlanner::kBitStar:
+      return "bit-star";
+    case GeometricPlanner::kAbitStar:
+      return "abit-star";
+    case GeometricPlanner::kFmt:
+      return "fmt";
+  }
+  return "?";
+}
+
+geometry::Capabilities OmplGeometricMethod::capabilities() const {
+  geometry::Capabilities c;
+  c.anytime = IsAnytime(planner_);
+  c.optimizing = c.anytime || planner_ == GeometricPlanner::kFmt;
+  return c;
+}
+
+geometry::MethodResult OmplGeometricMethod::Solve(const geometry::Problem& problem,
+                                                  const geometry::Budget& budget, uint64_t seed) {
+  const sampling::OmplRun run(seed);  // before any OMPL object exists
+  const auto t0 = sampling::AnytimeMonitor::Clock::now();
+  const geometry::World& world = *problem.world;
+  geometry::MethodResult result;
+  result.extra["ompl_seed"] = run.ompl_seed();
+  auto elapsed = [&] {
+    return std::chrono::duration<double>(sampling::AnytimeMonitor::Clock::now() - t0).count();
+  };
+  if (!world.IsValid(problem.start) || !world.IsValid(problem.goal)) {
+    result.status = world.IsValid(problem.start) ? Status::kInvalidGoal : Status::kInvalidStart;
+    result.note = "the start or the goal point is not a valid pose";
+    result.planning_time_s = elapsed();
+    return result;
+  }
+
+  // The plane, bounded by the centres that keep the disc inside the world.
+  auto space = std::make_shared<ob::RealVectorStateSpace>(2);
+  const geometry::Bounds& b = world.bounds();
+  const double r = world.robot_radius();
+  ob::RealVectorBounds bounds(2);
+  bounds.setLow(0, b.x_min + r);
+  bounds.setHigh(0, b.x_max - r);
+  bounds.setLow(1, b.y_min + r);
+  bounds.setHigh(1, b.y_max - r);
+  space->setBounds(bounds);
+  auto si = std::make_shared<ob::SpaceInformation>(space);
+  si->setStateValidityChecker(std::make_shared<WorldValidityChecker>(si, world));
+  si->setMotionValidator(std::make_shared<WorldMotionValidator>(si, world));
+  si->setup();
+
+  auto pdef = std::make_shared<ob::ProblemDefinition>(si);
+  ob::ScopedState<ob::RealVectorStateSpace> start(space), goal(space);
+  start[0] = problem.start.x;
+  start[1] = problem.start.y;
+  goal[0] = problem.goal.x;
+  goal[1] = problem.goal.y;
+  pdef->setStartAndGoalStates(start, goal, problem.goal_tolerance);
+  pdef->setOptimizationObjective(std::make_shared<ob::PathLengthOptimizationObjective>(si));
+
+  ob::PlannerPtr planner;
+  switch (planner_) {
+    case GeometricPlanner::kRrt: {
+      auto p = std::make_shared<og::RRT>(si);
+      if (range_ > 0.0) p->setRange(range_);
+      p->setGoalBias(goal_bias_);
+      planner = p;
+      break;
+    }
+    case GeometricPlanner::kRrtConnect: {
+      auto p = std::make_shared<og::RRTConnect>(si);
+      if (range_ > 0.0) p->setRange(range_);
+      planner = p;
+      break;
+    }
+    case GeometricPlanner::kRrtStar:
+    case GeometricPlanner::kInformedRrtStar: {
+      std::shared_ptr<og::RRTstar> p;
+      if (planner_ == GeometricPlanner::kRrtStar) {
+        p = std::make_shared<og::RRTstar>(si);
+      } else {
+        p = std::make_shared<og::InformedRRTstar>(si);
+      }
+      if (range_ > 0.0) p->setRange(range_);
+      p->setGoalBias(goal_bias_);
+      p->setRewireFactor(rewire_factor_);
+      planner = p;
+      break;
+    }
+    case GeometricPlanner::kPrmStar:
+      planner = std::make_shared<og::PRMstar>(si);
+      break;
+    case GeometricPlanner::kBitStar:
+    case GeometricPlanner::kAbitStar: {
+      // OMPL reserves the plain names for the r-disc variants; the defaults are k-nearest.
+      std::shared_ptr<og::BITstar> p;
+      if (planner_ == GeometricPlanner::kBitStar) {
+        p = std::make_shared<og::BITstar>(si, "kBITstar");
+      } else {
+        p = std::make_shared<og::ABITstar>(si, "kABITstar");
+      }
+      p->setSamplesPerBatch(static_cast<unsigned int>(samples_per_batch_));
+      p->setRewireFactor(rewire_factor_);
+      planner = p;
+      break;
+    }
+    case GeometricPlanner::kFmt: {
+      auto p = std::make_shared<og::FMT>(si);
+      p->setNumSamples(static_cast<unsigned int>(num_samples_));
+      p->setRadiusMultiplier(rewire_factor_);
+      planner = p;
+      break;
+    }
+  }
+  planner->setProblemDefinition(pdef);
+  planner->setup();
+  if (std::string range; planner->params().getParam("range", range)) {
+    result.extra["range"] = std::strtod(range.c_str(), nullptr);
+  }
+
+  std::function<double()> best_cost;
+  const auto& properties = planner->getPlannerProgressProperties();
+  for (const auto& [key, fn] : properties) {
+    if (IsAnytime(planner_) && key.rfind("best cost", 0) == 0) {
+      best_cost = [fn = fn] { return std::strtod(fn().c_str(), nullptr); };
+    }
+  }
+  sampling::AnytimeMonitor monitor(t0, budget.time_limit_s, best_cost,
+                                   stop_on_first_solution_ && IsAnytime(planner_));
+  const ob::PlannerTerminationCondition ptc([&monitor] { return monitor.ShouldStop(); });
+  ob::PlannerStatus status = ob::PlannerStatus::CRASH;
+  try {
+    status = planner->solve(ptc);
+  } catch (const ompl::Exception& e) {
+    result.note = std::string("OMPL: ") + e.what();
+  }
+  const double solve_s = elapsed();
+  for (const auto& [key, fn] : properties) {
+    if (key.rfind("iterations", 0) == 0)
+      result.extra["iterations"] = std::strtod(fn().c_str(), nullptr);
+  }
+  result.status = FromOmpl(status);
+  if (result.status == Status::kExact && !pdef->hasExactSolution())
+    result.status = Status::kApproximate;
+  if (result.status == Status::kApproximate) {
+    result.extra["approximate_distance"] = pdef->getSolutionDifference();
+    result.note = "approximate solution only: its end is " +
+                  std::to_string(pdef->getSolutionDifference()) +
+                  " beyond the goal tolerance; no path returned";
+  }
+  if (result.status == Status::kExact) {
+    const auto& solution = *pdef->getSolutionPath()->as<og::PathGeometric>();
+    result.path = ToPath(solution, problem);
+    if (!PassesWorldCheck(result.path, problem)) {
+      result.status = Status::kCrash;
+      result.path.clear();
+      result.note = "the planner's path failed the World's re-check";
+    } else if (simplify_) {
+      og::PathGeometric shorter(solution);
+      og::PathSimplifier(si, pdef->getGoal()).simplifyMax(shorter);
+      geometry::Path simplified = ToPath(shorter, problem);
+      if (PassesWorldCheck(simplified, problem)) {
+        result.extra["unsimplified_length"] = geometry::PathLength(result.path);
+        result.path = std::move(simplified);
+      } else {
+        result.note = "the simplified path failed the World's re-check; the planner's path kept";
+      }
+    }
+  }
+  const double final_cost = result.extra.count("unsimplified_length")
+                                ? result.extra["unsimplified_length"]
+                                : (result.path.empty() ? std::numeric_limits<double>::infinity()
+                                                       : geometry::PathLength(result.path));
+  monitor.Finish(final_cost, solve_s, &result);
+  result.planning_time_s = elapsed();
+  if (!IsAnytime(planner_) && !result.path.empty()) result.convergence_time_s = solve_s;
+  return result;
+}
+
+}  // namespace planbench::planners

@@ -1,0 +1,95 @@
+#include "planners/sampling/ompl_support.h"
+
+#include <ompl/util/Console.h>
+#include <ompl/util/RandomNumbers.h>
+
+#include <cmath>
+#include <limits>
+
+namespace planbench::planners::sampling {
+namespace {
+
+std::mutex& OmplMutex() {
+  static std::mutex mutex;
+  return mutex;
+}
+
+}  // namespace
+
+uint32_t OmplSeed(uint64_t seed) { return static_cast<uint32_t>(seed % 0xffffffffULL) + 1u; }
+
+OmplRun::OmplRun(uint64_t seed) : lock_(OmplMutex()), ompl_seed_(OmplSeed(seed)) {
+  ompl::msg::setLogLevel(ompl::msg::LOG_WARN);
+  ompl::msg::OutputHandler* previous = ompl::msg::getOutputHandler();
+  ompl::msg::noOutputHandler();  // the re-seeding complaint is expected here
+  ompl::RNG::setSeed(ompl_seed_);
+  ompl::msg::useOutputHandler(previous);
+}
+
+AnytimeMonitor::AnytimeMonitor(Clock::time_point start, double time_limit_s,
+                               std::function<double()> best_cost, bool stop_on_first_solution,
+                               double poll_interval_s)
+    : start_(start),
+      deadline_(start + std::chrono::duration_cast<Clock::duration>(
+                            std::chrono::duration<double>(time_limit_s))),
+      best_cost_(std::move(best_cost)),
+      stop_on_first_(stop_on_first_solution),
+      poll_interval_s_(poll_interval_s) {}
+
+double AnytimeMonitor::Elapsed() const {
+  return std::chrono::duration<double>(Clock::now() - start_).count();
+}
+
+void AnytimeMonitor::Poll(double now_s) {
+  const double cost = best_cost_();
+  if (!std::isfinite(cost)) return;
+  if (progress_.empty() || cost < progress_.back().best_cost) progress_.push_back({now_s, cost});
+  solved_ = true;
+}
+
+void AnytimeMonitor::Report(double cost) {
+  std::lock_guard<std::mutex> lock(mutex_);
+  reported_ = true;
+  if (!std::isfinite(cost)) return;
+  if (progress_.empty() || cost < progress_.back().best_cost)
+    progress_.push_back({Elapsed(), cost});
+  solved_ = true;
+}
+
+bool AnytimeMonitor::ShouldStop() {
+  const Clock::time_point now = Clock::now();
+  if (now >= deadline_) return true;
+  if (!best_cost_) {
+    if (!stop_on_first_) return false;
+    std::lock_guard<std::mutex> lock(mutex_);
+    return solved_;
+  }
+  std::unique_lock<std::mutex> lock(mutex_, std::try_to_lock);
+  if (!lock.owns_lock()) return false;  // the other thread is polling
+  const double now_s = std::chrono::duration<double>(now - start_).count();
+  if (now_s - last_poll_s_ >= poll_interval_s_) {
+    last_poll_s_ = now_s;
+    Poll(now_s);
+  }
+  return stop_on_first_ && solved_;
+}
+
+void AnytimeMonitor::Finish(double final_cost, double time_s, geometry::MethodResult* result) {
+  std::lock_guard<std::mutex> lock(mutex_);
+  if (std::isfinite(final_cost)) {
+    // Planners print their best cost with a few digits; the returned path's exact cost then
+    // replaces the last sample when they agree to that precision.
+    if (!progress_.empty() &&
+        std::abs(final_cost - progress_.back().best_cost) <= 1e-5 * final_cost) {
+      progress_.back().best_cost = final_cost;
+    } else if (progress_.empty() || final_cost < progress_.back().best_cost) {
+      progress_.push_back({time_s, final_cost});
+    }
+  }
+  if (progress_.empty()) return;
+  result->convergence_time_s = progress_.front().time_s;
+  result->last_improvement_s = progress_.back().time_s;
+  if (best_cost_ || reported_) result->progress = progress_;
+}
+
+}  // namespace planbench::planners::sampling

@@ -1,0 +1,84 @@
+#pragma once
+/// What the OMPL adapters share, behind an OMPL-free header: seeding OMPL's process-global
+/// random number generation for one run, and watching an anytime planner's best cost.
+
+#include <chrono>
+#include <cstdint>
+#include <functional>
+#include <mutex>
+#include <vector>
+
+#include "geometry/method.h"
+
+namespace planbench::planners::sampling {
+
+/// OMPL's seed for a run seed: OMPL seeds are 32-bit and non-zero, so the run seed is reduced
+/// modulo 2^32 - 1 and shifted by one (injective for seeds below 2^32 - 1).
+uint32_t OmplSeed(uint64_t seed);
+
+/// One OMPL run's hold on OMPL's process-global state.
+///
+/// OMPL draws every RNG's seed from one process-wide seed generator, which ompl::RNG::setSeed
+/// re-seeds (OMPL logs that "changing seed now will not lead to deterministic sampling", because
+/// in general other threads may be drawing seeds too). This class takes a process-wide lock,
+/// re-seeds the generator with the run's seed (the complaint is silenced) and holds the lock
+/// until the run ends, so every RNG the run's planner, samplers and goal create gets a seed that
+/// depends only on the run seed and on the (deterministic) order of their creation.
+/// Consequence: OMPL runs in one process are serialised; use processes for parallel runs.
+/// It also sets OMPL's log level to warnings (OMPL writes information to stdout, where the CLI
+/// writes records).
+class OmplRun {
+ public:
+  explicit OmplRun(uint64_t seed);
+  /// The seed OMPL was given.
+  uint32_t ompl_seed() const { return ompl_seed_; }
+
+ private:
+  std::unique_lock<std::mutex> lock_;
+  uint32_t ompl_seed_;
+};
+
+/// Watches a planner through its termination condition: the planner evaluates it every
+/// iteration, so the deadline is enforced there and, for anytime planners, the best cost is
+/// polled there (at most every `poll_interval_s`), on the planner's own thread. Thread-safe:
+/// PRM evaluates its condition from two threads.
+class AnytimeMonitor {
+ public:
+  using Clock = std::chrono::steady_clock;
+
+  /// `best_cost` returns the planner's current best cost (+inf before a solution); null for a
+  /// planner that is not anytime or that reports improvements through Report() (then only the
+  /// deadline, and stop_on_first_solution after a Report(), are watched).
+  AnytimeMonitor(Clock::time_point start, double time_limit_s, std::function<double()> best_cost,
+                 bool stop_on_first_solution, double poll_interval_s = 2e-4);
+
+  /// True once the deadline has passed (or, with stop_on_first_solution, a solution exists).
+  bool ShouldStop();
+
+  /// Reports a new best cost now (for planners that call back on each improvement instead of
+  /// exposing a best-cost property). Thread-safe.
+  void Report(double cost);
+
+  /// Seconds since `start`.
+  double Elapsed() const;
+
+  /// Records the final cost of the returned path at `time_s` (an improvement the last poll
+  /// missed) and fills progress, convergence_time_s and last_improvement_s of `result`.
+  void Finish(double final_cost, double time_s, geometry::MethodResult* result);
+
+ private:
+  void Poll(double now_s);
+
+  Clock::time_point start_;
+  Clock::time_point deadline_;
+  std::function<double()> best_cost_;
+  bool stop_on_first_;
+  bool reported_ = false;  // progress came through Report()
+  double poll_interval_s_;
+  std::mutex mutex_;
+  double last_poll_s_ = -1.0;
+  bool solved_ = false;
+  std::vector<geometry::ProgressSample> progress_;
+};
+
+}  // namespace planbench::planners::sampling
