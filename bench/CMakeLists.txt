@@ -1,4 +1,4 @@
-add_library(planbench_bench commands.cc record.cc registry.cc scene_options.cc)
+add_library(planbench_bench commands.cc movingai_command.cc record.cc registry.cc scene_options.cc)
 add_library(planbench::bench ALIAS planbench_bench)
 target_link_libraries(planbench_bench PUBLIC planbench::maps planbench::planners planbench::learners nlohmann_json::nlohmann_json PRIVATE CLI11::CLI11)
 

@@ -14,6 +14,7 @@
 #include "geometry/world.h"
 #include "maps/lattice.h"
 #include "maps/scene.h"
+#include "planners/smoothing/smoother.h"
 
 namespace planbench::bench {
 namespace {
@@ -104,7 +105,8 @@ void AddPlan(CLI::App* app) {
       RunSpec spec{args->method, args->label, scene.name, args->seed, budget, method->params().Values()};
       geometry::MethodResult result = method->Solve(problem, budget, args->seed);
       if (args->smooth) {
-        throw geometry::ConfigError("--smooth", 0, "the smoother is not built yet");
+        spec.params["smooth"] = "true";
+        planners::SmoothResult(problem, planners::SmootherOptions{}, &result);
       }
       const nlohmann::json record = MakeRecord(spec, result, problem);
       std::cout << record["label"].get<std::string>() << " on " << scene.name << ": "
@@ -133,6 +135,7 @@ void RegisterCommands(CLI::App* app) {
   AddList(app);
   AddCheck(app);
   AddPlan(app);
+  AddMovingAiCommand(app);
 }
 
 int ExitCode() { return g_exit_code; }

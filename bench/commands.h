@@ -10,6 +10,9 @@ namespace planbench::bench {
 /// Adds every sub-command to the application; the chosen one runs from its parse callback.
 void RegisterCommands(CLI::App* app);
 
+/// `planbench movingai MAP SCEN --method M [--limit N]` (bench/movingai_command.cc).
+void AddMovingAiCommand(CLI::App* app);
+
 /// Exit status of the command that ran (0 done/solved, 1 not solved, 2 bad input).
 int ExitCode();
 /// Sets the exit status (for commands defined in their own files).

@@ -1,0 +1,84 @@
+#include "planners/sampling/control_planner.h"
+
+#include <gtest/gtest.h>
+
+#include <cmath>
+
+#include "geometry/pose.h"
+#include "planner_test_util.h"
+
+namespace planbench::planners {
+namespace {
+
+using geometry::WrapAngle;
+using testing::ExactlyCollisionFree;
+using testing::Load;
+
+// A differential-drive robot cannot move sideways: between two poses joined by one constant
+// control its centre moves along the chord at the mean of the two headings (forwards or
+// backwards). Checked from the poses alone, independently of the model's code.
+::testing::AssertionResult IsDiffDriveTrajectory(const geometry::Path& path, double max_step) {
+  for (size_t i = 1; i < path.size(); ++i) {
+    const auto& a = path[i - 1];
+    const auto& b = path[i];
+    const double chord = geometry::Distance(a, b);
+    if (chord > max_step + 1e-9) {
+      return ::testing::AssertionFailure()
+             << "poses " << i - 1 << ", " << i << " are " << chord << " apart";
+    }
+    if (chord < 1e-9) continue;  // a turn on the spot
+    const double mid = a.theta + 0.5 * WrapAngle(b.theta - a.theta);
+    const double direction = std::atan2(b.y - a.y, b.x - a.x);
+    const double off = std::abs(WrapAngle(direction - mid));
+    if (std::min(off, geometry::kPi - off) > 1e-6) {
+      return ::testing::AssertionFailure()
+             << "pose " << i << " moves " << off << " rad off the robot's heading";
+    }
+  }
+  return ::testing::AssertionSuccess();
+}
+
+TEST(OmplControl, TrajectoriesFollowTheDiffDriveArcsDenselyAndCollisionFree) {
+  for (auto planner : {ControlPlanner::kSst, ControlPlanner::kRrt}) {
+    for (const char* scene : {"P1", "P3"}) {
+      const auto s = Load(scene);
+      OmplControlMethod method(planner);
+      if (planner == ControlPlanner::kSst) {
+        ASSERT_EQ(method.params().Set("stop_on_first_solution", "true"), "");
+      }
+      const auto r = method.Solve(s.problem, {}, 5);
+      ASSERT_EQ(r.status, geometry::Status::kExact) << method.name() << " on " << scene;
+      EXPECT_TRUE(ExactlyCollisionFree(s.problem, r.path)) << method.name();
+      EXPECT_TRUE(IsDiffDriveTrajectory(r.path, 1.0)) << method.name() << " on " << scene;
+      EXPECT_DOUBLE_EQ(r.path.front().theta, s.problem.start.theta);
+      // At least one pose per control step.
+      EXPECT_GE(r.path.size(), r.extra.at("controls") + 1.0);
+    }
+  }
+}
+
+TEST(OmplControl, ControlDurationsKeepOneControlFromLooping) {
+  const auto s = Load("P1");
+  OmplControlMethod sst(ControlPlanner::kSst);
+  ASSERT_EQ(sst.params().Set("stop_on_first_solution", "true"), "");
+  const auto r = sst.Solve(s.problem, {}, 2);
+  ASSERT_EQ(r.status, geometry::Status::kExact);
+  // omega_max = 2 * 10 / 8 = 2.5 rad/s, step 0.2 s: 5 steps turn at most 2.5 rad < 0.9 pi.
+  EXPECT_EQ(r.extra.at("max_steps"), 5.0);
+}
+
+TEST(OmplControl, KinodynamicRrtIsReproduciblePerSeed) {
+  const auto s = Load("P2");
+  OmplControlMethod krrt(ControlPlanner::kRrt);
+  const auto a = krrt.Solve(s.problem, {}, 21);
+  const auto b = krrt.Solve(s.problem, {}, 21);
+  ASSERT_EQ(a.status, geometry::Status::kExact);
+  ASSERT_EQ(a.path.size(), b.path.size());
+  for (size_t i = 0; i < a.path.size(); ++i) {
+    EXPECT_EQ(a.path[i].x, b.path[i].x);
+    EXPECT_EQ(a.path[i].y, b.path[i].y);
+  }
+}
+
+}  // namespace
+}  // namespace planbench::planners

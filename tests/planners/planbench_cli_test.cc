@@ -1,0 +1,92 @@
+// The planners through the planbench binary: exit statuses, --smooth, and `movingai`.
+#include <gtest/gtest.h>
+#include <sys/wait.h>
+
+#include <array>
+#include <cstdio>
+#include <fstream>
+#include <nlohmann/json.hpp>
+#include <string>
+
+#include "planner_test_util.h"
+
+namespace {
+
+struct Outcome {
+  int exit_code;
+  std::string out;
+};
+
+Outcome Planbench(const std::string& args) {
+  const std::string cmd = std::string(PLANBENCH_BINARY) + " " + args + " 2>/dev/null";
+  FILE* pipe = popen(cmd.c_str(), "r");
+  Outcome run{-1, ""};
+  if (pipe == nullptr) return run;
+  std::array<char, 4096> buffer;
+  while (fgets(buffer.data(), buffer.size(), pipe) != nullptr) run.out += buffer.data();
+  const int status = pclose(pipe);
+  run.exit_code = WIFEXITED(status) ? WEXITSTATUS(status) : -1;
+  return run;
+}
+
+std::string LastLine(const std::string& text) {
+  const auto end = text.find_last_not_of('\n');
+  const auto start = text.rfind('\n', end);
+  return text.substr(start == std::string::npos ? 0 : start + 1, end - start);
+}
+
+TEST(PlanbenchPlan, AnEnclosedGoalExitsOneWithNoPath) {
+  const std::string file = ::testing::TempDir() + "/enclosed.yaml";
+  std::ofstream(file) << planbench::testing::kEnclosedGoalScene;
+  for (const char* method : {"astar", "theta-star", "rrt-star", "rrt-connect", "sst"}) {
+    const Outcome run =
+        Planbench("plan " + file + " --method " + method + " --time-limit 0.2 --json -");
+    EXPECT_EQ(run.exit_code, 1) << method << ": " << run.out;
+    const auto record = nlohmann::json::parse(LastLine(run.out));
+    EXPECT_FALSE(record["solved"].get<bool>()) << method;
+    EXPECT_NE(record["status"], "exact") << method;
+    EXPECT_TRUE(record["path"].empty()) << method;
+  }
+}
+
+TEST(PlanbenchPlan, SmoothRecordsTheSmoothedPathAndTheSmoothersOutcome) {
+  const Outcome run = Planbench("plan P1 --method rrt-star --time-limit 0.3 --smooth --json -");
+  ASSERT_EQ(run.exit_code, 0) << run.out;
+  const auto record = nlohmann::json::parse(LastLine(run.out));
+  EXPECT_TRUE(record["solved"].get<bool>());
+  EXPECT_TRUE(record["path_valid"].get<bool>());
+  EXPECT_EQ(record["params"]["smooth"], "true");
+  EXPECT_NE(record["note"].get<std::string>().find("smoother:"), std::string::npos);
+  EXPECT_EQ(record["extra"]["smoothing_fell_back"], 0.0);
+}
+
+TEST(PlanbenchPlan, UnknownPlannerParameterIsExitTwo) {
+  const Outcome run = Planbench("plan P1 --method rrt-star --set no_such=1");
+  EXPECT_EQ(run.exit_code, 2);
+}
+
+TEST(PlanbenchMovingAi, LastLineCountsTheMatchedProblems) {
+  const std::string dir = std::string(PLANBENCH_SHARED_DIR) + "/data/movingai/";
+  const Outcome run = Planbench("movingai " + dir + "Berlin_0_256.map " + dir +
+                                "Berlin_0_256.map.scen --method astar --limit 50");
+  EXPECT_EQ(run.exit_code, 0);
+  EXPECT_EQ(LastLine(run.out), "matched 50 of 50");
+  const Outcome verbose = Planbench("movingai " + dir + "Berlin_0_256.map " + dir +
+                                    "Berlin_0_256.map.scen --method astar --limit 3 --verbose");
+  EXPECT_EQ(LastLine(verbose.out), "matched 3 of 3");
+  EXPECT_NE(verbose.out.find("#2 bucket"), std::string::npos);
+}
+
+TEST(PlanbenchMovingAi, BadInputIsExitTwo) {
+  const std::string dir = std::string(PLANBENCH_SHARED_DIR) + "/data/movingai/";
+  EXPECT_EQ(Planbench("movingai " + dir + "Berlin_0_256.map " + dir +
+                      "Berlin_0_256.map.scen --method astar --set neighbours=4")
+                .exit_code,
+            2);
+  EXPECT_EQ(
+      Planbench("movingai " + dir + "nope.map " + dir + "Berlin_0_256.map.scen --method astar")
+          .exit_code,
+      2);
+}
+
+}  // namespace

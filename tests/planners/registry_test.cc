@@ -1,0 +1,121 @@
+// Every registered planner against the claims: it solves P1, P2 and P3 with a path that
+// the exact (FCL-independent) geometry finds collision-free, and an enclosed goal gets no path.
+#include "planners/registry.h"
+
+#include <gtest/gtest.h>
+
+#include <set>
+
+#include "geometry/metrics.h"
+#include "planner_test_util.h"
+
+namespace planbench::planners {
+namespace {
+
+using testing::ExactlyCollisionFree;
+using testing::Load;
+
+TEST(PlannerRegistry, NamesAreUniqueAndBuildTheirMethod) {
+  std::set<std::string> names;
+  for (const auto& info : PlannerMethods()) {
+    EXPECT_TRUE(names.insert(info.name).second) << info.name;
+    EXPECT_FALSE(info.summary.empty()) << info.name;
+    const auto method = info.make();
+    ASSERT_NE(method, nullptr);
+    EXPECT_EQ(method->name(), info.name);
+    const auto c = method->capabilities();
+    EXPECT_FALSE(c.learns) << info.name;
+    if (c.anytime) {
+      EXPECT_TRUE(c.optimizing) << info.name;
+    }
+  }
+  for (const char* required : {"astar", "theta-star", "rrt", "rrt-connect", "rrt-star",
+                               "informed-rrt-star", "prm-star", "bit-star", "sst"}) {
+    EXPECT_EQ(names.count(required), 1u) << required;
+  }
+}
+
+// Deterministic searches ignore the seed; one run per scene says all.
+bool Deterministic(const std::string& name) { return name == "astar" || name == "theta-star"; }
+
+// The default run checks the first solution of anytime planners (the same seed draws the same
+// samples whatever the budget, so a first solution found in time is found within the full
+// budget too); PlannersSlow.FullBudgetOnThePaperScenes runs the full budget.
+TEST(Planners, EverySeedOfEveryMethodSolvesThePaperScenesCollisionFree) {
+  geometry::Budget budget;
+  budget.time_limit_s = 1.0;
+  for (const char* scene : {"P1", "P2", "P3"}) {
+    const auto s = Load(scene);
+    for (const auto& info : PlannerMethods()) {
+      for (uint64_t seed = 1; seed <= (Deterministic(info.name) ? 1u : 10u); ++seed) {
+        auto method = info.make();
+        if (method->params().Has("stop_on_first_solution")) {
+          ASSERT_EQ(method->params().Set("stop_on_first_solution", "true"), "");
+        }
+        const auto r = method->Solve(s.problem, budget, seed);
+        ASSERT_EQ(r.status, geometry::Status::kExact)
+            << info.name << " on " << scene << " seed " << seed << ": " << r.note;
+        EXPECT_TRUE(ExactlyCollisionFree(s.problem, r.path))
+            << info.name << " on " << scene << " seed " << seed;
+        EXPECT_LE(r.planning_time_s, budget.time_limit_s + 0.05) << info.name;
+        ASSERT_TRUE(r.convergence_time_s.has_value()) << info.name;
+        EXPECT_LE(*r.convergence_time_s, r.planning_time_s) << info.name;
+      }
+    }
+  }
+}
+
+TEST(Planners, AnytimePlannersImproveOverTheBudgetAndReportTheirProgress) {
+  geometry::Budget budget;
+  budget.time_limit_s = 0.6;
+  for (const char* scene : {"P1", "P3"}) {
+    const auto s = Load(scene);
+    for (const auto& info : PlannerMethods()) {
+      auto method = info.make();
+      if (!method->capabilities().anytime) continue;
+      const auto r = method->Solve(s.problem, budget, 7);
+      ASSERT_EQ(r.status, geometry::Status::kExact) << info.name << " on " << scene;
+      EXPECT_TRUE(ExactlyCollisionFree(s.problem, r.path)) << info.name << " on " << scene;
+      EXPECT_GE(r.planning_time_s, budget.time_limit_s) << info.name << " stops early";
+      EXPECT_LE(r.planning_time_s, budget.time_limit_s + 0.05) << info.name;
+      ASSERT_FALSE(r.progress.empty()) << info.name;
+      for (size_t i = 1; i < r.progress.size(); ++i) {
+        EXPECT_GT(r.progress[i].time_s, r.progress[i - 1].time_s) << info.name;
+        EXPECT_LT(r.progress[i].best_cost, r.progress[i - 1].best_cost) << info.name;
+      }
+      EXPECT_DOUBLE_EQ(*r.convergence_time_s, r.progress.front().time_s) << info.name;
+      EXPECT_DOUBLE_EQ(*r.last_improvement_s, r.progress.back().time_s) << info.name;
+      if (!method->capabilities().kinematic) {
+        // Geometric planners: the objective is the returned path's length.
+        EXPECT_NEAR(r.progress.back().best_cost, geometry::PathLength(r.path), 1e-9) << info.name;
+      }
+    }
+  }
+}
+
+TEST(Planners, EnclosedGoalGivesNoPathAndANonExactStatusForEveryMethod) {
+  const auto s = testing::LoadEnclosed();
+  geometry::Budget budget;
+  budget.time_limit_s = 0.2;
+  for (const auto& info : PlannerMethods()) {
+    auto method = info.make();
+    const auto r = method->Solve(s.problem, budget, 3);
+    EXPECT_NE(r.status, geometry::Status::kExact) << info.name;
+    EXPECT_TRUE(r.path.empty()) << info.name << ": " << r.path.size() << " poses";
+    EXPECT_LE(r.planning_time_s, budget.time_limit_s + 0.05) << info.name;
+  }
+}
+
+TEST(Planners, InvalidStartIsReportedAsSuch) {
+  auto s = Load("P1");
+  s.problem.start = {60.0, 47.0, 0.0};  // inside the first box
+  for (const auto& info : PlannerMethods()) {
+    auto method = info.make();
+    const auto r = method->Solve(s.problem, {}, 1);
+    EXPECT_EQ(r.status, geometry::Status::kInvalidStart) << info.name;
+    EXPECT_TRUE(r.path.empty()) << info.name;
+  }
+}
+
+}  // namespace
+}  // namespace planbench::planners
