@@ -5,6 +5,6 @@ target_link_libraries(planbench_bench PUBLIC planbench::maps planbench::planners
 add_executable(planbench main.cc)
 target_link_libraries(planbench PRIVATE planbench::bench CLI11::CLI11)
 
-add_executable(planbench-micro micro/geometry_bench.cc micro/maps_bench.cc)
-target_link_libraries(planbench-micro PRIVATE planbench::maps benchmark::benchmark_main)
+add_executable(planbench-micro micro/geometry_bench.cc micro/maps_bench.cc micro/planners_bench.cc)
+target_link_libraries(planbench-micro PRIVATE planbench::maps planbench::planners benchmark::benchmark_main)
 target_compile_definitions(planbench-micro PRIVATE PLANBENCH_SHARED_DIR="${PLANBENCH_SHARED_DIR}")

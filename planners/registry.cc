@@ -27,7 +27,7 @@ std::vector<geometry::MethodInfo> PlannerMethods() {
   return {
       {"astar", "A* on the scene's lattice (4 or 8 neighbours, octile heuristic, swept moves)",
        [] { return std::unique_ptr<geometry::Method>(std::make_unique<AStarMethod>()); }},
-      {"theta-star", "Theta*: any-angle search on the lattice, World line of sight",
+      {"theta-star", "Theta*: any-angle search on a 2x refined lattice, World line of sight",
        [] { return std::unique_ptr<geometry::Method>(std::make_unique<ThetaStarMethod>()); }},
       {"rrt", "OMPL RRT, geometric (stops at the first solution)", MakeGeometric<G::kRrt>},
       {"rrt-connect", "OMPL RRT-Connect, bidirectional (stops at the first solution)",

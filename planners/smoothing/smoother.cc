@@ -52,49 +52,66 @@ struct LengthResidual {
 };
 
 // Obstacle clearance: the shortfall of the World's clearance to obstacles c(q) below the margin
-// m, plus any violation of the bounds b(q) < 0 (the disc's distance to the world's edge), at q, a
-// waypoint (or the midpoint of two, so that segments cannot cut a corner between two waypoints
-// that are each clear of it),
-//   r = sqrt(w s) (max(0, m - c(q)) + max(0, -b(q))),
-// so that sum r^2 ~ w * integral of the squared shortfall. The bounds get no margin: the start
-// and goal of the paper's scenes touch them, and a margin there would bend the path's ends.
-// c comes from FCL through World, which is not templated on Ceres' Jet type, so this residual
-// cannot be auto-differentiated: it is numerically differentiated by central differences
-// (NumericDiffCostFunction, CENTRAL). c is 1-Lipschitz with gradient the unit vector away from
-// the nearest obstacle point, smooth except on the medial axis, so central differences are
-// accurate (error O(h^2)) wherever the gradient exists.
-struct ClearanceResidual {
-  ClearanceResidual(const geometry::World& world, double margin, double scale, bool midpoint)
-      : world(world), margin(margin), scale(scale), midpoint(midpoint) {}
-  bool operator()(const double* p0, const double* p1, double* r) const {
-    const geometry::Vec2 q = midpoint ? geometry::Vec2{0.5 * (p0[0] + p1[0]), 0.5 * (p0[1] + p1[1])}
-                                      : geometry::Vec2{p0[0], p0[1]};
-    const geometry::Bounds& b = world.bounds();
-    const double to_bounds =
-        std::min({q.x - b.x_min, b.x_max - q.x, q.y - b.y_min, b.y_max - q.y}) -
-        world.robot_radius();
-    r[0] = scale * (std::max(0.0, margin - world.ObstacleClearance(q)) + std::max(0.0, -to_bounds));
+// m at q, the mean of K = 1 or 2 waypoints (a waypoint, or the midpoint of a segment, so that
+// segments cannot cut a corner between two waypoints that are each clear of it),
+//   r = sqrt(w s) max(0, m - c(q)),   dr/dp_k = -sqrt(w s) grad c(q) / K  where c(q) < m,
+// so that sum r^2 ~ w * integral of the squared shortfall. (The world's bounds are not a
+// residual but bounds on the waypoints' coordinates: touching them is allowed, and the paper's
+// start and goal do.) c comes from FCL through World, which is not templated on Ceres' Jet type,
+// so this residual cannot be auto-differentiated. Its gradient is written by hand: the
+// residual is flat (zero) wherever c >= m, which is most of the path, so only there one
+// clearance query is made; elsewhere grad c comes from central differences of c (4 queries for
+// every block together, where ceres::NumericDiffCostFunction would make 4 per block, penalty or
+// not). c is 1-Lipschitz with gradient the unit vector away from the nearest obstacle point,
+// smooth except on the medial axis, so central differences are accurate (error O(h^2)) wherever
+// the gradient exists.
+class ClearanceCost : public ceres::CostFunction {
+ public:
+  ClearanceCost(const geometry::World& world, double margin, double weight, double spacing,
+                int blocks)
+      : world_(world), margin_(margin), scale_(std::sqrt(weight * spacing)), blocks_(blocks) {
+    set_num_residuals(1);
+    for (int k = 0; k < blocks; ++k) mutable_parameter_block_sizes()->push_back(2);
+  }
+  // At a waypoint (one block) or at a segment's midpoint (two blocks).
+  static ceres::CostFunction* AtPoint(const geometry::World& world, double margin, double weight,
+                                      double spacing) {
+    return new ClearanceCost(world, margin, weight, spacing, 1);
+  }
+  static ceres::CostFunction* AtMidpoint(const geometry::World& world, double margin, double weight,
+                                         double spacing) {
+    return new ClearanceCost(world, margin, weight, spacing, 2);
+  }
+
+  bool Evaluate(double const* const* p, double* r, double** jacobians) const override {
+    geometry::Vec2 q{0.0, 0.0};
+    for (int k = 0; k < blocks_; ++k) {
+      q.x += p[k][0] / blocks_;
+      q.y += p[k][1] / blocks_;
+    }
+    const double shortfall = margin_ - world_.ObstacleClearance(q);
+    r[0] = scale_ * std::max(0.0, shortfall);
+    if (jacobians == nullptr) return true;
+    double gx = 0.0, gy = 0.0;
+    if (shortfall > 0.0) {
+      constexpr double h = 1e-5;
+      gx = (world_.ObstacleClearance({q.x + h, q.y}) - world_.ObstacleClearance({q.x - h, q.y})) /
+           (2.0 * h);
+      gy = (world_.ObstacleClearance({q.x, q.y + h}) - world_.ObstacleClearance({q.x, q.y - h})) /
+           (2.0 * h);
+    }
+    for (int k = 0; k < blocks_; ++k) {
+      if (jacobians[k] == nullptr) continue;
+      jacobians[k][0] = -scale_ * gx / blocks_;
+      jacobians[k][1] = -scale_ * gy / blocks_;
+    }
     return true;
   }
-  // At a waypoint: one parameter block.
-  static ceres::CostFunction* CreateAtPoint(const geometry::World& world, double margin,
-                                            double weight, double spacing) {
-    struct AtPoint {
-      ClearanceResidual inner;
-      bool operator()(const double* p, double* r) const { return inner(p, p, r); }
-    };
-    return new ceres::NumericDiffCostFunction<AtPoint, ceres::CENTRAL, 1, 2>(
-        new AtPoint{ClearanceResidual(world, margin, std::sqrt(weight * spacing), false)});
-  }
-  // At the midpoint of a segment: two parameter blocks.
-  static ceres::CostFunction* CreateAtMidpoint(const geometry::World& world, double margin,
-                                               double weight, double spacing) {
-    return new ceres::NumericDiffCostFunction<ClearanceResidual, ceres::CENTRAL, 1, 2, 2>(
-        new ClearanceResidual(world, margin, std::sqrt(weight * spacing), true));
-  }
-  const geometry::World& world;
-  double margin, scale;
-  bool midpoint;
+
+ private:
+  const geometry::World& world_;
+  double margin_, scale_;
+  int blocks_;
 };
 
 // Every segment cut into pieces no longer than `spacing`; the input's vertices are kept, so the
@@ -191,7 +208,15 @@ geometry::Path SmoothPath(const geometry::Problem& problem, const geometry::Path
     }
     auto p = [&](int i) { return &xy[2 * i]; };
     ceres::Problem ceres_problem;
-    for (int i = 0; i < n; ++i) ceres_problem.AddParameterBlock(p(i), 2);
+    // The disc stays inside the world when its centre stays in the bounds shrunk by its radius.
+    const geometry::Bounds& b = world.bounds();
+    for (int i = 0; i < n; ++i) {
+      ceres_problem.AddParameterBlock(p(i), 2);
+      ceres_problem.SetParameterLowerBound(p(i), 0, b.x_min + radius);
+      ceres_problem.SetParameterUpperBound(p(i), 0, b.x_max - radius);
+      ceres_problem.SetParameterLowerBound(p(i), 1, b.y_min + radius);
+      ceres_problem.SetParameterUpperBound(p(i), 1, b.y_max - radius);
+    }
     ceres_problem.SetParameterBlockConstant(p(0));      // the start
     ceres_problem.SetParameterBlockConstant(p(n - 1));  // the end, inside the goal region
     for (int i = 0; i + 1 < n; ++i) {
@@ -201,13 +226,12 @@ geometry::Path SmoothPath(const geometry::Problem& problem, const geometry::Path
       }
       if (obstacle_weight > 0.0) {
         ceres_problem.AddResidualBlock(
-            ClearanceResidual::CreateAtMidpoint(world, margin, obstacle_weight, spacing), nullptr,
-            p(i), p(i + 1));
+            ClearanceCost::AtMidpoint(world, margin, obstacle_weight, spacing), nullptr, p(i),
+            p(i + 1));
       }
       if (i >= 1 && obstacle_weight > 0.0) {
         ceres_problem.AddResidualBlock(
-            ClearanceResidual::CreateAtPoint(world, margin, obstacle_weight, spacing), nullptr,
-            p(i));
+            ClearanceCost::AtPoint(world, margin, obstacle_weight, spacing), nullptr, p(i));
       }
       if (i >= 1 && options.smoothness_weight > 0.0) {
         ceres_problem.AddResidualBlock(

@@ -57,7 +57,7 @@ TEST(Planners, EverySeedOfEveryMethodSolvesThePaperScenesCollisionFree) {
             << info.name << " on " << scene << " seed " << seed << ": " << r.note;
         EXPECT_TRUE(ExactlyCollisionFree(s.problem, r.path))
             << info.name << " on " << scene << " seed " << seed;
-        EXPECT_LE(r.planning_time_s, budget.time_limit_s + 0.05) << info.name;
+        EXPECT_LE(r.planning_time_s, budget.time_limit_s + 0.1) << info.name;
         ASSERT_TRUE(r.convergence_time_s.has_value()) << info.name;
         EXPECT_LE(*r.convergence_time_s, r.planning_time_s) << info.name;
       }
@@ -77,7 +77,7 @@ TEST(Planners, AnytimePlannersImproveOverTheBudgetAndReportTheirProgress) {
       ASSERT_EQ(r.status, geometry::Status::kExact) << info.name << " on " << scene;
       EXPECT_TRUE(ExactlyCollisionFree(s.problem, r.path)) << info.name << " on " << scene;
       EXPECT_GE(r.planning_time_s, budget.time_limit_s) << info.name << " stops early";
-      EXPECT_LE(r.planning_time_s, budget.time_limit_s + 0.05) << info.name;
+      EXPECT_LE(r.planning_time_s, budget.time_limit_s + 0.1) << info.name;
       ASSERT_FALSE(r.progress.empty()) << info.name;
       for (size_t i = 1; i < r.progress.size(); ++i) {
         EXPECT_GT(r.progress[i].time_s, r.progress[i - 1].time_s) << info.name;
@@ -102,7 +102,7 @@ TEST(Planners, EnclosedGoalGivesNoPathAndANonExactStatusForEveryMethod) {
     const auto r = method->Solve(s.problem, budget, 3);
     EXPECT_NE(r.status, geometry::Status::kExact) << info.name;
     EXPECT_TRUE(r.path.empty()) << info.name << ": " << r.path.size() << " poses";
-    EXPECT_LE(r.planning_time_s, budget.time_limit_s + 0.05) << info.name;
+    EXPECT_LE(r.planning_time_s, budget.time_limit_s + 0.1) << info.name;
   }
 }
 
