@@ -14,20 +14,6 @@ namespace {
 constexpr double kSqrt2 = 1.41421356237309504880;
 constexpr double kInf = std::numeric_limits<double>::infinity();
 
-struct OpenEntry {
-  double f;
-  double g;
-  int cell;
-};
-
-// Smallest f first; among equal f the deeper entry (larger g), which reaches the goal sooner
-// without changing which cost is found.
-struct Later {
-  bool operator()(const OpenEntry& a, const OpenEntry& b) const {
-    return a.f > b.f || (a.f == b.f && a.g < b.g);
-  }
-};
-
 }  // namespace
 
 std::string AStarOptions::Validate() const {
@@ -64,36 +50,36 @@ LatticeSearchResult LatticeAStarSearch(const maps::Lattice& lattice, int start_c
   std::vector<double> g(n, kInf);
   std::vector<int> parent(n, -1);
   std::vector<uint8_t> closed(n, 0);
-  std::priority_queue<OpenEntry, std::vector<OpenEntry>, Later> open;
+  std::priority_queue<grid::OpenEntry, std::vector<grid::OpenEntry>, grid::Later> open;
   g[start_cell] = 0.0;
   open.push({heuristic(start_cell), 0.0, start_cell});
   const int step = eight ? 1 : 2;
   while (!open.empty()) {
-    const OpenEntry top = open.top();
+    const grid::OpenEntry top = open.top();
     open.pop();
-    if (closed[top.cell]) continue;  // a stale duplicate
-    closed[top.cell] = 1;
+    if (closed[top.vertex]) continue;  // a stale duplicate
+    closed[top.vertex] = 1;
     if (++result.expanded % 64 == 0 &&
         std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count() >
             deadline_s) {
       result.timed_out = true;
       return result;
     }
-    if (lattice.IsGoal(top.cell)) {
+    if (lattice.IsGoal(top.vertex)) {
       result.found = true;
-      result.cost = g[top.cell];
-      for (int c = top.cell; c >= 0; c = parent[c]) result.cells.push_back(c);
+      result.cost = g[top.vertex];
+      for (int c = top.vertex; c >= 0; c = parent[c]) result.cells.push_back(c);
       std::reverse(result.cells.begin(), result.cells.end());
       return result;
     }
     for (int d = 0; d < maps::Lattice::kDirections; d += step) {
-      const int32_t next = lattice.Move(top.cell, d);
+      const int32_t next = lattice.Move(top.vertex, d);
       if (next == maps::Lattice::kBlocked || closed[next]) continue;
       const double cost = (d % 2 == 0) ? s : s * kSqrt2;
-      const double candidate = g[top.cell] + cost;
+      const double candidate = g[top.vertex] + cost;
       if (candidate < g[next]) {
         g[next] = candidate;
-        parent[next] = top.cell;
+        parent[next] = top.vertex;
         open.push({candidate + heuristic(next), candidate, next});
       }
     }

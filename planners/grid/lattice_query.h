@@ -32,6 +32,21 @@ LatticeEnds FindLatticeEnds(const geometry::Problem& problem, const maps::Lattic
 geometry::Path LatticePath(const geometry::Problem& problem, const maps::Lattice& lattice,
                            const std::vector<int>& cells);
 
+/// An entry of the searches' open lists (lazy deletion: stale entries are skipped when popped).
+struct OpenEntry {
+  double f;
+  double g;
+  int vertex;
+};
+
+/// Open-list order: smallest f first; among equal f the deeper entry (larger g), which reaches
+/// the goal sooner without changing which cost is found.
+struct Later {
+  bool operator()(const OpenEntry& a, const OpenEntry& b) const {
+    return a.f > b.f || (a.f == b.f && a.g < b.g);
+  }
+};
+
 /// A result with the given failure status, no path and a note.
 geometry::MethodResult FailedResult(geometry::Status status, const std::string& note);
 

@@ -16,18 +16,6 @@ namespace {
 
 constexpr double kInf = std::numeric_limits<double>::infinity();
 
-struct OpenEntry {
-  double f;
-  double g;
-  int vertex;
-};
-
-struct Later {
-  bool operator()(const OpenEntry& a, const OpenEntry& b) const {
-    return a.f > b.f || (a.f == b.f && a.g < b.g);
-  }
-};
-
 }  // namespace
 
 ThetaStarMethod::ThetaStarMethod() {
@@ -129,7 +117,7 @@ geometry::MethodResult ThetaStarMethod::Solve(const geometry::Problem& problem,
   std::vector<double> g(n + 2, kInf);
   std::vector<int> parent(n + 2, -1);
   std::vector<uint8_t> closed(n + 2, 0);
-  std::priority_queue<OpenEntry, std::vector<OpenEntry>, Later> open;
+  std::priority_queue<grid::OpenEntry, std::vector<grid::OpenEntry>, grid::Later> open;
   g[root] = 0.0;
   closed[root] = 1;
   for (int c : cells_near(problem.start.position())) {
@@ -167,7 +155,7 @@ geometry::MethodResult ThetaStarMethod::Solve(const geometry::Problem& problem,
   int reached = -1;
   bool timed_out = false;
   while (!open.empty()) {
-    const OpenEntry top = open.top();
+    const grid::OpenEntry top = open.top();
     open.pop();
     const int s = top.vertex;
     if (closed[s]) continue;

@@ -4,6 +4,7 @@
 #include <ompl/base/StateValidityChecker.h>
 #include <ompl/base/goals/GoalSampleableRegion.h>
 #include <ompl/base/objectives/PathLengthOptimizationObjective.h>
+#include <ompl/base/spaces/RealVectorStateSpace.h>
 #include <ompl/base/spaces/SE2StateSpace.h>
 #include <ompl/control/PathControl.h>
 #include <ompl/control/SimpleDirectedControlSampler.h>
@@ -32,15 +33,46 @@ using geometry::Status;
 
 constexpr double kNaN = std::numeric_limits<double>::quiet_NaN();
 
+// A state is an SE(2) pose and an odometer: the arc length driven since the start. The odometer
+// has weight 0 in the state distance (nearest neighbours, SST's radii see only the pose); it
+// makes the cost of a motion, which OMPL 1.5's objectives compute from its two end states alone,
+// the exact arc length of the control between them.
+ob::StateSpacePtr MakeStateSpace(const geometry::World& world) {
+  auto se2 = std::make_shared<ob::SE2StateSpace>();
+  ob::RealVectorBounds bounds(2);
+  sampling::SetCentreBounds(world, &bounds);
+  se2->setBounds(bounds);
+  auto odometer = std::make_shared<ob::RealVectorStateSpace>(1);
+  odometer->setBounds(0.0, 1e9);  // finite: distances square differences (times weight 0)
+  auto space = std::make_shared<ob::CompoundStateSpace>();
+  space->addSubspace(se2, 1.0);
+  space->addSubspace(odometer, 0.0);
+  space->lock();
+  return space;
+}
+
+const ob::SE2StateSpace::StateType* Se2(const ob::State* s) {
+  return s->as<ob::CompoundState>()->as<ob::SE2StateSpace::StateType>(0);
+}
+
+double& Odometer(ob::State* s) {
+  return s->as<ob::CompoundState>()->as<ob::RealVectorStateSpace::StateType>(1)->values[0];
+}
+
+double Odometer(const ob::State* s) {
+  return s->as<ob::CompoundState>()->as<ob::RealVectorStateSpace::StateType>(1)->values[0];
+}
+
 geometry::Pose2 PoseOf(const ob::State* s) {
-  const auto* se2 = s->as<ob::SE2StateSpace::StateType>();
+  const auto* se2 = Se2(s);
   return {se2->getX(), se2->getY(), se2->getYaw()};
 }
 
-void SetPose(ob::State* s, const geometry::Pose2& p) {
-  auto* se2 = s->as<ob::SE2StateSpace::StateType>();
+void SetPose(ob::State* s, const geometry::Pose2& p, double odometer) {
+  auto* se2 = s->as<ob::CompoundState>()->as<ob::SE2StateSpace::StateType>(0);
   se2->setXY(p.x, p.y);
   se2->setYaw(std::isnan(p.theta) ? p.theta : geometry::WrapAngle(p.theta));
+  Odometer(s) = odometer;
 }
 
 geometry::WheelSpeeds SpeedsOf(const oc::Control* c) {
@@ -74,9 +106,10 @@ class ArcPropagator : public oc::StatePropagator {
     const geometry::Pose2 start = PoseOf(state);
     const geometry::WheelSpeeds u = SpeedsOf(control);
     if (duration > 0.0 && world_.IsArcValid(start, u, duration, model_)) {
-      SetPose(result, model_.Propagate(start, u, duration));
+      const double arc = std::abs(geometry::DiffDriveModel::LinearSpeed(u)) * duration;
+      SetPose(result, model_.Propagate(start, u, duration), Odometer(state) + arc);
     } else {
-      SetPose(result, {kNaN, kNaN, 0.0});
+      SetPose(result, {kNaN, kNaN, 0.0}, kNaN);
     }
   }
   bool canPropagateBackward() const override { return false; }
@@ -105,11 +138,11 @@ class GoalDisc : public ob::GoalSampleableRegion {
       const geometry::Pose2 p{centre_.x + r * std::cos(a), centre_.y + r * std::sin(a),
                               rng_.uniformReal(-geometry::kPi, geometry::kPi)};
       if (world_.IsValid(p)) {
-        SetPose(s, p);
+        SetPose(s, p, 0.0);
         return;
       }
     }
-    SetPose(s, {centre_.x, centre_.y, rng_.uniformReal(-geometry::kPi, geometry::kPi)});
+    SetPose(s, {centre_.x, centre_.y, rng_.uniformReal(-geometry::kPi, geometry::kPi)}, 0.0);
   }
   unsigned int maxSampleCount() const override { return std::numeric_limits<unsigned int>::max(); }
 
@@ -119,17 +152,13 @@ class GoalDisc : public ob::GoalSampleableRegion {
   mutable ompl::RNG rng_;  // created after OmplRun seeded OMPL: reproducible
 };
 
-/// Arc length of the motion between two poses joined by one constant control. The heading
-/// change d = wrap(theta2 - theta1) is the arc's turning angle when |omega t| < pi, which the
-/// control duration limit guarantees; then length = chord (d/2) / sin(d/2) (R d = chord at d=0).
+/// Arc length: the odometer's advance over a motion (exact for any control duration); the
+/// chord is the admissible heuristic.
 class ArcLengthObjective : public ob::PathLengthOptimizationObjective {
  public:
   using ob::PathLengthOptimizationObjective::PathLengthOptimizationObjective;
   ob::Cost motionCost(const ob::State* s1, const ob::State* s2) const override {
-    const geometry::Pose2 a = PoseOf(s1), b = PoseOf(s2);
-    const double chord = geometry::Distance(a, b);
-    const double half = 0.5 * std::abs(geometry::WrapAngle(b.theta - a.theta));
-    return ob::Cost(half < 1e-9 ? chord : chord * half / std::sin(half));
+    return ob::Cost(std::abs(Odometer(s2) - Odometer(s1)));
   }
   ob::Cost motionCostHeuristic(const ob::State* s1, const ob::State* s2) const override {
     return ob::Cost(geometry::Distance(PoseOf(s1), PoseOf(s2)));
@@ -161,10 +190,8 @@ OmplControlMethod::OmplControlMethod(ControlPlanner planner) : planner_(planner)
   params().Declare("step", &step_, "propagation step, seconds", positive);
   params().Declare("min_steps", &min_steps_, "fewest steps a control is held",
                    [](int v) { return v >= 1 ? "" : "must be >= 1"; });
-  params().Declare("max_steps", &max_steps_,
-                   "most steps a control is held (0: as many as keep a turn below 0.9 pi at "
-                   "full wheel speed, so that one control never loops)",
-                   [](int v) { return v >= 0 ? "" : "must be >= 0"; });
+  params().Declare("max_steps", &max_steps_, "most steps a control is held",
+                   [](int v) { return v >= 1 ? "" : "must be >= 1"; });
   params().Declare("goal_bias", &goal_bias_, "probability of sampling the goal disc", fraction);
   if (planner_ == ControlPlanner::kSst) {
     params().Declare("selection_radius", &selection_radius_,
@@ -207,27 +234,12 @@ geometry::MethodResult OmplControlMethod::Solve(const geometry::Problem& problem
     return result;
   }
   const double v_max = problem.robot.max_wheel_speed;
-  const double omega_max = 2.0 * v_max / problem.robot.wheel_base;
-  int max_steps = max_steps_;
-  if (max_steps == 0) {
-    max_steps = std::max(min_steps_, static_cast<int>(0.9 * geometry::kPi / (omega_max * step_)));
-  }
-  if (max_steps < min_steps_) {
+  if (max_steps_ < min_steps_) {
     result.status = Status::kCrash;
     result.note = "max_steps is below min_steps";
     return result;
   }
-  result.extra["max_steps"] = max_steps;
-
-  auto space = std::make_shared<ob::SE2StateSpace>();
-  const geometry::Bounds& b = world.bounds();
-  const double r = world.robot_radius();
-  ob::RealVectorBounds bounds(2);
-  bounds.setLow(0, b.x_min + r);
-  bounds.setHigh(0, b.x_max - r);
-  bounds.setLow(1, b.y_min + r);
-  bounds.setHigh(1, b.y_max - r);
-  space->setBounds(bounds);
+  const ob::StateSpacePtr space = MakeStateSpace(world);
   auto cspace = std::make_shared<oc::RealVectorControlSpace>(space, 2);
   ob::RealVectorBounds cbounds(2);
   cbounds.setLow(-v_max);
@@ -237,7 +249,8 @@ geometry::MethodResult OmplControlMethod::Solve(const geometry::Problem& problem
   si->setStateValidityChecker(std::make_shared<PoseValidityChecker>(si, world));
   si->setStatePropagator(std::make_shared<ArcPropagator>(si, world, model));
   si->setPropagationStepSize(step_);
-  si->setMinMaxControlDuration(static_cast<unsigned>(min_steps_), static_cast<unsigned>(max_steps));
+  si->setMinMaxControlDuration(static_cast<unsigned>(min_steps_),
+                               static_cast<unsigned>(max_steps_));
   const unsigned k = static_cast<unsigned>(control_samples_);
   si->setDirectedControlSamplerAllocator([k](const oc::SpaceInformation* s) {
     auto sampler = std::make_shared<oc::SimpleDirectedControlSampler>(s, k);
@@ -246,9 +259,8 @@ geometry::MethodResult OmplControlMethod::Solve(const geometry::Problem& problem
   si->setup();
 
   auto pdef = std::make_shared<ob::ProblemDefinition>(si);
-  ob::ScopedState<ob::SE2StateSpace> start(space);
-  start->setXY(problem.start.x, problem.start.y);
-  start->setYaw(geometry::WrapAngle(problem.start.theta));
+  ob::ScopedState<> start(space);
+  SetPose(start.get(), problem.start, 0.0);
   pdef->addStartState(start);
   pdef->setGoal(std::make_shared<GoalDisc>(si, world, problem.goal, problem.goal_tolerance));
   pdef->setOptimizationObjective(std::make_shared<ArcLengthObjective>(si));
@@ -257,8 +269,8 @@ geometry::MethodResult OmplControlMethod::Solve(const geometry::Problem& problem
   if (planner_ == ControlPlanner::kSst) {
     auto p = std::make_shared<oc::SST>(si);
     p->setGoalBias(goal_bias_);
-    p->setSelectionRadius(selection_radius_ * r);
-    p->setPruningRadius(pruning_radius_ * r);
+    p->setSelectionRadius(selection_radius_ * world.robot_radius());
+    p->setPruningRadius(pruning_radius_ * world.robot_radius());
     planner = p;
   } else {
     auto p = std::make_shared<oc::RRT>(si);

@@ -19,7 +19,8 @@ enum class ControlPlanner { kSst, kRrt };
 /// geometry::DiffDriveModel, and every step's swept arc is checked with World::IsArcValid (OMPL
 /// itself checks only the states between steps). The returned path is the trajectory sampled at
 /// every control step and at least every world unit of arc, each chord re-checked, so every pair
-/// of consecutive poses is one arc of the model. SST minimises the trajectory's arc length.
+/// of consecutive poses is one arc of the model. SST minimises the trajectory's arc length
+/// (exactly: the state carries an odometer).
 class OmplControlMethod : public geometry::Method {
  public:
   explicit OmplControlMethod(ControlPlanner planner);
@@ -32,7 +33,7 @@ class OmplControlMethod : public geometry::Method {
   ControlPlanner planner_;
   double step_ = 0.2;  ///< propagation step, seconds
   int min_steps_ = 1;
-  int max_steps_ = 0;  ///< 0: the most steps in which the robot turns by at most 0.9 pi
+  int max_steps_ = 10;
   // SST's radii are in robot radii: OMPL's defaults (0.2 and 0.1 state-space units) mean nothing
   // in a 200-unit world. These defaults and the goal bias were the best of a sweep on P1-P3
   // (10 seeds, 1 s): every run solved; larger radii failed to solve within the budget.

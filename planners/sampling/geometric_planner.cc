@@ -253,13 +253,8 @@ geometry::MethodResult OmplGeometricMethod::Solve(const geometry::Problem& probl
 
   // The plane, bounded by the centres that keep the disc inside the world.
   auto space = std::make_shared<ob::RealVectorStateSpace>(2);
-  const geometry::Bounds& b = world.bounds();
-  const double r = world.robot_radius();
   ob::RealVectorBounds bounds(2);
-  bounds.setLow(0, b.x_min + r);
-  bounds.setHigh(0, b.x_max - r);
-  bounds.setLow(1, b.y_min + r);
-  bounds.setHigh(1, b.y_max - r);
+  sampling::SetCentreBounds(world, &bounds);
   space->setBounds(bounds);
   auto si = std::make_shared<ob::SpaceInformation>(space);
   si->setStateValidityChecker(std::make_shared<WorldValidityChecker>(si, world));

@@ -1,10 +1,13 @@
 #include "planners/sampling/ompl_support.h"
 
+#include <ompl/base/spaces/RealVectorBounds.h>
 #include <ompl/util/Console.h>
 #include <ompl/util/RandomNumbers.h>
 
 #include <cmath>
 #include <limits>
+
+#include "geometry/world.h"
 
 namespace planbench::planners::sampling {
 namespace {
@@ -15,6 +18,15 @@ std::mutex& OmplMutex() {
 }
 
 }  // namespace
+
+void SetCentreBounds(const geometry::World& world, ompl::base::RealVectorBounds* bounds) {
+  const geometry::Bounds& b = world.bounds();
+  const double r = world.robot_radius();
+  bounds->setLow(0, b.x_min + r);
+  bounds->setHigh(0, b.x_max - r);
+  bounds->setLow(1, b.y_min + r);
+  bounds->setHigh(1, b.y_max - r);
+}
 
 uint32_t OmplSeed(uint64_t seed) { return static_cast<uint32_t>(seed % 0xffffffffULL) + 1u; }
 

@@ -10,7 +10,19 @@
 
 #include "geometry/method.h"
 
+namespace ompl::base {
+class RealVectorBounds;
+}
+
+namespace planbench::geometry {
+class World;
+}
+
 namespace planbench::planners::sampling {
+
+/// Sets `bounds` (two dimensions) to the positions of the robot's centre that keep its disc
+/// inside the world: the world's bounds shrunk by the robot radius.
+void SetCentreBounds(const geometry::World& world, ompl::base::RealVectorBounds* bounds);
 
 /// OMPL's seed for a run seed: OMPL seeds are 32-bit and non-zero, so the run seed is reduced
 /// modulo 2^32 - 1 and shifted by one (injective for seeds below 2^32 - 1).

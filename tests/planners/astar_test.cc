@@ -92,7 +92,7 @@ TEST(AStarMethod, RejectsOtherNeighbourCounts) {
 TEST(AStarMethod, EnclosedGoalIsInfeasibleWithNoPath) {
   const auto s = testing::LoadEnclosed();
   AStarMethod astar;
-  const auto r = astar.Solve(s.problem, {}, 1);
+  const auto r = astar.Solve(s.problem, geometry::Budget{10.0}, 1);  // room to exhaust the lattice
   EXPECT_EQ(r.status, geometry::Status::kInfeasible);
   EXPECT_TRUE(r.path.empty());
 }

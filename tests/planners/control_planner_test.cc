@@ -4,6 +4,7 @@
 
 #include <cmath>
 
+#include "geometry/metrics.h"
 #include "geometry/pose.h"
 #include "planner_test_util.h"
 
@@ -46,7 +47,9 @@ TEST(OmplControl, TrajectoriesFollowTheDiffDriveArcsDenselyAndCollisionFree) {
       if (planner == ControlPlanner::kSst) {
         ASSERT_EQ(method.params().Set("stop_on_first_solution", "true"), "");
       }
-      const auto r = method.Solve(s.problem, {}, 5);
+      geometry::Budget budget;
+      budget.time_limit_s = 5.0;  // room for a loaded machine; it stops at the first solution
+      const auto r = method.Solve(s.problem, budget, 5);
       ASSERT_EQ(r.status, geometry::Status::kExact) << method.name() << " on " << scene;
       EXPECT_TRUE(ExactlyCollisionFree(s.problem, r.path)) << method.name();
       EXPECT_TRUE(IsDiffDriveTrajectory(r.path, 1.0)) << method.name() << " on " << scene;
@@ -57,14 +60,20 @@ TEST(OmplControl, TrajectoriesFollowTheDiffDriveArcsDenselyAndCollisionFree) {
   }
 }
 
-TEST(OmplControl, ControlDurationsKeepOneControlFromLooping) {
+TEST(OmplControl, SstCostIsTheTrajectorysArcLength) {
   const auto s = Load("P1");
   OmplControlMethod sst(ControlPlanner::kSst);
-  ASSERT_EQ(sst.params().Set("stop_on_first_solution", "true"), "");
-  const auto r = sst.Solve(s.problem, {}, 2);
+  geometry::Budget budget;
+  budget.time_limit_s = 2.0;
+  const auto r = sst.Solve(s.problem, budget, 2);
   ASSERT_EQ(r.status, geometry::Status::kExact);
-  // omega_max = 2 * 10 / 8 = 2.5 rad/s, step 0.2 s: 5 steps turn at most 2.5 rad < 0.9 pi.
-  EXPECT_EQ(r.extra.at("max_steps"), 5.0);
+  ASSERT_FALSE(r.progress.empty());
+  // The dense polyline's chords (at most a world unit of arc each) fall short of the arcs by
+  // their sagittas only.
+  const double arc = r.progress.back().best_cost;
+  const double chords = geometry::PathLength(r.path);
+  EXPECT_GE(arc, chords - 1e-9);
+  EXPECT_LE(arc, 1.001 * chords);
 }
 
 TEST(OmplControl, KinodynamicRrtIsReproduciblePerSeed) {

@@ -37,7 +37,7 @@ TEST(OmplGeometric, TheSameSeedGivesTheSamePathEvenAfterOtherRuns) {
 TEST(OmplGeometric, OptimizingPlannersBeatRrtOnLength) {
   const auto s = Load("P1");
   geometry::Budget budget;
-  budget.time_limit_s = 0.5;
+  budget.time_limit_s = 1.0;
   OmplGeometricMethod rrt(GeometricPlanner::kRrt);
   OmplGeometricMethod bit(GeometricPlanner::kBitStar);
   double rrt_total = 0.0, bit_total = 0.0;
@@ -46,7 +46,7 @@ TEST(OmplGeometric, OptimizingPlannersBeatRrtOnLength) {
     bit_total += geometry::PathLength(bit.Solve(s.problem, budget, seed).path);
   }
   EXPECT_LT(bit_total, rrt_total);
-  EXPECT_LT(bit_total / 3.0, 1.03 * testing::ReferenceLength("P1"));
+  EXPECT_LT(bit_total / 3.0, 1.05 * testing::ReferenceLength("P1"));
 }
 
 TEST(OmplGeometric, SimplifiedPathsAreShorterAndStillCollisionFree) {

@@ -51,7 +51,7 @@ TEST(ThetaStar, OnTheScenesOwnLatticeItIsStillCollisionFree) {
 TEST(ThetaStar, EnclosedGoalIsInfeasibleWithNoPath) {
   const auto s = testing::LoadEnclosed();
   ThetaStarMethod theta;
-  const auto r = theta.Solve(s.problem, {}, 1);
+  const auto r = theta.Solve(s.problem, geometry::Budget{10.0}, 1);  // room to exhaust the lattice
   EXPECT_EQ(r.status, geometry::Status::kInfeasible);
   EXPECT_TRUE(r.path.empty());
 }
