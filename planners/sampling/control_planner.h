@@ -33,7 +33,9 @@ class OmplControlMethod : public geometry::Method {
   ControlPlanner planner_;
   double step_ = 0.2;  ///< propagation step, seconds
   int min_steps_ = 1;
-  int max_steps_ = 10;
+  // 5, 7 and 10 were swept on P1-P3 (10 seeds, 1 s): lengths alike, 7 gave SST its fastest
+  // first solutions.
+  int max_steps_ = 7;
   // SST's radii are in robot radii: OMPL's defaults (0.2 and 0.1 state-space units) mean nothing
   // in a 200-unit world. These defaults and the goal bias were the best of a sweep on P1-P3
   // (10 seeds, 1 s): every run solved; larger radii failed to solve within the budget.
