@@ -14,6 +14,7 @@
 #include "geometry/world.h"
 #include "maps/lattice.h"
 #include "maps/scene.h"
+#include "planners/smoothing/smoother.h"
 
 namespace planbench::bench {
 namespace {
@@ -115,7 +116,8 @@ void AddPlan(CLI::App* app) {
                    args->seed,   budget,      method->params().Values()};
       geometry::MethodResult result = method->Solve(problem, budget, args->seed);
       if (args->smooth) {
-        throw geometry::ConfigError("--smooth", 0, "the smoother is not built yet");
+        spec.params["smooth"] = "true";
+        planners::SmoothResult(problem, planners::SmootherOptions{}, &result);
       }
       const nlohmann::json record = MakeRecord(spec, result, problem);
       std::cout << record["label"].get<std::string>() << " on " << scene.name << ": "
@@ -148,6 +150,7 @@ void RegisterCommands(CLI::App* app) {
   AddRunCommand(app);
   AddReportCommand(app);
   AddVerifyCommand(app);
+  AddMovingAiCommand(app);
 }
 
 int ExitCode() { return g_exit_code; }

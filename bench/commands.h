@@ -16,6 +16,8 @@ void AddRunCommand(CLI::App* app);
 void AddReportCommand(CLI::App* app);
 /// `planbench verify DIR`: the invariants CI checks on a run directory (bench/verify_command.cc).
 void AddVerifyCommand(CLI::App* app);
+/// `planbench movingai MAP SCEN --method M [--limit N]` (bench/movingai_command.cc).
+void AddMovingAiCommand(CLI::App* app);
 
 /// Exit status of the command that ran (0 done/solved, 1 not solved, 2 bad input).
 int ExitCode();
