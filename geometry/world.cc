@@ -18,9 +18,6 @@ namespace planbench::geometry {
 namespace {
 
 constexpr double kInf = std::numeric_limits<double>::infinity();
-// Sub-segments shorter than this are not split further: a motion that comes closer than this to
-// an obstacle is reported as colliding (conservative; touching is a collision anyway).
-constexpr double kMinSweepLength = 1e-9;
 
 // The plane is embedded in 3D as the slab |z| <= kHalfHeight: obstacles are prisms through it and
 // the robot is a sphere centred at z = 0. The point of any prism nearest to the sphere centre then
@@ -83,7 +80,45 @@ double PolygonSignedDistance(const std::vector<Vec2>& v, const Vec2& p) {
 // Each obstacle's CollisionObject carries a pointer to this as user data.
 struct ObstacleTag {
   const std::vector<Vec2>* polygon = nullptr;  // null: FCL's narrow phase is exact for it
+  int index = 0;                               // position in World::obstacles()
 };
+
+double PointSegmentDistance(const Vec2& p, const Vec2& a, const Vec2& b) {
+  const double ex = b.x - a.x, ey = b.y - a.y;
+  const double len2 = ex * ex + ey * ey;
+  const double t =
+      len2 > 0.0 ? std::clamp(((p.x - a.x) * ex + (p.y - a.y) * ey) / len2, 0.0, 1.0) : 0.0;
+  return std::hypot(p.x - a.x - t * ex, p.y - a.y - t * ey);
+}
+
+double Orient(const Vec2& o, const Vec2& a, const Vec2& b) {
+  return (a.x - o.x) * (b.y - o.y) - (a.y - o.y) * (b.x - o.x);
+}
+
+// Distance between segments pq and uv: zero when they cross, else attained at an end point.
+double SegmentSegmentDistance(const Vec2& p, const Vec2& q, const Vec2& u, const Vec2& v) {
+  const double d1 = Orient(p, q, u), d2 = Orient(p, q, v), d3 = Orient(u, v, p),
+               d4 = Orient(u, v, q);
+  if (((d1 > 0.0 && d2 < 0.0) || (d1 < 0.0 && d2 > 0.0)) &&
+      ((d3 > 0.0 && d4 < 0.0) || (d3 < 0.0 && d4 > 0.0))) {
+    return 0.0;
+  }
+  return std::min({PointSegmentDistance(p, u, v), PointSegmentDistance(q, u, v),
+                   PointSegmentDistance(u, p, q), PointSegmentDistance(v, p, q)});
+}
+
+// Distance from the segment ab to a counter-clockwise convex polygon (0 when they meet).
+double SegmentPolygonDistance(const Vec2& a, const Vec2& b, const std::vector<Vec2>& v) {
+  bool a_inside = true;
+  double best = kInf;
+  for (size_t i = 0; i < v.size(); ++i) {
+    const Vec2& e0 = v[i];
+    const Vec2& e1 = v[(i + 1) % v.size()];
+    if (Orient(e0, e1, a) < 0.0) a_inside = false;
+    best = std::min(best, SegmentSegmentDistance(a, b, e0, e1));
+  }
+  return a_inside ? 0.0 : best;
+}
 
 // The query object is the one without a tag.
 const ObstacleTag* TagOf(fcl::CollisionObjectd* o1, fcl::CollisionObjectd* o2,
@@ -176,6 +211,10 @@ struct World::Impl {
   std::vector<std::unique_ptr<fcl::CollisionObjectd>> objects;
   std::vector<ObstacleTag> tags;
   std::vector<std::vector<Vec2>> polygons;  // counter-clockwise vertices
+  // Every obstacle as a convex outline (boxes and polygons, counter-clockwise) or a disc, for the
+  // exact swept-disc test of straight motions.
+  std::vector<std::vector<Vec2>> outlines;
+  std::vector<Circle> discs;
   fcl::DynamicAABBTreeCollisionManagerd manager;
   std::shared_ptr<fcl::Sphered> robot;
 
@@ -197,6 +236,20 @@ World::World(Bounds bounds, double robot_radius, std::vector<Obstacle> obstacles
   std::vector<fcl::CollisionObjectd*> raw;
   impl_->tags.resize(obstacles_.size());
   impl_->polygons.reserve(obstacles_.size());
+  impl_->outlines.resize(obstacles_.size());
+  impl_->discs.resize(obstacles_.size());
+  for (size_t i = 0; i < obstacles_.size(); ++i) {
+    if (const auto* box = std::get_if<Box>(&obstacles_[i])) {
+      impl_->outlines[i] = {{box->x_min, box->y_min},
+                            {box->x_max, box->y_min},
+                            {box->x_max, box->y_max},
+                            {box->x_min, box->y_max}};
+    } else if (const auto* poly = std::get_if<Polygon>(&obstacles_[i])) {
+      impl_->outlines[i] = CounterClockwise(poly->vertices);
+    } else {
+      impl_->discs[i] = std::get<Circle>(obstacles_[i]);
+    }
+  }
   for (size_t i = 0; i < obstacles_.size(); ++i) {
     fcl::Transform3d tf;
     auto geometry = MakeGeometry(obstacles_[i], h, &tf);
@@ -205,6 +258,7 @@ World::World(Bounds bounds, double robot_radius, std::vector<Obstacle> obstacles
       impl_->tags[i].polygon = &impl_->polygons.back();
     }
     impl_->objects.push_back(std::make_unique<fcl::CollisionObjectd>(geometry, tf));
+    impl_->tags[i].index = static_cast<int>(i);
     impl_->objects.back()->setUserData(&impl_->tags[i]);
     impl_->objects.back()->computeAABB();
     raw.push_back(impl_->objects.back().get());
@@ -252,42 +306,59 @@ double World::Clearance(const Vec2& p) const {
   return std::min(ObstacleClearance(p), BoundsClearance(p));
 }
 
-// Why no collision can slip between two checks: the obstacle clearance c(p) is the distance
-// from the robot disc at p to the nearest obstacle, and distance is 1-Lipschitz in the centre, so
-// every centre q with |q - p| < c(p) is collision-free. A piece of the centre's path between two
-// checked centres p1, p2 whose length is below c(p1) + c(p2) has each of its points strictly
-// closer than c(p1) to p1 or than c(p2) to p2, hence is free. Pieces that fail this are halved
-// and the midpoint checked, so the check resolution adapts to the clearance: coarse in the open,
-// fine near obstacles, and never coarser than the clearance allows.
-bool World::IsMotionValid(const Pose2& a, const Pose2& b) const {
-  // The bounds are convex: both discs inside means every disc between is inside.
-  if (!IsValid(a) || !IsValid(b)) return false;
+namespace {
+struct CandidateData {
+  std::vector<int> indices;
+};
+
+bool CandidateCallback(fcl::CollisionObjectd* o1, fcl::CollisionObjectd* o2, void* data) {
+  fcl::CollisionObjectd* query;
+  const ObstacleTag* tag = TagOf(o1, o2, &query);
+  static_cast<CandidateData*>(data)->indices.push_back(tag->index);
+  return false;  // every overlapping leaf
+}
+}  // namespace
+
+// The swept disc of a straight motion a -> b is the set of points within `radius` of the
+// segment ab, so the motion is free exactly when the segment keeps a distance greater than
+// `radius` from every obstacle. FCL's broadphase returns the obstacles whose boxes overlap the
+// segment's box grown by the radius (the only ones that can be that close); their distances to
+// the segment are computed in closed form. Nothing is sampled, so no collision can slip between
+// two checks, and grazing motions cost no more than any other.
+bool World::SegmentClear(const Vec2& a, const Vec2& b, double radius) const {
   if (impl_->objects.empty()) return true;
-  struct Piece {
-    Vec2 p, q;
-    double cp, cq;
-  };
-  std::vector<Piece> stack;
-  stack.push_back({a.position(), b.position(), ObstacleClearance(a.position()),
-                   ObstacleClearance(b.position())});
-  while (!stack.empty()) {
-    Piece s = stack.back();
-    stack.pop_back();
-    const double length = Distance(s.p, s.q);
-    if (s.cp + s.cq > length) continue;
-    if (length < kMinSweepLength) return false;
-    const Vec2 m{0.5 * (s.p.x + s.q.x), 0.5 * (s.p.y + s.q.y)};
-    const double cm = ObstacleClearance(m);
-    if (!(cm > 0.0)) return false;
-    stack.push_back({s.p, m, s.cp, cm});
-    stack.push_back({m, s.q, cm, s.cq});
+  fcl::Transform3d tf = fcl::Transform3d::Identity();
+  tf.translation() << 0.5 * (a.x + b.x), 0.5 * (a.y + b.y), 0.0;
+  const double h = SlabHalfHeight(bounds_, robot_radius_);
+  fcl::CollisionObjectd query(std::make_shared<fcl::Boxd>(std::abs(b.x - a.x) + 2.0 * radius,
+                                                          std::abs(b.y - a.y) + 2.0 * radius, h),
+                              tf);
+  CandidateData data;
+  impl_->manager.collide(&query, &data, CandidateCallback);
+  for (const int i : data.indices) {
+    const auto& outline = impl_->outlines[i];
+    const double d = outline.empty()
+                         ? PointSegmentDistance({impl_->discs[i].cx, impl_->discs[i].cy}, a, b) -
+                               impl_->discs[i].r
+                         : SegmentPolygonDistance(a, b, outline);
+    if (!(d > radius)) return false;  // touching is a collision
   }
   return true;
 }
 
-// The same argument as IsMotionValid, with the arc length of the centre's path |v| (t2 - t1) in
-// place of the chord: it bounds the distance from any point of the sub-arc to either end. The
-// bounds are not convex along an arc, so the arc's extreme points are checked against them.
+bool World::IsMotionValid(const Pose2& a, const Pose2& b) const {
+  // The bounds are convex: both discs inside means every disc between is inside.
+  if (!IsValid(a) || !IsValid(b)) return false;
+  return SegmentClear(a.position(), b.position(), robot_radius_);
+}
+
+// An arc piece between parameters t1 and t2 stays within its sagitta s = R (1 - cos(d/2)) of
+// its chord (R the turning radius, d the heading change) and the chord within s of the arc. So
+// the piece is free when the chord is free for a disc of radius r + s, and collides when the
+// chord collides for a disc of radius r - s; otherwise it is halved, which divides s by about 4.
+// Pieces whose sagitta falls below 1e-9 without a decision graze an obstacle to within 1e-9 and
+// are reported as colliding (conservative; touching is a collision anyway). The bounds are not
+// convex along an arc, so the arc's extreme points are checked against them.
 bool World::IsArcValid(const Pose2& start, WheelSpeeds u, double dt,
                        const DiffDriveModel& model) const {
   if (!IsValid(start)) return false;
@@ -307,23 +378,33 @@ bool World::IsArcValid(const Pose2& start, WheelSpeeds u, double dt,
     }
   }
   if (impl_->objects.empty()) return true;
+  const double turn_radius = omega == 0.0 ? 0.0 : speed / std::abs(omega);
   struct Piece {
-    double t1, t2, c1, c2;
+    double t1, t2;
+    Vec2 p1, p2;
   };
   std::vector<Piece> stack;
-  stack.push_back(
-      {0.0, dt, ObstacleClearance(start.position()), ObstacleClearance(end.position())});
+  // Start from pieces that turn by at most a quarter circle, where the sagitta bound is tight.
+  const int pieces = std::max(1, static_cast<int>(std::ceil(std::abs(omega * dt) / (kPi / 2))));
+  Vec2 prev = start.position();
+  for (int k = 1; k <= pieces; ++k) {
+    const double t = dt * k / pieces;
+    const Vec2 next = k == pieces ? end.position() : model.Propagate(start, u, t).position();
+    stack.push_back({dt * (k - 1) / pieces, t, prev, next});
+    prev = next;
+  }
   while (!stack.empty()) {
-    Piece s = stack.back();
+    const Piece s = stack.back();
     stack.pop_back();
-    const double length = speed * (s.t2 - s.t1);
-    if (s.c1 + s.c2 > length) continue;
-    if (length < kMinSweepLength) return false;
+    const double half_turn = 0.25 * std::abs(omega) * (s.t2 - s.t1);
+    const double sagitta = 2.0 * turn_radius * std::sin(half_turn) * std::sin(half_turn);
+    if (SegmentClear(s.p1, s.p2, robot_radius_ + sagitta)) continue;
+    if (sagitta < 1e-9) return false;
+    if (sagitta < robot_radius_ && !SegmentClear(s.p1, s.p2, robot_radius_ - sagitta)) return false;
     const double tm = 0.5 * (s.t1 + s.t2);
-    const double cm = ObstacleClearance(model.Propagate(start, u, tm).position());
-    if (!(cm > 0.0)) return false;
-    stack.push_back({s.t1, tm, s.c1, cm});
-    stack.push_back({tm, s.t2, cm, s.c2});
+    const Vec2 m = model.Propagate(start, u, tm).position();
+    stack.push_back({s.t1, tm, s.p1, m});
+    stack.push_back({tm, s.t2, m, s.p2});
   }
   return true;
 }

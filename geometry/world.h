@@ -47,6 +47,8 @@ class World {
 
  private:
   double BoundsClearance(const Vec2& p) const;
+  /// The segment ab keeps a distance greater than `radius` from every obstacle.
+  bool SegmentClear(const Vec2& a, const Vec2& b, double radius) const;
 
   struct Impl;
   Bounds bounds_;

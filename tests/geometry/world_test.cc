@@ -120,6 +120,36 @@ TEST(World, MotionThroughAThinWallIsCaughtThoughBothEndsAreFree) {
   EXPECT_FALSE(world.IsMotionValid({10, 50, 0}, {90, 50, 0}));
 }
 
+TEST(World, GrazingMotionsAreDecidedExactlyAndFast) {
+  const World world({0, 0, 200, 200}, 5.0, {Box{50, 50, 100, 100}, Circle{150, 150, 10}});
+  // 1e-6 clear of the inflated box face and of its corner, along the whole face.
+  EXPECT_TRUE(world.IsMotionValid({40, 45 - 1e-6, 0}, {110, 45 - 1e-6, 0}));
+  EXPECT_TRUE(world.IsMotionValid({45 - 1e-6, 0 + 5, 0}, {45 - 1e-6, 195, 0}));
+  // Exactly touching the inflated face: a collision.
+  EXPECT_FALSE(world.IsMotionValid({40, 45, 0}, {110, 45, 0}));
+  // Tangent to the inflated corner circle of (100, 100): touching, hence a collision.
+  const double d = 5.0 / std::sqrt(2.0);
+  EXPECT_FALSE(
+      world.IsMotionValid({100 + d - 50, 100 + d + 50, 0}, {100 + d + 50, 100 + d - 50, 0}));
+  EXPECT_TRUE(world.IsMotionValid({100 + d - 50 + 1e-6, 100 + d + 50 + 1e-6, 0},
+                                  {100 + d + 50 + 1e-6, 100 + d - 50 + 1e-6, 0}));
+  // Past the disc obstacle at 15 + 1e-7 from its centre.
+  EXPECT_TRUE(world.IsMotionValid({120, 165 + 1e-7, 0}, {180, 165 + 1e-7, 0}));
+  EXPECT_FALSE(world.IsMotionValid({120, 165 - 1e-7, 0}, {180, 165 - 1e-7, 0}));
+}
+
+TEST(World, GrazingArcsAreDecided) {
+  const DiffDriveModel model(8.0);
+  // A circle of radius 20 around (100, 100) for the centre; a disc obstacle of radius 10 at the
+  // centre leaves the robot (radius 5) a gap of 5 - 1e-6 ... 5 + 1e-6.
+  for (double gap : {1e-6, -1e-6}) {
+    const World world({0, 0, 200, 200}, 5.0, {Circle{100, 100, 15 - gap}});
+    const Pose2 start{120, 100, kPi / 2};
+    const WheelSpeeds u = model.FromTwist(10.0, 0.5);  // R = 20 counter-clockwise
+    EXPECT_EQ(world.IsArcValid(start, u, 2 * kPi / 0.5, model), gap > 0) << gap;
+  }
+}
+
 TEST(World, MotionAlongTheBoundsIsValid) {
   const World world({0, 0, 200, 200}, 5.0, {Box{0, 40, 120, 55}});
   EXPECT_TRUE(world.IsMotionValid({5, 5, 0}, {5, 30, 0}));
