@@ -89,15 +89,17 @@ TEST(Experiment, IncludesComposeTablesAndTheOuterSeedsWin) {
 TEST(Experiment, UnknownMethodsAreRefusedAllAtOnceOrSkippedWhenAllowed) {
   TempDir dir;
   const std::string file = dir.File("x.yaml");
-  WriteText(file, Base("scenes: [P1]\nmethods:\n  - {method: dqn}\n  - {method: test-straight}\n"
-                       "  - {method: rrt-starr, label: R}\n"));
+  WriteText(
+      file,
+      Base("scenes: [P1]\nmethods:\n  - {method: no-such-learner}\n  - {method: test-straight}\n"
+           "  - {method: rrt-starr, label: R}\n"));
   try {
     LoadExperiment(file);
     FAIL() << "unknown methods were accepted";
   } catch (const geometry::ConfigError& e) {
     const std::string what = e.what();
     EXPECT_EQ(e.line(), 7);
-    EXPECT_NE(what.find(file + ":7: unknown method 'dqn'"), std::string::npos) << what;
+    EXPECT_NE(what.find(file + ":7: unknown method 'no-such-learner'"), std::string::npos) << what;
     EXPECT_NE(what.find(file + ":9: unknown method 'rrt-starr'"), std::string::npos) << what;
     EXPECT_NE(what.find("test-straight"), std::string::npos)
         << "the valid names are listed: " << what;
@@ -106,7 +108,7 @@ TEST(Experiment, UnknownMethodsAreRefusedAllAtOnceOrSkippedWhenAllowed) {
   allow.allow_missing_methods = true;
   const Experiment x = LoadExperiment(file, allow);
   ASSERT_EQ(x.missing.size(), 2u);
-  EXPECT_EQ(x.missing[0].method, "dqn");
+  EXPECT_EQ(x.missing[0].method, "no-such-learner");
   EXPECT_EQ(x.missing[1].label, "R");
   EXPECT_EQ(x.missing[1].where, file + ":9");
   EXPECT_EQ(x.methods.size(), 1u);
