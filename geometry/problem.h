@@ -53,7 +53,8 @@ enum class Status {
 const char* ToString(Status status);
 /// Parses a name written by ToString.
 std::optional<Status> StatusFromString(const std::string& name);
-/// Whether the status counts as solved (exact or approximate with a path reaching the goal).
+/// Whether the status counts as solved: only an exact solution does (an approximate one ends
+/// outside the goal region).
 inline bool IsSolved(Status s) { return s == Status::kExact; }
 
 }  // namespace planbench::geometry
