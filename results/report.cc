@@ -787,6 +787,11 @@ void WriteReport(const std::string& dir, const ExperimentInfo& info, const std::
           line += (i || !missing.empty() ? "; " : "") + other[i];
       } else {
         for (const auto& r : results) {
+          if (r.verdict == Verdict::kNotTestable) {  // no numbers to show: say why
+            line += "; " + r.other + " vs " + r.base + " " + Metric(r.metric).title +
+                    " not testable yet (" + r.why + ")";
+            continue;
+          }
           line += "; " + r.other + " vs " + r.base + " " + Metric(r.metric).title + " " +
                   Percent(r.change.estimate) + " [" + Percent(r.change.ci.low) + ", " +
                   Percent(r.change.ci.high) + "], p " + PValue(r.test.p) +

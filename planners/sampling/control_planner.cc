@@ -320,9 +320,11 @@ geometry::MethodResult OmplControlMethod::Solve(const geometry::Problem& problem
     result.status = Status::kExact;
   } else if (status == ob::PlannerStatus::APPROXIMATE_SOLUTION ||
              status == ob::PlannerStatus::EXACT_SOLUTION) {
-    result.status = Status::kApproximate;
+    // As for the geometric planners: no exact solution within the budget is a timeout, and the
+    // approximate path (ending elsewhere) is never returned.
+    result.status = Status::kTimeout;
     result.extra["approximate_distance"] = pdef->getSolutionDifference();
-    result.note = "approximate solution only: its end is " +
+    result.note = "no exact solution within the budget; the best approximate one ends " +
                   std::to_string(pdef->getSolutionDifference()) +
                   " beyond the goal tolerance; no path returned";
   } else if (status == ob::PlannerStatus::TIMEOUT) {

@@ -355,10 +355,14 @@ geometry::MethodResult OmplGeometricMethod::Solve(const geometry::Problem& probl
   if (result.status == Status::kExact && !pdef->hasExactSolution())
     result.status = Status::kApproximate;
   if (result.status == Status::kApproximate) {
+    // A sampler cannot prove the goal unreachable: the budget ran out without an exact solution,
+    // which the contract calls a timeout. OMPL's best approximate path ends elsewhere and is
+    // never returned; how far off it ended stays in the record.
     result.extra["approximate_distance"] = pdef->getSolutionDifference();
-    result.note = "approximate solution only: its end is " +
+    result.note = "no exact solution within the budget; the best approximate one ends " +
                   std::to_string(pdef->getSolutionDifference()) +
                   " beyond the goal tolerance; no path returned";
+    result.status = Status::kTimeout;
   }
   if (result.status == Status::kExact) {
     const auto& solution = *pdef->getSolutionPath()->as<og::PathGeometric>();

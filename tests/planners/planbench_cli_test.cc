@@ -44,7 +44,8 @@ TEST(PlanbenchPlan, AnEnclosedGoalExitsOneWithNoPath) {
     EXPECT_EQ(run.exit_code, 1) << method << ": " << run.out;
     const auto record = nlohmann::json::parse(LastLine(run.out));
     EXPECT_FALSE(record["solved"].get<bool>()) << method;
-    EXPECT_NE(record["status"], "exact") << method;
+    EXPECT_TRUE(record["status"] == "infeasible" || record["status"] == "timeout")
+        << method << ": " << record["status"];
     EXPECT_TRUE(record["path"].empty()) << method;
   }
 }

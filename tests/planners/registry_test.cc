@@ -102,7 +102,9 @@ TEST(Planners, EnclosedGoalGivesNoPathAndANonExactStatusForEveryMethod) {
   for (const auto& info : PlannerMethods()) {
     auto method = info.make();
     const auto r = method->Solve(s.problem, budget, 3);
-    EXPECT_NE(r.status, geometry::Status::kExact) << info.name;
+    // The contract: an unreachable goal is infeasible (proven) or a timeout, never a solution.
+    EXPECT_TRUE(r.status == geometry::Status::kInfeasible || r.status == geometry::Status::kTimeout)
+        << info.name << ": " << geometry::ToString(r.status);
     EXPECT_TRUE(r.path.empty()) << info.name << ": " << r.path.size() << " poses";
     EXPECT_LE(r.planning_time_s, budget.time_limit_s + 0.1) << info.name;
   }
