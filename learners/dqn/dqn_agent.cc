@@ -91,9 +91,16 @@ void DqnAgent::QValues(int state, double* q) {
 }
 
 void DqnAgent::GreedyValues(int state, double* q) {
-  if (options_.eval_tau <= 0) return QValues(state, q);
-  const Matrix& out = average_.Predict(features_.Of(state));
-  for (int a = 0; a < mdp_.num_actions(); ++a) q[a] = static_cast<double>(out(a, 0));
+  if (options_.eval_tau <= 0) {
+    QValues(state, q);
+  } else {
+    const Matrix& out = average_.Predict(features_.Of(state));
+    for (int a = 0; a < mdp_.num_actions(); ++a) q[a] = static_cast<double>(out(a, 0));
+  }
+  if (!options_.greedy_optimism || !counts_valid_) return;
+  for (int a = 0; a < mdp_.num_actions(); ++a) {
+    if (Unknown(state, a)) q[a] = Optimistic(state, a, static_cast<Real>(q[a]));
+  }
 }
 
 void DqnAgent::LoadParameters(const nn::VectorT<Real>& parameters) {
@@ -103,6 +110,7 @@ void DqnAgent::LoadParameters(const nn::VectorT<Real>& parameters) {
   online_.parameters() = parameters;
   target_.parameters() = parameters;
   average_.parameters() = parameters;
+  counts_valid_ = false;  // a loaded network comes without the visits it was trained with
 }
 
 double DqnAgent::recent_loss() const {

@@ -40,10 +40,10 @@ struct DqnOptions {
   int batch_size = 32;
   int buffer_size = 20000;  ///< replay capacity, transitions
   /// Store each (state, action) once (ReplayBuffer's distinct mode: the MDP is deterministic).
-  bool distinct_replay = true;
+  bool distinct_replay = false;
   int warmup_steps = 32;  ///< environment steps before the first update
   /// Gradient steps per environment step (the replay ratio): 0.25 = one every 4 steps (Mnih et
-  /// al. 2015), 4 = four per step. A distinct buffer is small and worth more passes.
+  /// al. 2015), 4 = four per step.
   double updates_per_step = 1.0;
   /// > 0: copy theta to theta^- every target_update gradient steps; 0: Polyak, target_tau.
   int target_update = 0;
@@ -83,6 +83,10 @@ struct DqnOptions {
   /// Juditsky 1992), theta_avg <- eval_tau theta + (1 - eval_tau) theta_avg per update, which
   /// averages out the updates' noise; 0 = the online network itself. Training is unchanged.
   double eval_tau = 0.0;
+  /// The greedy rollouts value an untried pair as training does (Q0, or its cap), as
+  /// q-learning's table holds Q0 until a pair is tried; otherwise the network's extrapolation
+  /// for a pair it never fitted decides. Off after LoadParameters (no visit counts).
+  bool greedy_optimism = true;
   FeatureOptions features;
   /// Pre-training on the MDP's initial Q-values (the potential field's "influence value" when
   /// its init use is on): full-batch regression on every reachable (state, action), MSE, until
@@ -186,6 +190,7 @@ class DqnAgent : public LatticeLearner {
   GreedyRoller roller_;
   std::vector<uint32_t> counts_;   ///< N(s, a), training visits
   std::vector<double> initial_q_;  ///< Q0(s, a), the value of an unknown pair
+  bool counts_valid_ = true;       ///< false once parameters were loaded instead of trained
   // Scratch of TrainStep, kept to avoid allocations.
   std::vector<uint32_t> batch_;
   Matrix x_, x_next_, d_output_;

@@ -69,6 +69,8 @@ DqnMethod::DqnMethod(DqnVariant variant) : variant_(variant) {
             "greedy rollouts use a Polyak average of the online weights at this rate per "
             "update (0 = the online network)",
             Within(0.0, 1.0));
+  p.Declare("greedy_optimism", &greedy_optimism_,
+            "greedy rollouts value an untried pair as training does (Q0), as q-learning's table");
   p.Declare("double_q", &double_q_,
             "Double DQN target (Eq. 27): the online network picks a', the target evaluates it");
   p.Declare("feature_position", &feature_position_, "state features: x, y scaled to [-1, 1]");
@@ -136,6 +138,7 @@ DqnOptions DqnMethod::AgentOptions() const {
   o.optimism_margin = optimism_margin_;
   o.greedy_tolerance = greedy_tolerance_;
   o.eval_tau = eval_tau_;
+  o.greedy_optimism = greedy_optimism_;
   o.exploration = lattice_.Exploration();
   o.max_episode_steps = lattice_.max_episode_steps;
   o.features.position = feature_position_;
@@ -199,8 +202,9 @@ geometry::MethodResult DqnMethod::Solve(const geometry::Problem& problem,
     return result;
   }
 
-  // The initial Q-values are the potential field's (or a constant q_init): with pretrain_epochs
-  // the network is fitted to them before training (the optimism rule uses them either way).
+  // The initial Q-values are the potential field's (or a constant q_init): the network is
+  // fitted to them before training, as q-learning's table starts from them (the optimism rule
+  // uses them either way).
   if ((mdp_options.field_use.init || mdp_options.q_init != 0.0) && pretrain_epochs_ > 0) {
     result.extra["pretrain_mse"] = agent.Pretrain(pretrain_epochs_, pretrain_goal_);
   }
@@ -256,8 +260,8 @@ geometry::MethodInfo DdqnInfo() {
 
 geometry::MethodInfo PdqnInfo() {
   return {"pdqn",
-          "DQN with the potential field (Eq. 24-25): its reward term, and its seeded Q-values for "
-          "untried moves (potential_field=on; default M6)",
+          "DQN with the potential field (Eq. 24-25): its reward term, its seeded Q-values for "
+          "untried moves and as the network's pre-training (potential_field=on; default M6)",
           MakePdqn};
 }
 

@@ -2,7 +2,8 @@
 /// The `dqn`, `ddqn` and `pdqn` methods (Yu, Su & Liao 2020, Sec. 2.4-2.5, Eq. 23-25 and 27):
 /// one Method class over DqnAgent with the variant's defaults. `ddqn` is `dqn` with
 /// double_q=true; `pdqn` is `dqn` with the potential field of learners/env (potential_field=on:
-/// the reward term of Eq. 25, and the field-seeded Q0 as the value of untried pairs).
+/// the reward term of Eq. 25, and the field-seeded Q0 as the value of untried pairs and as the
+/// network's pre-training target).
 
 #include <cstdint>
 #include <string>
@@ -43,17 +44,18 @@ class DqnMethod : public geometry::Method {
   bool adaptive_lr_ = false;
   int batch_size_ = 32, buffer_size_ = 20000, warmup_steps_ = 32;
   double updates_per_step_ = 4.0;
-  bool distinct_replay_ = true;
+  bool distinct_replay_ = false;
   int target_update_ = 0;
   double target_tau_ = 0.01, max_grad_norm_ = 10.0;
   double greedy_tolerance_ = 0.0, eval_tau_ = 1e-3;
+  bool greedy_optimism_ = true;
   int optimism_visits_ = 1;
   double optimism_margin_ = 0.0;
   bool double_q_ = false;
   bool feature_position_ = true, feature_heading_ = true, feature_rays_ = true;
   bool feature_clearance_ = true;
   int ray_length_ = 3;
-  int pretrain_epochs_ = 0;
+  int pretrain_epochs_ = 200;
   double pretrain_goal_ = 1e-4;
   std::string save_, policy_;
 };

@@ -162,6 +162,36 @@ TEST_F(DqnTargets, AMarginCapsTheOptimismAtTheNetworksEstimate) {
   EXPECT_NEAR(agent.TrainStep(), 0.5 * (q - y) * (q - y), 1e-5);
 }
 
+// The greedy rollout values an untried pair at Q0, as q-learning's table does: with q_init 5
+// above every output of the (random) network, the first move is the lowest-index untried one.
+TEST(DqnGreedy, UntriedPairsAreWorthTheirInitialValueInTheGreedyRollout) {
+  const auto problem = testing::SmallProblem();
+  LatticeMdpOptions mdp_options;
+  mdp_options.q_init = 5.0;
+  const LatticeMdp mdp(problem, mdp_options);
+  DqnOptions o;
+  o.hidden = {8};
+  o.zero_output_init = false;
+  o.eval_tau = 0.0;
+  DqnAgent agent(problem, mdp, o, 1);
+  const int s = mdp.start_state();
+  EXPECT_EQ(agent.GreedyRollout().states.at(1), mdp.Step(s, 0).next);  // east, untried
+  const auto east = mdp.Step(s, 0);
+  agent.Remember({s, east.next, static_cast<float>(east.reward), 0, false});
+  EXPECT_EQ(agent.GreedyRollout().states.at(1), mdp.Step(s, 1).next);  // north, still untried
+  o.greedy_optimism = false;  // the network alone: its own argmax at the start
+  DqnAgent plain(problem, mdp, o, 1);
+  double q[kMaxActions];
+  plain.QValues(s, q);
+  const int best = ArgMax(q, mdp.num_actions());
+  const Rollout& r = plain.GreedyRollout();
+  if (mdp.Step(s, best).outcome == LatticeMdp::kCollision) {
+    EXPECT_TRUE(r.collided);
+  } else {
+    EXPECT_EQ(r.states.at(1), mdp.Step(s, best).next);
+  }
+}
+
 TEST_F(DqnTargets, ATerminalTransitionDoesNotBootstrap) {
   const int into_wall = 3;  // south from (1, 1): off the valid lattice
   const LatticeMdp::Transition t = mdp_.Step(s_, into_wall);
