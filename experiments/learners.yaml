@@ -9,7 +9,7 @@ seeds: 30
 budget: {time_limit_s: 5, max_episodes: 5000, memory_limit_mb: 2048}
 scenes: [P1]
 methods:
-  - {method: q-learning}
+  - {method: q-learning, set: {actions: 4, step: 3, headings: 8}}   # the conditions of dqn/ddqn (M4), so claim 6 compares learners, not action sets
   - {method: dqn}
   - {method: pdqn}
   - {method: a3c}
