@@ -15,6 +15,12 @@ if(CCACHE_PROGRAM)
 endif()
 
 add_compile_options(-Wall -Wextra)
+# The networks of learners/nn run 2-3 times faster with AVX2 and FMA than with the x86-64
+# baseline; -DPLANBENCH_NATIVE=OFF builds a binary that runs on any x86-64 machine.
+option(PLANBENCH_NATIVE "compile for this machine's processor (-march=native)" ON)
+if(PLANBENCH_NATIVE)
+  add_compile_options(-march=native)
+endif()
 
 find_package(Eigen3 REQUIRED NO_MODULE)
 find_package(fcl REQUIRED)

@@ -37,11 +37,23 @@ std::unique_ptr<geometry::Method> MakeMethod(const std::string& name,
         return nullptr;
       }
     }
+    const std::string invalid = method->Validate();
+    if (!invalid.empty()) {
+      *error = name + ": " + invalid;
+      return nullptr;
+    }
     return method;
   }
   std::string names;
-  for (const auto& info : AllMethods()) names += (names.empty() ? "" : ", ") + info.name;
-  *error = "unknown method '" + name + "' (valid: " + (names.empty() ? "none yet" : names) + ")";
+  std::vector<std::string> valid;
+  for (const auto& info : AllMethods()) {
+    names += (names.empty() ? "" : ", ") + info.name;
+    valid.push_back(info.name);
+  }
+  const std::string nearest = geometry::NearestName(name, valid);
+  *error = "unknown method '" + name + "'" +
+           (nearest.empty() ? "" : "; did you mean '" + nearest + "'?") +
+           " (valid: " + (names.empty() ? "none yet" : names) + ")";
   return nullptr;
 }
 

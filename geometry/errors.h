@@ -1,5 +1,8 @@
 #pragma once
-/// The one exception type of the edges (loading scenes, parsing configs).
+/// The two exception types of the edges. The error policy (README, "Errors"): bad input (a file,
+/// a parameter, a command-line value) is a ConfigError and exit status 2; a failure of the
+/// machine (fork, pipe, disk, memory) is a SystemError, exit status 3 from a command or a
+/// `crash` record from a run, never 2; a method's failure on a problem is a status in its record.
 
 #include <stdexcept>
 #include <string>
@@ -21,6 +24,12 @@ class ConfigError : public std::runtime_error {
   }
   std::string file_;
   int line_;
+};
+
+/// A failure of the machine, not of the input: fork, pipe, wait or a write that failed.
+class SystemError : public std::runtime_error {
+ public:
+  using std::runtime_error::runtime_error;
 };
 
 }  // namespace planbench::geometry

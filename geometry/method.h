@@ -53,14 +53,27 @@ struct MethodResult {
   std::string note;                           ///< anything the record should say (fallbacks)
 };
 
-/// A planning method. Implementations hold their parameters as members and register them in
-/// the constructor with params().Declare(...), so that a benchmark can log and set them.
+/// A planning method. Its configuration lives in one Options struct (a member), whose fields
+/// the constructor declares with params().Declare(...), so that a benchmark can log and set
+/// them; nothing else holds a copy of a setting or a second default. Non-copyable: the
+/// ParamSet points into the method.
+///
+/// A method's life (after OMPL's setup()/checkValidity() and Ceres' Options::IsValid): made
+/// by the registry, its parameters set, then Validate() once; a bad combination is refused
+/// there (exit 2) before any run. Solve never throws for configuration: what it cannot do
+/// with a valid configuration on a given problem is a status in its result.
 class Method {
  public:
+  Method() = default;
+  Method(const Method&) = delete;
+  Method& operator=(const Method&) = delete;
   virtual ~Method() = default;
   /// The method's name as on the command line ("rrt-star").
   virtual std::string name() const = 0;
   virtual Capabilities capabilities() const = 0;
+  /// "" when the parameters, together, describe a configuration Solve can run; otherwise
+  /// what is wrong, naming the parameters. Called by the registry once they are set.
+  virtual std::string Validate() const { return ""; }
   /// Plans (and, for learners, trains) within the budget; the seed fixes every random stream.
   virtual MethodResult Solve(const Problem& problem, const Budget& budget, uint64_t seed) = 0;
 

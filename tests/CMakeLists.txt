@@ -7,7 +7,7 @@ function(planbench_test name)
   target_link_libraries(${name} PRIVATE ${T_LIBS} GTest::gtest GTest::gtest_main)
   target_include_directories(${name} PRIVATE ${PLANBENCH_INCLUDE_ROOT}/tests)
   target_compile_definitions(${name} PRIVATE PLANBENCH_SHARED_DIR="${PLANBENCH_SHARED_DIR}"
-    PLANBENCH_TEST_RESOURCES="${CMAKE_CURRENT_SOURCE_DIR}/resources"
+    PLANBENCH_TEST_RESOURCES="${PLANBENCH_INCLUDE_ROOT}/tests/resources"
     PLANBENCH_BINARY="$<TARGET_FILE:planbench>")
   gtest_discover_tests(${name} DISCOVERY_TIMEOUT 60 PROPERTIES TIMEOUT 600)
 endfunction()

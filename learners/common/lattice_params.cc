@@ -4,22 +4,6 @@
 
 namespace planbench::learners {
 
-std::function<std::string(int)> OneOf(int a, int b) {
-  return [a, b](int v) {
-    return v == a || v == b ? "" : "must be " + std::to_string(a) + " or " + std::to_string(b);
-  };
-}
-std::function<std::string(double)> AtLeast(double lo) {
-  return [lo](double v) { return v >= lo ? "" : "must be >= " + std::to_string(lo); };
-}
-std::function<std::string(double)> Within(double lo, double hi) {
-  return [lo, hi](double v) {
-    return v >= lo && v <= hi
-               ? ""
-               : "must be in [" + std::to_string(lo) + ", " + std::to_string(hi) + "]";
-  };
-}
-
 const std::vector<std::string>& FieldUseChoices() {
   static const std::vector<std::string> kChoices = {
       "off",         "on",           "reward",

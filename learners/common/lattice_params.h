@@ -16,10 +16,9 @@
 
 namespace planbench::learners {
 
-/// Checks for ParamSet::Declare.
-std::function<std::string(int)> OneOf(int a, int b);
-std::function<std::string(double)> AtLeast(double lo);
-std::function<std::string(double)> Within(double lo, double hi);
+using geometry::AtLeast;
+using geometry::OneOf;
+using geometry::Within;
 
 /// Parses a potential_field value: "off", "on" (= reward+init, the paper's reading) or a
 /// '+'-joined combination of reward, shaping and init.

@@ -25,7 +25,9 @@ struct Loaded {
 
 Loaded Load(const std::string& name) {
   Loaded l;
-  l.scene = maps::LoadScene(std::string(PLANBENCH_SHARED_DIR) + "/scenes/" + name + ".yaml");
+  l.scene = maps::LoadScene(name.find('/') == std::string::npos
+                                ? std::string(PLANBENCH_SHARED_DIR) + "/scenes/" + name + ".yaml"
+                                : name + ".yaml");
   l.problem = l.scene.MakeProblem(l.scene.BuildWorld());
   return l;
 }
@@ -101,23 +103,35 @@ TEST(QLearningOutcome, EveryTable1ConditionConvergesOnP1) {
   }
 }
 
-// P2 and P3 with the same conditions. Step 3 keeps the robot on the lattice points congruent
-// to the start modulo 3, and our P2 and P3 each have a one-point corridor off that sub-lattice:
-// those runs must say infeasible, with no path.
-TEST(QLearningOutcome, P2AndP3ConvergeOrAreProvedInfeasible) {
+// P2 and P3 with the same conditions: since their corridors were widened (issue 8) every row,
+// step 3 included, converges with a valid path.
+TEST(QLearningOutcome, EveryTable1ConditionConvergesOnP2AndP3) {
   for (const char* scene : {"P2", "P3"}) {
     const Loaded l = Load(scene);
     for (const auto& [label, set] : kRows) {
       auto m = Make(set);
       const auto r = m->Solve(l.problem, Budget(), 3);
-      if (set[1].second == "3") {
-        EXPECT_EQ(r.status, geometry::Status::kInfeasible) << scene << " " << label;
-        EXPECT_TRUE(r.path.empty());
-        continue;
-      }
       ASSERT_EQ(r.status, geometry::Status::kExact) << scene << " " << label << ": " << r.note;
       ExpectValidPath(l, r.path);
     }
+  }
+}
+
+// Step 3 keeps the robot on the lattice points congruent to the start modulo 3; a corridor one
+// point wide off that sub-lattice (the old P2) is proved infeasible for step 3, with no path,
+// and step 1 passes it.
+TEST(QLearningOutcome, ACorridorOffTheStepThreeSubLatticeIsProvedInfeasible) {
+  const Loaded l = Load(std::string(PLANBENCH_TEST_RESOURCES) + "/scenes/sublattice_corridor");
+  for (const auto& [label, set] : kRows) {
+    auto m = Make(set);
+    const auto r = m->Solve(l.problem, Budget(), 3);
+    if (set[1].second == "3") {
+      EXPECT_EQ(r.status, geometry::Status::kInfeasible) << label;
+      EXPECT_TRUE(r.path.empty());
+      continue;
+    }
+    ASSERT_EQ(r.status, geometry::Status::kExact) << label << ": " << r.note;
+    ExpectValidPath(l, r.path);
   }
 }
 

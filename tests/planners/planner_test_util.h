@@ -17,12 +17,13 @@
 
 namespace planbench::testing {
 
-/// Shortest collision-free lengths of the paper's scenes (issue 3; visibility graphs of the
-/// inscribed and circumscribed C-obstacles): P1 340.1, P2 290.3-290.9, P3 451.4-451.8.
+/// Shortest collision-free lengths of the paper's scenes (visibility graphs of the inscribed
+/// and circumscribed C-obstacles): P1 340.1, and after P2 and P3 were widened for step-3 moves
+/// (issue 8) P2 283.05-283.08, P3 447.6-448.0; the midpoints.
 inline double ReferenceLength(const std::string& scene) {
   if (scene == "P1") return 340.1;
-  if (scene == "P2") return 290.6;
-  return 451.6;
+  if (scene == "P2") return 283.07;
+  return 447.8;
 }
 
 /// A scene with its world and problem, kept alive together.
