@@ -409,4 +409,119 @@ bool World::IsArcValid(const Pose2& start, WheelSpeeds u, double dt,
   return true;
 }
 
+namespace {
+
+// Distance along the ray o + t d (|d| = 1, t >= 0) to a box; 0 when o is inside or on it,
+// +infinity when the ray misses. Slab method (Kay & Kajiya 1986).
+double RayBox(const Vec2& o, const Vec2& d, const Box& b) {
+  if (o.x >= b.x_min && o.x <= b.x_max && o.y >= b.y_min && o.y <= b.y_max) return 0.0;
+  double t_in = 0.0, t_out = kInf;
+  const double lo[2] = {b.x_min, b.y_min}, hi[2] = {b.x_max, b.y_max};
+  const double oo[2] = {o.x, o.y}, dd[2] = {d.x, d.y};
+  for (int k = 0; k < 2; ++k) {
+    if (dd[k] == 0.0) {
+      if (oo[k] < lo[k] || oo[k] > hi[k]) return kInf;
+      continue;
+    }
+    double t1 = (lo[k] - oo[k]) / dd[k], t2 = (hi[k] - oo[k]) / dd[k];
+    if (t1 > t2) std::swap(t1, t2);
+    t_in = std::max(t_in, t1);
+    t_out = std::min(t_out, t2);
+  }
+  return t_in <= t_out ? t_in : kInf;
+}
+
+// To a disc: the smaller root of |o + t d - c|^2 = r^2.
+double RayCircle(const Vec2& o, const Vec2& d, const Circle& c) {
+  const double px = o.x - c.cx, py = o.y - c.cy;
+  const double cc = px * px + py * py - c.r * c.r;
+  if (cc <= 0.0) return 0.0;
+  const double b = px * d.x + py * d.y;
+  if (b >= 0.0) return kInf;  // pointing away from an outside origin
+  const double disc = b * b - cc;
+  if (disc < 0.0) return kInf;
+  // cc / (-b + sqrt(disc)) is the smaller root without cancellation.
+  return cc / (-b + std::sqrt(disc));
+}
+
+// To a counter-clockwise convex polygon: Cyrus-Beck clipping of the ray by each edge's
+// half-plane.
+double RayPolygon(const Vec2& o, const Vec2& d, const std::vector<Vec2>& v) {
+  double t_in = 0.0, t_out = kInf;
+  for (size_t i = 0; i < v.size(); ++i) {
+    const Vec2& a = v[i];
+    const Vec2& b = v[(i + 1) % v.size()];
+    // Inside is to the left of a -> b: n . (p - a) >= 0 with n = (-(b.y - a.y), b.x - a.x).
+    const double nx = -(b.y - a.y), ny = b.x - a.x;
+    const double num = nx * (o.x - a.x) + ny * (o.y - a.y);  // >= 0: o on the inner side
+    const double den = nx * d.x + ny * d.y;
+    if (den == 0.0) {
+      if (num < 0.0) return kInf;
+      continue;
+    }
+    const double t = -num / den;
+    if (den > 0.0) {
+      t_in = std::max(t_in, t);  // entering this half-plane
+    } else {
+      t_out = std::min(t_out, t);
+    }
+    if (t_in > t_out) return kInf;
+  }
+  return t_in;
+}
+
+// To the bounds' edge from inside; 0 from outside or on the edge.
+double RayBoundsExit(const Vec2& o, const Vec2& d, const Bounds& b) {
+  if (!(o.x > b.x_min && o.x < b.x_max && o.y > b.y_min && o.y < b.y_max)) return 0.0;
+  double t = kInf;
+  if (d.x > 0.0) t = std::min(t, (b.x_max - o.x) / d.x);
+  if (d.x < 0.0) t = std::min(t, (b.x_min - o.x) / d.x);
+  if (d.y > 0.0) t = std::min(t, (b.y_max - o.y) / d.y);
+  if (d.y < 0.0) t = std::min(t, (b.y_min - o.y) / d.y);
+  return t;
+}
+
+}  // namespace
+
+void World::RayFan(const Vec2& origin, const double* angles, int n, double max_range,
+                   double* ranges) const {
+  // From inside the bounds every ray leaves them within the diagonal (and from outside reads 0),
+  // which also keeps the broadphase box finite for max_range = infinity.
+  max_range = std::min(max_range, std::hypot(bounds_.width(), bounds_.height()));
+  CandidateData data;
+  if (!impl_->objects.empty() && n > 0 && max_range > 0.0) {
+    // Every obstacle a ray of the fan can hit overlaps the square of half-side max_range.
+    fcl::Transform3d tf = fcl::Transform3d::Identity();
+    tf.translation() << origin.x, origin.y, 0.0;
+    const double h = SlabHalfHeight(bounds_, robot_radius_);
+    fcl::CollisionObjectd query(std::make_shared<fcl::Boxd>(2.0 * max_range, 2.0 * max_range, h),
+                                tf);
+    impl_->manager.collide(&query, &data, CandidateCallback);
+  }
+  for (int k = 0; k < n; ++k) {
+    const Vec2 d{std::cos(angles[k]), std::sin(angles[k])};
+    double t = std::min(max_range, RayBoundsExit(origin, d, bounds_));
+    for (const int i : data.indices) {
+      if (t <= 0.0) break;
+      const auto& outline = impl_->outlines[i];
+      double hit;
+      if (outline.empty()) {
+        hit = RayCircle(origin, d, impl_->discs[i]);
+      } else if (const auto* box = std::get_if<Box>(&obstacles_[i])) {
+        hit = RayBox(origin, d, *box);
+      } else {
+        hit = RayPolygon(origin, d, outline);
+      }
+      t = std::min(t, hit);
+    }
+    ranges[k] = std::max(t, 0.0);
+  }
+}
+
+double World::RayCast(const Vec2& origin, double angle, double max_range) const {
+  double range = 0.0;
+  RayFan(origin, &angle, 1, max_range, &range);
+  return range;
+}
+
 }  // namespace planbench::geometry

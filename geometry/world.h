@@ -41,6 +41,18 @@ class World {
   /// speeds `u` for `dt` seconds never collides. In-place rotations only check `start`.
   bool IsArcValid(const Pose2& start, WheelSpeeds u, double dt, const DiffDriveModel& model) const;
 
+  /// Range sensing: the distance from `origin` along the ray at absolute angle `angle` (rad) to
+  /// the first point of an obstacle or of the bounds' edge, or `max_range` when nothing is
+  /// nearer. Measured from `origin` (a robot's centre), not from the disc's edge; 0 when the
+  /// origin lies inside an obstacle (its boundary included) or outside the bounds. Exact, in
+  /// closed form: slabs for boxes, a quadratic for circles, Cyrus-Beck clipping for convex
+  /// polygons; FCL's broadphase only culls.
+  double RayCast(const Vec2& origin, double angle, double max_range) const;
+  /// `n` rays from `origin` at the absolute angles `angles`, written to `ranges`: as n calls of
+  /// RayCast (bit for bit), with one broadphase query for the whole fan.
+  void RayFan(const Vec2& origin, const double* angles, int n, double max_range,
+              double* ranges) const;
+
   const Bounds& bounds() const { return bounds_; }
   double robot_radius() const { return robot_radius_; }
   const std::vector<Obstacle>& obstacles() const { return obstacles_; }

@@ -13,6 +13,7 @@ namespace {
 
 using testing::ExactIsValid;
 using testing::ExactObstacleClearance;
+using testing::ExactRayCast;
 using testing::ExactSegmentFree;
 
 const std::string kShared = PLANBENCH_SHARED_DIR;
@@ -200,6 +201,85 @@ TEST(World, EmptyWorldHasOnlyBounds) {
   EXPECT_TRUE(std::isinf(world.ObstacleClearance({5, 5})));
   EXPECT_NEAR(world.Clearance(Vec2{5, 5}), 4.0, 1e-12);
   EXPECT_TRUE(world.IsMotionValid({1, 1, 0}, {9, 9, 0}));
+}
+
+TEST(World, RayCastMatchesTheExactReferenceOnBoxesCirclesAndPolygons) {
+  const auto obstacles = MixedObstacles();
+  const World world({0, 0, 200, 200}, 5.0, obstacles);
+  std::mt19937_64 rng(11);
+  std::uniform_real_distribution<double> u(-5.0, 205.0), angle(-kPi, kPi);
+  int hits = 0, inside = 0;
+  for (int k = 0; k < 20000; ++k) {
+    const Vec2 p{u(rng), u(rng)};
+    // Axis-aligned rays and random ones; a short range and an unbounded one.
+    const double a = k % 5 == 0 ? (k / 5 % 4) * kPi / 2 : angle(rng);
+    const double range = k % 2 == 0 ? 40.0 : std::numeric_limits<double>::infinity();
+    const double exact = ExactRayCast(p, a, range, world.bounds(), obstacles);
+    const double got = world.RayCast(p, a, range);
+    ASSERT_NEAR(got, exact, 1e-9 * std::max(1.0, exact)) << p.x << "," << p.y << " at " << a;
+    hits += exact > 0.0 && exact < range;
+    inside += exact == 0.0;
+  }
+  EXPECT_GT(hits, 10000);  // most rays end on something, some start inside
+  EXPECT_GT(inside, 1000);
+}
+
+TEST(World, RayCastMatchesTheExactReferenceOnThePaperScenes) {
+  for (const char* name : {"P1", "P2", "P3"}) {
+    const auto scene = maps::LoadScene(kShared + "/scenes/" + name + ".yaml");
+    const auto world = scene.BuildWorld();
+    std::mt19937_64 rng(5);
+    std::uniform_real_distribution<double> u(0.0, 200.0), angle(-kPi, kPi);
+    for (int k = 0; k < 5000; ++k) {
+      const Vec2 p{u(rng), u(rng)};
+      const double a = angle(rng);
+      ASSERT_NEAR(world->RayCast(p, a, 60.0),
+                  ExactRayCast(p, a, 60.0, world->bounds(), world->obstacles()), 1e-9)
+          << name;
+    }
+  }
+}
+
+TEST(World, RayCastKnownDistances) {
+  const World world(
+      {0, 0, 100, 100}, 1.0,
+      {Box{40, 40, 60, 60}, Circle{20, 80, 5}, Polygon{{{80, 10}, {90, 10}, {85, 20}}}});
+  EXPECT_NEAR(world.RayCast({10, 50}, 0.0, 100.0), 30.0, 1e-12);      // to the box's face
+  EXPECT_NEAR(world.RayCast({10, 50}, 0.0, 20.0), 20.0, 1e-12);       // capped at the range
+  EXPECT_NEAR(world.RayCast({10, 50}, kPi, 100.0), 10.0, 1e-12);      // to the bounds
+  EXPECT_NEAR(world.RayCast({20, 50}, kPi / 2, 100.0), 25.0, 1e-12);  // the circle's bottom
+  EXPECT_NEAR(world.RayCast({85, 0.5}, kPi / 2, 100.0), 9.5, 1e-12);  // the triangle's base
+  EXPECT_EQ(world.RayCast({50, 50}, 0.3, 100.0), 0.0);                // inside the box
+  EXPECT_EQ(world.RayCast({40, 50}, kPi, 100.0), 0.0);                // on its face
+  EXPECT_EQ(world.RayCast({-1, 50}, 0.0, 100.0), 0.0);                // outside the bounds
+  EXPECT_EQ(world.RayCast({10, 50}, 0.0, 0.0), 0.0);
+}
+
+TEST(World, RayFanEqualsSeparateRayCasts) {
+  const World world({0, 0, 200, 200}, 5.0, MixedObstacles());
+  std::vector<double> angles;
+  for (int k = 0; k < 16; ++k) angles.push_back(0.1 + k * 2 * kPi / 16);
+  std::vector<double> fan(angles.size());
+  for (const Vec2 p : {Vec2{5, 5}, Vec2{90, 90}, Vec2{140, 40}, Vec2{30, 120}}) {
+    world.RayFan(p, angles.data(), static_cast<int>(angles.size()), 50.0, fan.data());
+    for (size_t k = 0; k < angles.size(); ++k) EXPECT_EQ(fan[k], world.RayCast(p, angles[k], 50.0));
+  }
+}
+
+TEST(World, RayCastsAreSafeFromManyThreads) {
+  const auto scene = maps::LoadScene(kShared + "/scenes/P1.yaml");
+  const auto world = scene.BuildWorld();
+  std::vector<double> sums(4, 0.0);
+  std::vector<std::thread> threads;
+  for (int t = 0; t < 4; ++t) {
+    threads.emplace_back([&, t] {
+      std::mt19937_64 rng(8);
+      std::uniform_real_distribution<double> u(0, 200), a(-kPi, kPi);
+      for (int k = 0; k < 20000; ++k) sums[t] += world->RayCast(Vec2{u(rng), u(rng)}, a(rng), 50);
+    });
+  }
+  for (auto& th : threads) th.join();
+  for (int t = 1; t < 4; ++t) EXPECT_EQ(sums[t], sums[0]);
 }
 
 }  // namespace

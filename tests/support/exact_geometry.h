@@ -102,4 +102,68 @@ bool ExactSegmentFree(Vec2 a, Vec2 b, double r, const geometry::Bounds& bounds,
   return true;
 }
 
+/// Where the ray o + t (cos a, sin a), t >= 0, first meets the segment pq, or +infinity: the
+/// ray and the segment as two parametric lines solved by Cramer's rule (collinear overlaps
+/// count from their nearest end).
+inline double RaySegmentHit(Vec2 o, double a, Vec2 p, Vec2 q) {
+  const double dx = std::cos(a), dy = std::sin(a);
+  const double ex = q.x - p.x, ey = q.y - p.y;
+  const double det = ex * dy - dx * ey;  // det of [d, -e]
+  const double wx = p.x - o.x, wy = p.y - o.y;
+  if (det == 0.0) {
+    if (wx * dy - wy * dx != 0.0) return std::numeric_limits<double>::infinity();
+    // Collinear: the nearest end ahead, if any.
+    double best = std::numeric_limits<double>::infinity();
+    for (const Vec2 e : {p, q}) {
+      const double t = (e.x - o.x) * dx + (e.y - o.y) * dy;
+      if (t >= 0.0) best = std::min(best, t);
+    }
+    return best;
+  }
+  const double t = (ex * wy - ey * wx) / det;  // along the ray
+  const double s = (dx * wy - dy * wx) / det;  // along the segment
+  if (t < 0.0 || s < -1e-12 || s > 1.0 + 1e-12) return std::numeric_limits<double>::infinity();
+  return t;
+}
+
+/// Ray cast by the contract of World::RayCast, written independently: 0 from inside or on an
+/// obstacle or outside the bounds, else the nearest crossing of any obstacle edge, circle or
+/// bounds edge along the ray, capped at max_range.
+template <class Obstacles>
+double ExactRayCast(Vec2 o, double a, double max_range, const geometry::Bounds& b,
+                    const Obstacles& obstacles) {
+  if (!(o.x > b.x_min && o.x < b.x_max && o.y > b.y_min && o.y < b.y_max)) return 0.0;
+  double t = max_range;
+  const Vec2 corners[4] = {
+      {b.x_min, b.y_min}, {b.x_max, b.y_min}, {b.x_max, b.y_max}, {b.x_min, b.y_max}};
+  for (int i = 0; i < 4; ++i)
+    t = std::min(t, RaySegmentHit(o, a, corners[i], corners[(i + 1) % 4]));
+  for (const auto& obstacle : obstacles) {
+    if (SignedDistance(o, obstacle) <= 0.0) return 0.0;
+    if (const auto* c = std::get_if<Circle>(&obstacle)) {
+      const double dx = std::cos(a), dy = std::sin(a);
+      const double px = o.x - c->cx, py = o.y - c->cy;
+      const double bb = px * dx + py * dy, cc = px * px + py * py - c->r * c->r;
+      const double disc = bb * bb - cc;
+      if (disc >= 0.0) {
+        const double root = -bb - std::sqrt(disc);
+        if (root >= 0.0) t = std::min(t, root);
+      }
+      continue;
+    }
+    std::vector<Vec2> v;
+    if (const auto* bx = std::get_if<Box>(&obstacle)) {
+      v = {{bx->x_min, bx->y_min},
+           {bx->x_max, bx->y_min},
+           {bx->x_max, bx->y_max},
+           {bx->x_min, bx->y_max}};
+    } else {
+      v = std::get<Polygon>(obstacle).vertices;
+    }
+    for (size_t i = 0; i < v.size(); ++i)
+      t = std::min(t, RaySegmentHit(o, a, v[i], v[(i + 1) % v.size()]));
+  }
+  return t;
+}
+
 }  // namespace planbench::testing
