@@ -11,3 +11,6 @@ target_sources(planbench_learners PRIVATE nn/mlp.cc nn/loss.cc nn/optimizer.cc)
 target_sources(planbench_learners PRIVATE
   dqn/dqn_agent.cc dqn/dqn_method.cc dqn/lattice_features.cc dqn/q_network_file.cc
   dqn/replay_buffer.cc)
+# The continuous differential-drive environment and DDPG / TD3 (env/drive_env, ddpg/).
+target_sources(planbench_learners PRIVATE env/distance_field.cc env/drive_env.cc
+  ddpg/ddpg_agent.cc ddpg/ddpg_file.cc ddpg/ddpg_method.cc)

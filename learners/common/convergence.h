@@ -67,4 +67,49 @@ class ConvergenceMonitor {
   bool converged_ = false;
 };
 
+/// The continuous form of the rule, for learners whose greedy path is a driven trajectory (no
+/// two are ever identical, so "the same signature" becomes "the same length, within a
+/// tolerance"). Every `eval_interval` training episodes the learner rolls its noise-free policy
+/// out from the start; it has converged when K (`window`) consecutive evaluations reach the
+/// goal without a collision and each one's length differs from the first of the K by less than
+/// `tolerance` (relative). Convergence episode and time are those of the first of the K.
+struct TrajectoryConvergenceOptions {
+  int window = 5;           ///< K consecutive evaluations
+  double tolerance = 0.01;  ///< relative change of the path length allowed within the K
+  int eval_interval = 5;    ///< training episodes between evaluations
+  /// Returns "" when valid, else the bad field and why.
+  std::string Validate() const;
+};
+
+/// Applies the continuous rule to the stream of evaluations.
+class TrajectoryConvergenceMonitor {
+ public:
+  explicit TrajectoryConvergenceMonitor(TrajectoryConvergenceOptions options = {})
+      : options_(options) {}
+  /// Records the evaluation after training episode `episode` (1-based), `time_s` into training.
+  /// Returns true once the rule holds (and from then on).
+  bool Observe(long episode, double time_s, bool reached_goal, double length);
+  bool converged() const { return converged_; }
+  std::optional<long> convergence_episode() const;
+  std::optional<double> convergence_time_s() const;
+  int current_run() const { return run_; }
+  int longest_run() const { return longest_run_; }
+  std::optional<long> first_goal_episode() const { return first_goal_episode_; }
+  long evaluations() const { return evaluations_; }
+  /// One line for a run record: where it converged, or how far it got.
+  std::string Summary() const;
+
+ private:
+  TrajectoryConvergenceOptions options_;
+  double run_length_ = 0.0;
+  int run_ = 0;
+  int longest_run_ = 0;
+  long run_start_episode_ = 0;
+  double run_start_time_s_ = 0.0;
+  long evaluations_ = 0;
+  long last_episode_ = 0;
+  std::optional<long> first_goal_episode_;
+  bool converged_ = false;
+};
+
 }  // namespace planbench::learners

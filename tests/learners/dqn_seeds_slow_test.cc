@@ -17,7 +17,7 @@ TEST(DqnFamilySlow, NineOfTenSeedsConvergeOnP1AndEveryPathIsValid) {
   geometry::Budget budget;
   budget.time_limit_s = 30;
   for (const auto& info : LearnerMethods()) {
-    if (info.name == "q-learning") continue;
+    if (info.name == "q-learning" || info.name == "ddpg") continue;  // ddpg: ddpg_slow_test.cc
     int converged = 0;
     for (uint64_t seed = 1; seed <= 10; ++seed) {
       const auto r = info.make()->Solve(problem, budget, seed);

@@ -1,0 +1,262 @@
+#include "learners/ddpg/ddpg_method.h"
+
+#include <chrono>
+
+#include "geometry/errors.h"
+#include "geometry/world.h"
+#include "learners/common/lattice_learning.h"
+
+namespace planbench::learners {
+
+using geometry::AtLeast;
+using geometry::Within;
+
+DdpgMethod::DdpgMethod() {
+  auto& p = params();
+  DdpgOptions& o = options_;
+  o.env.Declare(p);
+  p.DeclareText(
+      "hidden", "hidden layer widths of actor and critics, comma-separated (tanh)",
+      [&o](const std::string& text) -> std::string {
+        std::vector<int> layers;
+        if (!nn::ParseLayers(text, &layers)) return "expects comma-separated positive widths";
+        if (const std::string bad = nn::MlpShape{1, layers, 1}.Validate(); !bad.empty()) {
+          return bad;
+        }
+        o.hidden = layers;
+        return "";
+      },
+      [&o] {
+        std::string s;
+        for (int h : o.hidden) s += (s.empty() ? "" : ",") + std::to_string(h);
+        return s;
+      });
+  p.Declare("actor_learning_rate", &o.actor_learning_rate, "Adam's rate for the actor",
+            geometry::Above(0.0));
+  p.Declare("critic_learning_rate", &o.critic_learning_rate, "Adam's rate for the critic(s)",
+            geometry::Above(0.0));
+  p.Declare("batch_size", &o.batch_size, "transitions per gradient step",
+            geometry::IntWithin(1, 4096));
+  p.Declare("buffer_size", &o.buffer_size, "replay ring capacity (transitions)",
+            geometry::LongWithin(1, 10000000));
+  p.Declare("warmup_steps", &o.warmup_steps,
+            "environment steps of uniform random actions before the first update",
+            geometry::LongAtLeast(0));
+  p.Declare("updates_per_step", &o.updates_per_step,
+            "gradient steps per environment step (0.5 = one every two)", Within(0.0, 64.0));
+  p.Declare("target_tau", &o.target_tau,
+            "Polyak rate of the target networks: theta' <- tau theta + (1 - tau) theta'",
+            Within(1e-9, 1.0));
+  p.Declare("twin_critics", &o.twin_critics,
+            "TD3: two critics, the target takes the smaller value (clipped double Q)");
+  p.Declare("target_smoothing", &o.target_smoothing,
+            "TD3: target-policy smoothing, clipped Gaussian noise on the target action");
+  p.Declare("target_noise", &o.target_noise, "its standard deviation (actions in [-1, 1])",
+            AtLeast(0.0));
+  p.Declare("target_noise_clip", &o.target_noise_clip, "its clip", AtLeast(0.0));
+  p.Declare("policy_delay", &o.policy_delay,
+            "TD3: actor and targets updated every N critic updates (1 = DDPG)",
+            geometry::IntWithin(1, 100));
+  p.Declare("max_grad_norm", &o.max_grad_norm, "clip each network's gradient norm (0 = off)",
+            AtLeast(0.0));
+  p.DeclareChoice("noise", &o.noise,
+                  "exploration noise on the actor's action: gaussian | ou (Ornstein-Uhlenbeck, "
+                  "Lillicrap et al.)",
+                  {{"gaussian", NoiseKind::kGaussian}, {"ou", NoiseKind::kOrnsteinUhlenbeck}});
+  p.DeclareChoice("noise_schedule", &o.noise_sigma.shape,
+                  "schedule of the noise's sigma over episodes: constant | linear | exponential "
+                  "(time constant noise_decay episodes)",
+                  {{"constant", Schedule::Shape::kConstant},
+                   {"linear", Schedule::Shape::kLinear},
+                   {"exponential", Schedule::Shape::kExponential}});
+  p.Declare("noise_start", &o.noise_sigma.start, "sigma at the first episode", AtLeast(0.0));
+  p.Declare("noise_end", &o.noise_sigma.end, "sigma's limit", AtLeast(0.0));
+  p.Declare("noise_decay", &o.noise_sigma.episodes, "episodes of sigma's schedule",
+            geometry::Above(0.0));
+  p.Declare("ou_theta", &o.ou_theta, "Ornstein-Uhlenbeck mean reversion per step",
+            Within(1e-6, 1.0));
+  p.Declare("convergence_window", &o.convergence.window,
+            "K: converged when K consecutive noise-free rollouts reach the goal with lengths "
+            "within convergence_tolerance",
+            geometry::IntWithin(1, 100000));
+  p.Declare("convergence_tolerance", &o.convergence.tolerance,
+            "relative change of the rollout's length allowed within the K",
+            geometry::WithinOpen(0.0, 1.0));
+  p.Declare("eval_interval", &o.convergence.eval_interval,
+            "training episodes between noise-free evaluation rollouts",
+            geometry::IntWithin(1, 100000));
+  p.Declare("save", &o.save, "save actor and critics to this file (planbench plan --save)");
+  p.Declare("policy", &o.policy, "drive the actor of this file without training (--policy)");
+}
+
+geometry::Capabilities DdpgMethod::capabilities() const {
+  geometry::Capabilities c;
+  c.kinematic = true;
+  c.learns = true;
+  return c;
+}
+
+DdpgFile DdpgMethod::ExpectedFile(const std::string& scene) const {
+  DdpgFile f;
+  f.scene = scene;
+  f.observation = options_.env.ObservationLayout();
+  const int obs = 7 + options_.env.rays;
+  f.actor = nn::MlpShape{obs, options_.hidden, 2}.ToString();
+  f.critic = nn::MlpShape{obs + 2, options_.hidden, 1}.ToString();
+  f.critics = options_.twin_critics ? 2 : 1;
+  return f;
+}
+
+std::string DdpgMethod::Validate() const {
+  if (const std::string bad = options_.Validate(); !bad.empty()) return bad;
+  if (!options_.policy.empty()) {
+    try {
+      LoadDdpgFile(options_.policy, ExpectedFile(""), /*header_only=*/true);
+    } catch (const geometry::ConfigError& e) {
+      return std::string("policy: ") + e.what();
+    }
+  }
+  return "";
+}
+
+geometry::MethodResult DdpgMethod::Solve(const geometry::Problem& problem,
+                                         const geometry::Budget& budget, uint64_t seed) {
+  const auto t0 = Clock::now();
+  const auto deadline = t0 + std::chrono::duration_cast<Clock::duration>(
+                                 std::chrono::duration<double>(budget.time_limit_s));
+  geometry::MethodResult result;
+  if (!problem.world->IsValid(problem.start)) {
+    result.status = geometry::Status::kInvalidStart;
+    result.planning_time_s = SecondsSince(t0);
+    return result;
+  }
+  if (problem.InGoal(problem.start)) {
+    result.status = geometry::Status::kExact;
+    result.path = {problem.start};
+    result.convergence_episodes = 0;
+    result.convergence_time_s = 0.0;
+    result.cumulative_reward = 0.0;
+    result.note = "the start lies in the goal region";
+    result.planning_time_s = SecondsSince(t0);
+    return result;
+  }
+  DriveEnv env(problem, options_.env);
+  if (options_.env.distance == DistanceKind::kGeodesic && !env.GoalReachable()) {
+    result.status = geometry::Status::kInfeasible;
+    AppendNote("no lattice path from the start to the goal (distance=geodesic)", &result);
+    result.planning_time_s = SecondsSince(t0);
+    return result;
+  }
+  DdpgAgent agent(env, options_, seed);
+  result.extra["observation_size"] = env.observation_size();
+  result.extra["actor_parameters"] = static_cast<double>(agent.actor().parameters().size());
+  DdpgFile file = ExpectedFile(problem.scene_name);
+  auto attach = [&](const DriveRollout& r) {
+    result.cumulative_reward = r.return_;
+    result.extra["rollout_steps"] = static_cast<double>(r.steps);
+    if (r.reached_goal) result.path = r.path;
+  };
+
+  if (!options_.policy.empty()) {
+    const DdpgFile loaded = LoadDdpgFile(options_.policy, file);
+    using V = DdpgAgent::Vector;
+    auto vec = [](const std::vector<float>& v) {
+      return V(Eigen::Map<const V>(v.data(), static_cast<Eigen::Index>(v.size())));
+    };
+    agent.LoadParameters(
+        vec(loaded.actor_parameters), vec(loaded.critic1_parameters),
+        options_.twin_critics ? vec(loaded.critic2_parameters) : agent.critic(1).parameters());
+    result.note = "policy loaded from " + options_.policy + ", no training";
+    if (loaded.scene != problem.scene_name) {
+      result.note += " (trained on scene '" + loaded.scene + "')";
+    }
+    const DriveRollout r = agent.Rollout();
+    attach(r);
+    result.status = r.reached_goal ? geometry::Status::kExact : geometry::Status::kApproximate;
+    if (!r.reached_goal) {
+      AppendNote(std::string("the loaded actor's rollout ") +
+                     (r.collided ? "collides" : "does not reach the goal"),
+                 &result);
+    }
+    result.planning_time_s = SecondsSince(t0);
+    return result;
+  }
+
+  TrajectoryConvergenceMonitor monitor(options_.convergence);
+  const auto t_train = Clock::now();
+  long episode = 0, goals = 0, collisions = 0;
+  DriveRollout last;
+  bool have_last = false;
+  while (episode < budget.max_episodes && Clock::now() < deadline) {
+    const DriveEpisode stats = agent.TrainEpisode(episode, deadline);
+    ++episode;
+    goals += stats.reached_goal;
+    collisions += stats.collided;
+    const double t = SecondsSince(t_train);
+    result.learning_curve.push_back(
+        {episode, t, stats.return_, static_cast<int>(stats.steps), stats.reached_goal});
+    if (episode % options_.convergence.eval_interval == 0) {
+      last = agent.Rollout();
+      have_last = true;
+      if (monitor.Observe(episode, t, last.reached_goal, last.length)) break;
+    }
+  }
+  const bool converged = monitor.converged();
+  if (converged) {
+    result.convergence_episodes = *monitor.convergence_episode();
+    result.convergence_time_s = *monitor.convergence_time_s();
+  }
+  auto& extra = result.extra;
+  extra["episodes"] = static_cast<double>(episode);
+  extra["train_s"] = SecondsSince(t_train);
+  extra["env_steps"] = static_cast<double>(agent.env_steps());
+  extra["gradient_steps"] = static_cast<double>(agent.gradient_steps());
+  extra["goal_episodes"] = static_cast<double>(goals);
+  extra["collision_episodes"] = static_cast<double>(collisions);
+  extra["evaluations"] = static_cast<double>(monitor.evaluations());
+  extra["longest_stable_run"] = monitor.longest_run();
+  extra["final_noise_sigma"] = agent.noise_sigma();
+  extra["recent_critic_loss"] = agent.recent_critic_loss();
+  if (monitor.first_goal_episode()) {
+    extra["first_goal_episode"] = static_cast<double>(*monitor.first_goal_episode());
+  }
+  result.note = monitor.Summary();
+  // The returned path: the last evaluation's when it converged there, else a fresh rollout
+  // of the final actor.
+  if (!converged || !have_last) last = agent.Rollout();
+  attach(last);
+  if (!options_.save.empty()) {
+    file.settings = params().Values();
+    file.settings.erase("save");
+    file.settings.erase("policy");
+    auto flat = [](const DdpgAgent::Vector& v) {
+      return std::vector<float>(v.data(), v.data() + v.size());
+    };
+    file.actor_parameters = flat(agent.actor().parameters());
+    file.critic1_parameters = flat(agent.critic(0).parameters());
+    if (options_.twin_critics) file.critic2_parameters = flat(agent.critic(1).parameters());
+    SaveDdpgFile(options_.save, file);
+  }
+  result.status = converged ? geometry::Status::kExact : geometry::Status::kTimeout;
+  if (!converged && !last.reached_goal) {
+    AppendNote(std::string("the noise-free rollout ") +
+                   (last.collided ? "collides" : "does not reach the goal"),
+               &result);
+  }
+  result.planning_time_s = SecondsSince(t0);
+  return result;
+}
+
+namespace {
+std::unique_ptr<geometry::Method> MakeDdpg() { return std::make_unique<DdpgMethod>(); }
+}  // namespace
+
+geometry::MethodInfo DdpgInfo() {
+  return {"ddpg",
+          "deep deterministic policy gradient on the continuous differential drive: wheel "
+          "speeds, exact arcs, 16 range rays, geodesic progress reward; TD3 refinements as "
+          "options (twin_critics, target_smoothing, policy_delay)",
+          MakeDdpg};
+}
+
+}  // namespace planbench::learners

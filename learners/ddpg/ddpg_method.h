@@ -1,0 +1,42 @@
+#pragma once
+/// The `ddpg` method: DdpgAgent on the continuous differential-drive environment (DriveEnv),
+/// trained until the continuous convergence rule holds, returning the noise-free rollout's
+/// driven trajectory, which is collision-free and kinematically feasible by construction.
+
+#include <cstdint>
+#include <string>
+
+#include "geometry/method.h"
+#include "learners/ddpg/ddpg_agent.h"
+#include "learners/ddpg/ddpg_file.h"
+
+namespace planbench::learners {
+
+/// DDPG (TD3 refinements as options) as a planbench Method. Every setting lives in
+/// `options_`; the constructor declares them. `save=FILE` writes the actor and critics after
+/// training, `policy=FILE` drives a saved actor without training (ddpg_file.h).
+class DdpgMethod : public geometry::Method {
+ public:
+  DdpgMethod();
+  std::string name() const override { return "ddpg"; }
+  geometry::Capabilities capabilities() const override;
+  /// The options' own checks, and a `policy` file's header against this configuration.
+  std::string Validate() const override;
+  /// Throws geometry::ConfigError only when a `policy` file that passed Validate() changed
+  /// since (unreadable or of another layout).
+  geometry::MethodResult Solve(const geometry::Problem& problem, const geometry::Budget& budget,
+                               uint64_t seed) override;
+
+  const DdpgOptions& options() const { return options_; }
+
+ private:
+  /// The header a policy file must have for this configuration.
+  DdpgFile ExpectedFile(const std::string& scene) const;
+
+  DdpgOptions options_;
+};
+
+/// Registry entry.
+geometry::MethodInfo DdpgInfo();
+
+}  // namespace planbench::learners
