@@ -109,8 +109,8 @@ double DdpgAgent::Gaussian() {
   return std::sqrt(-2.0 * std::log(u1)) * std::cos(2.0 * geometry::kPi * u2);
 }
 
-void DdpgAgent::Act(const float* obs, double action[2]) {
-  const Matrix& y = actor_.Predict(Eigen::Map<const Matrix>(obs, obs_, 1));
+void DdpgAgent::ActWith(nn::Mlp<float>& actor, const float* obs, double action[2]) {
+  const Matrix& y = actor.Predict(Eigen::Map<const Matrix>(obs, obs_, 1));
   action[0] = std::tanh(static_cast<double>(y(0, 0)));
   action[1] = std::tanh(static_cast<double>(y(1, 0)));
 }
@@ -190,7 +190,7 @@ void DdpgAgent::Update() {
 
 DriveEpisode DdpgAgent::TrainEpisode(long episode, std::chrono::steady_clock::time_point deadline) {
   DriveEpisode stats;
-  sigma_ = options_.noise_sigma.At(episode);
+  (void)episode;
   ou_[0] = ou_[1] = 0.0;
   env_.Reset();
   env_.Observe(obs_now_.data());
@@ -200,6 +200,7 @@ DriveEpisode DdpgAgent::TrainEpisode(long episode, std::chrono::steady_clock::ti
       action[0] = 2.0 * Uniform01(rng_) - 1.0;
       action[1] = 2.0 * Uniform01(rng_) - 1.0;
     } else {
+      sigma_ = options_.noise_sigma.At(env_steps_ - options_.warmup_steps);
       Act(obs_now_.data(), action);
       for (int k = 0; k < 2; ++k) {
         double e;
@@ -244,7 +245,7 @@ DriveRollout DdpgAgent::Rollout() {
   while (true) {
     env_.Observe(obs_now_.data());
     double action[2];
-    Act(obs_now_.data(), action);
+    ActForEvaluation(obs_now_.data(), action);
     const DriveStep step = env_.Step(action, &r.path);
     ++r.steps;
     r.return_ += step.reward;
@@ -254,6 +255,7 @@ DriveRollout DdpgAgent::Rollout() {
       break;
     }
   }
+  r.end = env_.pose();
   for (size_t i = 1; i < r.path.size(); ++i)
     r.length += geometry::Distance(r.path[i - 1], r.path[i]);
   return r;

@@ -46,9 +46,15 @@ struct DdpgOptions {
   int policy_delay = 2;            ///< TD3: actor and targets updated every N critic updates
   double max_grad_norm = 0.0;      ///< clip each network's gradient norm (0 = off)
   NoiseKind noise = NoiseKind::kGaussian;
-  /// Standard deviation of the exploration noise (actions in [-1, 1]) over episodes.
-  Schedule noise_sigma{Schedule::Shape::kExponential, 0.3, 0.05, 100.0};
+  /// Standard deviation of the exploration noise (actions in [-1, 1]) over environment steps
+  /// after the warm-up (episodes vary from 1 step to max_episode_steps, so steps are the
+  /// clock of experience).
+  Schedule noise_sigma{Schedule::Shape::kExponential, 0.3, 0.05, 20000.0};
   double ou_theta = 0.15;  ///< Ornstein-Uhlenbeck mean reversion per step
+  /// Evaluation rollouts (the convergence rule's and the returned path) drive the target actor,
+  /// a Polyak average of the online one (steadier: the rule asks for a steady length), or the
+  /// online actor itself.
+  bool eval_target_actor = true;
   TrajectoryConvergenceOptions convergence;
   std::string save;    ///< write actor and critics here after training
   std::string policy;  ///< load them from here and drive without training
@@ -64,6 +70,7 @@ struct DriveRollout {
   double return_ = 0.0;
   long steps = 0;
   double length = 0.0;  ///< sum of the path's segment lengths
+  geometry::Pose2 end;  ///< where it ended (before the return to the start on a collision)
 };
 
 /// One training episode's account.
@@ -93,10 +100,11 @@ class DdpgAgent {
   /// Networks sized for `env`'s observation; every random stream from `seed`.
   DdpgAgent(DriveEnv& env, const DdpgOptions& options, uint64_t seed);
 
-  /// Runs training episode `episode` (0-based: it sets the noise schedule) from the start:
+  /// Runs training episode `episode` (0-based) from the start:
   /// noisy actions, stores transitions, updates. Stops early once `deadline` has passed.
   DriveEpisode TrainEpisode(long episode, std::chrono::steady_clock::time_point deadline);
-  /// The actor's noise-free rollout from the start (no learning), with its trajectory.
+  /// The noise-free rollout from the start (no learning) of the evaluation actor (the target
+  /// actor with eval_target_actor, else the online one), with its trajectory.
   DriveRollout Rollout();
   /// One gradient step of the critic(s) (and, every policy_delay, of the actor and the
   /// targets) on a minibatch from the replay ring. Needs at least one stored transition.
@@ -105,10 +113,18 @@ class DdpgAgent {
   void Store(const float* obs, const double action[2], double reward, const float* next,
              bool terminal);
 
-  /// The actor's deterministic action in [-1, 1]^2 for one observation.
-  void Act(const float* obs, double action[2]);
+  /// The online actor's deterministic action in [-1, 1]^2 for one observation.
+  void Act(const float* obs, double action[2]) { ActWith(actor_, obs, action); }
+  /// The evaluation actor's.
+  void ActForEvaluation(const float* obs, double action[2]) {
+    ActWith(options_.eval_target_actor ? actor_target_ : actor_, obs, action);
+  }
 
   nn::Mlp<float>& actor() { return actor_; }
+  /// The actor that evaluation rollouts drive (what a policy file stores).
+  const nn::Mlp<float>& evaluation_actor() const {
+    return options_.eval_target_actor ? actor_target_ : actor_;
+  }
   nn::Mlp<float>& critic(int k) { return k == 0 ? critic1_ : critic2_; }
   const nn::Mlp<float>& actor() const { return actor_; }
   const nn::Mlp<float>& critic(int k) const { return k == 0 ? critic1_ : critic2_; }
@@ -122,6 +138,7 @@ class DdpgAgent {
 
  private:
   double Gaussian();
+  void ActWith(nn::Mlp<float>& actor, const float* obs, double action[2]);
 
   DriveEnv& env_;
   DdpgOptions options_;

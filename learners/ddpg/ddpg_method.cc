@@ -64,17 +64,20 @@ DdpgMethod::DdpgMethod() {
                   "Lillicrap et al.)",
                   {{"gaussian", NoiseKind::kGaussian}, {"ou", NoiseKind::kOrnsteinUhlenbeck}});
   p.DeclareChoice("noise_schedule", &o.noise_sigma.shape,
-                  "schedule of the noise's sigma over episodes: constant | linear | exponential "
-                  "(time constant noise_decay episodes)",
+                  "schedule of the noise's sigma over environment steps after the warm-up: "
+                  "constant | linear | exponential (time constant noise_decay steps)",
                   {{"constant", Schedule::Shape::kConstant},
                    {"linear", Schedule::Shape::kLinear},
                    {"exponential", Schedule::Shape::kExponential}});
   p.Declare("noise_start", &o.noise_sigma.start, "sigma at the first episode", AtLeast(0.0));
   p.Declare("noise_end", &o.noise_sigma.end, "sigma's limit", AtLeast(0.0));
-  p.Declare("noise_decay", &o.noise_sigma.episodes, "episodes of sigma's schedule",
+  p.Declare("noise_decay", &o.noise_sigma.episodes, "environment steps of sigma's schedule",
             geometry::Above(0.0));
   p.Declare("ou_theta", &o.ou_theta, "Ornstein-Uhlenbeck mean reversion per step",
             Within(1e-6, 1.0));
+  p.Declare("eval_target_actor", &o.eval_target_actor,
+            "evaluation rollouts (convergence rule, returned path) drive the target actor, a "
+            "Polyak average of the online one (off: the online actor)");
   p.Declare("convergence_window", &o.convergence.window,
             "K: converged when K consecutive noise-free rollouts reach the goal with lengths "
             "within convergence_tolerance",
@@ -154,6 +157,8 @@ geometry::MethodResult DdpgMethod::Solve(const geometry::Problem& problem,
   auto attach = [&](const DriveRollout& r) {
     result.cumulative_reward = r.return_;
     result.extra["rollout_steps"] = static_cast<double>(r.steps);
+    result.extra["rollout_end_x"] = r.end.x;
+    result.extra["rollout_end_y"] = r.end.y;
     if (r.reached_goal) result.path = r.path;
   };
 
@@ -232,7 +237,7 @@ geometry::MethodResult DdpgMethod::Solve(const geometry::Problem& problem,
     auto flat = [](const DdpgAgent::Vector& v) {
       return std::vector<float>(v.data(), v.data() + v.size());
     };
-    file.actor_parameters = flat(agent.actor().parameters());
+    file.actor_parameters = flat(agent.evaluation_actor().parameters());
     file.critic1_parameters = flat(agent.critic(0).parameters());
     if (options_.twin_critics) file.critic2_parameters = flat(agent.critic(1).parameters());
     SaveDdpgFile(options_.save, file);

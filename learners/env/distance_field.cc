@@ -1,11 +1,13 @@
 #include "learners/env/distance_field.h"
 
+#include <algorithm>
 #include <cmath>
 #include <functional>
 #include <limits>
 #include <queue>
 #include <utility>
 
+#include "geometry/world.h"
 #include "maps/lattice.h"
 
 namespace planbench::learners {
@@ -17,7 +19,8 @@ const char* ToString(DistanceKind kind) {
   return kind == DistanceKind::kGeodesic ? "geodesic" : "euclidean";
 }
 
-DistanceField::DistanceField(const geometry::Problem& problem, DistanceKind kind)
+DistanceField::DistanceField(const geometry::Problem& problem, DistanceKind kind,
+                             double wall_margin)
     : kind_(kind), goal_(problem.goal), origin_(problem.lattice_origin) {
   const maps::Lattice lattice(problem, maps::LatticeOptions{1});
   spacing_ = lattice.spacing();
@@ -29,6 +32,14 @@ DistanceField::DistanceField(const geometry::Problem& problem, DistanceKind kind
   // 8-connected swept moves of step 1; moves are symmetric, so distances from the goal are
   // distances to it.
   lattice_.assign(lattice.num_cells(), kInf);
+  std::vector<double> factor(lattice.num_cells(), 1.0);
+  if (wall_margin > 0.0) {
+    for (int c = 0; c < lattice.num_cells(); ++c) {
+      if (!lattice.IsState(c)) continue;
+      const double clearance = problem.world->Clearance(lattice.Point(c));
+      factor[c] = 1.0 + std::max(0.0, 1.0 - clearance / wall_margin);
+    }
+  }
   using Item = std::pair<double, int>;
   std::priority_queue<Item, std::vector<Item>, std::greater<Item>> open;
   for (int c = 0; c < lattice.num_cells(); ++c) {
@@ -44,7 +55,8 @@ DistanceField::DistanceField(const geometry::Problem& problem, DistanceKind kind
     for (int dir = 0; dir < maps::Lattice::kDirections; ++dir) {
       const int32_t next = lattice.Move(c, dir);
       if (next == maps::Lattice::kBlocked) continue;
-      const double nd = d + geometry::Distance(lattice.Point(c), lattice.Point(next));
+      const double nd =
+          d + factor[next] * geometry::Distance(lattice.Point(c), lattice.Point(next));
       if (nd < lattice_[next]) {
         lattice_[next] = nd;
         open.push({nd, next});

@@ -19,7 +19,11 @@ enum class DistanceKind { kGeodesic, kEuclidean };
 /// D(p) >= 0, zero at the goal.
 class DistanceField {
  public:
-  DistanceField(const geometry::Problem& problem, DistanceKind kind);
+  /// `wall_margin` (world units, geodesic only): a lattice move into a point whose robot
+  /// clearance c is below the margin costs its length times 1 + (1 - c / margin), up to twice
+  /// near a wall, so that the field's descent leads along corridors rather than grazing
+  /// corners (0 = plain shortest distances). Any such field is still a potential.
+  DistanceField(const geometry::Problem& problem, DistanceKind kind, double wall_margin = 0.0);
 
   /// Euclidean: |p - goal|. Geodesic: bilinear interpolation of the lattice distances over the
   /// corners of p's lattice cell that reach the goal (weights renormalised over them); when

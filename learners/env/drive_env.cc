@@ -24,6 +24,10 @@ void DriveEnvOptions::Declare(geometry::ParamSet& p) {
                   "what the progress reward measures: geodesic (Dijkstra on the scene's lattice, "
                   "interpolated) | euclidean",
                   {{"geodesic", DistanceKind::kGeodesic}, {"euclidean", DistanceKind::kEuclidean}});
+  p.Declare("wall_margin", &wall_margin,
+            "geodesic distance: a lattice move into a point of robot clearance c < margin costs "
+            "up to twice its length, 1 + (1 - c / margin), so descent keeps off walls (0 = off)",
+            AtLeast(0.0));
   p.Declare("progress_gain", &progress_gain, "reward per lattice spacing of decrease of distance");
   p.Declare("step_cost", &step_cost, "cost of every step");
   p.Declare("collision_penalty", &collision_penalty,
@@ -67,7 +71,7 @@ DriveEnv::DriveEnv(const geometry::Problem& problem, DriveEnvOptions options)
     : problem_(problem),
       options_(options),
       model_(problem.robot.wheel_base),
-      distance_(problem, options.distance) {
+      distance_(problem, options.distance, options.wall_margin) {
   const auto& b = problem.world->bounds();
   diagonal_ = std::hypot(b.width(), b.height());
   if (options_.field_use != DriveFieldUse::kOff) {

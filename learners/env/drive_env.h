@@ -37,11 +37,13 @@ struct DriveEnvOptions {
   int rays = 16;                 ///< range readings, evenly spaced around the heading
   double ray_range = 50.0;       ///< world units from the robot's centre
   DistanceKind distance = DistanceKind::kGeodesic;  ///< what the progress term measures
-  double progress_gain = 1.0;                       ///< reward per lattice spacing of decrease of D
-  double step_cost = 0.05;                          ///< cost of every step (time)
-  double collision_penalty = 10.0;                  ///< on a colliding step (the episode fails)
-  double goal_reward = 10.0;                        ///< on reaching the goal region
-  double discount = 0.99;  ///< gamma of the learner; the shaping term uses it too
+  /// Geodesic: moves near walls cost more (DistanceField), world units; 0 = shortest distances.
+  double wall_margin = 5.0;
+  double progress_gain = 1.0;       ///< reward per lattice spacing of decrease of D
+  double step_cost = 0.05;          ///< cost of every step (time)
+  double collision_penalty = 10.0;  ///< on a colliding step (the episode fails)
+  double goal_reward = 10.0;        ///< on reaching the goal region
+  double discount = 0.9;            ///< gamma of the learner; the shaping term uses it too
   DriveFieldUse field_use = DriveFieldUse::kOff;
   PotentialFieldOptions field;       ///< the lattice learners' gains, same parameter names
   double field_reward_gain = -0.5;   ///< r += j U(X'), X' the position after the step

@@ -4,6 +4,7 @@
 #include <algorithm>
 #include <cmath>
 #include <limits>
+#include <string>
 #include <variant>
 
 #include "geometry/pose.h"
@@ -164,6 +165,67 @@ double ExactRayCast(Vec2 o, double a, double max_range, const geometry::Bounds& 
       t = std::min(t, RaySegmentHit(o, a, v[i], v[(i + 1) % v.size()]));
   }
   return t;
+}
+
+/// Exact check of one piece of a driven trajectory: the circular arc (or straight segment) that
+/// leaves pose `a` along its heading (forwards or backwards) and passes through `b`, the shape
+/// of a differential-drive motion at constant wheel speeds. The arc is cut into pieces whose
+/// sagitta s is below 1e-7; each piece is free when its chord is free (ExactSegmentFree) for a
+/// disc of radius r + s, since the arc lies within s of its chord. Conservative by 1e-7.
+template <class Obstacles>
+bool ExactArcFree(const geometry::Pose2& a, Vec2 b, double r, const geometry::Bounds& bounds,
+                  const Obstacles& obstacles) {
+  const double cx = b.x - a.x, cy = b.y - a.y;
+  const double chord = std::hypot(cx, cy);
+  if (chord == 0.0) return ExactIsValid(b, r, bounds, obstacles);
+  double tx = std::cos(a.theta), ty = std::sin(a.theta);
+  if (tx * cx + ty * cy < 0.0) {  // driving backwards: the same arc with the heading reversed
+    tx = -tx;
+    ty = -ty;
+  }
+  // The heading turns by twice the angle between the tangent and the chord.
+  const double turn = 2.0 * std::atan2(tx * cy - ty * cx, tx * cx + ty * cy);
+  if (std::abs(turn) < 1e-12) return ExactSegmentFree(a.position(), b, r, bounds, obstacles);
+  const double radius = chord / (2.0 * std::sin(turn / 2.0));  // signed, as v / omega
+  const double th = std::atan2(ty, tx);
+  auto at = [&](double f) {
+    const double t = th + f * turn;
+    return Vec2{a.x + radius * (std::sin(t) - std::sin(th)),
+                a.y - radius * (std::cos(t) - std::cos(th))};
+  };
+  int pieces = 1;
+  auto sagitta = [&](int m) { return std::abs(radius) * (1.0 - std::cos(turn / (2.0 * m))); };
+  while (sagitta(pieces) > 1e-7) pieces *= 2;
+  const double s = sagitta(pieces);
+  Vec2 prev = a.position();
+  for (int k = 1; k <= pieces; ++k) {
+    const Vec2 next = k == pieces ? b : at(static_cast<double>(k) / pieces);
+    if (!ExactSegmentFree(prev, next, r + s, bounds, obstacles)) return false;
+    prev = next;
+  }
+  return true;
+}
+
+/// Every piece of a driven trajectory passes ExactArcFree and consecutive points are at most
+/// `spacing` apart (CONTRACTS.md: a continuous learner's path). Returns "" or what fails.
+template <class Obstacles>
+std::string ExactTrajectoryCheck(const geometry::Path& path, double r,
+                                 const geometry::Bounds& bounds, const Obstacles& obstacles,
+                                 double spacing = 1.0) {
+  for (size_t i = 0; i + 1 < path.size(); ++i) {
+    const double d = geometry::Distance(path[i], path[i + 1]);
+    if (d > spacing + 1e-9) {
+      return "points " + std::to_string(i) + " and " + std::to_string(i + 1) + " are " +
+             std::to_string(d) + " apart";
+    }
+    if (!ExactArcFree(path[i], path[i + 1].position(), r, bounds, obstacles)) {
+      return "the arc from point " + std::to_string(i) + " collides";
+    }
+    if (!ExactSegmentFree(path[i].position(), path[i + 1].position(), r, bounds, obstacles)) {
+      return "the segment from point " + std::to_string(i) + " collides";
+    }
+  }
+  return "";
 }
 
 }  // namespace planbench::testing
