@@ -15,3 +15,5 @@ target_sources(planbench-micro PRIVATE micro/learners_bench.cc)
 target_link_libraries(planbench-micro PRIVATE planbench::learners)
 # The networks' micro-benchmarks (forward + backward pass, one DQN training step).
 target_sources(planbench-micro PRIVATE micro/nn_bench.cc)
+# The continuous learner's micro-benchmarks (DriveEnvStep, DdpgUpdate).
+target_sources(planbench-micro PRIVATE micro/ddpg_bench.cc)

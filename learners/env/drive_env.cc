@@ -33,6 +33,11 @@ void DriveEnvOptions::Declare(geometry::ParamSet& p) {
   p.Declare("collision_penalty", &collision_penalty,
             "penalty of a colliding step (the episode fails)");
   p.Declare("goal_reward", &goal_reward, "reward on reaching the goal region");
+  p.Declare("turn_cost", &turn_cost, "cost per radian the heading turns in a step (smoothness)",
+            AtLeast(0.0));
+  p.Declare("reverse_cost", &reverse_cost,
+            "cost per lattice spacing driven backwards (1 cancels a reverse move's progress)",
+            AtLeast(0.0));
   p.Declare("discount", &discount, "gamma in [0, 1)", geometry::WithinOpen(0.0, 1.0));
   p.DeclareChoice("potential_field", &field_use,
                   "uses of the potential field U (Eq. 24-25): off | reward (r += j U) | shaping "
@@ -59,6 +64,8 @@ std::string DriveEnvOptions::Validate() const {
   if (rays < 0) return "rays must be >= 0";
   if (!(ray_range > 0 && std::isfinite(ray_range))) return "ray_range must be > 0";
   if (!(discount >= 0 && discount < 1)) return "discount must be in [0, 1)";
+  if (!(turn_cost >= 0)) return "turn_cost must be >= 0";
+  if (!(reverse_cost >= 0)) return "reverse_cost must be >= 0";
   for (const double v : {progress_gain, step_cost, collision_penalty, goal_reward,
                          field_reward_gain, field_shaping_gain}) {
     if (!std::isfinite(v)) return "rewards must be finite";
@@ -158,6 +165,9 @@ DriveStep DriveEnv::Step(const double action[2], geometry::Path* trace) {
       step.reward += options_.discount * phi_next - phi;
     }
   }
+  step.reward -= options_.turn_cost * std::abs(model_.AngularSpeed(u) * t);
+  const double v = geometry::DiffDriveModel::LinearSpeed(u);
+  if (v < 0.0) step.reward += options_.reverse_cost * v * t / problem_.lattice_spacing;
   pose_ = next;
   if (goal) {
     step.reward += options_.goal_reward;

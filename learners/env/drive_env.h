@@ -43,7 +43,11 @@ struct DriveEnvOptions {
   double step_cost = 0.05;          ///< cost of every step (time)
   double collision_penalty = 10.0;  ///< on a colliding step (the episode fails)
   double goal_reward = 10.0;        ///< on reaching the goal region
-  double discount = 0.9;            ///< gamma of the learner; the shaping term uses it too
+  double turn_cost = 0.0;           ///< per radian the heading turns (a smoother trajectory)
+  /// Per lattice spacing driven backwards: 1 cancels the progress a reverse move can make, so
+  /// the robot reverses only to get free (each reversal is a cusp, pi in the total corner).
+  double reverse_cost = 0.0;
+  double discount = 0.9;  ///< gamma of the learner; the shaping term uses it too
   DriveFieldUse field_use = DriveFieldUse::kOff;
   PotentialFieldOptions field;       ///< the lattice learners' gains, same parameter names
   double field_reward_gain = -0.5;   ///< r += j U(X'), X' the position after the step
