@@ -88,7 +88,7 @@ TEST(DdpgMethod, RefusesBadValuesAndCombinations) {
 
 geometry::Budget SmallBudget(long episodes) {
   geometry::Budget b;
-  b.time_limit_s = 60;
+  b.time_limit_s = 600;
   b.max_episodes = episodes;
   return b;
 }
@@ -139,12 +139,14 @@ TEST(DdpgMethod, ATruncatedPolicyFileIsRefused) {
 }
 
 // The fast learning case of the default tests: an open 50 x 50 room with one box, start and
-// goal on either side of it. Fixed seed, asserted outcome.
+// goal on either side of it. Fixed seed, asserted outcome; the budget is episodes (the time
+// limit is far away), so the outcome does not depend on the machine's load. ~1.5 s.
 TEST(DdpgMethod, LearnsToDriveAroundABoxAndItsTrajectoryIsExactlyCollisionFree) {
   const auto problem = testing::SmallProblem();
   auto m = MakeDdpg({});
   geometry::Budget budget;
-  budget.time_limit_s = 60;
+  budget.time_limit_s = 600;
+  budget.max_episodes = 2000;
   const auto r = m->Solve(problem, budget, 1);
   ASSERT_EQ(r.status, geometry::Status::kExact) << r.note;
   ASSERT_FALSE(r.path.empty());
