@@ -38,6 +38,9 @@ void DriveEnvOptions::Declare(geometry::ParamSet& p) {
   p.Declare("reverse_cost", &reverse_cost,
             "cost per lattice spacing driven backwards (1 cancels a reverse move's progress)",
             AtLeast(0.0));
+  p.Declare("action_change_cost", &action_change_cost,
+            "cost per unit change of the normalised wheel speeds between steps (smoothness)",
+            AtLeast(0.0));
   p.Declare("discount", &discount, "gamma in [0, 1)", geometry::WithinOpen(0.0, 1.0));
   p.DeclareChoice("potential_field", &field_use,
                   "uses of the potential field U (Eq. 24-25): off | reward (r += j U) | shaping "
@@ -66,6 +69,7 @@ std::string DriveEnvOptions::Validate() const {
   if (!(discount >= 0 && discount < 1)) return "discount must be in [0, 1)";
   if (!(turn_cost >= 0)) return "turn_cost must be >= 0";
   if (!(reverse_cost >= 0)) return "reverse_cost must be >= 0";
+  if (!(action_change_cost >= 0)) return "action_change_cost must be >= 0";
   for (const double v : {progress_gain, step_cost, collision_penalty, goal_reward,
                          field_reward_gain, field_shaping_gain}) {
     if (!std::isfinite(v)) return "rewards must be finite";
@@ -104,10 +108,12 @@ DriveStep DriveEnv::Step(const double action[2], geometry::Path* trace) {
   const double vmax = problem_.robot.max_wheel_speed;
   const geometry::WheelSpeeds u{vmax * std::clamp(action[0], -1.0, 1.0),
                                 vmax * std::clamp(action[1], -1.0, 1.0)};
+  DriveStep step;
+  step.reward = -options_.step_cost -
+                options_.action_change_cost *
+                    (std::abs(u.left - last_.left) + std::abs(u.right - last_.right)) / vmax;
   last_ = u;
   ++steps_;
-  DriveStep step;
-  step.reward = -options_.step_cost;
   const geometry::World& world = *problem_.world;
   double t = options_.dt;
   // Does the arc enter the goal region? Only when the goal is within the arc's length; then the

@@ -203,6 +203,49 @@ TEST(World, EmptyWorldHasOnlyBounds) {
   EXPECT_TRUE(world.IsMotionValid({1, 1, 0}, {9, 9, 0}));
 }
 
+// The reference for driven trajectories (ExactArcFree) agrees with World::IsArcValid on random
+// arcs, except for arcs that graze something to within 1e-3 (where the two may round apart).
+TEST(World, ArcValidityAgreesWithTheExactArcReference) {
+  const auto obstacles = MixedObstacles();
+  const World world({0, 0, 200, 200}, 5.0, obstacles);
+  const DiffDriveModel model(8.0);
+  std::mt19937_64 rng(21);
+  std::uniform_real_distribution<double> u(5.0, 195.0), angle(-kPi, kPi), wheel(-10.0, 10.0);
+  int valid = 0, invalid = 0, grazing = 0;
+  for (int k = 0; k < 300; ++k) {
+    const Pose2 start{u(rng), u(rng), angle(rng)};
+    if (!world.IsValid(start)) continue;
+    const WheelSpeeds w{wheel(rng), wheel(rng)};
+    const double dt = 3.0;
+    const bool fcl = world.IsArcValid(start, w, dt, model);
+    const double length = std::abs(DiffDriveModel::LinearSpeed(w)) * dt;
+    const int pieces = std::max(1, static_cast<int>(std::ceil(length)));
+    bool exact = true;
+    double clearance = 1e300;  // dense samples: the arc's least clearance, to spot grazing
+    Pose2 prev = start;
+    for (int i = 1; i <= pieces; ++i) {
+      const Pose2 next = model.Propagate(start, w, dt * i / pieces);
+      exact = exact && testing::ExactArcFree(prev, next.position(), 5.0, world.bounds(), obstacles);
+      prev = next;
+    }
+    for (int i = 0; i <= 1000; ++i) {
+      const Vec2 p = model.Propagate(start, w, dt * i / 1000).position();
+      const auto& b = world.bounds();
+      clearance =
+          std::min({clearance, ExactObstacleClearance(p, 5.0, obstacles), p.x - 5.0 - b.x_min,
+                    b.x_max - p.x - 5.0, p.y - 5.0 - b.y_min, b.y_max - p.y - 5.0});
+    }
+    if (fcl != exact) {
+      EXPECT_LT(std::abs(clearance), 1e-3) << start.x << "," << start.y << "," << start.theta;
+      ++grazing;
+    }
+    (fcl ? valid : invalid) += 1;
+  }
+  EXPECT_GT(valid, 50);
+  EXPECT_GT(invalid, 25);
+  EXPECT_LT(grazing, 3);
+}
+
 TEST(World, RayCastMatchesTheExactReferenceOnBoxesCirclesAndPolygons) {
   const auto obstacles = MixedObstacles();
   const World world({0, 0, 200, 200}, 5.0, obstacles);

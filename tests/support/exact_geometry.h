@@ -169,12 +169,21 @@ double ExactRayCast(Vec2 o, double a, double max_range, const geometry::Bounds& 
 
 /// Exact check of one piece of a driven trajectory: the circular arc (or straight segment) that
 /// leaves pose `a` along its heading (forwards or backwards) and passes through `b`, the shape
-/// of a differential-drive motion at constant wheel speeds. The arc is cut into pieces whose
-/// sagitta s is below 1e-7; each piece is free when its chord is free (ExactSegmentFree) for a
-/// disc of radius r + s, since the arc lies within s of its chord. Conservative by 1e-7.
+/// of a differential-drive motion at constant wheel speeds. Obstacles: the arc is cut into
+/// pieces whose sagitta s is below 1e-7; each piece is free when its chord keeps a distance
+/// greater than r + s from every obstacle (the arc lies within s of its chord), conservative by
+/// 1e-7. Bounds: the disc at the arc's ends and at its extreme points (where the heading is a
+/// multiple of pi/2) lies inside them, exactly (touching allowed, as the start does).
 template <class Obstacles>
 bool ExactArcFree(const geometry::Pose2& a, Vec2 b, double r, const geometry::Bounds& bounds,
                   const Obstacles& obstacles) {
+  const double inf = std::numeric_limits<double>::infinity();
+  const geometry::Bounds open{-inf, -inf, inf, inf};
+  auto inside = [&](Vec2 p) {
+    return p.x - r >= bounds.x_min && p.x + r <= bounds.x_max && p.y - r >= bounds.y_min &&
+           p.y + r <= bounds.y_max;
+  };
+  if (!inside(a.position()) || !inside(b)) return false;
   const double cx = b.x - a.x, cy = b.y - a.y;
   const double chord = std::hypot(cx, cy);
   if (chord == 0.0) return ExactIsValid(b, r, bounds, obstacles);
@@ -193,6 +202,10 @@ bool ExactArcFree(const geometry::Pose2& a, Vec2 b, double r, const geometry::Bo
     return Vec2{a.x + radius * (std::sin(t) - std::sin(th)),
                 a.y - radius * (std::cos(t) - std::cos(th))};
   };
+  const double lo = std::min(th, th + turn), hi = std::max(th, th + turn);
+  for (double k = std::ceil(lo / (geometry::kPi / 2)); k * (geometry::kPi / 2) <= hi; k += 1.0) {
+    if (!inside(at((k * (geometry::kPi / 2) - th) / turn))) return false;
+  }
   int pieces = 1;
   auto sagitta = [&](int m) { return std::abs(radius) * (1.0 - std::cos(turn / (2.0 * m))); };
   while (sagitta(pieces) > 1e-7) pieces *= 2;
@@ -200,7 +213,7 @@ bool ExactArcFree(const geometry::Pose2& a, Vec2 b, double r, const geometry::Bo
   Vec2 prev = a.position();
   for (int k = 1; k <= pieces; ++k) {
     const Vec2 next = k == pieces ? b : at(static_cast<double>(k) / pieces);
-    if (!ExactSegmentFree(prev, next, r + s, bounds, obstacles)) return false;
+    if (!ExactSegmentFree(prev, next, r + s, open, obstacles)) return false;
     prev = next;
   }
   return true;
