@@ -50,7 +50,7 @@ struct DriveEnvOptions {
   /// Per unit of change of the normalised wheel speeds from the last step (|dl| + |dr|, each
   /// wheel in [-1, 1]): jitter costs, a steady turn does not (the observation holds the last
   /// speeds, so the reward stays a function of the observed state and the action).
-  double action_change_cost = 0.0;
+  double action_change_cost = 0.5;
   double discount = 0.9;  ///< gamma of the learner; the shaping term uses it too
   DriveFieldUse field_use = DriveFieldUse::kOff;
   PotentialFieldOptions field;       ///< the lattice learners' gains, same parameter names

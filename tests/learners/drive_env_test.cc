@@ -48,7 +48,9 @@ TEST(DriveEnv, ACollisionFailsTheEpisodeAndTheRobotReturnsToTheStart) {
   const DriveStep step = env.Step(forward);  // x 5 -> 0: the disc leaves the bounds
   EXPECT_EQ(step.outcome, DriveOutcome::kCollision);
   EXPECT_TRUE(step.terminal());
-  EXPECT_DOUBLE_EQ(step.reward, -options.collision_penalty - options.step_cost);
+  // From rest to full speed on both wheels: a change of 2 in the normalised speeds.
+  EXPECT_DOUBLE_EQ(step.reward, -options.collision_penalty - options.step_cost -
+                                    2.0 * options.action_change_cost);
   env.Reset();
   EXPECT_DOUBLE_EQ(env.pose().x, problem.start.x);
   EXPECT_EQ(env.steps(), 0);
@@ -138,9 +140,10 @@ TEST(DriveEnv, TheObservationHoldsDistanceBearingHeadingErrorWheelsAndRays) {
 
 TEST(DriveEnv, TheProgressRewardTelescopes) {
   // Potential-based: the rewards of a collision-free trajectory sum to the decrease of D
-  // (in lattice spacings) minus the step costs, whatever the route.
+  // (in lattice spacings) minus the step costs, whatever the route (the smoothness terms off).
   const auto problem = testing::SmallProblem();
   DriveEnvOptions options;
+  options.action_change_cost = 0.0;
   DriveEnv env(problem, options);
   const double d0 = env.distance().At(problem.start.position());
   double sum = 0.0;
@@ -148,6 +151,29 @@ TEST(DriveEnv, TheProgressRewardTelescopes) {
   for (const auto& a : actions) sum += env.Step(a).reward;
   const double d1 = env.distance().At(env.pose().position());
   EXPECT_NEAR(sum, (d0 - d1) / problem.lattice_spacing - 5 * options.step_cost, 1e-9);
+}
+
+TEST(DriveEnv, ChangingTheWheelSpeedsCostsAndHoldingThemDoesNot) {
+  const auto problem = testing::SmallProblem();
+  DriveEnvOptions options;
+  options.action_change_cost = 0.5;
+  options.distance = DistanceKind::kEuclidean;
+  DriveEnv env(problem, options);
+  const double turn[2] = {0.4, 0.8};
+  env.Step(turn);  // from rest: |0.4| + |0.8|
+  const geometry::Vec2 p = env.pose().position();
+  const double held = env.Step(turn).reward;
+  const double progress = (geometry::Distance(p, problem.goal) -
+                           geometry::Distance(env.pose().position(), problem.goal)) /
+                          problem.lattice_spacing;
+  EXPECT_NEAR(held, progress - options.step_cost, 1e-12);  // the same speeds again: no cost
+  const geometry::Vec2 q = env.pose().position();
+  const double other[2] = {0.8, 0.4};
+  const double changed = env.Step(other).reward;
+  const double progress2 = (geometry::Distance(q, problem.goal) -
+                            geometry::Distance(env.pose().position(), problem.goal)) /
+                           problem.lattice_spacing;
+  EXPECT_NEAR(changed, progress2 - options.step_cost - 0.5 * (0.4 + 0.4), 1e-12);
 }
 
 TEST(DistanceField, TheGeodesicGoesAroundWallsAndNeverUndercutsTheEuclidean) {
