@@ -249,7 +249,7 @@ SceneEntry ReadScene(const Reader& r, const YAML::Node& node) {
   }
   if (!e.scene.has_query) r.Fail(node, "scene '" + given + "' has no start and goal");
   e.source = is_builtin ? "built-in " + given : given;
-  e.identity = Canonical(path);
+  e.identity = is_builtin && path == given ? e.source : Canonical(path);
   e.where = r.Where(node);
   return e;
 }

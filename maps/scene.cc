@@ -1,5 +1,6 @@
 #include "maps/scene.h"
 
+#include <sys/stat.h>
 #include <yaml-cpp/yaml.h>
 
 #include <cmath>
@@ -11,10 +12,6 @@
 #include "geometry/world.h"
 #include "maps/movingai.h"
 #include "maps/ros_map.h"
-
-#ifndef PLANBENCH_SHARED_DIR
-#define PLANBENCH_SHARED_DIR "../shared"
-#endif
 
 namespace planbench::maps {
 namespace {
@@ -254,6 +251,10 @@ void ValidateQuery(const Scene& s, const geometry::World& world) {
 
 Scene LoadScene(const std::string& given_path, const LoadOptions& options) {
   const std::string path = ResolveScenePath(given_path);
+  if (IsBuiltinScene(path)) return ParseScene(EmbeddedScenes().at(path), path);
+  struct stat st;
+  if (::stat(path.c_str(), &st) == 0 && S_ISDIR(st.st_mode))
+    throw ConfigError(path, 0, "is a directory, not a scene file");
   std::ifstream in(path, std::ios::binary);
   if (!in) throw ConfigError(path, 0, "cannot open file");
   std::stringstream buffer;
@@ -276,16 +277,19 @@ Scene LoadScene(const std::string& given_path, const LoadOptions& options) {
   return ParseScene(text, path);
 }
 
-std::vector<std::string> BuiltinSceneNames() { return {"P1", "P2", "P3"}; }
+std::vector<std::string> BuiltinSceneNames() {
+  std::vector<std::string> names;
+  for (const auto& [name, text] : EmbeddedScenes()) names.push_back(name);
+  return names;
+}
+
+bool IsBuiltinScene(const std::string& name) { return EmbeddedScenes().count(name) != 0; }
 
 std::string ResolveScenePath(const std::string& name_or_path) {
-  for (const auto& name : BuiltinSceneNames()) {
-    if (name_or_path == name) {
-      const char* env = std::getenv("PLANBENCH_SHARED_DIR");
-      const std::string dir = env ? env : PLANBENCH_SHARED_DIR;
-      return dir + "/scenes/" + name + ".yaml";
-    }
-  }
+  // PLANBENCH_SHARED_DIR points the built-in names at other files (edited copies of the scenes).
+  const char* env = std::getenv("PLANBENCH_SHARED_DIR");
+  if (env != nullptr && IsBuiltinScene(name_or_path))
+    return std::string(env) + "/scenes/" + name_or_path + ".yaml";
   return name_or_path;
 }
 

@@ -1,6 +1,7 @@
 #pragma once
 /// A planning scene: the world, the robot, the query and the lattice of the grid learners.
 
+#include <map>
 #include <memory>
 #include <optional>
 #include <string>
@@ -60,9 +61,15 @@ Scene ParseScene(const std::string& text, const std::string& file);
 /// Throws geometry::ConfigError naming the problem.
 void ValidateQuery(const Scene& scene, const geometry::World& world);
 
-/// Names of the built-in scenes (the paper's P1, P2, P3 in shared/scenes).
+/// Names of the built-in scenes: the paper's P1, P2, P3, compiled in from shared/scenes.
 std::vector<std::string> BuiltinSceneNames();
-/// Resolves a built-in scene name ("P1") to its file, or returns `name_or_path` unchanged.
+/// Whether `name` is a built-in scene's name.
+bool IsBuiltinScene(const std::string& name);
+/// The built-in scenes' text by name (generated at build time, cmake/embed_scenes.cmake).
+const std::map<std::string, std::string>& EmbeddedScenes();
+/// With PLANBENCH_SHARED_DIR set, a built-in name resolves to that folder's scenes/NAME.yaml;
+/// anything else (and a built-in name without it, which LoadScene reads from the binary) is
+/// returned unchanged.
 std::string ResolveScenePath(const std::string& name_or_path);
 
 }  // namespace planbench::maps

@@ -101,10 +101,25 @@ ToolOutcome BuildDatabase(const std::string& dir, const std::vector<std::string>
   return out;
 }
 
+std::string FiguresScript() {
+  if (const char* env = std::getenv("PLANBENCH_FIGURES_SCRIPT")) return env;
+  // An installed binary (PREFIX/bin) finds PREFIX/share/planbench/figures.py; a binary in the
+  // build tree, the source's.
+  char exe[4096];
+  const ssize_t n = ::readlink("/proc/self/exe", exe, sizeof exe - 1);
+  if (n > 0) {
+    std::string dir(exe, static_cast<size_t>(n));
+    dir = dir.substr(0, dir.rfind('/'));
+    const std::string installed = dir + "/../share/planbench/figures.py";
+    if (::access(installed.c_str(), R_OK) == 0) return installed;
+  }
+  return PLANBENCH_FIGURES_SCRIPT;
+}
+
 ToolOutcome DrawFigures(const std::string& dir) {
   ToolOutcome out;
   const std::string python = FindProgram(EnvOr("PLANBENCH_PYTHON", "/usr/bin/python3"));
-  const std::string script = EnvOr("PLANBENCH_FIGURES_SCRIPT", PLANBENCH_FIGURES_SCRIPT);
+  const std::string script = FiguresScript();
   if (python.empty() || ::access(script.c_str(), R_OK) != 0) {
     out.message =
         "figures not drawn: " + (python.empty() ? std::string("/usr/bin/python3 not found")

@@ -33,4 +33,8 @@ ToolOutcome BuildDatabase(const std::string& dir, const std::vector<std::string>
 /// DIR/records.jsonl.
 ToolOutcome DrawFigures(const std::string& dir);
 
+/// The figure script: $PLANBENCH_FIGURES_SCRIPT, else PREFIX/share/planbench/figures.py beside
+/// an installed binary (PREFIX/bin), else the source tree's results/figures.py.
+std::string FiguresScript();
+
 }  // namespace planbench::results
