@@ -2,6 +2,8 @@
 
 #include <CLI/CLI.hpp>
 #include <chrono>
+#include <cmath>
+#include <cstdlib>
 #include <fstream>
 #include <iostream>
 #include <memory>
@@ -10,16 +12,50 @@
 #include "bench/record.h"
 #include "bench/registry.h"
 #include "bench/scene_options.h"
+#include "bench/solve.h"
 #include "geometry/errors.h"
 #include "geometry/world.h"
 #include "maps/lattice.h"
 #include "maps/scene.h"
-#include "planners/smoothing/smoother.h"
 
 namespace planbench::bench {
 namespace {
 
 int g_exit_code = 0;
+
+// Range checks on the flag's text, before CLI11 converts it (CLI11's own validators print
+// their bounds as 300-digit numbers).
+CLI::Validator NonNegativeInteger() {
+  return CLI::Validator(
+      [](std::string& text) -> std::string {
+        const bool digits =
+            !text.empty() && text.find_first_not_of("0123456789") == std::string::npos;
+        return digits && text.size() < 20 ? "" : "must be an integer >= 0, not '" + text + "'";
+      },
+      "INT>=0");
+}
+CLI::Validator PositiveInteger() {
+  return CLI::Validator(
+      [](std::string& text) -> std::string {
+        const bool digits =
+            !text.empty() && text.find_first_not_of("0123456789") == std::string::npos;
+        return digits && text.size() < 19 && std::stoll(text) > 0
+                   ? ""
+                   : "must be an integer >= 1, not '" + text + "'";
+      },
+      "INT>=1");
+}
+CLI::Validator PositiveSeconds() {
+  return CLI::Validator(
+      [](std::string& text) -> std::string {
+        char* end = nullptr;
+        const double v = std::strtod(text.c_str(), &end);
+        const bool ok =
+            !text.empty() && end == text.c_str() + text.size() && std::isfinite(v) && v > 0.0;
+        return ok ? "" : "must be a number of seconds > 0, not '" + text + "'";
+      },
+      "SECONDS>0");
+}
 
 void AddList(CLI::App* app) {
   auto* cmd = app->add_subcommand("list", "every method and built-in scene, one a line");
@@ -58,9 +94,8 @@ void AddCheck(CLI::App* app) {
       std::cout << lattice.num_states() << " valid lattice points of " << lattice.num_cells()
                 << " (spacing " << scene.lattice_spacing << ")\n";
       g_exit_code = 0;
-    } catch (const geometry::ConfigError& e) {
-      std::cerr << e.what() << "\n";
-      g_exit_code = 2;
+    } catch (...) {
+      g_exit_code = ReportException("check");
     }
   });
 }
@@ -83,9 +118,18 @@ void AddPlan(CLI::App* app) {
   cmd->add_option("--method,-m", args->method, "method name (see planbench list)")->required();
   cmd->add_option("--set", args->settings,
                   "method parameter key=value (repeatable; `planbench list --params` lists them)");
-  cmd->add_option("--seed", args->seed, "seed of every random stream (default 1)");
-  cmd->add_option("--time-limit", args->time_limit, "wall-time budget in seconds (default 1)");
-  cmd->add_option("--episodes", args->episodes, "learners: training episode budget");
+  // Range checks on the text, before CLI11 converts it: "-3" would wrap to 2^64 - 3 as a seed.
+  cmd->add_option("--seed", args->seed, "seed of every random stream, an integer >= 0 (default 1)")
+      ->check(NonNegativeInteger());
+  // The budget's flags carry the experiment file's key names as well (budget: {time_limit_s,
+  // max_episodes}), so one vocabulary serves both.
+  cmd->add_option("--time-limit,--time-limit-s", args->time_limit,
+                  "wall-time budget in seconds, > 0 (experiment key time_limit_s; default 1)")
+      ->check(PositiveSeconds());
+  cmd->add_option("--episodes,--max-episodes", args->episodes,
+                  "learners: training episode budget, >= 1 (experiment key max_episodes; "
+                  "default 5000)")
+      ->check(PositiveInteger());
   cmd->add_flag("--smooth", args->smooth, "smooth the method's path with the Ceres smoother");
   cmd->add_option("--json", args->json_file, "write the run record to FILE (- for stdout)");
   cmd->add_option("--label", args->label, "label of this configuration in the record");
@@ -104,7 +148,11 @@ void AddPlan(CLI::App* app) {
       if (!args->policy.empty()) settings.push_back("policy=" + args->policy);
       std::string error;
       auto method = MakeMethod(args->method, settings, &error);
-      if (!method) throw geometry::ConfigError("--method", 0, error);
+      if (!method) {
+        // A known method's message starts with its name; an unknown one is the flag's fault.
+        const bool known = error.rfind(args->method + ": ", 0) == 0;
+        throw geometry::ConfigError(known ? "" : "--method", 0, error);
+      }
       geometry::Budget budget;
       budget.time_limit_s = args->time_limit;
       if (args->episodes > 0) budget.max_episodes = args->episodes;
@@ -112,14 +160,10 @@ void AddPlan(CLI::App* app) {
       if (!bad.empty()) throw geometry::ConfigError("budget", 0, bad);
       const auto world = scene.BuildWorld();
       const auto problem = scene.MakeProblem(world);
-      RunSpec spec{args->method, args->label, scene.name,
-                   args->seed,   budget,      method->params().Values()};
-      geometry::MethodResult result = method->Solve(problem, budget, args->seed);
-      if (args->smooth) {
-        spec.params["smooth"] = "true";
-        planners::SmoothResult(problem, planners::SmootherOptions{}, &result);
-      }
-      const nlohmann::json record = MakeRecord(spec, result, problem);
+      const RunSpec spec{args->method, args->label, scene.name,
+                         args->seed,   budget,      method->params().Values()};
+      geometry::MethodResult result;
+      const nlohmann::json record = SolveAndRecord(*method, problem, spec, args->smooth, &result);
       std::cout << record["label"].get<std::string>() << " on " << scene.name << ": "
                 << record["status"].get<std::string>()
                 << (record["solved"].get<bool>() ? ", solved" : ", not solved");
@@ -134,14 +178,34 @@ void AddPlan(CLI::App* app) {
         if (!out) throw geometry::ConfigError(args->json_file, 0, "cannot write the record");
       }
       g_exit_code = record["solved"].get<bool>() ? 0 : 1;
-    } catch (const geometry::ConfigError& e) {
-      std::cerr << e.what() << "\n";
-      g_exit_code = 2;
+    } catch (...) {
+      g_exit_code = ReportException("plan");
     }
   });
 }
 
 }  // namespace
+
+int ReportException(const std::string& command) {
+  try {
+    throw;
+  } catch (const geometry::ConfigError& e) {
+    std::cerr << e.what() << "\n";
+    return 2;
+  } catch (const geometry::SystemError& e) {
+    std::cerr << "planbench " << command << ": " << e.what() << "\n";
+    return 3;
+  } catch (const std::bad_alloc&) {
+    std::cerr << "planbench " << command << ": out of memory\n";
+    return 3;
+  } catch (const std::exception& e) {
+    std::cerr << "planbench " << command << ": internal error: " << e.what() << "\n";
+    return 3;
+  } catch (...) {
+    std::cerr << "planbench " << command << ": internal error: an unknown exception\n";
+    return 3;
+  }
+}
 
 void RegisterCommands(CLI::App* app) {
   AddList(app);

@@ -1,6 +1,8 @@
 #pragma once
 /// The planbench sub-commands.
 
+#include <string>
+
 namespace CLI {
 class App;
 }
@@ -19,8 +21,13 @@ void AddVerifyCommand(CLI::App* app);
 /// `planbench movingai MAP SCEN --method M [--limit N]` (bench/movingai_command.cc).
 void AddMovingAiCommand(CLI::App* app);
 
-/// Exit status of the command that ran (0 done/solved, 1 not solved, 2 bad input).
+/// Exit status of the command that ran (0 done/solved, 1 not solved, 2 bad input, 3 a failure
+/// of the machine or an internal error).
 int ExitCode();
+/// Inside a catch block: prints the exception being handled under the command's name and
+/// returns its exit status by the error policy (ConfigError 2; SystemError, bad_alloc and any
+/// other exception 3).
+int ReportException(const std::string& command);
 /// Sets the exit status (for commands defined in their own files).
 void SetExitCode(int code);
 

@@ -296,10 +296,6 @@ class Builder {
     if (node["smooth"]) m.smooth = r.Bool(node["smooth"], "smooth");
     m.budget = node["budget"] ? ReadBudget(r, node["budget"], file_budget, "budget") : file_budget;
     m.where = r.Where(node);
-    if (m.smooth) {
-      r.Fail(node["smooth"],
-             "smooth: true needs the Ceres smoother, which this build does not have");
-    }
 
     const auto& all = AllMethods();
     const bool known = std::any_of(

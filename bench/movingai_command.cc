@@ -159,9 +159,8 @@ void AddMovingAiCommand(CLI::App* app) {
       std::printf("matched %ld of %ld\n", t.matched, t.problems);
       std::fflush(stdout);
       SetExitCode(0);
-    } catch (const geometry::ConfigError& e) {
-      std::cerr << e.what() << "\n";
-      SetExitCode(2);
+    } catch (...) {
+      SetExitCode(ReportException("movingai"));
     }
   });
 }

@@ -27,7 +27,9 @@ void AddRunCommand(CLI::App* app) {
       "run",
       "run an experiment: every run isolated in a child process with its time and memory limits; "
       "records appended to DIR/records.jsonl as each run ends; then the report (report.md, *.csv), "
-      "OMPL logs (ompl/*.log, results.db) and figures. Exit 0 done, 2 bad input, 130 interrupted");
+      "OMPL logs (ompl/*.log, results.db) and figures. Exit 0 done, 2 bad input, 3 a failure of "
+      "the "
+      "machine (fork, pipe, disk), 130 interrupted");
   cmd->add_option("experiment", args->experiment, "experiment file (planbench-experiment/1)")
       ->required();
   cmd->add_option("--out,-o", args->runner.out_dir, "output directory")->required();
@@ -76,9 +78,8 @@ void AddRunCommand(CLI::App* app) {
       if (options.report)
         std::cout << "planbench run: report in " << options.out_dir << "/report.md\n";
       SetExitCode(0);
-    } catch (const geometry::ConfigError& e) {
-      std::cerr << e.what() << "\n";
-      SetExitCode(2);
+    } catch (...) {
+      SetExitCode(ReportException("run"));
     }
   });
 }
@@ -97,9 +98,8 @@ void AddReportCommand(CLI::App* app) {
                 << "/report.md\n";
       for (const auto& n : s.notes) std::cout << "  " << n << "\n";
       SetExitCode(0);
-    } catch (const geometry::ConfigError& e) {
-      std::cerr << e.what() << "\n";
-      SetExitCode(2);
+    } catch (...) {
+      SetExitCode(ReportException("report"));
     }
   });
 }

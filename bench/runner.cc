@@ -28,6 +28,7 @@
 
 #include "bench/record.h"
 #include "bench/registry.h"
+#include "bench/solve.h"
 #include "geometry/errors.h"
 #include "geometry/world.h"
 #include "results/ompl_log.h"
@@ -226,8 +227,7 @@ RunSpec SpecOf(const Experiment& x, const PlannedRun& run) {
     std::string error;
     auto method = MakeMethod(m.method, m.settings, &error);
     if (!method) throw std::runtime_error(error);
-    const geometry::MethodResult result = method->Solve(problem, m.budget, run.seed);
-    text = MakeRecord(spec, result, problem).dump();
+    text = SolveAndRecord(*method, problem, spec, m.smooth).dump();
   } catch (const std::bad_alloc&) {
     text =
         MakeFailureRecord(spec, geometry::Status::kCrash, Seconds(Clock::now() - t0),

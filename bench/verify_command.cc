@@ -223,9 +223,8 @@ void AddVerifyCommand(CLI::App* app) {
                                        : std::to_string(v.problems.size()) + " failed checks")
                 << "\n";
       SetExitCode(v.problems.empty() ? 0 : 1);
-    } catch (const geometry::ConfigError& e) {
-      std::cerr << e.what() << "\n";
-      SetExitCode(2);
+    } catch (...) {
+      SetExitCode(ReportException("verify"));
     }
   });
 }

@@ -9,7 +9,8 @@
 
 namespace planbench::geometry {
 
-/// A configuration or input error; what() reads `FILE:LINE: what is wrong` (line when known).
+/// A configuration or input error; what() reads `FILE:LINE: what is wrong` (line when known;
+/// just `what is wrong` when there is no file, as for a method's parameters).
 class ConfigError : public std::runtime_error {
  public:
   ConfigError(const std::string& file, int line, const std::string& what)
@@ -20,6 +21,7 @@ class ConfigError : public std::runtime_error {
 
  private:
   static std::string Format(const std::string& file, int line, const std::string& what) {
+    if (file.empty()) return what;
     return line > 0 ? file + ":" + std::to_string(line) + ": " + what : file + ": " + what;
   }
   std::string file_;

@@ -224,5 +224,50 @@ TEST(Runner, AKilledRunnerLeavesNoRunningChildBehind) {
   EXPECT_EQ(ProcessesMentioning(out), 0) << "the child of the killed runner still runs";
 }
 
+TEST(Runner, SmoothTrueInAMethodEntrySmoothsInTheChildAndTheRecordSaysSo) {
+  TempDir dir;
+  WriteText(
+      dir.File("smooth.yaml"),
+      "format: planbench-experiment/1\nname: smooth\nseeds: 2\n"
+      "budget: {time_limit_s: 2}\nscenes: [P1]\n"
+      "methods:\n  - {method: astar}\n  - {method: astar, label: astar-smooth, smooth: true}\n");
+  const std::string out = dir.File("out");
+  const auto r = Planbench({"run", dir.File("smooth.yaml"), "--out", out, "--no-report"});
+  ASSERT_EQ(r.status, 0) << r.err;
+  auto labels = ByLabel(Records(out));
+  ASSERT_EQ(labels["astar-smooth"].size(), 2u);
+  ASSERT_EQ(labels["astar"].size(), 2u);
+  for (size_t i = 0; i < 2; ++i) {
+    const json& plain = labels["astar"][i];
+    const json& smooth = labels["astar-smooth"][i];
+    EXPECT_EQ(smooth["status"], "exact") << smooth.dump();
+    EXPECT_TRUE(smooth["solved"].get<bool>());
+    EXPECT_EQ(smooth["params"]["smooth"], "true");
+    EXPECT_FALSE(plain["params"].contains("smooth"));
+    EXPECT_TRUE(smooth["extra"].contains("smoothing_time_s")) << smooth.dump();
+    // The elastic band shortens the lattice path.
+    EXPECT_LT(smooth["path_length"].get<double>(), plain["path_length"].get<double>());
+  }
+}
+
+TEST(Runner, AMisconfiguredMethodRefusesTheExperimentBeforeAnyRun) {
+  TempDir dir;
+  WriteText(dir.File("bad.yaml"),
+            "format: planbench-experiment/1\nname: bad\nseeds: 2\n"
+            "scenes: [P1]\n"
+            "methods:\n"
+            "  - {method: astar}\n"
+            "  - {method: q-learning, set: {learning_rat: 0.5}}\n");
+  const std::string out = dir.File("out");
+  const auto r = Planbench({"run", dir.File("bad.yaml"), "--out", out});
+  EXPECT_EQ(r.status, 2);
+  EXPECT_NE(r.err.find(dir.File("bad.yaml") +
+                       ":7: q-learning: unknown parameter 'learning_rat'; did you mean "
+                       "'learning_rate'?"),
+            std::string::npos)
+      << r.err;
+  EXPECT_TRUE(ReadText(out + "/records.jsonl").empty());
+}
+
 }  // namespace
 }  // namespace planbench::bench
