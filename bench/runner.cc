@@ -79,10 +79,10 @@ void WriteFile(const std::string& path, const std::string& text) {
   {
     std::ofstream out(tmp);
     out << text;
-    if (!out) throw ConfigError(path, 0, "cannot write the file");
+    if (!out) throw geometry::SystemError(path + ": cannot write the file");
   }
   if (std::rename(tmp.c_str(), path.c_str()) != 0)
-    throw ConfigError(path, 0, "cannot write the file");
+    throw geometry::SystemError(path + ": cannot write the file: " + std::strerror(errno));
 }
 
 std::string FormatClock(double s) {
@@ -234,6 +234,12 @@ RunSpec SpecOf(const Experiment& x, const PlannedRun& run) {
                           "out of memory: the run exceeded its memory limit of " +
                               std::to_string(static_cast<long>(m.budget.memory_limit_mb)) + " MB")
             .dump();
+  } catch (const ConfigError& e) {
+    // Configuration was validated before the first run; what is left is input that only the
+    // problem shows wrong (a policy file saved for another scene's shape).
+    text = MakeFailureRecord(spec, geometry::Status::kCrash, Seconds(Clock::now() - t0),
+                             std::string("bad input for this scene: ") + e.what())
+               .dump();
   } catch (const std::exception& e) {
     text = MakeFailureRecord(spec, geometry::Status::kCrash, Seconds(Clock::now() - t0),
                              std::string("the method threw: ") + e.what())
@@ -414,151 +420,153 @@ ReportSummary GenerateReport(const std::string& dir, const results::ExperimentIn
   return summary;
 }
 
-RunnerSummary RunExperiment(const Experiment& x, const RunnerOptions& options) {
-  const std::string bad = options.Validate();
-  if (!bad.empty()) throw ConfigError("planbench run", 0, bad);
-  MakeDirectory(options.out_dir);
-  const std::string records_path = options.out_dir + "/records.jsonl";
+namespace {
 
-  // What is already recorded.
-  struct stat st;
-  if (!options.resume && ::stat(records_path.c_str(), &st) == 0 && st.st_size > 0) {
-    throw ConfigError(records_path, 0,
-                      "holds the records of an earlier run: pass --resume to finish that "
-                      "experiment, or choose an empty --out");
+/// Installs the runner's SIGINT/SIGTERM handler and puts the old ones back when it goes, on
+/// every way out (an exception included).
+class SignalGuard {
+ public:
+  SignalGuard() {
+    struct sigaction sa = {};
+    sa.sa_handler = OnSignal;
+    sigemptyset(&sa.sa_mask);
+    ::sigaction(SIGINT, &sa, &old_int_);
+    ::sigaction(SIGTERM, &sa, &old_term_);
+    g_interrupted = 0;
   }
-  std::string warning;
-  const auto existing = ReadRecordFile(records_path, options.resume, &warning);
-  if (!warning.empty()) std::cerr << "planbench run: " << warning << "\n";
-  std::set<std::tuple<std::string, std::string, uint64_t>> done;
-  for (const auto& r : existing) done.insert(KeyOf(r));
-
-  const results::ExperimentInfo info = MakeExperimentInfo(x);
-  WriteFile(options.out_dir + "/experiment.json", results::ToJson(info).dump(1) + "\n");
-
-  RunnerSummary summary;
-  summary.planned = static_cast<int>(x.runs.size());
-  std::vector<size_t> todo;
-  for (size_t i = 0; i < x.runs.size(); ++i) {
-    const auto& r = x.runs[i];
-    if (done.count({x.methods[r.method].label, x.scenes[r.scene].scene.name, r.seed})) {
-      ++summary.skipped;
-    } else {
-      todo.push_back(i);
-    }
+  ~SignalGuard() {
+    ::sigaction(SIGINT, &old_int_, nullptr);
+    ::sigaction(SIGTERM, &old_term_, nullptr);
   }
+  SignalGuard(const SignalGuard&) = delete;
+  SignalGuard& operator=(const SignalGuard&) = delete;
 
-  // One collision world per scene, built here and shared with every child by fork.
-  std::vector<geometry::Problem> problems;
-  for (const auto& s : x.scenes) problems.push_back(s.scene.MakeProblem(s.scene.BuildWorld()));
+ private:
+  struct sigaction old_int_ = {}, old_term_ = {};
+};
 
-  const int records_fd =
-      ::open(records_path.c_str(), O_WRONLY | O_CREAT | O_APPEND | O_CLOEXEC, 0644);
-  if (records_fd < 0)
-    throw ConfigError(records_path, 0, std::string("cannot open: ") + std::strerror(errno));
-  const int log_fd = ::open((options.out_dir + "/runs.log").c_str(),
-                            O_WRONLY | O_CREAT | O_APPEND | O_CLOEXEC, 0644);
-
-  struct sigaction sa = {};
-  sa.sa_handler = OnSignal;
-  sigemptyset(&sa.sa_mask);
-  struct sigaction old_int = {}, old_term = {};
-  ::sigaction(SIGINT, &sa, &old_int);
-  ::sigaction(SIGTERM, &sa, &old_term);
-  g_interrupted = 0;
-
-  Progress progress(options.progress, static_cast<int>(todo.size()), options.jobs);
-  {
-    std::vector<std::string> labels;
-    for (size_t i : todo) labels.push_back(x.methods[x.runs[i].method].label);
-    progress.Start(labels);
+/// A file descriptor closed when it goes.
+class Fd {
+ public:
+  explicit Fd(int fd) : fd_(fd) {}
+  ~Fd() {
+    if (fd_ >= 0) ::close(fd_);
   }
-  const auto t0 = Clock::now();
-  const pid_t parent = ::getpid();
-  std::vector<Child> active;
-  size_t next = 0;
+  Fd(const Fd&) = delete;
+  Fd& operator=(const Fd&) = delete;
+  int get() const { return fd_; }
 
-  auto finish = [&](Child& c, int status, const struct rusage& usage) {
-    const PlannedRun& run = x.runs[c.run];
-    const double grace =
-        options.grace_s + options.grace_fraction * x.methods[run.method].budget.time_limit_s;
-    json record = Conclude(x, run, c, status, usage, grace);
-    if (!WriteAll(records_fd, record.dump() + "\n")) {
-      throw ConfigError(records_path, 0,
-                        std::string("cannot append a record: ") + std::strerror(errno));
-    }
-    ::fdatasync(records_fd);
-    if (log_fd >= 0 && !c.output.empty()) {
-      WriteAll(log_fd, "== " + x.methods[run.method].label + " on " +
-                           x.scenes[run.scene].scene.name + " seed " + std::to_string(run.seed) +
-                           "\n" + c.output + (c.output.back() == '\n' ? "" : "\n"));
-    }
-    const std::string status_name = record.value("status", "crash");
-    ++summary.ran;
-    if (status_name == "crash" || status_name == "timeout") ++summary.failures;
-    progress.Finished(x.methods[run.method].label, x.scenes[run.scene].scene.name, run.seed,
-                      status_name, record.value("solved", false), Seconds(Clock::now() - c.start));
-  };
+ private:
+  int fd_;
+};
 
-  while ((next < todo.size() || !active.empty()) && !g_interrupted) {
-    while (active.size() < static_cast<size_t>(options.jobs) && next < todo.size()) {
-      Child c;
-      c.run = todo[next++];
-      int rec[2], out[2];
-      if (::pipe2(rec, O_CLOEXEC) != 0 || ::pipe2(out, O_CLOEXEC) != 0) {
-        throw ConfigError("planbench run", 0, std::string("pipe: ") + std::strerror(errno));
+[[noreturn]] void ThrowSystem(const std::string& what) {
+  throw geometry::SystemError("planbench run: " + what + ": " + std::strerror(errno));
+}
+
+/// The runs of one `planbench run` in flight: launching children, waiting for their output,
+/// exits and deadlines, and recording each as it ends. Whatever way it is left (an interrupt,
+/// an exception), the destructor kills and reaps the children still running.
+class RunPool {
+ public:
+  RunPool(const Experiment& x, const RunnerOptions& options,
+          const std::vector<geometry::Problem>& problems, int records_fd, int log_fd,
+          const std::string& records_path, Progress& progress, RunnerSummary& summary)
+      : x_(x),
+        options_(options),
+        problems_(problems),
+        records_fd_(records_fd),
+        log_fd_(log_fd),
+        records_path_(records_path),
+        progress_(progress),
+        summary_(summary) {}
+  ~RunPool() { KillAll(); }
+  RunPool(const RunPool&) = delete;
+  RunPool& operator=(const RunPool&) = delete;
+
+  /// Runs `todo` (indices into x.runs), `options.jobs` at a time, until done or interrupted.
+  void RunAll(const std::vector<size_t>& todo) {
+    size_t next = 0;
+    while ((next < todo.size() || !active_.empty()) && !g_interrupted) {
+      while (active_.size() < static_cast<size_t>(options_.jobs) && next < todo.size()) {
+        Launch(todo[next++]);
       }
-      std::cout.flush();
-      std::cerr.flush();
-      std::fflush(nullptr);
-      c.start = Clock::now();
-      const pid_t pid = ::fork();
-      if (pid < 0)
-        throw ConfigError("planbench run", 0, std::string("fork: ") + std::strerror(errno));
-      if (pid == 0) {
-        ::close(rec[0]);
-        ::close(out[0]);
-        for (const Child& other : active) {
-          ::close(other.record_fd);
-          ::close(other.output_fd);
-        }
-        RunChild(x, x.runs[c.run], problems[x.runs[c.run].scene], rec[1], out[1], parent);
-      }
+      WaitForEvents();
+      CollectFinished();
+      progress_.Tick();
+    }
+    if (g_interrupted) {
+      KillAll();
+      summary_.interrupted = true;
+    }
+  }
+
+ private:
+  /// Forks the child of run `index`, with its record and output pipes and its deadline.
+  void Launch(size_t index) {
+    Child c;
+    c.run = index;
+    int rec[2], out[2];
+    if (::pipe2(rec, O_CLOEXEC) != 0) ThrowSystem("pipe");
+    if (::pipe2(out, O_CLOEXEC) != 0) {
+      ::close(rec[0]);
       ::close(rec[1]);
-      ::close(out[1]);
-      c.pid = pid;
-      c.record_fd = rec[0];
-      c.output_fd = out[0];
-      const double limit = x.methods[x.runs[c.run].method].budget.time_limit_s;
-      const double margin = limit * (1.0 + options.grace_fraction) + options.grace_s;
-      c.deadline = c.start + std::chrono::duration_cast<Clock::duration>(
-                                 std::chrono::duration<double>(margin));
-      active.push_back(std::move(c));
+      ThrowSystem("pipe");
     }
+    std::cout.flush();
+    std::cerr.flush();
+    std::fflush(nullptr);
+    c.start = Clock::now();
+    const pid_t pid = ::fork();
+    if (pid < 0) {
+      for (int fd : {rec[0], rec[1], out[0], out[1]}) ::close(fd);
+      ThrowSystem("fork");
+    }
+    if (pid == 0) {
+      ::close(rec[0]);
+      ::close(out[0]);
+      for (const Child& other : active_) {
+        ::close(other.record_fd);
+        ::close(other.output_fd);
+      }
+      const PlannedRun& run = x_.runs[index];
+      RunChild(x_, run, problems_[run.scene], rec[1], out[1], parent_);
+    }
+    ::close(rec[1]);
+    ::close(out[1]);
+    c.pid = pid;
+    c.record_fd = rec[0];
+    c.output_fd = out[0];
+    const double limit = x_.methods[x_.runs[index].method].budget.time_limit_s;
+    const double margin = limit * (1.0 + options_.grace_fraction) + options_.grace_s;
+    c.deadline = c.start +
+                 std::chrono::duration_cast<Clock::duration>(std::chrono::duration<double>(margin));
+    active_.push_back(std::move(c));
+  }
 
-    // Wait for output, an exit (its pipes close) or the nearest deadline.
+  /// Waits for output, an exit (its pipes close) or the nearest deadline, and reads what came.
+  void WaitForEvents() {
     std::vector<pollfd> fds;
     std::vector<std::pair<size_t, bool>> owner;  // (child, is record pipe)
     auto wake = Clock::now() + std::chrono::milliseconds(250);
-    for (size_t i = 0; i < active.size(); ++i) {
-      wake = std::min(wake, active[i].deadline);
-      if (active[i].record_fd >= 0) {
-        fds.push_back({active[i].record_fd, POLLIN, 0});
+    for (size_t i = 0; i < active_.size(); ++i) {
+      wake = std::min(wake, active_[i].deadline);
+      if (active_[i].record_fd >= 0) {
+        fds.push_back({active_[i].record_fd, POLLIN, 0});
         owner.push_back({i, true});
       }
-      if (active[i].output_fd >= 0) {
-        fds.push_back({active[i].output_fd, POLLIN, 0});
+      if (active_[i].output_fd >= 0) {
+        fds.push_back({active_[i].output_fd, POLLIN, 0});
         owner.push_back({i, false});
       }
     }
     const int timeout_ms =
         std::max(0, static_cast<int>(std::ceil(Seconds(wake - Clock::now()) * 1000.0)));
     const int ready = ::poll(fds.data(), fds.size(), timeout_ms);
-    if (ready < 0 && errno != EINTR)
-      throw ConfigError("planbench run", 0, std::string("poll: ") + std::strerror(errno));
+    if (ready < 0 && errno != EINTR) ThrowSystem("poll");
     for (size_t k = 0; ready > 0 && k < fds.size(); ++k) {
       if (!(fds[k].revents & (POLLIN | POLLHUP | POLLERR))) continue;
-      Child& c = active[owner[k].first];
+      Child& c = active_[owner[k].first];
       int& fd = owner[k].second ? c.record_fd : c.output_fd;
       char buf[65536];
       const ssize_t n = ::read(fd, buf, sizeof buf);
@@ -572,9 +580,13 @@ RunnerSummary RunExperiment(const Experiment& x, const RunnerOptions& options) {
         fd = -1;
       }
     }
-    // Deadlines, then the children whose pipes are both closed (or that were killed).
+  }
+
+  /// Kills the children past their deadline, then reaps and records those whose pipes are both
+  /// closed (or that were killed).
+  void CollectFinished() {
     const auto now = Clock::now();
-    for (auto it = active.begin(); it != active.end();) {
+    for (auto it = active_.begin(); it != active_.end();) {
       if (!it->timed_out && now >= it->deadline) {
         ::kill(it->pid, SIGKILL);
         it->timed_out = true;
@@ -584,36 +596,131 @@ RunnerSummary RunExperiment(const Experiment& x, const RunnerOptions& options) {
         ++it;
         continue;
       }
+      // Killed: collect it now rather than wait on pipes that a grandchild might hold.
+      CloseFds(*it);
       int status = 0;
       struct rusage usage = {};
-      if (!closed) {
-        // Killed: collect it now rather than wait on pipes that a grandchild might hold.
-        if (it->record_fd >= 0) ::close(it->record_fd);
-        if (it->output_fd >= 0) ::close(it->output_fd);
-        it->record_fd = it->output_fd = -1;
-      }
       while (::wait4(it->pid, &status, 0, &usage) < 0 && errno == EINTR) {
       }
-      finish(*it, status, usage);
-      it = active.erase(it);
+      const Child done = std::move(*it);
+      it = active_.erase(it);
+      Record(done, status, usage);
     }
-    progress.Tick();
   }
 
-  if (g_interrupted) {
-    for (Child& c : active) {
-      ::kill(c.pid, SIGKILL);
-      if (c.record_fd >= 0) ::close(c.record_fd);
-      if (c.output_fd >= 0) ::close(c.output_fd);
-      ::waitpid(c.pid, nullptr, 0);
+  /// Appends the run's record (flushed to disk) and its output to runs.log.
+  void Record(const Child& c, int status, const struct rusage& usage) {
+    const PlannedRun& run = x_.runs[c.run];
+    const MethodEntry& m = x_.methods[run.method];
+    const std::string& scene = x_.scenes[run.scene].scene.name;
+    const double grace = options_.grace_s + options_.grace_fraction * m.budget.time_limit_s;
+    const json record = Conclude(x_, run, c, status, usage, grace);
+    if (!WriteAll(records_fd_, record.dump() + "\n"))
+      ThrowSystem("cannot append a record to " + records_path_);
+    ::fdatasync(records_fd_);
+    if (log_fd_ >= 0 && !c.output.empty()) {
+      WriteAll(log_fd_, "== " + m.label + " on " + scene + " seed " + std::to_string(run.seed) +
+                            "\n" + c.output + (c.output.back() == '\n' ? "" : "\n"));
     }
-    summary.interrupted = true;
+    const std::string status_name = record.value("status", "crash");
+    ++summary_.ran;
+    if (status_name == "crash" || status_name == "timeout") ++summary_.failures;
+    progress_.Finished(m.label, scene, run.seed, status_name, record.value("solved", false),
+                       Seconds(Clock::now() - c.start));
+  }
+
+  static void CloseFds(Child& c) {
+    if (c.record_fd >= 0) ::close(c.record_fd);
+    if (c.output_fd >= 0) ::close(c.output_fd);
+    c.record_fd = c.output_fd = -1;
+  }
+
+  void KillAll() {
+    for (Child& c : active_) {
+      ::kill(c.pid, SIGKILL);
+      CloseFds(c);
+      while (::waitpid(c.pid, nullptr, 0) < 0 && errno == EINTR) {
+      }
+    }
+    active_.clear();
+  }
+
+  const Experiment& x_;
+  const RunnerOptions& options_;
+  const std::vector<geometry::Problem>& problems_;
+  const int records_fd_, log_fd_;
+  const std::string& records_path_;
+  Progress& progress_;
+  RunnerSummary& summary_;
+  const pid_t parent_ = ::getpid();
+  std::vector<Child> active_;
+};
+
+/// The runs of the experiment that records.jsonl does not hold yet (all without `resume`).
+std::vector<size_t> RunsToDo(const Experiment& x, const RunnerOptions& options,
+                             const std::string& records_path, RunnerSummary* summary) {
+  struct stat st;
+  if (!options.resume && ::stat(records_path.c_str(), &st) == 0 && st.st_size > 0) {
+    throw ConfigError(records_path, 0,
+                      "holds the records of an earlier run: pass --resume to finish that "
+                      "experiment, or choose an empty --out");
+  }
+  std::string warning;
+  const auto existing = ReadRecordFile(records_path, options.resume, &warning);
+  if (!warning.empty()) std::cerr << "planbench run: " << warning << "\n";
+  std::set<std::tuple<std::string, std::string, uint64_t>> done;
+  for (const auto& r : existing) done.insert(KeyOf(r));
+  std::vector<size_t> todo;
+  for (size_t i = 0; i < x.runs.size(); ++i) {
+    const auto& r = x.runs[i];
+    if (done.count({x.methods[r.method].label, x.scenes[r.scene].scene.name, r.seed})) {
+      ++summary->skipped;
+    } else {
+      todo.push_back(i);
+    }
+  }
+  return todo;
+}
+
+}  // namespace
+
+RunnerSummary RunExperiment(const Experiment& x, const RunnerOptions& options) {
+  const std::string bad = options.Validate();
+  if (!bad.empty()) throw ConfigError("planbench run", 0, bad);
+  MakeDirectory(options.out_dir);
+  const std::string records_path = options.out_dir + "/records.jsonl";
+  RunnerSummary summary;
+  summary.planned = static_cast<int>(x.runs.size());
+  const std::vector<size_t> todo = RunsToDo(x, options, records_path, &summary);
+
+  const results::ExperimentInfo info = MakeExperimentInfo(x);
+  WriteFile(options.out_dir + "/experiment.json", results::ToJson(info).dump(1) + "\n");
+
+  // One collision world per scene, built here and shared with every child by fork.
+  std::vector<geometry::Problem> problems;
+  for (const auto& s : x.scenes) problems.push_back(s.scene.MakeProblem(s.scene.BuildWorld()));
+
+  const Fd records_fd(
+      ::open(records_path.c_str(), O_WRONLY | O_CREAT | O_APPEND | O_CLOEXEC, 0644));
+  if (records_fd.get() < 0)
+    throw ConfigError(records_path, 0, std::string("cannot open: ") + std::strerror(errno));
+  const Fd log_fd(::open((options.out_dir + "/runs.log").c_str(),
+                         O_WRONLY | O_CREAT | O_APPEND | O_CLOEXEC, 0644));
+
+  Progress progress(options.progress, static_cast<int>(todo.size()), options.jobs);
+  {
+    std::vector<std::string> labels;
+    for (size_t i : todo) labels.push_back(x.methods[x.runs[i].method].label);
+    progress.Start(labels);
+  }
+  const auto t0 = Clock::now();
+  {
+    const SignalGuard signals;
+    RunPool pool(x, options, problems, records_fd.get(), log_fd.get(), records_path, progress,
+                 summary);
+    pool.RunAll(todo);
   }
   progress.End();
-  ::close(records_fd);
-  if (log_fd >= 0) ::close(log_fd);
-  ::sigaction(SIGINT, &old_int, nullptr);
-  ::sigaction(SIGTERM, &old_term, nullptr);
   summary.wall_s = Seconds(Clock::now() - t0);
   if (!summary.interrupted && options.report) GenerateReport(options.out_dir, info, summary.wall_s);
   return summary;
