@@ -46,7 +46,8 @@ struct RunnerSummary {
 
 /// Runs what is not yet recorded, then (options.report) writes the report. Throws
 /// geometry::ConfigError for bad options, an unusable DIR, or records already in DIR without
-/// `resume`.
+/// `resume`; geometry::SystemError when fork, pipe, poll or a write fails (the children still
+/// running are killed and reaped, the signal handlers restored).
 RunnerSummary RunExperiment(const Experiment& experiment, const RunnerOptions& options);
 
 /// What GenerateReport made.

@@ -272,6 +272,21 @@ std::vector<double> SolvedValues(const Group& g, const std::string& key) {
   return v;
 }
 
+/// Whether every test of a claim compares two of the paper's learners (claim 6: DDPG-HRL <
+/// DDQN < DQN < Q-learning), which the report then reads on the learner comparison's scene
+/// rather than on Table 1's.
+bool ComparesLearners(const paper::Claim& claim) {
+  auto is_learner = [](const char* label) {
+    for (const auto& l : paper::Learners())
+      if (std::string(label) == l.label) return true;
+    return false;
+  };
+  return !claim.tests.empty() &&
+         std::all_of(claim.tests.begin(), claim.tests.end(), [&](const paper::Test& t) {
+           return is_learner(t.base) && is_learner(t.other);
+         });
+}
+
 }  // namespace
 
 std::string ReportOptions::Validate() const {
@@ -381,52 +396,76 @@ TestResult EvaluateTest(const std::string& base, const std::string& other,
   return t;
 }
 
-void WriteReport(const std::string& dir, const ExperimentInfo& info, const std::vector<Run>& runs,
-                 const ReportOptions& options) {
-  const std::string bad = options.Validate();
-  if (!bad.empty()) throw std::runtime_error("report options: " + bad);
-  const Index index(runs);
-  std::ostringstream md;
+namespace {
 
-  // Header and how to read.
-  md << "# planbench report: " << info.name << "\n\n";
-  md << "Experiment `" << info.file << "`: " << info.runs.size() << " planned runs, " << runs.size()
-     << " recorded, " << info.scenes.size() << " scenes, " << info.configs.size()
-     << " configurations";
-  if (options.wall_time_s >= 0) md << ", " << Fmt(options.wall_time_s) << " s wall time";
-  md << ".\n\n";
-  if (runs.size() < info.runs.size()) {
-    md << "**" << info.runs.size() - runs.size()
-       << " planned runs have no record yet** (an interrupted experiment: `planbench run ... "
-          "--resume` finishes it).\n\n";
+/// Writes report.md one section after the other, and each section's CSV beside it.
+class ReportWriter {
+ public:
+  ReportWriter(const std::string& dir, const ExperimentInfo& info, const std::vector<Run>& runs,
+               const ReportOptions& options)
+      : dir_(dir),
+        info_(info),
+        runs_(runs),
+        options_(options),
+        index_(runs),
+        claims_csv_(dir + "/claims.csv", kClaimCsvHeader) {}
+
+  void Write() {
+    Header();
+    Statuses();
+    Scenes();
+    PaperTables();
+    LearnerComparison();
+    Families();
+    Claims();
+    Files();
+    std::ofstream out(dir_ + "/report.md");
+    out << md_.str();
+    if (!out) throw std::runtime_error("cannot write " + dir_ + "/report.md");
   }
-  if (!info.missing.empty()) {
-    md << "**Asked for but not in this build** (left out of every table, and the claims that "
-          "need them are not testable yet):\n\n";
-    for (const auto& m : info.missing) {
-      md << "- `" << m.label << "` (method `" << m.method << "`, " << m.where << ")\n";
+
+ private:
+  /// The title, what ran, what is missing, and how to read a cell.
+  void Header() {
+    md_ << "# planbench report: " << info_.name << "\n\n";
+    md_ << "Experiment `" << info_.file << "`: " << info_.runs.size() << " planned runs, "
+        << runs_.size() << " recorded, " << info_.scenes.size() << " scenes, "
+        << info_.configs.size() << " configurations";
+    if (options_.wall_time_s >= 0) md_ << ", " << Fmt(options_.wall_time_s) << " s wall time";
+    md_ << ".\n\n";
+    if (runs_.size() < info_.runs.size()) {
+      md_ << "**" << info_.runs.size() - runs_.size()
+          << " planned runs have no record yet** (an interrupted experiment: `planbench run ... "
+             "--resume` finishes it).\n\n";
     }
-    md << "\n";
+    if (!info_.missing.empty()) {
+      md_ << "**Asked for but not in this build** (left out of every table, and the claims that "
+             "need them are not testable yet):\n\n";
+      for (const auto& m : info_.missing) {
+        md_ << "- `" << m.label << "` (method `" << m.method << "`, " << m.where << ")\n";
+      }
+      md_ << "\n";
+    }
+    md_ << "How to read: every cell is the mean over the runs that have a value, with its "
+        << Fmt(100 * options_.stats.confidence) << "% percentile-bootstrap confidence interval ("
+        << options_.stats.resamples << " resamples, seed " << options_.stats.seed
+        << ") in brackets. A run without a value (not solved, not converged, no reward) is "
+           "counted, never averaged: the cell then ends with (values/runs). `solved` counts runs "
+           "whose path was re-checked from start to goal, collision-free. Path length is given in "
+           "world units (the paper's px) and in lattice units (world units / lattice spacing, the "
+           "unit of the paper's tables). Planning time of a learner includes its training. "
+           "Standard deviations and medians are in `summary.csv`.\n\n";
   }
-  md << "How to read: every cell is the mean over the runs that have a value, with its "
-     << Fmt(100 * options.stats.confidence) << "% percentile-bootstrap confidence interval ("
-     << options.stats.resamples << " resamples, seed " << options.stats.seed
-     << ") in brackets. A run without a value (not solved, not converged, no reward) is "
-        "counted, never averaged: the cell then ends with (values/runs). `solved` counts runs "
-        "whose path was re-checked from start to goal, collision-free. Path length is given in "
-        "world units (the paper's px) and in lattice units (world units / lattice spacing, the "
-        "unit of the paper's tables). Planning time of a learner includes its training. "
-        "Standard deviations and medians are in `summary.csv`.\n\n";
 
-  // Statuses.
-  {
+  /// Every configuration's statuses per scene (statuses.csv).
+  void Statuses() {
     const std::vector<std::string> statuses = {
         "exact", "approximate", "timeout", "infeasible", "invalid_start", "invalid_goal", "crash"};
     std::vector<std::vector<std::string>> rows;
-    Csv csv(dir + "/statuses.csv", {"scene", "label", "method", "status", "count"});
-    for (const auto& scene : info.scenes) {
-      for (const ConfigInfo* c : ConfigsOn(info, scene.name)) {
-        const Group& g = index.Find(scene.name, c->label);
+    Csv csv(dir_ + "/statuses.csv", {"scene", "label", "method", "status", "count"});
+    for (const auto& scene : info_.scenes) {
+      for (const ConfigInfo* c : ConfigsOn(info_, scene.name)) {
+        const Group& g = index_.Find(scene.name, c->label);
         std::vector<std::string> row = {scene.name, c->label, std::to_string(g.size())};
         for (const auto& s : statuses) {
           const int n = static_cast<int>(
@@ -437,35 +476,34 @@ void WriteReport(const std::string& dir, const ExperimentInfo& info, const std::
         rows.push_back(row);
       }
     }
-    md << "## Statuses\n\n";
+    md_ << "## Statuses\n\n";
     std::vector<std::string> header = {"scene", "label", "runs"};
     header.insert(header.end(), statuses.begin(), statuses.end());
-    md << Table(header, rows);
+    md_ << Table(header, rows);
   }
 
-  // Per scene: every metric of every configuration.
-  {
-    Csv csv(dir + "/summary.csv",
+  /// Per scene: every metric of every configuration (summary.csv), with the scene's figures.
+  void Scenes() {
+    Csv csv(dir_ + "/summary.csv",
             {"scene", "label", "method", "family", "metric", "unit", "runs", "values", "missing",
              "solved", "mean", "sd", "median", "ci_low", "ci_high"});
-    for (const auto& scene : info.scenes) {
-      const auto configs = ConfigsOn(info, scene.name);
-      md << "## Scene " << scene.name << "\n\n";
-      md << "Source: " << scene.source << "; " << scene.obstacles.size() << " obstacles; start ("
-         << Fmt(scene.start.x) << ", " << Fmt(scene.start.y) << "), goal (" << Fmt(scene.goal.x)
-         << ", " << Fmt(scene.goal.y) << ") = lattice point " << LatticePoint(scene)
-         << ", tolerance " << Fmt(scene.goal_tolerance) << ", lattice spacing "
-         << Fmt(scene.lattice_spacing) << ".\n\n";
+    for (const auto& scene : info_.scenes) {
+      const auto configs = ConfigsOn(info_, scene.name);
+      md_ << "## Scene " << scene.name << "\n\n";
+      md_ << "Source: " << scene.source << "; " << scene.obstacles.size() << " obstacles; start ("
+          << Fmt(scene.start.x) << ", " << Fmt(scene.start.y) << "), goal (" << Fmt(scene.goal.x)
+          << ", " << Fmt(scene.goal.y) << ") = lattice point " << LatticePoint(scene)
+          << ", tolerance " << Fmt(scene.goal_tolerance) << ", lattice spacing "
+          << Fmt(scene.lattice_spacing) << ".\n\n";
       const std::string figure = "figures/paths_" + scene.name + ".png";
-      if (std::find(options.figures.begin(), options.figures.end(), figure) !=
-          options.figures.end()) {
-        md << "![paths on " << scene.name << "](" << figure << ")\n\n";
+      if (HasFigure(figure)) {
+        md_ << "![paths on " << scene.name << "](" << figure << ")\n\n";
       }
       // Columns for the metrics that some configuration has a value of.
       std::vector<const MetricInfo*> metrics;
       for (const auto& m : Metrics()) {
         for (const ConfigInfo* c : configs) {
-          if (!Present(index.Find(scene.name, c->label), m.key).empty()) {
+          if (!Present(index_.Find(scene.name, c->label), m.key).empty()) {
             metrics.push_back(&m);
             break;
           }
@@ -475,51 +513,51 @@ void WriteReport(const std::string& dir, const ExperimentInfo& info, const std::
       for (const MetricInfo* m : metrics) header.push_back(MetricTitle(*m));
       std::vector<std::vector<std::string>> rows;
       for (const ConfigInfo* c : configs) {
-        const Group& g = index.Find(scene.name, c->label);
+        const Group& g = index_.Find(scene.name, c->label);
         std::vector<std::string> row = {c->label, Settings(*c),
-                                        SolvedCell(info, g, scene.name, c->label)};
+                                        SolvedCell(info_, g, scene.name, c->label)};
         for (const MetricInfo* m : metrics)
-          row.push_back(Cell(Summarize(Values(g, m->key), options.stats)));
+          row.push_back(Cell(Summarize(Values(g, m->key), options_.stats)));
         rows.push_back(row);
         for (const auto& m : Metrics()) {
-          const Summary s = Summarize(Values(g, m.key), options.stats);
+          const Summary s = Summarize(Values(g, m.key), options_.stats);
           csv.Row({scene.name, c->label, c->method, c->family, m.key, m.unit,
                    std::to_string(s.runs), std::to_string(s.values), std::to_string(s.missing),
                    std::to_string(Successes(g)), Num(s.mean), Num(s.sd), Num(s.median),
                    Num(s.ci.low), Num(s.ci.high)});
         }
       }
-      md << Table(header, rows);
+      md_ << Table(header, rows);
       for (const char* kind : {"metrics_", "learning_", "anytime_"}) {
         const std::string f = std::string("figures/") + kind + scene.name + ".png";
-        if (std::find(options.figures.begin(), options.figures.end(), f) != options.figures.end()) {
-          md << "![" << kind << scene.name << "](" << f << ")\n\n";
+        if (HasFigure(f)) {
+          md_ << "![" << kind << scene.name << "](" << f << ")\n\n";
         }
       }
     }
   }
 
-  // Tables 1 and 2 of the paper beside ours.
-  {
-    const std::string scene = Table1Scene(info);
-    Csv csv1(dir + "/table1.csv", {"row", "scene", "metric", "paper", "ours_mean", "ours_ci_low",
-                                   "ours_ci_high", "values", "runs"});
-    Csv csv2(dir + "/table2.csv", {"scene", "label", "metric", "paper", "ours_mean", "ours_ci_low",
-                                   "ours_ci_high", "values", "runs"});
+  /// Tables 1 and 2 of the paper beside ours (table1.csv, table2.csv).
+  void PaperTables() {
+    const std::string scene = Table1Scene(info_);
+    Csv csv1(dir_ + "/table1.csv", {"row", "scene", "metric", "paper", "ours_mean", "ours_ci_low",
+                                    "ours_ci_high", "values", "runs"});
+    Csv csv2(dir_ + "/table2.csv", {"scene", "label", "metric", "paper", "ours_mean", "ours_ci_low",
+                                    "ours_ci_high", "values", "runs"});
     const std::vector<std::pair<const char*, const char*>> cols = {
         {"convergence_time_s", "convergence time, s"},
         {"convergence_episodes", "rounds"},
         {"path_length_lattice", "path length, lattice units"},
         {"total_corner_rad", "total corner, rad"}};
     if (scene.empty()) {
-      md << "## Tables 1 and 2 of the paper\n\nNot in this experiment: they need the q-learning "
-            "configurations labelled M1..M6 (experiments/table1.yaml, table2.yaml).\n\n";
+      md_ << "## Tables 1 and 2 of the paper\n\nNot in this experiment: they need the q-learning "
+             "configurations labelled M1..M6 (experiments/table1.yaml, table2.yaml).\n\n";
     } else {
-      md << "## Table 1: the paper beside ours, scene " << scene << "\n\n";
-      md << "Paper: Yu, Su & Liao (2020), Table 1, each row the mean of 30 runs. Ours: mean "
-            "[95% CI] of our runs with the row's label; path length in lattice units. The "
-            "paper's lengths below 38 cannot be reached from (1, 1) to (1, 39) (PAPER.md), so "
-            "compare the trends between rows, not the absolute values.\n\n";
+      md_ << "## Table 1: the paper beside ours, scene " << scene << "\n\n";
+      md_ << "Paper: Yu, Su & Liao (2020), Table 1, each row the mean of 30 runs. Ours: mean "
+             "[95% CI] of our runs with the row's label; path length in lattice units. The "
+             "paper's lengths below 38 cannot be reached from (1, 1) to (1, 39) (PAPER.md), so "
+             "compare the trends between rows, not the absolute values.\n\n";
       std::vector<std::string> header = {"row", "paper: states, actions, step, potential field",
                                          "ours", "solved"};
       for (const auto& [key, title] : cols) {
@@ -528,18 +566,18 @@ void WriteReport(const std::string& dir, const ExperimentInfo& info, const std::
       }
       std::vector<std::vector<std::string>> rows;
       for (const auto& p : paper::Table1()) {
-        const ConfigInfo* c = info.Config(p.label);
-        const Group& g = index.Find(scene, p.label);
+        const ConfigInfo* c = info_.Config(p.label);
+        const Group& g = index_.Find(scene, p.label);
         std::vector<std::string> row = {p.label,
                                         std::string(p.states) + ", " + std::to_string(p.actions) +
                                             ", " + std::to_string(p.step) + ", " +
                                             (p.potential_field ? "yes" : "no"),
-                                        c ? Settings(*c) : Absence(info, p.label),
-                                        c ? SolvedCell(info, g, scene, p.label) : "-"};
+                                        c ? Settings(*c) : Absence(info_, p.label),
+                                        c ? SolvedCell(info_, g, scene, p.label) : "-"};
         const double paper_values[] = {p.convergence_time_s, p.rounds, p.path_length,
                                        p.total_corner};
         for (size_t i = 0; i < cols.size(); ++i) {
-          const Summary s = Summarize(Values(g, cols[i].first), options.stats);
+          const Summary s = Summarize(Values(g, cols[i].first), options_.stats);
           row.push_back(Fmt(paper_values[i]));
           row.push_back(c ? Cell(s) : "not run");
           csv1.Row({p.label, scene, cols[i].first, Num(paper_values[i]), Num(s.mean), Num(s.ci.low),
@@ -547,20 +585,20 @@ void WriteReport(const std::string& dir, const ExperimentInfo& info, const std::
         }
         rows.push_back(row);
       }
-      md << Table(header, rows);
+      md_ << Table(header, rows);
 
       // The paper's row is M6; variants an experiment adds under "M6-..." labels (M6 with
       // another step, say) stand beside it, against the same paper values.
       std::vector<std::string> labels = {paper::kTable2Label};
-      for (const auto& c : info.configs) {
+      for (const auto& c : info_.configs) {
         if (c.label.rfind(std::string(paper::kTable2Label) + "-", 0) == 0)
           labels.push_back(c.label);
       }
-      md << "## Table 2: the paper beside ours, " << paper::kTable2Label << " on three scenes\n\n";
+      md_ << "## Table 2: the paper beside ours, " << paper::kTable2Label << " on three scenes\n\n";
       if (labels.size() > 1) {
-        md << "Rows labelled " << paper::kTable2Label << "-... are variants of "
-           << paper::kTable2Label << " in this experiment, beside the paper's "
-           << paper::kTable2Label << ".\n\n";
+        md_ << "Rows labelled " << paper::kTable2Label << "-... are variants of "
+            << paper::kTable2Label << " in this experiment, beside the paper's "
+            << paper::kTable2Label << ".\n\n";
       }
       header = {"scene", "label", "goal: paper", "ours", "solved"};
       for (const auto& [key, title] : cols) {
@@ -570,19 +608,19 @@ void WriteReport(const std::string& dir, const ExperimentInfo& info, const std::
       rows.clear();
       for (const auto& p : paper::Table2()) {
         for (const auto& label : labels) {
-          const SceneInfo* s = info.Scene(p.scene);
-          const Group& g = index.Find(p.scene, label);
-          const bool ran = s && Planned(info, p.scene, label) > 0;
+          const SceneInfo* s = info_.Scene(p.scene);
+          const Group& g = index_.Find(p.scene, label);
+          const bool ran = s && Planned(info_, p.scene, label) > 0;
           if (!ran && label != paper::kTable2Label) continue;
           std::vector<std::string> row = {
               p.scene, label,
               "(" + std::to_string(p.goal_i) + ", " + std::to_string(p.goal_j) + ")",
               s ? LatticePoint(*s) : "scene not in this experiment",
-              ran ? SolvedCell(info, g, p.scene, label) : "not run"};
+              ran ? SolvedCell(info_, g, p.scene, label) : "not run"};
           const double paper_values[] = {p.convergence_time_s, p.rounds, p.path_length,
                                          p.total_corner};
           for (size_t i = 0; i < cols.size(); ++i) {
-            const Summary sum = Summarize(Values(g, cols[i].first), options.stats);
+            const Summary sum = Summarize(Values(g, cols[i].first), options_.stats);
             row.push_back(Fmt(paper_values[i]));
             row.push_back(ran ? Cell(sum) : "not run");
             csv2.Row({p.scene, label, cols[i].first, Num(paper_values[i]), Num(sum.mean),
@@ -592,107 +630,111 @@ void WriteReport(const std::string& dir, const ExperimentInfo& info, const std::
           rows.push_back(row);
         }
       }
-      md << Table(header, rows);
+      md_ << Table(header, rows);
     }
   }
 
-  // Figures 8-9: the learners compared.
-  Csv claims_csv(dir + "/claims.csv", kClaimCsvHeader);
-  {
-    const std::string scene = LearnerScene(info);
-    Csv csv(dir + "/learners.csv", {"learner", "label", "scene", "metric", "paper", "paper_derived",
-                                    "ours_mean", "ours_ci_low", "ours_ci_high", "values", "runs"});
-    md << "## Figures 8-9: the learners compared";
-    if (!scene.empty()) md << ", scene " << scene;
-    md << "\n\n";
-    if (scene.empty()) {
-      md << "No learner of the paper's comparison (";
-      for (const auto& l : paper::Learners())
-        md << l.label << (&l == &paper::Learners().back() ? "" : ", ");
-      md << ") ran in this experiment.\n\n";
-    }
-    const std::vector<std::string> keys = {"planning_time_s", "path_steps", "convergence_time_s",
-                                           "cumulative_reward"};
-    std::vector<std::string> header = {"learner (paper)", "label", "solved"};
-    for (const auto& k : keys) {
-      header.push_back(MetricTitle(Metric(k)) + ": paper");
-      header.push_back("ours");
-    }
-    std::vector<std::vector<std::string>> rows;
-    std::vector<std::string> absent;
-    for (const auto& l : paper::Learners()) {
-      const bool ran = !scene.empty() && info.Config(l.label) && Planned(info, scene, l.label) > 0;
-      if (!ran) absent.push_back(std::string(l.label) + " (" + Absence(info, l.label) + ")");
-      const Group& g = index.Find(scene, l.label);
-      std::vector<std::string> row = {l.paper_name, l.label,
-                                      ran ? SolvedCell(info, g, scene, l.label) : "not run"};
-      for (const auto& k : keys) {
-        std::string paper_cell = "-";
-        const paper::LearnerValue* pv = nullptr;
-        for (const auto& v : paper::LearnerValues()) {
-          if (v.label == std::string(l.label) && v.metric == k) pv = &v;
-        }
-        if (pv) paper_cell = (pv->derived ? "~" : "") + Fmt(pv->value);
-        const Summary s = Summarize(Values(g, k), options.stats);
-        row.push_back(paper_cell);
-        row.push_back(ran ? Cell(s) : "not run");
-        csv.Row({l.paper_name, l.label, scene, k, pv ? Num(pv->value) : "",
-                 pv ? (pv->derived ? "1" : "0") : "", Num(s.mean), Num(s.ci.low), Num(s.ci.high),
-                 std::to_string(s.values), std::to_string(s.runs)});
+  /// Figures 8-9: the learners compared, and the paper's statements on them (learners.csv).
+  void LearnerComparison() {
+    {
+      const std::string scene = LearnerScene(info_);
+      Csv csv(dir_ + "/learners.csv",
+              {"learner", "label", "scene", "metric", "paper", "paper_derived", "ours_mean",
+               "ours_ci_low", "ours_ci_high", "values", "runs"});
+      md_ << "## Figures 8-9: the learners compared";
+      if (!scene.empty()) md_ << ", scene " << scene;
+      md_ << "\n\n";
+      if (scene.empty()) {
+        md_ << "No learner of the paper's comparison (";
+        for (const auto& l : paper::Learners())
+          md_ << l.label << (&l == &paper::Learners().back() ? "" : ", ");
+        md_ << ") ran in this experiment.\n\n";
       }
-      rows.push_back(row);
-    }
-    md << Table(header, rows);
-    md << "Paper values read from the text on Figures 8-9; ~ marks a value derived from a stated "
-          "percentage. PDQN is stated to be the fastest without a value.\n\n";
-    if (!absent.empty()) {
-      md << "Missing from this comparison: ";
-      for (size_t i = 0; i < absent.size(); ++i) md << (i ? "; " : "") << absent[i];
-      md << ".\n\n";
-    }
-    header = {"statement",     "test", "paper change",     "ours [95% CI]",
-              "Cliff's delta", "p",    "n (other / base)", "verdict"};
-    rows.clear();
-    for (const auto& claim : paper::FigureComparisons()) {
-      std::vector<TestResult> results;
-      for (const auto& pt : claim.tests) {
-        results.push_back(EvaluateTest(pt.base, pt.other, pt.metric, pt.expected_sign, scene, runs,
-                                       info, options));
-        auto row = TestRow(results.back(), pt);
-        row.insert(row.begin(), std::string(claim.id) + ": " + claim.text);
+      const std::vector<std::string> keys = {"planning_time_s", "path_steps", "convergence_time_s",
+                                             "cumulative_reward"};
+      std::vector<std::string> header = {"learner (paper)", "label", "solved"};
+      for (const auto& k : keys) {
+        header.push_back(MetricTitle(Metric(k)) + ": paper");
+        header.push_back("ours");
+      }
+      std::vector<std::vector<std::string>> rows;
+      std::vector<std::string> absent;
+      for (const auto& l : paper::Learners()) {
+        const bool ran =
+            !scene.empty() && info_.Config(l.label) && Planned(info_, scene, l.label) > 0;
+        if (!ran) absent.push_back(std::string(l.label) + " (" + Absence(info_, l.label) + ")");
+        const Group& g = index_.Find(scene, l.label);
+        std::vector<std::string> row = {l.paper_name, l.label,
+                                        ran ? SolvedCell(info_, g, scene, l.label) : "not run"};
+        for (const auto& k : keys) {
+          std::string paper_cell = "-";
+          const paper::LearnerValue* pv = nullptr;
+          for (const auto& v : paper::LearnerValues()) {
+            if (v.label == std::string(l.label) && v.metric == k) pv = &v;
+          }
+          if (pv) paper_cell = (pv->derived ? "~" : "") + Fmt(pv->value);
+          const Summary s = Summarize(Values(g, k), options_.stats);
+          row.push_back(paper_cell);
+          row.push_back(ran ? Cell(s) : "not run");
+          csv.Row({l.paper_name, l.label, scene, k, pv ? Num(pv->value) : "",
+                   pv ? (pv->derived ? "1" : "0") : "", Num(s.mean), Num(s.ci.low), Num(s.ci.high),
+                   std::to_string(s.values), std::to_string(s.runs)});
+        }
         rows.push_back(row);
       }
-      ClaimCsvRows(claims_csv, claim, results);
+      md_ << Table(header, rows);
+      md_ << "Paper values read from the text on Figures 8-9; ~ marks a value derived from a "
+             "stated "
+             "percentage. PDQN is stated to be the fastest without a value.\n\n";
+      if (!absent.empty()) {
+        md_ << "Missing from this comparison: ";
+        for (size_t i = 0; i < absent.size(); ++i) md_ << (i ? "; " : "") << absent[i];
+        md_ << ".\n\n";
+      }
+      header = {"statement",     "test", "paper change",     "ours [95% CI]",
+                "Cliff's delta", "p",    "n (other / base)", "verdict"};
+      rows.clear();
+      for (const auto& claim : paper::FigureComparisons()) {
+        std::vector<TestResult> results;
+        for (const auto& pt : claim.tests) {
+          results.push_back(EvaluateTest(pt.base, pt.other, pt.metric, pt.expected_sign, scene,
+                                         runs_, info_, options_));
+          auto row = TestRow(results.back(), pt);
+          row.insert(row.begin(), std::string(claim.id) + ": " + claim.text);
+          rows.push_back(row);
+        }
+        ClaimCsvRows(claims_csv_, claim, results);
+      }
+      md_ << Table(header, rows);
     }
-    md << Table(header, rows);
   }
 
-  // Sampling planners against learners, per scene.
-  {
-    Csv csv(dir + "/families.csv", {"scene", "family", "configurations", "runs", "solved",
-                                    "fastest", "median_planning_time_s", "shortest",
-                                    "mean_path_length", "smoothest", "mean_total_corner_rad"});
-    md << "## Sampling planners against learners\n\n";
-    md << "Per scene and family: the configurations that solve at least half of their runs "
-          "compete for fastest (median planning time of solved runs, training included for "
-          "learners), shortest (mean path length, world units) and smoothest (mean total "
-          "corner). Head-to-head lines compare the winners of two families with a Mann-Whitney "
-          "U test on their solved runs (Cliff's delta < 0: the first is lower).\n\n";
-    for (const auto& scene : info.scenes) {
+  /// Sampling planners against learners, per scene (families.csv).
+  void Families() {
+    Csv csv(dir_ + "/families.csv", {"scene", "family", "configurations", "runs", "solved",
+                                     "fastest", "median_planning_time_s", "shortest",
+                                     "mean_path_length", "smoothest", "mean_total_corner_rad"});
+    md_ << "## Sampling planners against learners\n\n";
+    md_ << "Per scene and family: the configurations that solve at least half of their runs "
+           "compete for fastest (median planning time of solved runs, training included for "
+           "learners), shortest (mean path length, world units) and smoothest (mean total "
+           "corner). Head-to-head lines compare the winners of two families with a Mann-Whitney "
+           "U test on their solved runs (Cliff's delta < 0: the first is lower).\n\n";
+    for (const auto& scene : info_.scenes) {
       std::map<std::string, std::vector<const ConfigInfo*>> families;
-      for (const ConfigInfo* c : ConfigsOn(info, scene.name)) families[c->family].push_back(c);
+      for (const ConfigInfo* c : ConfigsOn(info_, scene.name)) families[c->family].push_back(c);
       std::vector<std::vector<std::string>> rows;
       std::map<std::string, std::optional<FamilyPick>> fastest, shortest;
       for (const auto& [family, configs] : families) {
         int total = 0, solved = 0;
         for (const ConfigInfo* c : configs) {
-          const Group& g = index.Find(scene.name, c->label);
+          const Group& g = index_.Find(scene.name, c->label);
           total += static_cast<int>(g.size());
           solved += Successes(g);
         }
-        fastest[family] = Best(configs, index, scene.name, "planning_time_s", true);
-        shortest[family] = Best(configs, index, scene.name, "path_length", false);
-        const auto smoothest = Best(configs, index, scene.name, "total_corner_rad", false);
+        fastest[family] = Best(configs, index_, scene.name, "planning_time_s", true);
+        shortest[family] = Best(configs, index_, scene.name, "path_length", false);
+        const auto smoothest = Best(configs, index_, scene.name, "total_corner_rad", false);
         auto show = [](const std::optional<FamilyPick>& p) {
           return p ? p->label + " (" + Fmt(p->value) + ")" : std::string("-");
         };
@@ -706,10 +748,10 @@ void WriteReport(const std::string& dir, const ExperimentInfo& info, const std::
                  shortest[family] ? Num(shortest[family]->value) : "",
                  smoothest ? smoothest->label : "", smoothest ? Num(smoothest->value) : ""});
       }
-      md << "### " << scene.name << "\n\n";
-      md << Table({"family", "configurations", "solved", "fastest (median s)",
-                   "shortest (mean length)", "smoothest (mean corner rad)"},
-                  rows);
+      md_ << "### " << scene.name << "\n\n";
+      md_ << Table({"family", "configurations", "solved", "fastest (median s)",
+                    "shortest (mean length)", "smoothest (mean corner rad)"},
+                   rows);
       bool compared = false;
       for (const char* planner_family : {"grid", "sampling"}) {
         if (!families.count(planner_family) || !families.count("learner")) continue;
@@ -719,53 +761,53 @@ void WriteReport(const std::string& dir, const ExperimentInfo& info, const std::
           const auto& p = (*picks)[planner_family];
           const auto& l = (*picks)["learner"];
           if (!p || !l) continue;
-          const auto a = SolvedValues(index.Find(scene.name, p->label), key);
-          const auto b = SolvedValues(index.Find(scene.name, l->label), key);
+          const auto a = SolvedValues(index_.Find(scene.name, p->label), key);
+          const auto b = SolvedValues(index_.Find(scene.name, l->label), key);
           const MannWhitney mw = MannWhitneyU(a, b);
-          const RelativeChange ch = RelativeChangeOfMeans(b, a, options.stats);
-          md << "- " << what << ": " << planner_family << " `" << p->label << "` against learner `"
-             << l->label << "`: mean " << Fmt(Mean(a)) << " vs " << Fmt(Mean(b)) << " ("
-             << Percent(ch.estimate) << " [" << Percent(ch.ci.low) << ", " << Percent(ch.ci.high)
-             << "] relative to the learner), Cliff's delta " << Fmt(mw.cliffs_delta) << ", p "
-             << PValue(mw.p) << ", n " << a.size() << " / " << b.size() << "\n";
+          const RelativeChange ch = RelativeChangeOfMeans(b, a, options_.stats);
+          md_ << "- " << what << ": " << planner_family << " `" << p->label << "` against learner `"
+              << l->label << "`: mean " << Fmt(Mean(a)) << " vs " << Fmt(Mean(b)) << " ("
+              << Percent(ch.estimate) << " [" << Percent(ch.ci.low) << ", " << Percent(ch.ci.high)
+              << "] relative to the learner), Cliff's delta " << Fmt(mw.cliffs_delta) << ", p "
+              << PValue(mw.p) << ", n " << a.size() << " / " << b.size() << "\n";
           compared = true;
         }
       }
       if (!compared) {
-        md << "No head-to-head on this scene: it needs a learner and a grid or sampling planner "
-              "that each solve at least half of their runs.\n";
+        md_ << "No head-to-head on this scene: it needs a learner and a grid or sampling planner "
+               "that each solve at least half of their runs.\n";
       }
-      md << "\n";
+      md_ << "\n";
     }
     const std::string fig = "figures/learners.png";
-    if (std::find(options.figures.begin(), options.figures.end(), fig) != options.figures.end()) {
-      md << "![learners compared](" << fig << ")\n\n";
+    if (HasFigure(fig)) {
+      md_ << "![learners compared](" << fig << ")\n\n";
     }
   }
 
-  // The paper's directional claims.
-  {
-    md << "## The paper's directional claims\n\n";
-    md << "A test holds when our relative change of the means has the claimed sign and a "
-          "two-sided Mann-Whitney U test finds the difference significant at "
-       << Fmt(options.alpha)
-       << "; a claim holds when all its tests hold. The relative change is "
-          "(other - base) / |base| with a bootstrap interval; Cliff's delta is P(other > base) - "
-          "P(other < base).\n\n";
-    const std::string t1 = Table1Scene(info), learners = LearnerScene(info);
+  /// The paper's directional claims, each on the scene of what it compares (claims.csv).
+  void Claims() {
+    md_ << "## The paper's directional claims\n\n";
+    md_ << "A test holds when our relative change of the means has the claimed sign and a "
+           "two-sided Mann-Whitney U test finds the difference significant at "
+        << Fmt(options_.alpha)
+        << "; a claim holds when all its tests hold. The relative change is "
+           "(other - base) / |base| with a bootstrap interval; Cliff's delta is P(other > base) - "
+           "P(other < base).\n\n";
+    const std::string t1 = Table1Scene(info_), learners = LearnerScene(info_);
     std::vector<std::vector<std::string>> rows;
     std::vector<std::string> verdicts;
     for (const auto& claim : paper::DirectionalClaims()) {
-      const std::string scene = std::string(claim.id) == "6" ? learners : t1;
+      const std::string scene = ComparesLearners(claim) ? learners : t1;
       std::vector<TestResult> results;
       for (const auto& pt : claim.tests) {
-        results.push_back(EvaluateTest(pt.base, pt.other, pt.metric, pt.expected_sign, scene, runs,
-                                       info, options));
+        results.push_back(EvaluateTest(pt.base, pt.other, pt.metric, pt.expected_sign, scene, runs_,
+                                       info_, options_));
         auto row = TestRow(results.back(), pt);
         row.insert(row.begin(), claim.id);
         rows.push_back(row);
       }
-      ClaimCsvRows(claims_csv, claim, results);
+      ClaimCsvRows(claims_csv_, claim, results);
       const Verdict v = Combine(results);
       std::string line =
           "- **Claim " + std::string(claim.id) + "** (" + claim.text + "): **" + ToString(v) + "**";
@@ -801,30 +843,50 @@ void WriteReport(const std::string& dir, const ExperimentInfo& info, const std::
       }
       verdicts.push_back(line);
     }
-    for (const auto& v : verdicts) md << v << "\n";
-    md << "\n";
-    md << Table({"claim", "test", "paper change", "ours [95% CI]", "Cliff's delta", "p",
-                 "n (other / base)", "verdict"},
-                rows);
+    for (const auto& v : verdicts) md_ << v << "\n";
+    md_ << "\n";
+    md_ << Table({"claim", "test", "paper change", "ours [95% CI]", "Cliff's delta", "p",
+                  "n (other / base)", "verdict"},
+                 rows);
   }
 
-  // Files.
-  md << "## Files\n\n";
-  md << "- `records.jsonl`: one run record a line (CONTRACTS.md)\n";
-  md << "- `summary.csv` (every metric: runs, values, missing, mean, sd, median, CI), "
-        "`statuses.csv`, `table1.csv`, `table2.csv`, `learners.csv`, `families.csv`, "
-        "`claims.csv`\n";
-  md << "- `ompl/*.log`: OMPL benchmark logs, one a scene\n";
-  for (const auto& n : options.notes) md << "- " << n << "\n";
-  if (!options.figures.empty()) {
-    md << "- figures:";
-    for (const auto& f : options.figures) md << " `" << f << "`";
-    md << "\n";
+  /// The files of the run directory.
+  void Files() {
+    md_ << "## Files\n\n";
+    md_ << "- `records.jsonl`: one run record a line (CONTRACTS.md)\n";
+    md_ << "- `summary.csv` (every metric: runs, values, missing, mean, sd, median, CI), "
+           "`statuses.csv`, `table1.csv`, `table2.csv`, `learners.csv`, `families.csv`, "
+           "`claims.csv`\n";
+    md_ << "- `ompl/*.log`: OMPL benchmark logs, one a scene\n";
+    for (const auto& n : options_.notes) md_ << "- " << n << "\n";
+    if (!options_.figures.empty()) {
+      md_ << "- figures:";
+      for (const auto& f : options_.figures) md_ << " `" << f << "`";
+      md_ << "\n";
+    }
   }
 
-  std::ofstream out(dir + "/report.md");
-  out << md.str();
-  if (!out) throw std::runtime_error("cannot write " + dir + "/report.md");
+  bool HasFigure(const std::string& file) const {
+    return std::find(options_.figures.begin(), options_.figures.end(), file) !=
+           options_.figures.end();
+  }
+
+  const std::string& dir_;
+  const ExperimentInfo& info_;
+  const std::vector<Run>& runs_;
+  const ReportOptions& options_;
+  const Index index_;
+  Csv claims_csv_;  ///< the Figures 8-9 statements and the directional claims share it
+  std::ostringstream md_;
+};
+
+}  // namespace
+
+void WriteReport(const std::string& dir, const ExperimentInfo& info, const std::vector<Run>& runs,
+                 const ReportOptions& options) {
+  const std::string bad = options.Validate();
+  if (!bad.empty()) throw std::runtime_error("report options: " + bad);
+  ReportWriter(dir, info, runs, options).Write();
 }
 
 }  // namespace planbench::results
