@@ -495,41 +495,15 @@ std::string MethodFamily(const std::string& method, const geometry::Capabilities
   return "sampling";
 }
 
-results::SceneInfo ToSceneInfo(const maps::Scene& scene, const std::string& source) {
-  results::SceneInfo s;
-  s.name = scene.name;
-  s.source = source;
-  s.bounds = scene.bounds;
-  s.robot = scene.robot;
-  s.start = scene.start;
-  s.goal = scene.goal;
-  s.goal_tolerance = scene.goal_tolerance;
-  s.lattice_spacing = scene.lattice_spacing;
-  s.lattice_origin = scene.lattice_origin;
-  s.obstacles = scene.obstacles;
-  return s;
-}
-
-maps::Scene FromSceneInfo(const results::SceneInfo& s) {
-  maps::Scene scene;
-  scene.name = s.name;
-  scene.source = s.source;
-  scene.bounds = s.bounds;
-  scene.robot = s.robot;
-  scene.start = s.start;
-  scene.goal = s.goal;
-  scene.goal_tolerance = s.goal_tolerance;
-  scene.lattice_spacing = s.lattice_spacing;
-  scene.lattice_origin = s.lattice_origin;
-  scene.obstacles = s.obstacles;
-  return scene;
-}
-
 results::ExperimentInfo MakeExperimentInfo(const Experiment& x) {
   results::ExperimentInfo info;
   info.name = x.name;
   info.file = x.file;
-  for (const auto& e : x.scenes) info.scenes.push_back(ToSceneInfo(e.scene, e.source));
+  for (const auto& e : x.scenes) {
+    geometry::SceneSpec spec = e.scene;  // the report names a scene as the experiment did
+    spec.source = e.source;
+    info.scenes.push_back(std::move(spec));
+  }
   for (const auto& m : x.methods) {
     results::ConfigInfo c;
     c.label = m.label;

@@ -98,10 +98,6 @@ Experiment LoadExperiment(const std::string& path, const ExperimentLoadOptions& 
 /// "grid", "sampling", "learner" or "test": how the report groups a method.
 std::string MethodFamily(const std::string& method, const geometry::Capabilities& capabilities);
 
-/// A scene as the report keeps it (results/ cannot include maps/), and back.
-results::SceneInfo ToSceneInfo(const maps::Scene& scene, const std::string& source);
-maps::Scene FromSceneInfo(const results::SceneInfo& info);
-
 /// What the report needs to know about the experiment (written to DIR/experiment.json).
 results::ExperimentInfo MakeExperimentInfo(const Experiment& experiment);
 

@@ -85,7 +85,7 @@ struct Verifier {
     std::map<std::string, geometry::Problem> scene_problems;
     std::map<std::string, double> optimum_cache;
     for (const auto& s : info.scenes) {
-      const maps::Scene scene = FromSceneInfo(s);
+      const maps::Scene scene{s};
       scene_problems[s.name] = scene.MakeProblem(scene.BuildWorld());
     }
     const std::string records_path = dir + "/records.jsonl";

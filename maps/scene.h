@@ -9,6 +9,7 @@
 
 #include "geometry/pose.h"
 #include "geometry/problem.h"
+#include "geometry/scene_spec.h"
 #include "geometry/shapes.h"
 
 namespace planbench::geometry {
@@ -17,19 +18,8 @@ class World;
 
 namespace planbench::maps {
 
-/// Everything one scene file says (`planbench-scene/1`, a ROS map or a MovingAI problem).
-struct Scene {
-  std::string name;
-  std::string source;  ///< file it came from
-  geometry::Bounds bounds;
-  geometry::Robot robot;
-  geometry::Pose2 start;
-  geometry::Vec2 goal;
-  double goal_tolerance = 2.5;
-  double lattice_spacing = 5.0;
-  /// World position of lattice point (0, 0); the scene format puts it at the world origin.
-  geometry::Vec2 lattice_origin{0.0, 0.0};
-  std::vector<geometry::Obstacle> obstacles;
+/// A loaded scene: its data (geometry::SceneSpec) and how to build its world and problem.
+struct Scene : geometry::SceneSpec {
   bool has_query = true;  ///< false for a map loaded without start and goal
 
   /// Builds the FCL collision world of this scene.

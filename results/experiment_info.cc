@@ -62,7 +62,7 @@ const ConfigInfo* ExperimentInfo::Config(const std::string& label) const {
   return nullptr;
 }
 
-const SceneInfo* ExperimentInfo::Scene(const std::string& name) const {
+const geometry::SceneSpec* ExperimentInfo::Scene(const std::string& name) const {
   for (const auto& s : scenes) {
     if (s.name == name) return &s;
   }
@@ -124,7 +124,7 @@ ExperimentInfo ExperimentInfoFromJson(const json& j) {
     info.name = j.at("name");
     info.file = j.at("file");
     for (const auto& s : j.at("scenes")) {
-      SceneInfo scene;
+      geometry::SceneSpec scene;
       scene.name = s.at("name");
       scene.source = s.at("source");
       const auto& b = s.at("bounds");

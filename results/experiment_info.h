@@ -12,23 +12,10 @@
 
 #include "geometry/pose.h"
 #include "geometry/problem.h"
+#include "geometry/scene_spec.h"
 #include "geometry/shapes.h"
 
 namespace planbench::results {
-
-/// One scene, as the figures draw it.
-struct SceneInfo {
-  std::string name;
-  std::string source;  ///< where it came from (file, built-in name, generator options)
-  geometry::Bounds bounds;
-  geometry::Robot robot;
-  geometry::Pose2 start;
-  geometry::Vec2 goal;
-  double goal_tolerance = 2.5;
-  double lattice_spacing = 5.0;
-  geometry::Vec2 lattice_origin{0.0, 0.0};
-  std::vector<geometry::Obstacle> obstacles;
-};
 
 /// One configuration of the experiment: a method with its options, under its label.
 struct ConfigInfo {
@@ -51,8 +38,8 @@ struct MissingConfig {
   std::string where;  ///< FILE:LINE of its entry
 };
 
-/// One planned run.
-struct PlannedRun {
+/// What identifies a run: its configuration's label, its scene and its seed.
+struct RunKey {
   std::string label;
   std::string scene;
   uint64_t seed = 0;
@@ -62,15 +49,15 @@ struct PlannedRun {
 struct ExperimentInfo {
   std::string name;
   std::string file;
-  std::vector<SceneInfo> scenes;
+  std::vector<geometry::SceneSpec> scenes;
   std::vector<ConfigInfo> configs;
   std::vector<MissingConfig> missing;
-  std::vector<PlannedRun> runs;
+  std::vector<RunKey> runs;  ///< every planned run
 
   /// The configuration of a label, or null.
   const ConfigInfo* Config(const std::string& label) const;
   /// The scene of a name, or null.
-  const SceneInfo* Scene(const std::string& name) const;
+  const geometry::SceneSpec* Scene(const std::string& name) const;
 };
 
 /// DIR/experiment.json and back. FromJson throws std::runtime_error on a malformed file.

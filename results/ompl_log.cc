@@ -124,7 +124,7 @@ std::string SafeFileName(const std::string& name) {
 
 std::string OmplLog(const ExperimentInfo& info, const std::string& scene_name,
                     const std::vector<Run>& runs, const OmplLogOptions& options) {
-  const SceneInfo* scene = info.Scene(scene_name);
+  const geometry::SceneSpec* scene = info.Scene(scene_name);
   if (!scene) throw std::runtime_error("no scene '" + scene_name + "' in the experiment");
   // Configurations with planned runs here, in experiment order, and their runs in seed order.
   std::map<std::string, int> planned;

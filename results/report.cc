@@ -163,9 +163,9 @@ std::vector<const ConfigInfo*> ConfigsOn(const ExperimentInfo& info, const std::
 }
 
 int Planned(const ExperimentInfo& info, const std::string& scene, const std::string& label) {
-  return static_cast<int>(
-      std::count_if(info.runs.begin(), info.runs.end(),
-                    [&](const PlannedRun& r) { return r.scene == scene && r.label == label; }));
+  return static_cast<int>(std::count_if(info.runs.begin(), info.runs.end(), [&](const RunKey& r) {
+    return r.scene == scene && r.label == label;
+  }));
 }
 
 std::string Settings(const ConfigInfo& c) {
@@ -191,7 +191,7 @@ std::string SolvedCell(const ExperimentInfo& info, const Group& g, const std::st
   return s;
 }
 
-std::string LatticePoint(const SceneInfo& s) {
+std::string LatticePoint(const geometry::SceneSpec& s) {
   const long i = std::lround((s.goal.x - s.lattice_origin.x) / s.lattice_spacing);
   const long j = std::lround((s.goal.y - s.lattice_origin.y) / s.lattice_spacing);
   return "(" + std::to_string(i) + ", " + std::to_string(j) + ")";
@@ -608,7 +608,7 @@ class ReportWriter {
       rows.clear();
       for (const auto& p : paper::Table2()) {
         for (const auto& label : labels) {
-          const SceneInfo* s = info_.Scene(p.scene);
+          const geometry::SceneSpec* s = info_.Scene(p.scene);
           const Group& g = index_.Find(p.scene, label);
           const bool ran = s && Planned(info_, p.scene, label) > 0;
           if (!ran && label != paper::kTable2Label) continue;

@@ -25,8 +25,8 @@ struct Fixture {
   std::vector<Run> runs;
 };
 
-inline SceneInfo PaperScene(const std::string& name) {
-  SceneInfo s;
+inline geometry::SceneSpec PaperScene(const std::string& name) {
+  geometry::SceneSpec s;
   s.name = name;
   s.source = "built-in " + name;
   s.bounds = {0, 0, 200, 200};
