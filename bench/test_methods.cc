@@ -23,16 +23,20 @@ double Since(Clock::time_point t0) {
 /// optional delay lets tests interrupt an experiment between runs.
 class StraightLine : public geometry::Method {
  public:
+  struct Options {
+    double delay_s = 0.0;  ///< seconds to sleep before answering
+  };
   StraightLine() {
-    params().Declare("delay_s", &delay_s_, "seconds to sleep before answering",
-                     [](double v) { return v >= 0.0 && v <= 60.0 ? "" : "must be in [0, 60]"; });
+    params().Declare("delay_s", &options_.delay_s, "seconds to sleep before answering",
+                     geometry::Within(0.0, 60.0));
   }
   std::string name() const override { return "test-straight"; }
   geometry::Capabilities capabilities() const override { return {}; }
   geometry::MethodResult Solve(const geometry::Problem& problem, const geometry::Budget&,
                                uint64_t) override {
     const auto t0 = Clock::now();
-    if (delay_s_ > 0) std::this_thread::sleep_for(std::chrono::duration<double>(delay_s_));
+    if (options_.delay_s > 0)
+      std::this_thread::sleep_for(std::chrono::duration<double>(options_.delay_s));
     geometry::MethodResult r;
     const geometry::Pose2 goal{problem.goal.x, problem.goal.y, problem.start.theta};
     if (problem.world->IsMotionValid(problem.start, goal)) {
@@ -49,31 +53,39 @@ class StraightLine : public geometry::Method {
   }
 
  private:
-  double delay_s_ = 0.0;
+  Options options_;
 };
 
 /// Dies the way a buggy method would: a segmentation fault, an abort, an exception or exit(3).
 class Crash : public geometry::Method {
  public:
+  enum class Mode { kSegfault, kAbort, kThrow, kExit };
+  struct Options {
+    Mode mode = Mode::kSegfault;
+  };
   Crash() {
-    params().Declare("mode", &mode_, "how to die", {"segfault", "abort", "throw", "exit"});
+    params().DeclareChoice<Mode>("mode", &options_.mode, "how to die",
+                                 {{"segfault", Mode::kSegfault},
+                                  {"abort", Mode::kAbort},
+                                  {"throw", Mode::kThrow},
+                                  {"exit", Mode::kExit}});
   }
   std::string name() const override { return "test-crash"; }
   geometry::Capabilities capabilities() const override { return {}; }
   geometry::MethodResult Solve(const geometry::Problem&, const geometry::Budget&,
                                uint64_t) override {
-    if (mode_ == "abort") {
+    if (options_.mode == Mode::kAbort) {
       std::fputs("test-crash: aborting on purpose\n", stderr);
       std::abort();
     }
-    if (mode_ == "throw") throw std::runtime_error("test-crash: thrown on purpose");
-    if (mode_ == "exit") std::exit(3);
+    if (options_.mode == Mode::kThrow) throw std::runtime_error("test-crash: thrown on purpose");
+    if (options_.mode == Mode::kExit) std::exit(3);
     std::raise(SIGSEGV);
     return {};
   }
 
  private:
-  std::string mode_ = "segfault";
+  Options options_;
 };
 
 /// Loops forever, ignoring its budget: only the runner's timer ends it.
