@@ -91,9 +91,9 @@ BENCHMARK(BM_LatticeMdpStepSpread)->Args({4, 1, 1})->Args({8, 3, 1})->Args({4, 3
 void BM_QLearningEpisodes(benchmark::State& state) {
   const auto problem = P1();
   const LatticeMdp mdp(problem, Condition(4, 1, 1));
-  planbench::learners::QLearningOptions options;
-  options.exploration.epsilon.start = options.exploration.epsilon.end = 0.1;
-  planbench::learners::QLearner agent(mdp, options, 1);
+  planbench::learners::EpisodeOptions episodes;
+  episodes.exploration.epsilon.start = episodes.exploration.epsilon.end = 0.1;
+  planbench::learners::QLearner agent(mdp, episodes, planbench::learners::QLearningOptions{}, 1);
   long episode = 0, steps = 0;
   for (auto _ : state) steps += agent.TrainEpisode(episode++).steps;
   state.SetItemsProcessed(steps);

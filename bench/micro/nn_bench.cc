@@ -46,12 +46,11 @@ void BM_DqnTrainStep(benchmark::State& state) {
   const auto scene =
       planbench::maps::LoadScene(std::string(PLANBENCH_SHARED_DIR) + "/scenes/P1.yaml");
   const auto problem = scene.MakeProblem(scene.BuildWorld());
-  planbench::learners::DqnMethod method(planbench::learners::DqnVariant::kDqn);
-  method.params().Set("double_q", state.range(0) ? "true" : "false");
-  const planbench::learners::LatticeMdp mdp(problem, method.MdpOptions());
-  auto options = method.AgentOptions();
-  options.warmup_steps = 1 << 30;  // fill the buffer without training
-  planbench::learners::DqnAgent agent(problem, mdp, options, 1);
+  auto options = planbench::learners::DqnDefaults(planbench::learners::DqnVariant::kDqn);
+  options.agent.double_q = state.range(0) != 0;
+  options.agent.warmup_steps = 1 << 30;  // fill the buffer without training
+  const planbench::learners::LatticeMdp mdp(problem, options.lattice.mdp);
+  planbench::learners::DqnAgent agent(problem, mdp, options.lattice.episodes, options.agent, 1);
   for (long e = 0; agent.env_steps() < 2000; ++e) agent.TrainEpisode(e);
   for (auto _ : state) benchmark::DoNotOptimize(agent.TrainStep());
   state.counters["replay"] = static_cast<double>(agent.replay().size());

@@ -45,7 +45,9 @@ inline constexpr int kMaxActions = 64;
 struct ExplorationOptions {
   enum class Kind { kEpsilonGreedy, kBoltzmann };
   Kind kind = Kind::kEpsilonGreedy;
-  Schedule epsilon{Schedule::Shape::kExponential, 0.1, 0.0, 100.0};
+  /// Greedy by default: the lattice learners' optimistic initial values do the exploring
+  /// (learners/README.md); the DQN family starts at 0.1 (DqnDefaults).
+  Schedule epsilon{Schedule::Shape::kExponential, 0.0, 0.0, 100.0};
   Schedule temperature{Schedule::Shape::kExponential, 0.1, 0.001, 100.0};
   /// Returns "" when valid, else the bad field and why.
   std::string Validate() const;

@@ -32,6 +32,18 @@ std::optional<Refusal> CheckLatticeProblem(const geometry::Problem& problem,
   return std::nullopt;
 }
 
+bool RefuseUnlearnable(const geometry::Problem& problem, const LatticeMdp& mdp,
+                       Clock::time_point t0, geometry::MethodResult* result) {
+  result->extra["states"] = mdp.num_valid_states();
+  result->extra["actions"] = mdp.num_actions();
+  const auto refusal = CheckLatticeProblem(problem, mdp);
+  if (!refusal) return false;
+  result->status = refusal->status;
+  AppendNote(refusal->note, result);
+  result->planning_time_s = SecondsSince(t0);
+  return true;
+}
+
 bool TrainUntilConverged(LatticeLearner& learner, const LatticeMdp& mdp,
                          const ConvergenceOptions& convergence, const geometry::Budget& budget,
                          Clock::time_point t0, geometry::MethodResult* result) {
@@ -103,6 +115,28 @@ void FinishTrainedResult(bool converged, const Rollout& rollout, Clock::time_poi
   result->status = converged ? geometry::Status::kExact : geometry::Status::kTimeout;
   if (!converged && !rollout.reached_goal) {
     AppendNote("the greedy rollout does not reach the goal", result);
+  }
+  result->planning_time_s = SecondsSince(t0);
+}
+
+void NoteLoadedPolicy(const std::string& path, const std::string& trained_scene,
+                      const geometry::Problem& problem, geometry::MethodResult* result) {
+  result->note = "policy loaded from " + path + ", no training";
+  if (trained_scene != problem.scene_name) {
+    result->note += " (trained on scene '" + trained_scene + "')";
+  }
+}
+
+void FinishLoadedResult(const Rollout& rollout, Clock::time_point t0,
+                        geometry::MethodResult* result) {
+  result->status = rollout.reached_goal ? geometry::Status::kExact : geometry::Status::kApproximate;
+  if (!rollout.reached_goal) {
+    AppendNote(std::string("the loaded policy's greedy rollout does not reach the goal (it ") +
+                   (rollout.collided ? "collides"
+                    : rollout.looped ? "loops"
+                                     : "stops") +
+                   " after " + std::to_string(rollout.states.size() - 1) + " moves)",
+               result);
   }
   result->planning_time_s = SecondsSince(t0);
 }

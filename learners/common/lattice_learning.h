@@ -117,6 +117,12 @@ struct Refusal {
 /// only stands on lattice points congruent to the start modulo k). Nothing when all hold.
 std::optional<Refusal> CheckLatticeProblem(const geometry::Problem& problem, const LatticeMdp& mdp);
 
+/// The start of a lattice learner's Solve: records the MDP's size (extra states and actions)
+/// and, when CheckLatticeProblem refuses the problem, fills the result (status, note, planning
+/// time from `t0`) and returns true: the learner then returns it as it is.
+bool RefuseUnlearnable(const geometry::Problem& problem, const LatticeMdp& mdp,
+                       Clock::time_point t0, geometry::MethodResult* result);
+
 /// Trains `learner` episode after episode until the convergence rule holds or the budget is
 /// spent (budget.max_episodes; budget.time_limit_s counted from `t0`, the query's start).
 /// Fills result->learning_curve, convergence_episodes / convergence_time_s (training time, from
@@ -137,6 +143,15 @@ void AttachGreedyPath(const geometry::Problem& problem, const LatticeMdp& mdp,
 /// greedy rollout does not reach the goal" appended when it does not. Sets planning_time_s.
 void FinishTrainedResult(bool converged, const Rollout& rollout, Clock::time_point t0,
                          geometry::MethodResult* result);
+
+/// Notes that the policy was loaded from `path` (saved on `trained_scene`), not trained.
+void NoteLoadedPolicy(const std::string& path, const std::string& trained_scene,
+                      const geometry::Problem& problem, geometry::MethodResult* result);
+
+/// The status of a loaded policy: exact when its greedy rollout reaches the goal, else
+/// approximate, with a note saying how the rollout ends. Sets planning_time_s.
+void FinishLoadedResult(const Rollout& rollout, Clock::time_point t0,
+                        geometry::MethodResult* result);
 
 /// Appends `note` to result->note ("; "-separated).
 void AppendNote(const std::string& note, geometry::MethodResult* result);

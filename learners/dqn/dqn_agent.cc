@@ -30,9 +30,11 @@ std::string DqnOptions::Validate() const {
   if (!bad.empty()) return bad;
   bad = loss.Validate();
   if (!bad.empty()) return bad;
-  if (!(discount >= 0 && discount <= 1)) return "discount must be in [0, 1]";
   if (batch_size < 1) return "batch_size must be >= 1";
-  if (buffer_size < batch_size) return "buffer_size must be >= batch_size";
+  if (buffer_size < batch_size) {
+    return "batch_size (" + std::to_string(batch_size) + ") must not exceed buffer_size (" +
+           std::to_string(buffer_size) + ")";
+  }
   if (warmup_steps < 0) return "warmup_steps must be >= 0";
   if (!(updates_per_step > 0 && updates_per_step <= 64)) {
     return "updates_per_step must be in (0, 64]";
@@ -46,22 +48,18 @@ std::string DqnOptions::Validate() const {
   if (!(eval_tau >= 0 && eval_tau <= 1)) return "eval_tau must be in [0, 1]";
   if (optimism_visits < 0) return "optimism_visits must be >= 0";
   if (!(optimism_margin >= 0)) return "optimism_margin must be >= 0";
-  if (max_episode_steps < 0) return "max_episode_steps must be >= 0";
   if (pretrain_epochs < 0) return "pretrain_epochs must be >= 0";
   if (!(pretrain_goal >= 0)) return "pretrain_goal must be >= 0";
-  bad = exploration.Validate();
-  if (!bad.empty()) return bad;
-  bad = features.Validate();
-  if (!bad.empty()) return bad;
-  return convergence.Validate();
+  return features.Validate();
 }
 
-DqnAgent::DqnAgent(const geometry::Problem& problem, const LatticeMdp& mdp, DqnOptions options,
-                   uint64_t seed)
+DqnAgent::DqnAgent(const geometry::Problem& problem, const LatticeMdp& mdp,
+                   const EpisodeOptions& episodes, DqnOptions options, uint64_t seed)
     : mdp_(mdp),
       options_(Checked(options)),
+      discount_(mdp.options().discount),
       rng_(seed),
-      exploration_(options_.exploration),
+      exploration_(episodes.exploration),
       features_(problem, mdp, options_.features),
       online_(NetworkShape(features_, mdp, options_)),
       target_(online_.shape()),
@@ -70,7 +68,7 @@ DqnAgent::DqnAgent(const geometry::Problem& problem, const LatticeMdp& mdp, DqnO
       replay_(
           static_cast<size_t>(options_.buffer_size), mdp.num_actions(),
           options_.distinct_replay ? static_cast<size_t>(mdp.num_states()) * mdp.num_actions() : 0),
-      max_steps_(options_.max_episode_steps > 0 ? options_.max_episode_steps
+      max_steps_(episodes.max_episode_steps > 0 ? episodes.max_episode_steps
                                                 : mdp.lattice().num_states()),
       roller_(mdp),
       counts_(static_cast<size_t>(mdp.num_states()) * mdp.num_actions(), 0),
@@ -149,7 +147,7 @@ double DqnAgent::TrainStep() {
   const Matrix& next_target = target_.Predict(x_next_);
   const Matrix& next_online = options_.double_q ? online_.Predict(x_next_) : next_target;
   const Matrix& q = online_.Forward(x_);
-  const Real gamma = static_cast<Real>(options_.discount);
+  const Real gamma = static_cast<Real>(discount_);
   d_output_.setZero();
   double loss = 0.0;
   for (int i = 0; i < n; ++i) {

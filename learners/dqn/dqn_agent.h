@@ -19,6 +19,7 @@
 #include "learners/common/convergence.h"
 #include "learners/common/exploration.h"
 #include "learners/common/lattice_learning.h"
+#include "learners/common/lattice_options.h"
 #include "learners/dqn/lattice_features.h"
 #include "learners/dqn/replay_buffer.h"
 #include "learners/env/lattice_mdp.h"
@@ -28,15 +29,16 @@
 
 namespace planbench::learners {
 
-/// Every setting of the agent (the MDP's are LatticeMdpOptions). The defaults here are plain
-/// values; DqnMethod's parameters carry the documented setting of learners/README.md (learning
-/// rate 3e-3, 4 updates a move, eval_tau 1e-3, gamma 0.95, ...).
+/// Every setting of the agent itself (the MDP's, with the discount gamma, are
+/// LatticeMdpOptions; exploration and the episode cap EpisodeOptions). The defaults are the
+/// documented setting of learners/README.md; DqnDefaults adds the variants' lattice conditions.
 struct DqnOptions {
   std::vector<int> hidden = {64, 64};  ///< tanh hidden layers
-  nn::OptimizerOptions optimizer;      ///< Adam, lr 1e-3 unless set
-  nn::LossOptions loss;                ///< Huber, delta 1 unless set
-  double discount = 0.99;              ///< gamma
-  bool double_q = false;               ///< Eq. 27 instead of Eq. 23
+  /// Adam at 3e-3 (3x Adam's usual 1e-3: the lattice's values are learned in a few thousand
+  /// steps).
+  nn::OptimizerOptions optimizer{nn::OptimizerOptions::Kind::kAdam, 3e-3};
+  nn::LossOptions loss;   ///< Huber, delta 1
+  bool double_q = false;  ///< Eq. 27 instead of Eq. 23
   int batch_size = 32;
   int buffer_size = 20000;  ///< replay capacity, transitions
   /// Store each (state, action) once (ReplayBuffer's distinct mode: the MDP is deterministic).
@@ -44,7 +46,7 @@ struct DqnOptions {
   int warmup_steps = 32;  ///< environment steps before the first update
   /// Gradient steps per environment step (the replay ratio): 0.25 = one every 4 steps (Mnih et
   /// al. 2015), 4 = four per step.
-  double updates_per_step = 1.0;
+  double updates_per_step = 4.0;
   /// > 0: copy theta to theta^- every target_update gradient steps; 0: Polyak, target_tau.
   int target_update = 0;
   double target_tau = 0.01;
@@ -72,8 +74,6 @@ struct DqnOptions {
   /// Start the network at Q = 0 everywhere (output layer zeroed), like q-learning's table;
   /// otherwise Glorot's random outputs can rank a known pair above an unknown one.
   bool zero_output_init = true;
-  ExplorationOptions exploration;
-  long max_episode_steps = 0;  ///< 0 = the number of valid lattice points
   /// The greedy rollouts (the convergence rule's and the returned path's) take the lowest-index
   /// action among those within greedy_tolerance of the best value: q-learning's "lowest index
   /// among ties", with ties up to the network's resolution, so that two equally short paths
@@ -82,7 +82,7 @@ struct DqnOptions {
   /// The greedy rollouts use a Polyak-Ruppert average of the online weights (Polyak &
   /// Juditsky 1992), theta_avg <- eval_tau theta + (1 - eval_tau) theta_avg per update, which
   /// averages out the updates' noise; 0 = the online network itself. Training is unchanged.
-  double eval_tau = 0.0;
+  double eval_tau = 1e-3;
   /// The greedy rollouts value an untried pair as training does (Q0, or its cap), as
   /// q-learning's table holds Q0 until a pair is tried; otherwise the network's extrapolation
   /// for a pair it never fitted decides. Off after LoadParameters (no visit counts).
@@ -92,9 +92,8 @@ struct DqnOptions {
   /// its init use is on): full-batch regression on every reachable (state, action), MSE, until
   /// the mean squared error is below pretrain_goal or pretrain_epochs have passed (the paper's
   /// BPNN: up to 1000 epochs, goal 1e-4). 0 epochs = off.
-  int pretrain_epochs = 0;
+  int pretrain_epochs = 200;
   double pretrain_goal = 1e-4;
-  ConvergenceOptions convergence;
   /// Returns "" when valid, else the bad field and why.
   std::string Validate() const;
 };
@@ -106,9 +105,10 @@ class DqnAgent : public LatticeLearner {
   using Matrix = nn::MatrixT<Real>;
   using Network = nn::Mlp<Real>;
 
-  /// Throws std::invalid_argument on invalid options (callers validate first).
-  DqnAgent(const geometry::Problem& problem, const LatticeMdp& mdp, DqnOptions options,
-           uint64_t seed);
+  /// gamma is the MDP's (LatticeMdpOptions::discount). Throws std::invalid_argument on invalid
+  /// options (callers validate first).
+  DqnAgent(const geometry::Problem& problem, const LatticeMdp& mdp, const EpisodeOptions& episodes,
+           DqnOptions options, uint64_t seed);
 
   /// One episode from the start: act, store, and (after the warm-up) take updates_per_step
   /// gradient steps per move.
@@ -177,6 +177,7 @@ class DqnAgent : public LatticeLearner {
 
   const LatticeMdp& mdp_;
   DqnOptions options_;
+  double discount_;
   Rng rng_;
   ExplorationPolicy exploration_;
   LatticeFeatures features_;

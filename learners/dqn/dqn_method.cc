@@ -1,94 +1,131 @@
 #include "learners/dqn/dqn_method.h"
 
+#include <vector>
+
 #include "geometry/errors.h"
 #include "learners/dqn/q_network_file.h"
 
 namespace planbench::learners {
 
-DqnMethod::DqnMethod(DqnVariant variant) : variant_(variant) {
-  // The shared lattice parameters, with this family's defaults (learners/README.md says why):
-  // the M4 conditions for dqn and ddqn, M6 (M4 plus the field) for pdqn; gamma 0.95 and a
-  // collision penalty of 30 (twice the discounted cost of wandering for ever, as q-learning's
-  // 200 is at gamma 0.99), which keeps the values in a range a small network fits; a little
-  // epsilon at first on top of the optimism; episodes cut at 200 moves.
-  lattice_.actions = 4;
-  lattice_.step = 3;
-  lattice_.headings = 8;
-  lattice_.potential_field = variant == DqnVariant::kPdqn ? "on" : "off";
-  lattice_.discount = 0.95;
-  lattice_.collision_penalty = 30.0;
-  lattice_.epsilon_start = 0.1;
-  lattice_.epsilon_end = 0.0;
-  lattice_.epsilon_decay = 100.0;
-  lattice_.max_episode_steps = 200;
-  double_q_ = variant == DqnVariant::kDdqn;
+namespace {
 
+// hidden: the widths of the hidden layers, "64,64" ("" = none).
+void DeclareHidden(geometry::ParamSet& p, std::vector<int>* hidden) {
+  p.DeclareText(
+      "hidden", "hidden layer widths of the Q-network, comma-separated (tanh)",
+      [hidden](const std::string& text) -> std::string {
+        std::vector<int> layers;
+        if (!nn::ParseLayers(text, &layers)) {
+          return "expects comma-separated positive widths (e.g. 64,64)";
+        }
+        if (!nn::MlpShape{1, layers, 1}.Validate().empty()) {
+          return "expects at most 8 widths, each in [1, 4096]";
+        }
+        *hidden = layers;
+        return "";
+      },
+      [hidden] {
+        std::string text;
+        for (int h : *hidden) text += (text.empty() ? "" : ",") + std::to_string(h);
+        return text;
+      });
+}
+
+// The number of inputs the feature options give the network on an MDP with `headings`.
+int FeatureCount(const FeatureOptions& f, int headings) {
+  return (f.position ? 2 : 0) + (f.heading && headings == 8 ? 8 : 0) + (f.rays ? 8 : 0) +
+         (f.clearance ? 1 : 0);
+}
+
+}  // namespace
+
+DqnMethodOptions DqnDefaults(DqnVariant variant) {
+  DqnMethodOptions o;
+  LatticeMdpOptions& mdp = o.lattice.mdp;
+  mdp.actions = 4;
+  mdp.step = 3;
+  mdp.headings = 8;
+  if (variant == DqnVariant::kPdqn) mdp.field_use.reward = mdp.field_use.init = true;
+  mdp.discount = 0.95;
+  mdp.reward.collision_penalty = 30.0;
+  o.lattice.episodes.exploration.epsilon = {Schedule::Shape::kExponential, 0.1, 0.0, 100.0};
+  o.lattice.episodes.max_episode_steps = 200;
+  o.agent.double_q = variant == DqnVariant::kDdqn;
+  return o;
+}
+
+DqnMethod::DqnMethod(DqnVariant variant) : variant_(variant), options_(DqnDefaults(variant)) {
   auto& p = params();
-  lattice_.Declare(p);
-  p.Declare("hidden", &hidden_, "hidden layer widths of the Q-network, comma-separated (tanh)");
-  p.Declare("optimizer", &optimizer_,
-            "adam | sgd (gradient descent with momentum; adaptive_lr = the paper's traingdx)",
-            {"adam", "sgd"});
-  p.Declare("learning_rate", &learning_rate_, "the optimiser's learning rate", AtLeast(1e-12));
-  p.Declare("momentum", &momentum_, "sgd: momentum in [0, 1)", Within(0.0, 0.999999));
-  p.Declare("adaptive_lr", &adaptive_lr_,
+  options_.lattice.Declare(p);
+  DqnOptions& a = options_.agent;
+  DeclareHidden(p, &a.hidden);
+  p.DeclareChoice<nn::OptimizerOptions::Kind>(
+      "optimizer", &a.optimizer.kind,
+      "adam | sgd (gradient descent with momentum; adaptive_lr = the paper's traingdx)",
+      {{"adam", nn::OptimizerOptions::Kind::kAdam}, {"sgd", nn::OptimizerOptions::Kind::kSgd}});
+  p.Declare("learning_rate", &a.optimizer.learning_rate, "the optimiser's learning rate",
+            Above(0.0));
+  p.Declare("momentum", &a.optimizer.momentum, "sgd: momentum in [0, 1)", WithinOpen(0.0, 1.0));
+  p.Declare("adaptive_lr", &a.optimizer.adaptive_lr,
             "sgd: traingdx's adaptive rate (x1.05 when the loss falls, x0.7 when it rises >4%)");
-  p.Declare("loss", &loss_, "huber | mse (e^2/2) on the TD error", {"huber", "mse"});
-  p.Declare("huber_delta", &huber_delta_, "Huber threshold", AtLeast(1e-12));
-  p.Declare("batch_size", &batch_size_, "transitions per gradient step",
-            [](int v) { return v >= 1 && v <= 4096 ? "" : "must be in [1, 4096]"; });
-  p.Declare("buffer_size", &buffer_size_, "replay buffer capacity (transitions)",
-            [](int v) { return v >= 1 ? "" : "must be >= 1"; });
-  p.Declare("distinct_replay", &distinct_replay_,
+  p.DeclareChoice<nn::LossOptions::Kind>(
+      "loss", &a.loss.kind, "huber | mse (e^2/2) on the TD error",
+      {{"huber", nn::LossOptions::Kind::kHuber}, {"mse", nn::LossOptions::Kind::kMse}});
+  p.Declare("huber_delta", &a.loss.delta, "Huber threshold", Above(0.0));
+  p.Declare("batch_size", &a.batch_size, "transitions per gradient step", IntWithin(1, 4096));
+  p.Declare("buffer_size", &a.buffer_size, "replay buffer capacity (transitions)", IntAtLeast(1));
+  p.Declare("distinct_replay", &a.distinct_replay,
             "store each (state, action) once in the replay buffer (the MDP is deterministic)");
-  p.Declare("warmup_steps", &warmup_steps_, "environment steps before the first update",
-            [](int v) { return v >= 0 ? "" : "must be >= 0"; });
-  p.Declare("updates_per_step", &updates_per_step_,
-            "gradient steps per environment step (0.25 = one every 4 moves)", Within(1e-6, 64.0));
-  p.Declare("target_update", &target_update_,
+  p.Declare("warmup_steps", &a.warmup_steps, "environment steps before the first update",
+            IntAtLeast(0));
+  p.Declare("updates_per_step", &a.updates_per_step,
+            "gradient steps per environment step (0.25 = one every 4 moves)",
+            AboveAtMost(0.0, 64.0));
+  p.Declare("target_update", &a.target_update,
             "target network: hard copy every N gradient steps (0 = Polyak averaging, target_tau)",
-            [](int v) { return v >= 0 ? "" : "must be >= 0"; });
-  p.Declare("target_tau", &target_tau_,
+            IntAtLeast(0));
+  p.Declare("target_tau", &a.target_tau,
             "Polyak rate: theta_target <- tau theta + (1 - tau) theta_target per gradient step",
-            Within(1e-9, 1.0));
-  p.Declare("max_grad_norm", &max_grad_norm_, "clip the gradient's norm to this (0 = off)",
+            AboveAtMost(0.0, 1.0));
+  p.Declare("max_grad_norm", &a.max_grad_norm, "clip the gradient's norm to this (0 = off)",
             AtLeast(0.0));
-  p.Declare("optimism_visits", &optimism_visits_,
+  p.Declare("optimism_visits", &a.optimism_visits,
             "R-max-style optimism: a pair (s, a) tried fewer than this many times is worth its "
             "initial value Q0 (q_init, or the field's with potential_field init) when acting and "
             "in the bootstrap (0 = off: epsilon-greedy alone)",
-            [](int v) { return v >= 0 ? "" : "must be >= 0"; });
-  p.Declare("optimism_margin", &optimism_margin_,
+            IntAtLeast(0));
+  p.Declare("optimism_margin", &a.optimism_margin,
             "> 0: an unknown pair is worth min(Q0, the network's estimate + this), so that what "
             "the network generalised spares trying every colliding move (0 = off: Q0 alone)",
             AtLeast(0.0));
-  p.Declare("greedy_tolerance", &greedy_tolerance_,
+  p.Declare("greedy_tolerance", &a.greedy_tolerance,
             "greedy rollouts take the lowest-index action within this of the best value",
             AtLeast(0.0));
-  p.Declare("eval_tau", &eval_tau_,
+  p.Declare("eval_tau", &a.eval_tau,
             "greedy rollouts use a Polyak average of the online weights at this rate per "
             "update (0 = the online network)",
             Within(0.0, 1.0));
-  p.Declare("greedy_optimism", &greedy_optimism_,
+  p.Declare("greedy_optimism", &a.greedy_optimism,
             "greedy rollouts value an untried pair as training does (Q0), as q-learning's table");
-  p.Declare("double_q", &double_q_,
+  p.Declare("double_q", &a.double_q,
             "Double DQN target (Eq. 27): the online network picks a', the target evaluates it");
-  p.Declare("feature_position", &feature_position_, "state features: x, y scaled to [-1, 1]");
-  p.Declare("feature_heading", &feature_heading_, "state features: heading one-hot (headings=8)");
-  p.Declare("feature_rays", &feature_rays_,
+  p.Declare("feature_position", &a.features.position, "state features: x, y scaled to [-1, 1]");
+  p.Declare("feature_heading", &a.features.heading, "state features: heading one-hot (headings=8)");
+  p.Declare("feature_rays", &a.features.rays,
             "state features: free moves along 8 directions from the heading, over ray_length");
-  p.Declare("feature_clearance", &feature_clearance_,
+  p.Declare("feature_clearance", &a.features.clearance,
             "state features: World::Clearance over 4 lattice units, clipped to 1");
-  p.Declare("ray_length", &ray_length_, "moves a ray looks ahead",
-            [](int v) { return v >= 1 && v <= 40 ? "" : "must be in [1, 40]"; });
-  p.Declare("pretrain_epochs", &pretrain_epochs_,
+  p.Declare("ray_length", &a.features.ray_length, "moves a ray looks ahead", IntWithin(1, 40));
+  p.Declare("pretrain_epochs", &a.pretrain_epochs,
             "with potential_field init: full-batch epochs fitting the network to the "
             "field-seeded Q0 before training (the paper's BPNN, up to 1000)",
-            [](int v) { return v >= 0 ? "" : "must be >= 0"; });
-  p.Declare("pretrain_goal", &pretrain_goal_, "pre-training stops below this mean squared error",
+            IntAtLeast(0));
+  p.Declare("pretrain_goal", &a.pretrain_goal, "pre-training stops below this mean squared error",
             AtLeast(0.0));
-  p.Declare("save", &save_, "save the trained network to this file (planbench plan --save)");
-  p.Declare("policy", &policy_, "load the network from this file instead of training (--policy)");
+  p.Declare("save", &options_.save,
+            "save the trained network to this file (planbench plan --save)");
+  p.Declare("policy", &options_.policy,
+            "load the network from this file instead of training (--policy)");
 }
 
 std::string DqnMethod::name() const {
@@ -109,67 +146,39 @@ geometry::Capabilities DqnMethod::capabilities() const {
   return c;
 }
 
-LatticeMdpOptions DqnMethod::MdpOptions() const { return lattice_.MdpOptions(name()); }
-
-DqnOptions DqnMethod::AgentOptions() const {
-  DqnOptions o;
-  if (!nn::ParseLayers(hidden_, &o.hidden)) {
-    throw geometry::ConfigError(
-        name(), 0, "hidden must be comma-separated positive widths, got '" + hidden_ + "'");
+std::string DqnMethod::Validate() const {
+  std::string bad = options_.lattice.Validate();
+  if (bad.empty()) bad = options_.agent.Validate();
+  if (!bad.empty()) return bad;
+  const DqnOptions& a = options_.agent;
+  const int headings = options_.lattice.mdp.headings;
+  if (FeatureCount(a.features, headings) == 0) {
+    return "the state features are empty: feature_heading alone adds nothing with headings=" +
+           std::to_string(headings) +
+           " (switch on feature_position, feature_rays or feature_clearance)";
   }
-  o.optimizer.kind =
-      optimizer_ == "sgd" ? nn::OptimizerOptions::Kind::kSgd : nn::OptimizerOptions::Kind::kAdam;
-  o.optimizer.learning_rate = learning_rate_;
-  o.optimizer.momentum = momentum_;
-  o.optimizer.adaptive_lr = adaptive_lr_;
-  o.loss.kind = loss_ == "mse" ? nn::LossOptions::Kind::kMse : nn::LossOptions::Kind::kHuber;
-  o.loss.delta = huber_delta_;
-  o.discount = lattice_.discount;
-  o.double_q = double_q_;
-  o.batch_size = batch_size_;
-  o.buffer_size = buffer_size_;
-  o.warmup_steps = warmup_steps_;
-  o.distinct_replay = distinct_replay_;
-  o.updates_per_step = updates_per_step_;
-  o.target_update = target_update_;
-  o.target_tau = target_tau_;
-  o.max_grad_norm = max_grad_norm_;
-  o.optimism_visits = optimism_visits_;
-  o.optimism_margin = optimism_margin_;
-  o.greedy_tolerance = greedy_tolerance_;
-  o.eval_tau = eval_tau_;
-  o.greedy_optimism = greedy_optimism_;
-  o.exploration = lattice_.Exploration();
-  o.max_episode_steps = lattice_.max_episode_steps;
-  o.features.position = feature_position_;
-  o.features.heading = feature_heading_;
-  o.features.rays = feature_rays_;
-  o.features.clearance = feature_clearance_;
-  o.features.ray_length = ray_length_;
-  o.pretrain_epochs = pretrain_epochs_;
-  o.pretrain_goal = pretrain_goal_;
-  o.convergence = lattice_.Convergence();
-  const std::string bad = o.Validate();
-  if (!bad.empty()) throw geometry::ConfigError(name(), 0, bad);
-  return o;
+  if (a.optimizer.adaptive_lr && a.optimizer.kind != nn::OptimizerOptions::Kind::kSgd) {
+    return "adaptive_lr=on applies to optimizer=sgd only (Adam adapts its own steps)";
+  }
+  if (a.optimism_margin > 0 && a.optimism_visits == 0) {
+    return "optimism_margin caps the optimism of unknown pairs, but optimism_visits is 0 (off)";
+  }
+  if (!options_.save.empty() && !options_.policy.empty()) {
+    return "save and policy together: a loaded network is not trained, so there is nothing new "
+           "to save";
+  }
+  return CheckPolicyParameter(options_.policy, ReadQNetworkHeader);
 }
 
 geometry::MethodResult DqnMethod::Solve(const geometry::Problem& problem,
                                         const geometry::Budget& budget, uint64_t seed) {
   const auto t0 = Clock::now();
   geometry::MethodResult result;
-  const LatticeMdpOptions mdp_options = MdpOptions();
-  DqnOptions agent_options = AgentOptions();
+  const LatticeLearnerOptions& lattice_options = options_.lattice;
+  const LatticeMdpOptions& mdp_options = lattice_options.mdp;
   const LatticeMdp mdp(problem, mdp_options);
-  result.extra["states"] = mdp.num_valid_states();
-  result.extra["actions"] = mdp.num_actions();
-  if (const auto refusal = CheckLatticeProblem(problem, mdp)) {
-    result.status = refusal->status;
-    AppendNote(refusal->note, &result);
-    result.planning_time_s = SecondsSince(t0);
-    return result;
-  }
-  DqnAgent agent(problem, mdp, agent_options, seed);
+  if (RefuseUnlearnable(problem, mdp, t0, &result)) return result;
+  DqnAgent agent(problem, mdp, lattice_options.episodes, options_.agent, seed);
   result.extra["features"] = agent.features().size();
   result.extra["network_parameters"] = static_cast<double>(agent.online().parameters().size());
   result.extra["max_episode_steps"] = static_cast<double>(agent.max_episode_steps());
@@ -183,48 +192,42 @@ geometry::MethodResult DqnMethod::Solve(const geometry::Problem& problem,
     file.features += (file.features.empty() ? "" : ",") + f;
   }
 
-  if (!policy_.empty()) {
-    const QNetworkFile loaded = LoadQNetwork(policy_, file);
+  const std::string& policy = options_.policy;
+  if (!policy.empty()) {
+    const QNetworkFile loaded = LoadQNetwork(policy, file);
     agent.LoadParameters(Eigen::Map<const nn::VectorT<float>>(
         loaded.parameters.data(), static_cast<Eigen::Index>(loaded.parameters.size())));
-    result.note = "policy loaded from " + policy_ + ", no training";
-    if (loaded.scene != problem.scene_name) {
-      result.note += " (trained on scene '" + loaded.scene + "')";
-    }
+    NoteLoadedPolicy(policy, loaded.scene, problem, &result);
     const Rollout& rollout = agent.GreedyRollout();
     AttachGreedyPath(problem, mdp, rollout, &result);
-    result.status =
-        rollout.reached_goal ? geometry::Status::kExact : geometry::Status::kApproximate;
-    if (!rollout.reached_goal) {
-      AppendNote("the loaded policy's greedy rollout does not reach the goal", &result);
-    }
-    result.planning_time_s = SecondsSince(t0);
+    FinishLoadedResult(rollout, t0, &result);
     return result;
   }
 
   // The initial Q-values are the potential field's (or a constant q_init): the network is
   // fitted to them before training, as q-learning's table starts from them (the optimism rule
   // uses them either way).
-  if ((mdp_options.field_use.init || mdp_options.q_init != 0.0) && pretrain_epochs_ > 0) {
-    result.extra["pretrain_mse"] = agent.Pretrain(pretrain_epochs_, pretrain_goal_);
+  const DqnOptions& agent_options = options_.agent;
+  if ((mdp_options.field_use.init || mdp_options.q_init != 0.0) &&
+      agent_options.pretrain_epochs > 0) {
+    result.extra["pretrain_mse"] =
+        agent.Pretrain(agent_options.pretrain_epochs, agent_options.pretrain_goal);
   }
   result.extra["setup_s"] = SecondsSince(t0);
 
   const bool converged =
-      TrainUntilConverged(agent, mdp, agent_options.convergence, budget, t0, &result);
+      TrainUntilConverged(agent, mdp, lattice_options.convergence, budget, t0, &result);
   result.extra["env_steps"] = static_cast<double>(agent.env_steps());
   result.extra["gradient_steps"] = static_cast<double>(agent.gradient_steps());
   result.extra["recent_loss"] = agent.recent_loss();
 
   const Rollout& rollout = agent.GreedyRollout();
   AttachGreedyPath(problem, mdp, rollout, &result);
-  if (!save_.empty()) {
-    file.settings = params().Values();
-    file.settings.erase("save");
-    file.settings.erase("policy");
+  if (!options_.save.empty()) {
+    file.settings = PolicySettings(params().Values());
     const auto& theta = agent.greedy_network().parameters();
     file.parameters.assign(theta.data(), theta.data() + theta.size());
-    SaveQNetwork(save_, file);
+    SaveQNetwork(options_.save, file);
   }
   FinishTrainedResult(converged, rollout, t0, &result);
   return result;

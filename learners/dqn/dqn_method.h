@@ -9,13 +9,30 @@
 #include <string>
 
 #include "geometry/method.h"
-#include "learners/common/lattice_params.h"
+#include "learners/common/lattice_options.h"
 #include "learners/dqn/dqn_agent.h"
 
 namespace planbench::learners {
 
 /// Which of the paper's deep Q-learners.
 enum class DqnVariant { kDqn, kDdqn, kPdqn };
+
+/// The whole configuration of a deep Q-learner: the one place its parameters and defaults
+/// live (DqnMethod declares every parameter onto these fields).
+struct DqnMethodOptions {
+  LatticeLearnerOptions lattice;  ///< the parameters every lattice learner shares
+  DqnOptions agent;               ///< the network, replay, targets, optimism, features
+  std::string save;               ///< write the trained network here
+  std::string policy;             ///< replay the network saved here instead of training
+};
+
+/// The defaults of each variant, in one place (learners/README.md says why): the M4 conditions
+/// (step 3, 8 headings) for dqn and ddqn, M6 (M4 plus the field, potential_field=on) for pdqn;
+/// gamma 0.95 and a collision penalty of 30 (twice the discounted cost of wandering for ever,
+/// as q-learning's 200 is at gamma 0.99), which keeps the values in a range a small network
+/// fits; epsilon 0.1 -> 0 on top of the optimism; episodes cut at 200 moves; ddqn sets
+/// double_q. The agent's own defaults are DqnOptions'.
+DqnMethodOptions DqnDefaults(DqnVariant variant);
 
 /// A deep Q-learner as a planbench Method: builds the lattice MDP from the shared lattice
 /// parameters (the same names as q-learning's), trains DqnAgent until the convergence rule
@@ -27,37 +44,22 @@ class DqnMethod : public geometry::Method {
   explicit DqnMethod(DqnVariant variant);
   std::string name() const override;
   geometry::Capabilities capabilities() const override;
-  /// Throws geometry::ConfigError on inconsistent parameters, an unreadable `policy` file or a
-  /// network of another shape (the plan command turns it into exit status 2).
+  /// The lattice options' and the agent's checks, the combinations that cannot run or would
+  /// silently do nothing (a feature set that gives the network no input, adaptive_lr without
+  /// sgd, an optimism margin without optimism, save with policy), and a readable `policy`
+  /// header.
+  std::string Validate() const override;
+  /// Expects a valid configuration (Validate). Throws geometry::ConfigError when the `policy`
+  /// network does not fit the problem (another shape, layers or features) or cannot be read
+  /// after all.
   geometry::MethodResult Solve(const geometry::Problem& problem, const geometry::Budget& budget,
                                uint64_t seed) override;
 
-  /// The options the parameters currently describe (throw ConfigError when inconsistent).
-  LatticeMdpOptions MdpOptions() const;
-  DqnOptions AgentOptions() const;
+  const DqnMethodOptions& options() const { return options_; }
 
  private:
   DqnVariant variant_;
-  LatticeLearnerParams lattice_;
-  std::string hidden_ = "64,64", optimizer_ = "adam", loss_ = "huber";
-  double learning_rate_ = 3e-3, momentum_ = 0.9, huber_delta_ = 1.0;
-  bool adaptive_lr_ = false;
-  int batch_size_ = 32, buffer_size_ = 20000, warmup_steps_ = 32;
-  double updates_per_step_ = 4.0;
-  bool distinct_replay_ = false;
-  int target_update_ = 0;
-  double target_tau_ = 0.01, max_grad_norm_ = 10.0;
-  double greedy_tolerance_ = 0.0, eval_tau_ = 1e-3;
-  bool greedy_optimism_ = true;
-  int optimism_visits_ = 1;
-  double optimism_margin_ = 0.0;
-  bool double_q_ = false;
-  bool feature_position_ = true, feature_heading_ = true, feature_rays_ = true;
-  bool feature_clearance_ = true;
-  int ray_length_ = 3;
-  int pretrain_epochs_ = 200;
-  double pretrain_goal_ = 1e-4;
-  std::string save_, policy_;
+  DqnMethodOptions options_;
 };
 
 /// Registry entries.

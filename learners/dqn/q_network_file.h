@@ -1,6 +1,7 @@
 #pragma once
-/// A trained Q-network and its file format (`planbench-qnet/1`, text), so that a trained agent
-/// can be saved and replayed without training, as the paper does with its networks:
+/// A trained Q-network and its file format (`planbench-qnet/1`, text, the policy file layout of
+/// learners/common/policy_file.h), so that a trained agent can be saved and replayed without
+/// training, as the paper does with its networks:
 ///
 ///   planbench-qnet/1
 ///   method dqn
@@ -19,15 +20,19 @@
 #include <string>
 #include <vector>
 
-#include "learners/tabular/q_table.h"
+#include "learners/common/policy_file.h"
 
 namespace planbench::learners {
+
+/// The header of the network file at `path` (what DqnMethod::Validate checks of `policy`);
+/// throws geometry::ConfigError(path, line, ...) on a missing file or a malformed header.
+PolicyHeader ReadQNetworkHeader(const std::string& path);
 
 /// A saved network with what it was trained on.
 struct QNetworkFile {
   std::string method;
   std::string scene;
-  QTableShape shape;
+  PolicyShape shape;
   std::string network;   ///< nn::MlpShape::ToString()
   std::string features;  ///< the feature names joined by ','
   std::map<std::string, std::string> settings;

@@ -9,22 +9,20 @@ namespace planbench::learners {
 
 std::string QLearningOptions::Validate() const {
   if (!(learning_rate > 0.0 && learning_rate <= 1.0)) return "learning_rate must be in (0, 1]";
-  if (!(discount >= 0.0 && discount <= 1.0)) return "discount must be in [0, 1]";
-  if (max_episode_steps < 0) return "max_episode_steps must be >= 0";
   if (replay_sweeps < 0) return "replay_sweeps must be >= 0";
-  std::string bad = exploration.Validate();
-  if (!bad.empty()) return bad;
-  return convergence.Validate();
+  return "";
 }
 
-QLearner::QLearner(const LatticeMdp& mdp, QLearningOptions options, uint64_t seed)
+QLearner::QLearner(const LatticeMdp& mdp, const EpisodeOptions& episodes, QLearningOptions options,
+                   uint64_t seed)
     : mdp_(mdp),
       options_(options),
+      discount_(mdp.options().discount),
       rng_(seed),
-      exploration_(options.exploration),
+      exploration_(episodes.exploration),
       q_(mdp.InitialQ()),
-      max_steps_(options.max_episode_steps > 0 ? options.max_episode_steps
-                                               : mdp.lattice().num_states()),
+      max_steps_(episodes.max_episode_steps > 0 ? episodes.max_episode_steps
+                                                : mdp.lattice().num_states()),
       roller_(mdp) {}
 
 void QLearner::Update(int s, int a) {
@@ -37,7 +35,7 @@ void QLearner::Update(int s, int a) {
     const double* next = q + static_cast<size_t>(tr.next) * num_actions;
     double best = next[0];
     for (int b = 1; b < num_actions; ++b) best = std::max(best, next[b]);
-    target += options_.discount * best;
+    target += discount_ * best;
   }
   double& value = q[static_cast<size_t>(s) * num_actions + a];
   value += options_.learning_rate * (target - value);
@@ -82,14 +80,17 @@ const Rollout& QLearner::GreedyRollout() {
 QLearningMethod::QLearningMethod() {
   auto& p = params();
   // The shared parameters keep their defaults: they are this learner's tuned setting.
-  lattice_.Declare(p);
-  p.Declare("learning_rate", &learning_rate_, "alpha in (0, 1]", Within(1e-12, 1.0));
+  options_.lattice.Declare(p);
+  QLearningOptions& o = options_.learner;
+  p.Declare("learning_rate", &o.learning_rate, "alpha in (0, 1]", AboveAtMost(0.0, 1.0));
   p.Declare(
-      "replay_sweeps", &replay_sweeps_,
+      "replay_sweeps", &o.replay_sweeps,
       "backward replays of each episode's transitions at its end (0 = plain online Q-learning)",
-      [](int v) { return v >= 0 && v <= 100 ? "" : "must be in [0, 100]"; });
-  p.Declare("save", &save_, "save the trained Q-table to this file (planbench plan --save)");
-  p.Declare("policy", &policy_, "load the Q-table from this file instead of training (--policy)");
+      IntWithin(0, 100));
+  p.Declare("save", &options_.save,
+            "save the trained Q-table to this file (planbench plan --save)");
+  p.Declare("policy", &options_.policy,
+            "load the Q-table from this file instead of training (--policy)");
 }
 
 geometry::Capabilities QLearningMethod::capabilities() const {
@@ -98,84 +99,55 @@ geometry::Capabilities QLearningMethod::capabilities() const {
   return c;
 }
 
-LatticeMdpOptions QLearningMethod::MdpOptions() const { return lattice_.MdpOptions(name()); }
-
-QLearningOptions QLearningMethod::LearnerOptions() const {
-  QLearningOptions o;
-  o.learning_rate = learning_rate_;
-  o.discount = lattice_.discount;
-  o.exploration = lattice_.Exploration();
-  o.max_episode_steps = lattice_.max_episode_steps;
-  o.replay_sweeps = replay_sweeps_;
-  o.convergence = lattice_.Convergence();
-  const std::string bad = o.Validate();
-  if (!bad.empty()) throw geometry::ConfigError("q-learning", 0, bad);
-  return o;
+std::string QLearningMethod::Validate() const {
+  std::string bad = options_.lattice.Validate();
+  if (bad.empty()) bad = options_.learner.Validate();
+  if (!bad.empty()) return bad;
+  return CheckPolicyParameter(options_.policy, ReadQTableHeader);
 }
 
 geometry::MethodResult QLearningMethod::Solve(const geometry::Problem& problem,
                                               const geometry::Budget& budget, uint64_t seed) {
   const auto t0 = Clock::now();
   geometry::MethodResult result;
-  const LatticeMdpOptions mdp_options = MdpOptions();
-  const QLearningOptions learner_options = LearnerOptions();
-  const LatticeMdp mdp(problem, mdp_options);
+  const LatticeLearnerOptions& lattice_options = options_.lattice;
+  const LatticeMdp mdp(problem, lattice_options.mdp);
+  if (RefuseUnlearnable(problem, mdp, t0, &result)) return result;
   const maps::Lattice& lattice = mdp.lattice();
-  result.extra["states"] = mdp.num_valid_states();
-  result.extra["actions"] = mdp.num_actions();
-  if (const auto refusal = CheckLatticeProblem(problem, mdp)) {
-    result.status = refusal->status;
-    AppendNote(refusal->note, &result);
-    result.planning_time_s = SecondsSince(t0);
-    return result;
-  }
-  QLearner agent(mdp, learner_options, seed);
-  const QTableShape shape{lattice.nx(), lattice.ny(), mdp.headings(), mdp.num_actions(),
+  QLearner agent(mdp, lattice_options.episodes, options_.learner, seed);
+  const PolicyShape shape{lattice.nx(), lattice.ny(), mdp.headings(), mdp.num_actions(),
                           lattice.step()};
   result.extra["setup_s"] = SecondsSince(t0);
   result.extra["max_episode_steps"] = static_cast<double>(agent.max_episode_steps());
 
   bool converged = false;
-  if (!policy_.empty()) {
-    QTableFile file = LoadQTable(policy_, shape);
+  const std::string& policy = options_.policy;
+  if (!policy.empty()) {
+    QTableFile file = LoadQTable(policy, shape);
     agent.q() = std::move(file.values);
-    result.note = "policy loaded from " + policy_ + ", no training";
-    if (file.scene != problem.scene_name) {
-      result.note += " (trained on scene '" + file.scene + "')";
-    }
+    NoteLoadedPolicy(policy, file.scene, problem, &result);
   } else {
-    converged = TrainUntilConverged(agent, mdp, learner_options.convergence, budget, t0, &result);
+    converged = TrainUntilConverged(agent, mdp, lattice_options.convergence, budget, t0, &result);
   }
 
   const Rollout& rollout = agent.GreedyRollout();
   AttachGreedyPath(problem, mdp, rollout, &result);
 
-  if (!save_.empty()) {
+  if (!options_.save.empty()) {
     QTableFile file;
     file.method = name();
     file.scene = problem.scene_name;
     file.shape = shape;
-    file.settings = params().Values();
-    file.settings.erase("save");
-    file.settings.erase("policy");
+    file.settings = PolicySettings(params().Values());
     file.values = agent.q();
-    SaveQTable(save_, file);
+    SaveQTable(options_.save, file);
   }
 
-  if (policy_.empty()) {
+  if (policy.empty()) {
     FinishTrainedResult(converged, rollout, t0, &result);
     return result;
   }
-  result.status = rollout.reached_goal ? geometry::Status::kExact : geometry::Status::kApproximate;
-  if (!rollout.reached_goal) {
-    AppendNote(std::string("the loaded policy's greedy rollout does not reach the goal (it ") +
-                   (rollout.collided ? "collides"
-                    : rollout.looped ? "loops"
-                                     : "stops") +
-                   " after " + std::to_string(rollout.states.size() - 1) + " moves)",
-               &result);
-  }
-  result.planning_time_s = SecondsSince(t0);
+  FinishLoadedResult(rollout, t0, &result);
   return result;
 }
 

@@ -13,22 +13,18 @@
 #include "learners/common/convergence.h"
 #include "learners/common/exploration.h"
 #include "learners/common/lattice_learning.h"
-#include "learners/common/lattice_params.h"
+#include "learners/common/lattice_options.h"
 #include "learners/env/lattice_mdp.h"
 
 namespace planbench::learners {
 
-/// Options of the learner (the MDP's are LatticeMdpOptions).
+/// Q-learning's own options (the MDP's, with the discount, are LatticeMdpOptions; exploration
+/// and the episode cap EpisodeOptions).
 struct QLearningOptions {
   double learning_rate = 1.0;  ///< alpha; 1 is exact for the deterministic lattice MDP
-  double discount = 0.99;      ///< gamma
-  ExplorationOptions exploration;
-  long max_episode_steps =
-      0;  ///< an episode is cut after this many moves; 0 = the number of valid lattice points
   /// Backward replay (Lin 1992): after each episode its transitions are updated again this many
   /// times, last to first, so that what the episode found travels back along it at once.
   int replay_sweeps = 1;
-  ConvergenceOptions convergence;
   /// Returns "" when valid, else the bad field and why.
   std::string Validate() const;
 };
@@ -36,7 +32,9 @@ struct QLearningOptions {
 /// The Q-learning agent on one lattice MDP. Holds the table and the run's random stream.
 class QLearner : public LatticeLearner {
  public:
-  QLearner(const LatticeMdp& mdp, QLearningOptions options, uint64_t seed);
+  /// gamma is the MDP's (LatticeMdpOptions::discount).
+  QLearner(const LatticeMdp& mdp, const EpisodeOptions& episodes, QLearningOptions options,
+           uint64_t seed);
 
   /// Runs training episode `episode` (0-based: it sets the exploration schedule) from the start.
   EpisodeStats TrainEpisode(long episode) override;
@@ -54,12 +52,23 @@ class QLearner : public LatticeLearner {
  private:
   const LatticeMdp& mdp_;
   QLearningOptions options_;
+  double discount_;
   Rng rng_;
   ExplorationPolicy exploration_;
   std::vector<double> q_;
   long max_steps_;
   GreedyRoller roller_;
   std::vector<std::pair<int, int>> episode_;  ///< (state, action) of the current episode
+};
+
+/// The whole configuration of `q-learning`: the one place its parameters and defaults live.
+struct QLearningMethodOptions {
+  /// The shared lattice-learner options; their defaults are this learner's tuned setting
+  /// (learners/README.md).
+  LatticeLearnerOptions lattice;
+  QLearningOptions learner;
+  std::string save;    ///< write the trained table here
+  std::string policy;  ///< load the table from here instead of training
 };
 
 /// The `q-learning` method: builds the lattice MDP from its parameters, trains (or loads a
@@ -71,22 +80,17 @@ class QLearningMethod : public geometry::Method {
   QLearningMethod();
   std::string name() const override { return "q-learning"; }
   geometry::Capabilities capabilities() const override;
-  /// Throws geometry::ConfigError on inconsistent parameters, an unreadable `policy` file or a
-  /// table of the wrong shape (the plan command turns it into exit status 2).
+  /// The lattice options' checks, Q-learning's, and a readable `policy` table header.
+  std::string Validate() const override;
+  /// Expects a valid configuration (Validate). Throws geometry::ConfigError when the `policy`
+  /// table does not fit the problem (another shape) or cannot be read after all.
   geometry::MethodResult Solve(const geometry::Problem& problem, const geometry::Budget& budget,
                                uint64_t seed) override;
 
-  /// The options the parameters currently describe (throws ConfigError when inconsistent).
-  LatticeMdpOptions MdpOptions() const;
-  QLearningOptions LearnerOptions() const;
+  const QLearningMethodOptions& options() const { return options_; }
 
  private:
-  // Parameters (declared in the constructor): the shared lattice-learner ones (their defaults
-  // are this learner's tuned setting, learners/README.md), then Q-learning's own.
-  LatticeLearnerParams lattice_;
-  double learning_rate_ = 1.0;
-  int replay_sweeps_ = 1;
-  std::string save_, policy_;
+  QLearningMethodOptions options_;
 };
 
 /// Registry entry of `q-learning`.

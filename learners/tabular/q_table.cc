@@ -1,123 +1,55 @@
 #include "learners/tabular/q_table.h"
 
-#include <cmath>
 #include <fstream>
-#include <limits>
-#include <sstream>
 
 #include "geometry/errors.h"
 
 namespace planbench::learners {
 namespace {
-constexpr const char* kFormat = "planbench-qtable/1";
+
+const PolicyFormat& QTableFormat() {
+  static const PolicyFormat kFormat{"planbench-qtable/1", "Q-table", "values", {}, {}};
+  return kFormat;
 }
 
-std::string QTableShape::ToString() const {
-  std::ostringstream ss;
-  ss << "nx=" << nx << " ny=" << ny << " headings=" << headings << " actions=" << actions
-     << " step=" << step;
-  return ss.str();
+const PolicyHeader& CheckedCount(const std::string& path, const PolicyHeader& h) {
+  if (h.count != h.shape.size()) {
+    throw geometry::ConfigError(path, h.count_line,
+                                "values expects the table size " + std::to_string(h.shape.size()) +
+                                    " (" + h.shape.ToString() + ")");
+  }
+  return h;
+}
+
+}  // namespace
+
+PolicyHeader ReadQTableHeader(const std::string& path) {
+  return CheckedCount(path, ReadPolicyHeader(path, QTableFormat()));
 }
 
 void SaveQTable(const std::string& path, const QTableFile& table) {
-  std::ofstream out(path);
-  if (!out) throw geometry::ConfigError(path, 0, "cannot open the Q-table file for writing");
-  out << kFormat << "\n";
-  out << "method " << table.method << "\n";
-  out << "scene " << (table.scene.empty() ? "-" : table.scene) << "\n";
-  const auto& s = table.shape;
-  out << "shape " << s.nx << " " << s.ny << " " << s.headings << " " << s.actions << " " << s.step
-      << "\n";
-  for (const auto& [k, v] : table.settings) {
-    if (k.find_first_of(" \n") == std::string::npos && v.find('\n') == std::string::npos) {
-      out << "setting " << k << " " << v << "\n";
-    }
-  }
-  out << "values " << table.values.size() << "\n";
-  out.precision(std::numeric_limits<double>::max_digits10);
-  for (size_t i = 0; i < table.values.size(); ++i) {
-    out << table.values[i] << ((i + 1) % s.actions == 0 ? "\n" : " ");
-  }
-  out.flush();
-  if (!out) throw geometry::ConfigError(path, 0, "cannot write the Q-table file");
+  PolicyHeader h;
+  h.method = table.method;
+  h.scene = table.scene;
+  h.shape = table.shape;
+  h.settings = table.settings;
+  WritePolicyFile(path, QTableFormat(), h, table.values, table.shape.actions);
 }
 
 QTableFile LoadQTable(const std::string& path) {
-  std::ifstream in(path);
-  if (!in) throw geometry::ConfigError(path, 0, "cannot open the Q-table file");
+  std::ifstream in;
+  int line = 0;
+  const PolicyHeader h = CheckedCount(path, OpenPolicyFile(path, QTableFormat(), &in, &line));
   QTableFile t;
-  std::string line;
-  int line_no = 0;
-  auto next_line = [&](const char* what) {
-    if (!std::getline(in, line)) {
-      throw geometry::ConfigError(path, line_no,
-                                  std::string("unexpected end of file, expected ") + what);
-    }
-    ++line_no;
-  };
-  next_line(kFormat);
-  if (line != kFormat) {
-    throw geometry::ConfigError(path, line_no,
-                                std::string("not a Q-table: the first line must be ") + kFormat);
-  }
-  bool have_shape = false;
-  long count = -1;
-  while (count < 0) {
-    next_line("'values N'");
-    std::istringstream ss(line);
-    std::string key;
-    ss >> key;
-    if (key == "method") {
-      ss >> t.method;
-    } else if (key == "scene") {
-      ss >> t.scene;
-      if (t.scene == "-") t.scene.clear();
-    } else if (key == "shape") {
-      auto& s = t.shape;
-      if (!(ss >> s.nx >> s.ny >> s.headings >> s.actions >> s.step) || s.nx <= 0 || s.ny <= 0 ||
-          s.headings <= 0 || s.actions <= 0 || s.step <= 0) {
-        throw geometry::ConfigError(
-            path, line_no, "shape expects five positive integers: NX NY HEADINGS ACTIONS STEP");
-      }
-      have_shape = true;
-    } else if (key == "setting") {
-      std::string k, v;
-      ss >> k;
-      std::getline(ss, v);
-      if (!v.empty() && v[0] == ' ') v.erase(0, 1);
-      t.settings[k] = v;
-    } else if (key == "values") {
-      if (!have_shape) throw geometry::ConfigError(path, line_no, "'values' before 'shape'");
-      if (!(ss >> count) || count != t.shape.size()) {
-        throw geometry::ConfigError(path, line_no,
-                                    "values expects the table size " +
-                                        std::to_string(t.shape.size()) + " (" + t.shape.ToString() +
-                                        ")");
-      }
-    } else {
-      throw geometry::ConfigError(path, line_no, "unknown key '" + key + "'");
-    }
-  }
-  t.values.reserve(count);
-  while (static_cast<long>(t.values.size()) < count) {
-    next_line("more values");
-    std::istringstream ss(line);
-    double v;
-    int in_row = 0;
-    while (ss >> v) {
-      if (!std::isfinite(v)) throw geometry::ConfigError(path, line_no, "a value is not finite");
-      t.values.push_back(v);
-      ++in_row;
-    }
-    if (!ss.eof() || in_row != t.shape.actions) {
-      throw geometry::ConfigError(
-          path, line_no, "expected " + std::to_string(t.shape.actions) + " numbers a line");
-    }
-  }
+  t.method = h.method;
+  t.scene = h.scene;
+  t.shape = h.shape;
+  t.settings = h.settings;
+  t.values = ReadPolicyNumbers<double>(in, path, h, h.shape.actions, &line);
   return t;
 }
 
-QTableFile LoadQTable(const std::string& path, const QTableShape& expected) {
+QTableFile LoadQTable(const std::string& path, const PolicyShape& expected) {
   QTableFile t = LoadQTable(path);
   if (t.shape != expected) {
     throw geometry::ConfigError(path, 0,

@@ -1,5 +1,6 @@
 #pragma once
-/// A tabular Q-function on the lattice MDP and its file format (`planbench-qtable/1`, text):
+/// A tabular Q-function on the lattice MDP and its file format (`planbench-qtable/1`, text, the
+/// policy file layout of learners/common/policy_file.h):
 ///
 ///   planbench-qtable/1
 ///   method q-learning
@@ -15,30 +16,19 @@
 #include <string>
 #include <vector>
 
+#include "learners/common/policy_file.h"
+
 namespace planbench::learners {
 
-/// What a Q-table's rows and columns mean.
-struct QTableShape {
-  int nx = 0, ny = 0;  ///< lattice points
-  int headings = 1;
-  int actions = 4;
-  int step = 1;
-  bool operator==(const QTableShape& o) const {
-    return nx == o.nx && ny == o.ny && headings == o.headings && actions == o.actions &&
-           step == o.step;
-  }
-  bool operator!=(const QTableShape& o) const { return !(*this == o); }
-  long num_states() const { return static_cast<long>(nx) * ny * headings; }
-  long size() const { return num_states() * actions; }
-  /// "nx=40 ny=40 headings=1 actions=4 step=1".
-  std::string ToString() const;
-};
+/// The header of the table at `path` (what QLearningMethod::Validate checks of `policy`);
+/// throws geometry::ConfigError(path, line, ...) on a missing file or a malformed header.
+PolicyHeader ReadQTableHeader(const std::string& path);
 
 /// A saved Q-table with its shape and the settings that produced it.
 struct QTableFile {
   std::string method;
   std::string scene;
-  QTableShape shape;
+  PolicyShape shape;
   std::map<std::string, std::string> settings;
   std::vector<double> values;  ///< shape.size() values, row-major (state, action)
 };
@@ -51,6 +41,6 @@ QTableFile LoadQTable(const std::string& path);
 
 /// Reads a table and checks that its shape is `expected`; a wrong shape throws
 /// geometry::ConfigError naming both shapes.
-QTableFile LoadQTable(const std::string& path, const QTableShape& expected);
+QTableFile LoadQTable(const std::string& path, const PolicyShape& expected);
 
 }  // namespace planbench::learners

@@ -1,6 +1,8 @@
 #include <gtest/gtest.h>
 
 #include <algorithm>
+#include <cstdio>
+#include <fstream>
 #include <string>
 
 #include "geometry/errors.h"
@@ -9,6 +11,7 @@
 #include "learners/registry.h"
 #include "maps/scene.h"
 #include "support/exact_geometry.h"
+#include "support/run_command.h"
 #include "test_world.h"
 
 namespace planbench::learners {
@@ -62,7 +65,7 @@ TEST(DqnFamily, IsRegisteredBesideQLearningWithTheSharedParameterNames) {
           "buffer_size", "target_update", "target_tau", "double_q", "optimizer", "loss"}) {
       EXPECT_TRUE(m->params().Has(p)) << name << " " << p;
     }
-    EXPECT_EQ(m->params().Set("hidden", "64,x"), "");  // a string: checked when solving
+    EXPECT_NE(m->params().Set("hidden", "64,x"), "");  // widths, checked when set
     EXPECT_NE(m->params().Set("updates_per_step", "0"), "");
     EXPECT_NE(m->params().Set("optimizer", "rmsprop"), "");
   }
@@ -89,12 +92,18 @@ class DqnTargets : public ::testing::Test {
     o.target_update = 1 << 30;  // hard updates, never within the test
     o.zero_output_init = false;
     o.max_grad_norm = 0.0;
+    return o;
+  }
+  // The MDP holds the one discount: gamma = 0.9.
+  static LatticeMdpOptions Discounted() {
+    LatticeMdpOptions o;
     o.discount = 0.9;
     return o;
   }
 
   geometry::Problem problem_ = testing::SmallProblem();
-  LatticeMdp mdp_{problem_, LatticeMdpOptions{}};
+  LatticeMdp mdp_{problem_, Discounted()};
+  EpisodeOptions episodes_;
   int s_ = mdp_.start_state();
   int a_ = 1;  // north, from (1, 1) to (1, 2)
   LatticeMdp::Transition tr_ = mdp_.Step(s_, a_);
@@ -106,7 +115,7 @@ TEST_F(DqnTargets, DqnAndDoubleDqnTargetsAreEquations23And27) {
   for (uint64_t seed = 1; seed < 50 && !discriminated; ++seed) {
     double expected[2], loss[2];
     for (int double_q = 0; double_q < 2; ++double_q) {
-      DqnAgent agent(problem_, mdp_, Options(double_q == 1, 0), 1);
+      DqnAgent agent(problem_, mdp_, episodes_, Options(double_q == 1, 0), 1);
       std::mt19937_64 rng(seed);
       agent.target().Initialize(rng);  // theta^- different from theta
       DqnAgent::Network online = agent.online(), target = agent.target();
@@ -130,7 +139,7 @@ TEST_F(DqnTargets, DqnAndDoubleDqnTargetsAreEquations23And27) {
 }
 
 TEST_F(DqnTargets, AnUnknownNextStateBootstrapsFromItsInitialValues) {
-  DqnAgent agent(problem_, mdp_, Options(false, 1), 1);
+  DqnAgent agent(problem_, mdp_, episodes_, Options(false, 1), 1);
   DqnAgent::Network online = agent.online();
   const double q = online.Predict(agent.features().Of(s_))(a_, 0);
   agent.Remember({s_, tr_.next, static_cast<float>(tr_.reward), static_cast<uint8_t>(a_), false});
@@ -144,7 +153,7 @@ TEST_F(DqnTargets, AnUnknownNextStateBootstrapsFromItsInitialValues) {
 TEST_F(DqnTargets, AMarginCapsTheOptimismAtTheNetworksEstimate) {
   DqnOptions o = Options(false, 1);
   o.optimism_margin = 0.05;
-  DqnAgent agent(problem_, mdp_, o, 1);
+  DqnAgent agent(problem_, mdp_, episodes_, o, 1);
   std::mt19937_64 rng(5);
   agent.target().Initialize(rng);
   DqnAgent::Network online = agent.online(), target = agent.target();
@@ -173,14 +182,14 @@ TEST(DqnGreedy, UntriedPairsAreWorthTheirInitialValueInTheGreedyRollout) {
   o.hidden = {8};
   o.zero_output_init = false;
   o.eval_tau = 0.0;
-  DqnAgent agent(problem, mdp, o, 1);
+  DqnAgent agent(problem, mdp, EpisodeOptions{}, o, 1);
   const int s = mdp.start_state();
   EXPECT_EQ(agent.GreedyRollout().states.at(1), mdp.Step(s, 0).next);  // east, untried
   const auto east = mdp.Step(s, 0);
   agent.Remember({s, east.next, static_cast<float>(east.reward), 0, false});
   EXPECT_EQ(agent.GreedyRollout().states.at(1), mdp.Step(s, 1).next);  // north, still untried
   o.greedy_optimism = false;  // the network alone: its own argmax at the start
-  DqnAgent plain(problem, mdp, o, 1);
+  DqnAgent plain(problem, mdp, EpisodeOptions{}, o, 1);
   double q[kMaxActions];
   plain.QValues(s, q);
   const int best = ArgMax(q, mdp.num_actions());
@@ -196,7 +205,7 @@ TEST_F(DqnTargets, ATerminalTransitionDoesNotBootstrap) {
   const int into_wall = 3;  // south from (1, 1): off the valid lattice
   const LatticeMdp::Transition t = mdp_.Step(s_, into_wall);
   ASSERT_EQ(t.outcome, LatticeMdp::kCollision);
-  DqnAgent agent(problem_, mdp_, Options(false, 0), 1);
+  DqnAgent agent(problem_, mdp_, episodes_, Options(false, 0), 1);
   DqnAgent::Network online = agent.online();
   const double q = online.Predict(agent.features().Of(s_))(into_wall, 0);
   agent.Remember({s_, s_, static_cast<float>(t.reward), static_cast<uint8_t>(into_wall), true});
@@ -214,7 +223,7 @@ TEST_F(DqnTargets, PretrainingFitsTheFieldSeededInitialValues) {
   DqnOptions options = Options(false, 1);
   options.hidden = {16, 16};
   options.optimizer.learning_rate = 0.01;
-  DqnAgent agent(problem_, mdp, options, 3);
+  DqnAgent agent(problem_, mdp, episodes_, options, 3);
   const double first = agent.Pretrain(1, 0.0);
   const double later = agent.Pretrain(300, 0.0);
   EXPECT_LT(later, 0.5 * first);
@@ -294,12 +303,81 @@ TEST(DqnFamily, AWalledOffGoalIsInfeasibleWithoutTraining) {
   EXPECT_TRUE(r.learning_curve.empty());
 }
 
-TEST(DqnFamily, InconsistentSettingsAreConfigErrors) {
-  const Loaded l = LoadP1();
-  EXPECT_THROW(Make("dqn", {{"hidden", "64,,3"}})->Solve(l.problem, Budget(1), 1),
-               geometry::ConfigError);
-  EXPECT_THROW(Make("dqn", {{"buffer_size", "8"}})->Solve(l.problem, Budget(1), 1),
-               geometry::ConfigError);  // smaller than a batch
+// A combination that cannot run (or would silently not do what it says) is refused by
+// Validate, which the registry calls once the parameters are set, before anything runs; the
+// message names the parameters.
+TEST(DqnFamily, ACombinationThatCannotRunIsRefusedByValidateNamingTheParameters) {
+  const std::vector<std::pair<std::vector<std::pair<std::string, std::string>>, std::string>>
+      kCases = {
+          {{{"batch_size", "64"}, {"buffer_size", "32"}}, "buffer_size"},
+          {{{"headings", "1"},
+            {"feature_position", "off"},
+            {"feature_rays", "off"},
+            {"feature_clearance", "off"}},
+           "feature_heading"},
+          {{{"adaptive_lr", "on"}}, "optimizer=sgd"},
+          {{{"optimism_visits", "0"}, {"optimism_margin", "0.5"}}, "optimism_visits"},
+          {{{"save", "a.qnet"}, {"policy", "b.qnet"}}, "policy"},
+          {{{"policy", ::testing::TempDir() + "/no_such_network.qnet"}}, "cannot open"},
+          {{{"potential_field", "reward"}, {"field_reward_gain", "0"}}, "field_reward_gain"},
+      };
+  for (const char* name : {"dqn", "ddqn", "pdqn"}) {
+    EXPECT_EQ(Make(name)->Validate(), "") << name << ": the defaults must be valid";
+    for (const auto& [set, named] : kCases) {
+      const std::string why = Make(name, set)->Validate();
+      EXPECT_NE(why.find(named), std::string::npos) << name << ": '" << why << "'";
+    }
+  }
+}
+
+TEST(DqnFamily, AMalformedPolicyHeaderIsRefusedByValidateWithItsLine) {
+  const std::string path = ::testing::TempDir() + "/qnet_bad_header.txt";
+  {
+    std::ofstream out(path);
+    out << "planbench-qnet/1\nshape 40 40 8 4 3\nparameters 12\n";
+  }
+  const std::string why = Make("dqn", {{"policy", path}})->Validate();
+  EXPECT_NE(why.find(path + ":3: 'parameters' before 'network'"), std::string::npos) << why;
+  std::remove(path.c_str());
+}
+
+// A value that is wrong whatever the others are is refused when set, with its allowed range.
+TEST(DqnFamily, AValueOutOfItsRangeIsRefusedWhenSetWithTheRange) {
+  for (const char* name : {"dqn", "ddqn", "pdqn"}) {
+    auto m = Make(name);
+    const std::string hidden = m->params().Set("hidden", "64,,3");
+    EXPECT_NE(hidden.find("'hidden'"), std::string::npos) << hidden;
+    EXPECT_NE(m->params().Set("hidden", "64,5000"), "");
+    EXPECT_EQ(m->params().Values().at("hidden"), "64,64") << "a refused value changes nothing";
+    EXPECT_NE(m->params().Set("learning_rate", "0").find("must be > 0"), std::string::npos);
+    EXPECT_NE(m->params().Set("target_tau", "0").find("must be in (0, 1]"), std::string::npos);
+    EXPECT_NE(m->params().Set("momentum", "1").find("must be in [0, 1)"), std::string::npos);
+    EXPECT_EQ(m->params().Set("hidden", "32, 16"), "");
+    EXPECT_EQ(m->params().Values().at("hidden"), "32,16");
+    EXPECT_EQ(m->params().Set("optimizer", "sgd"), "");
+    EXPECT_EQ(m->params().Values().at("optimizer"), "sgd");
+    EXPECT_EQ(m->params().Set("loss", "mse"), "");
+    EXPECT_EQ(m->params().Values().at("loss"), "mse");
+  }
+}
+
+// Through the real binary: a bad combination or value exits with status 2 and says which
+// parameter, before any training.
+TEST(DqnFamilyCli, ABadConfigurationExitsWithStatusTwoNamingTheParameter) {
+  const std::string bin = PLANBENCH_BINARY;
+  const std::vector<std::pair<std::string, std::string>> kCases = {
+      {"--set batch_size=64 --set buffer_size=32", "buffer_size (32)"},
+      {"--set hidden=64,,3", "parameter 'hidden'"},
+      {"--set learning_rate=0", "must be > 0"},
+      {"--set adaptive_lr=on", "adaptive_lr"},
+  };
+  for (const char* name : {"dqn", "ddqn", "pdqn"}) {
+    for (const auto& [set, named] : kCases) {
+      const auto r = planbench::testing::RunCommand(bin + " plan P1 --method " + name + " " + set);
+      EXPECT_EQ(r.exit_code, 2) << name << " " << set << ": " << r.output;
+      EXPECT_NE(r.output.find(named), std::string::npos) << name << " " << set << ": " << r.output;
+    }
+  }
 }
 
 // The small world end to end with step 1 and no headings (M1's conditions), all three.

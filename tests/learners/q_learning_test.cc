@@ -13,6 +13,7 @@
 #include "learners/tabular/q_table.h"
 #include "maps/scene.h"
 #include "support/exact_geometry.h"
+#include "support/run_command.h"
 #include "test_world.h"
 
 namespace planbench::learners {
@@ -214,7 +215,7 @@ TEST(QTable, AWrongShapeIsRefusedNamingBothShapes) {
   t.values.assign(8, 0.0);
   SaveQTable(file, t);
   try {
-    LoadQTable(file, QTableShape{2, 1, 8, 4, 1});
+    LoadQTable(file, PolicyShape{2, 1, 8, 4, 1});
     FAIL() << "a wrong shape was accepted";
   } catch (const geometry::ConfigError& e) {
     const std::string what = e.what();
@@ -288,6 +289,66 @@ TEST(QLearningCli, AWrongShapePolicyExitsWithStatusTwo) {
   EXPECT_NE(text.find("step=1"), std::string::npos) << text;
   std::remove(file.c_str());
   std::remove(log.c_str());
+}
+
+// A combination that cannot run, or would silently run without what it asks for, is refused
+// by Validate (the registry calls it once the parameters are set), naming the parameters.
+TEST(QLearning, ACombinationThatCannotRunIsRefusedByValidateNamingTheParameters) {
+  EXPECT_EQ(Make({})->Validate(), "");
+  EXPECT_EQ(Make({{"potential_field", "reward+init"}})->Validate(), "");
+  const std::string no_field = Make({{"potential_field", "on"},
+                                     {"field_attractive_gain", "0"},
+                                     {"field_repulsive_gain", "0"}})
+                                   ->Validate();
+  EXPECT_NE(no_field.find("field_attractive_gain"), std::string::npos) << no_field;
+  const std::string no_init =
+      Make({{"potential_field", "init"}, {"field_init_gain", "0"}})->Validate();
+  EXPECT_NE(no_init.find("field_init_gain"), std::string::npos) << no_init;
+  const std::string missing =
+      Make({{"policy", ::testing::TempDir() + "/no_such_table.txt"}})->Validate();
+  EXPECT_NE(missing.find("policy: "), std::string::npos) << missing;
+  EXPECT_NE(missing.find("cannot open the Q-table file"), std::string::npos) << missing;
+}
+
+TEST(QLearning, AMalformedPolicyHeaderIsRefusedByValidateWithItsLine) {
+  const std::string file = ::testing::TempDir() + "/qtable_bad_header.txt";
+  {
+    std::ofstream out(file);
+    out << "planbench-qtable/1\nshape 2 1 1 4 1\nvalues 7\n";
+  }
+  const std::string why = Make({{"policy", file}})->Validate();
+  EXPECT_NE(why.find(file + ":3: values expects the table size 8"), std::string::npos) << why;
+  {
+    std::ofstream out(file);
+    out << "planbench-qnet/1\n";  // a network is not a table
+  }
+  EXPECT_NE(Make({{"policy", file}})->Validate().find("not a Q-table"), std::string::npos);
+  std::remove(file.c_str());
+}
+
+TEST(QLearning, AValueOutOfItsRangeIsRefusedWhenSetWithTheRange) {
+  auto m = Make({});
+  EXPECT_NE(m->params().Set("learning_rate", "0").find("must be in (0, 1]"), std::string::npos);
+  EXPECT_NE(m->params().Set("step", "0").find("must be in [1, 20]"), std::string::npos);
+  EXPECT_NE(m->params().Set("epsilon_decay", "0").find("must be > 0"), std::string::npos);
+  EXPECT_EQ(m->params().Values().at("learning_rate"), "1") << "a refused value changes nothing";
+}
+
+// Through the real binary: exit status 2 and the parameter's name, before any training.
+TEST(QLearningCli, ABadConfigurationExitsWithStatusTwoNamingTheParameter) {
+  const std::string bin = PLANBENCH_BINARY;
+  const std::vector<std::pair<std::string, std::string>> kCases = {
+      {"--set potential_field=on --set field_attractive_gain=0 --set field_repulsive_gain=0",
+       "field_attractive_gain"},
+      {"--set potential_field=reward --set field_reward_gain=0", "field_reward_gain"},
+      {"--set learning_rate=0", "must be in (0, 1]"},
+      {"--policy " + ::testing::TempDir() + "/no_such_table.txt", "policy: "},
+  };
+  for (const auto& [set, named] : kCases) {
+    const auto r = planbench::testing::RunCommand(bin + " plan P1 --method q-learning " + set);
+    EXPECT_EQ(r.exit_code, 2) << set << ": " << r.output;
+    EXPECT_NE(r.output.find(named), std::string::npos) << set << ": " << r.output;
+  }
 }
 
 }  // namespace
