@@ -31,12 +31,6 @@ void DeclareHidden(geometry::ParamSet& p, std::vector<int>* hidden) {
       });
 }
 
-// The number of inputs the feature options give the network on an MDP with `headings`.
-int FeatureCount(const FeatureOptions& f, int headings) {
-  return (f.position ? 2 : 0) + (f.heading && headings == 8 ? 8 : 0) + (f.rays ? 8 : 0) +
-         (f.clearance ? 1 : 0);
-}
-
 }  // namespace
 
 DqnMethodOptions DqnDefaults(DqnVariant variant) {
@@ -152,7 +146,7 @@ std::string DqnMethod::Validate() const {
   if (!bad.empty()) return bad;
   const DqnOptions& a = options_.agent;
   const int headings = options_.lattice.mdp.headings;
-  if (FeatureCount(a.features, headings) == 0) {
+  if (FeatureNames(a.features, headings).empty()) {
     return "the state features are empty: feature_heading alone adds nothing with headings=" +
            std::to_string(headings) +
            " (switch on feature_position, feature_rays or feature_clearance)";

@@ -13,17 +13,23 @@ std::string FeatureOptions::Validate() const {
   return "";
 }
 
-LatticeFeatures::LatticeFeatures(const geometry::Problem& problem, const LatticeMdp& mdp,
-                                 FeatureOptions options) {
-  const bool headings = mdp.headings() == 8;
-  if (options.position) names_.insert(names_.end(), {"x", "y"});
-  if (options.heading && headings) {
-    for (int h = 0; h < 8; ++h) names_.push_back("heading" + std::to_string(h));
+std::vector<std::string> FeatureNames(const FeatureOptions& options, int headings) {
+  std::vector<std::string> names;
+  if (options.position) names.insert(names.end(), {"x", "y"});
+  if (options.heading && headings == 8) {
+    for (int h = 0; h < 8; ++h) names.push_back("heading" + std::to_string(h));
   }
   if (options.rays) {
-    for (int d = 0; d < 8; ++d) names_.push_back("ray" + std::to_string(d));
+    for (int d = 0; d < 8; ++d) names.push_back("ray" + std::to_string(d));
   }
-  if (options.clearance) names_.push_back("clearance");
+  if (options.clearance) names.push_back("clearance");
+  return names;
+}
+
+LatticeFeatures::LatticeFeatures(const geometry::Problem& problem, const LatticeMdp& mdp,
+                                 FeatureOptions options)
+    : names_(FeatureNames(options, mdp.headings())) {
+  const bool headings = mdp.headings() == 8;
 
   const maps::Lattice& lattice = mdp.lattice();
   const auto& b = problem.world->bounds();

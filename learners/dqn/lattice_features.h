@@ -34,6 +34,10 @@ struct FeatureOptions {
   std::string Validate() const;
 };
 
+/// The names of the features `options` give on an MDP with `headings` (1 or 8), in row order
+/// ("x", "y", "heading3", "ray5", "clearance"); empty when none applies.
+std::vector<std::string> FeatureNames(const FeatureOptions& options, int headings);
+
 /// The feature vector of every state of one MDP, one column a state (zeros for invalid rows).
 class LatticeFeatures {
  public:

@@ -83,5 +83,16 @@ TEST(LatticeFeatures, TheGoalEndsARayAsOpen) {
   EXPECT_FLOAT_EQ(f.Of(below_goal)(Row(f, "ray2")), 1.0f);
 }
 
+// What Validate checks before a run: the heading one-hot exists only with 8 headings, so it
+// alone gives a network without headings no input.
+TEST(FeatureNames, FollowTheOptionsAndTheHeadings) {
+  FeatureOptions o;
+  EXPECT_EQ(FeatureNames(o, 8).size(), 19u);
+  EXPECT_EQ(FeatureNames(o, 1).size(), 11u);
+  o.position = o.rays = o.clearance = false;
+  EXPECT_EQ(FeatureNames(o, 8).front(), "heading0");
+  EXPECT_TRUE(FeatureNames(o, 1).empty());
+}
+
 }  // namespace
 }  // namespace planbench::learners
