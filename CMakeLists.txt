@@ -19,7 +19,9 @@ add_compile_options(-Wall -Wextra)
 # baseline; -DPLANBENCH_NATIVE=OFF builds a binary that runs on any x86-64 machine.
 option(PLANBENCH_NATIVE "compile for this machine's processor (-march=native)" ON)
 if(PLANBENCH_NATIVE)
-  add_compile_options(-march=native)
+  # AVX2 and FMA, but not AVX-512: GCC 12 reports false "(may be) used uninitialized" warnings
+  # inside Eigen's AVX-512 packet code, and our 64-wide layers gain nothing measurable from it.
+  add_compile_options(-march=native -mno-avx512f)
 endif()
 
 find_package(Eigen3 REQUIRED NO_MODULE)

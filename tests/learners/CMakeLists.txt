@@ -15,8 +15,3 @@ target_compile_definitions(learners_slow_tests PRIVATE
 add_test(NAME learners_slow_tests COMMAND learners_slow_tests)
 set_tests_properties(learners_slow_tests PROPERTIES LABELS slow TIMEOUT 1800)
 
-# GCC 12 reports a false "may be used uninitialized" inside Eigen's AVX-512 maxCoeff (the
-# reductions of -march=native on this machine's processor); the tests' own code is not at fault.
-if(CMAKE_CXX_COMPILER_ID STREQUAL "GNU" AND PLANBENCH_NATIVE)
-  target_compile_options(learners_tests PRIVATE -Wno-maybe-uninitialized)
-endif()
