@@ -31,14 +31,12 @@ json MakeRecord(const RunSpec& spec, const geometry::MethodResult& result,
   json r = Base(spec);
   const auto& path = result.path;
   const bool has_path = !path.empty();
-  const bool starts = has_path && geometry::Distance(path.front(), problem.start) <= 1e-6;
-  const bool reaches = has_path && problem.InGoal(path.back());
-  const bool free = has_path && geometry::IsCollisionFree(*problem.world, path);
-  const bool solved = result.status == geometry::Status::kExact && starts && reaches && free;
+  const geometry::SolutionPathCheck check = geometry::CheckSolutionPath(problem, path);
+  const bool solved = result.status == geometry::Status::kExact && check.valid();
   r["status"] = geometry::ToString(result.status);
   r["solved"] = solved;
-  r["path_valid"] = has_path ? json(starts && free) : json();
-  r["reaches_goal"] = reaches;
+  r["path_valid"] = has_path ? json(check.starts_at_start && check.collision_free) : json();
+  r["reaches_goal"] = check.reaches_goal;
   r["planning_time_s"] = result.planning_time_s;
   r["convergence_time_s"] = Optional(result.convergence_time_s);
   r["convergence_episodes"] =

@@ -58,4 +58,13 @@ bool IsCollisionFree(const World& world, const Path& path) {
   return true;
 }
 
+SolutionPathCheck CheckSolutionPath(const Problem& problem, const Path& path) {
+  SolutionPathCheck check;
+  if (path.empty()) return check;
+  check.starts_at_start = Distance(path.front(), problem.start) <= 1e-6;
+  check.reaches_goal = problem.InGoal(path.back());
+  check.collision_free = IsCollisionFree(*problem.world, path);
+  return check;
+}
+
 }  // namespace planbench::geometry

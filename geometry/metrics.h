@@ -2,6 +2,7 @@
 /// Path metrics of CONTRACTS.md, computed from the path alone (and the World for clearance).
 
 #include "geometry/pose.h"
+#include "geometry/problem.h"
 
 namespace planbench::geometry {
 
@@ -25,5 +26,18 @@ double MinClearance(const World& world, const Path& path);
 
 /// Every pose valid and every segment a valid straight motion.
 bool IsCollisionFree(const World& world, const Path& path);
+
+/// How a path measures up to the run record's promise (CONTRACTS.md): it starts at the start
+/// (within 1e-6), ends within the goal tolerance, and is collision-free in the problem's World.
+struct SolutionPathCheck {
+  bool starts_at_start = false;
+  bool reaches_goal = false;
+  bool collision_free = false;
+  /// All three: the path may be returned (and recorded) as a solution.
+  bool valid() const { return starts_at_start && reaches_goal && collision_free; }
+};
+
+/// Checks `path` against `problem`; an empty path passes nothing.
+SolutionPathCheck CheckSolutionPath(const Problem& problem, const Path& path);
 
 }  // namespace planbench::geometry

@@ -353,8 +353,7 @@ geometry::MethodResult OmplControlMethod::Solve(const geometry::Problem& problem
         ok = AppendArc(world, model, from, u, duration * j / n, duration * (j + 1) / n, &path);
       }
     }
-    const bool reaches = ok && problem.InGoal(path.back());
-    if (reaches && geometry::IsCollisionFree(world, path)) {
+    if (ok && geometry::CheckSolutionPath(problem, path).valid()) {
       result.path = std::move(path);
       final_cost = solution_cost();  // the objective's (arc length), as reported in progress
       result.extra["controls"] = static_cast<double>(solution.getControlCount());

@@ -161,12 +161,6 @@ geometry::Path ToPath(const og::PathGeometric& p, const geometry::Problem& probl
   return path;
 }
 
-// The checks of the run record, made before a path is returned.
-bool PassesWorldCheck(const geometry::Path& path, const geometry::Problem& problem) {
-  return !path.empty() && geometry::Distance(path.front(), problem.start) <= 1e-6 &&
-         problem.InGoal(path.back()) && geometry::IsCollisionFree(*problem.world, path);
-}
-
 }  // namespace
 
 OmplGeometricMethod::OmplGeometricMethod(GeometricPlanner planner) : planner_(planner) {
@@ -367,7 +361,7 @@ geometry::MethodResult OmplGeometricMethod::Solve(const geometry::Problem& probl
   if (result.status == Status::kExact) {
     const auto& solution = *pdef->getSolutionPath()->as<og::PathGeometric>();
     result.path = ToPath(solution, problem);
-    if (!PassesWorldCheck(result.path, problem)) {
+    if (!geometry::CheckSolutionPath(problem, result.path).valid()) {
       result.status = Status::kCrash;
       result.path.clear();
       result.note = "the planner's path failed the World's re-check";
@@ -375,7 +369,7 @@ geometry::MethodResult OmplGeometricMethod::Solve(const geometry::Problem& probl
       og::PathGeometric shorter(solution);
       og::PathSimplifier(si, pdef->getGoal()).simplifyMax(shorter);
       geometry::Path simplified = ToPath(shorter, problem);
-      if (PassesWorldCheck(simplified, problem)) {
+      if (geometry::CheckSolutionPath(problem, simplified).valid()) {
         result.extra["unsimplified_length"] = geometry::PathLength(result.path);
         result.path = std::move(simplified);
       } else {

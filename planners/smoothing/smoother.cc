@@ -131,11 +131,6 @@ std::vector<geometry::Vec2> Resample(const geometry::Path& path, double spacing)
   return points;
 }
 
-bool PassesWorldCheck(const geometry::Path& path, const geometry::Problem& problem) {
-  return !path.empty() && geometry::Distance(path.front(), problem.start) <= 1e-6 &&
-         problem.InGoal(path.back()) && geometry::IsCollisionFree(*problem.world, path);
-}
-
 }  // namespace
 
 std::string SmootherOptions::Validate() const {
@@ -257,7 +252,7 @@ geometry::Path SmoothPath(const geometry::Problem& problem, const geometry::Path
     for (int i = 1; i < n; ++i) out.push_back({xy[2 * i], xy[2 * i + 1], 0.0});
     out.back() = {path.back().x, path.back().y, 0.0};
     geometry::AssignSegmentHeadings(out);
-    if (PassesWorldCheck(out, problem)) {
+    if (geometry::CheckSolutionPath(problem, out).valid()) {
       s.fell_back = false;
       s.reason.clear();
       return finish(out);

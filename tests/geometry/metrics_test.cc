@@ -2,6 +2,9 @@
 
 #include <gtest/gtest.h>
 
+#include <memory>
+#include <vector>
+
 #include "geometry/world.h"
 
 namespace planbench::geometry {
@@ -49,6 +52,29 @@ TEST(Metrics, ClearanceAndCollisionFreedom) {
   const Path along_wall{{2, 2, 0}, {2, 30, 0}};
   EXPECT_TRUE(IsCollisionFree(world, along_wall));
   EXPECT_NEAR(MinClearance(world, along_wall), std::hypot(38.0, 10.0) - 2.0, 1e-9);
+}
+
+TEST(Metrics, ASolutionPathStartsAtTheStartEndsInTheGoalAndIsCollisionFree) {
+  const auto world = std::make_shared<const World>(Bounds{0, 0, 100, 100}, 2.0,
+                                                   std::vector<Obstacle>{Box{40, 40, 60, 60}});
+  Problem problem;
+  problem.world = world;
+  problem.start = {10, 30, 0};
+  problem.goal = {90, 30};
+  problem.goal_tolerance = 1.0;
+  EXPECT_TRUE(CheckSolutionPath(problem, {{10, 30, 0}, {90, 30, 0}}).valid());
+  const auto late = CheckSolutionPath(problem, {{11, 30, 0}, {90, 30, 0}});
+  EXPECT_FALSE(late.starts_at_start);
+  EXPECT_TRUE(late.reaches_goal && late.collision_free);
+  EXPECT_FALSE(late.valid());
+  const auto short_of_goal = CheckSolutionPath(problem, {{10, 30, 0}, {85, 30, 0}});
+  EXPECT_FALSE(short_of_goal.reaches_goal);
+  EXPECT_FALSE(short_of_goal.valid());
+  const auto through = CheckSolutionPath(problem, {{10, 30, 0}, {50, 50, 0}, {90, 30, 0}});
+  EXPECT_TRUE(through.starts_at_start && through.reaches_goal);
+  EXPECT_FALSE(through.collision_free);
+  const auto empty = CheckSolutionPath(problem, {});
+  EXPECT_FALSE(empty.starts_at_start || empty.reaches_goal || empty.collision_free);
 }
 
 TEST(Metrics, SegmentHeadingsFollowTheSegments) {
