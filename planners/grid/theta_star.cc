@@ -86,16 +86,17 @@ geometry::MethodResult ThetaStarMethod::Solve(const geometry::Problem& problem,
   }
   bool any_goal = goal_valid;
   for (int c = 0; c < n && !any_goal; ++c) any_goal = lattice.IsGoal(c);
-  if (!world.IsValid(problem.start)) {
-    auto r = grid::FailedResult(geometry::Status::kInvalidStart, "the start is not a valid pose");
+  auto fail = [&](geometry::Status status, const std::string& note) {
+    auto r = grid::FailedResult(status, note);
     r.planning_time_s = seconds();
     return r;
+  };
+  if (!world.IsValid(problem.start)) {
+    return fail(geometry::Status::kInvalidStart, "the start is not a valid pose");
   }
   if (!any_goal) {
-    auto r = grid::FailedResult(geometry::Status::kInvalidGoal,
-                                "no valid pose at the goal or lattice point within its tolerance");
-    r.planning_time_s = seconds();
-    return r;
+    return fail(geometry::Status::kInvalidGoal,
+                "no valid pose at the goal or lattice point within its tolerance");
   }
   // Euclidean distance to the goal disc: admissible for every target, and consistent.
   auto heuristic = [&](int v) {
@@ -127,10 +128,8 @@ geometry::MethodResult ThetaStarMethod::Solve(const geometry::Problem& problem,
     open.push({g[c] + heuristic(c), g[c], c});
   }
   if (open.empty()) {
-    auto r = grid::FailedResult(geometry::Status::kInvalidStart,
-                                "no lattice point around the start is reachable from it");
-    r.planning_time_s = seconds();
-    return r;
+    return fail(geometry::Status::kInvalidStart,
+                "no lattice point around the start is reachable from it");
   }
   // Path 2 of Theta*: straight from s's parent when it sees `next`; else path 1 via s, along a
   // swept lattice move (or the checked segment to the goal point).

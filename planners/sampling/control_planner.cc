@@ -227,9 +227,7 @@ geometry::MethodResult OmplControlMethod::Solve(const geometry::Problem& problem
   const geometry::DiffDriveModel model(problem.robot.wheel_base);
   geometry::MethodResult result;
   result.extra["ompl_seed"] = run.ompl_seed();
-  if (!world.IsValid(problem.start) || !world.IsValid(problem.goal)) {
-    result.status = world.IsValid(problem.start) ? Status::kInvalidGoal : Status::kInvalidStart;
-    result.note = "the start or the goal point is not a valid pose";
+  if (!sampling::EndsAreValid(problem, &result)) {
     result.planning_time_s = elapsed();
     return result;
   }
@@ -315,27 +313,8 @@ geometry::MethodResult OmplControlMethod::Solve(const geometry::Problem& problem
     result.note = std::string("OMPL: ") + e.what();
   }
   const double solve_s = elapsed();
-  const bool exact = status == ob::PlannerStatus::EXACT_SOLUTION && pdef->hasExactSolution();
-  if (exact) {
-    result.status = Status::kExact;
-  } else if (status == ob::PlannerStatus::APPROXIMATE_SOLUTION ||
-             status == ob::PlannerStatus::EXACT_SOLUTION) {
-    // As for the geometric planners: no exact solution within the budget is a timeout, and the
-    // approximate path (ending elsewhere) is never returned.
-    result.status = Status::kTimeout;
-    result.extra["approximate_distance"] = pdef->getSolutionDifference();
-    result.note = "no exact solution within the budget; the best approximate one ends " +
-                  std::to_string(pdef->getSolutionDifference()) +
-                  " beyond the goal tolerance; no path returned";
-  } else if (status == ob::PlannerStatus::TIMEOUT) {
-    result.status = Status::kTimeout;
-  } else if (status == ob::PlannerStatus::INVALID_START) {
-    result.status = Status::kInvalidStart;
-  } else if (status == ob::PlannerStatus::INVALID_GOAL) {
-    result.status = Status::kInvalidGoal;
-  } else {
-    result.status = Status::kCrash;
-  }
+  sampling::SetStatusFromOmpl(status, *pdef, &result);
+  const bool exact = result.status == Status::kExact;
 
   double final_cost = std::numeric_limits<double>::infinity();
   if (exact) {

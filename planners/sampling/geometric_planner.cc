@@ -132,24 +132,6 @@ bool HasBatches(GeometricPlanner p) {
   return p == GeometricPlanner::kBitStar || p == GeometricPlanner::kAbitStar;
 }
 
-Status FromOmpl(ob::PlannerStatus status) {
-  switch (static_cast<ob::PlannerStatus::StatusType>(status)) {
-    case ob::PlannerStatus::EXACT_SOLUTION:
-      return Status::kExact;
-    case ob::PlannerStatus::APPROXIMATE_SOLUTION:
-      return Status::kApproximate;
-    case ob::PlannerStatus::TIMEOUT:
-      return Status::kTimeout;
-    case ob::PlannerStatus::INVALID_START:
-      return Status::kInvalidStart;
-    case ob::PlannerStatus::INVALID_GOAL:
-    case ob::PlannerStatus::UNRECOGNIZED_GOAL_TYPE:
-      return Status::kInvalidGoal;
-    default:
-      return Status::kCrash;
-  }
-}
-
 geometry::Path ToPath(const og::PathGeometric& p, const geometry::Problem& problem) {
   geometry::Path path;
   for (std::size_t i = 0; i < p.getStateCount(); ++i) path.push_back(PoseOf(p.getState(i)));
@@ -238,9 +220,7 @@ geometry::MethodResult OmplGeometricMethod::Solve(const geometry::Problem& probl
   auto elapsed = [&] {
     return std::chrono::duration<double>(sampling::AnytimeMonitor::Clock::now() - t0).count();
   };
-  if (!world.IsValid(problem.start) || !world.IsValid(problem.goal)) {
-    result.status = world.IsValid(problem.start) ? Status::kInvalidGoal : Status::kInvalidStart;
-    result.note = "the start or the goal point is not a valid pose";
+  if (!sampling::EndsAreValid(problem, &result)) {
     result.planning_time_s = elapsed();
     return result;
   }
@@ -345,19 +325,7 @@ geometry::MethodResult OmplGeometricMethod::Solve(const geometry::Problem& probl
     if (key.rfind("iterations", 0) == 0)
       result.extra["iterations"] = std::strtod(fn().c_str(), nullptr);
   }
-  result.status = FromOmpl(status);
-  if (result.status == Status::kExact && !pdef->hasExactSolution())
-    result.status = Status::kApproximate;
-  if (result.status == Status::kApproximate) {
-    // A sampler cannot prove the goal unreachable: the budget ran out without an exact solution,
-    // which the contract calls a timeout. OMPL's best approximate path ends elsewhere and is
-    // never returned; how far off it ended stays in the record.
-    result.extra["approximate_distance"] = pdef->getSolutionDifference();
-    result.note = "no exact solution within the budget; the best approximate one ends " +
-                  std::to_string(pdef->getSolutionDifference()) +
-                  " beyond the goal tolerance; no path returned";
-    result.status = Status::kTimeout;
-  }
+  sampling::SetStatusFromOmpl(status, *pdef, &result);
   if (result.status == Status::kExact) {
     const auto& solution = *pdef->getSolutionPath()->as<og::PathGeometric>();
     result.path = ToPath(solution, problem);

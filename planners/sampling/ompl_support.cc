@@ -1,11 +1,14 @@
 #include "planners/sampling/ompl_support.h"
 
+#include <ompl/base/PlannerStatus.h>
+#include <ompl/base/ProblemDefinition.h>
 #include <ompl/base/spaces/RealVectorBounds.h>
 #include <ompl/util/Console.h>
 #include <ompl/util/RandomNumbers.h>
 
 #include <cmath>
 #include <limits>
+#include <string>
 
 #include "geometry/world.h"
 
@@ -26,6 +29,48 @@ void SetCentreBounds(const geometry::World& world, ompl::base::RealVectorBounds*
   bounds->setHigh(0, b.x_max - r);
   bounds->setLow(1, b.y_min + r);
   bounds->setHigh(1, b.y_max - r);
+}
+
+bool EndsAreValid(const geometry::Problem& problem, geometry::MethodResult* result) {
+  const geometry::World& world = *problem.world;
+  if (world.IsValid(problem.start) && world.IsValid(problem.goal)) return true;
+  result->status = world.IsValid(problem.start) ? geometry::Status::kInvalidGoal
+                                                : geometry::Status::kInvalidStart;
+  result->note = "the start or the goal point is not a valid pose";
+  return false;
+}
+
+void SetStatusFromOmpl(const ompl::base::PlannerStatus& status,
+                       const ompl::base::ProblemDefinition& pdef, geometry::MethodResult* result) {
+  using geometry::Status;
+  using ompl::base::PlannerStatus;
+  switch (static_cast<PlannerStatus::StatusType>(status)) {
+    case PlannerStatus::EXACT_SOLUTION:
+    case PlannerStatus::APPROXIMATE_SOLUTION:
+      if (status == PlannerStatus::EXACT_SOLUTION && pdef.hasExactSolution()) {
+        result->status = Status::kExact;
+      } else {
+        result->status = Status::kTimeout;
+        result->extra["approximate_distance"] = pdef.getSolutionDifference();
+        result->note = "no exact solution within the budget; the best approximate one ends " +
+                       std::to_string(pdef.getSolutionDifference()) +
+                       " beyond the goal tolerance; no path returned";
+      }
+      return;
+    case PlannerStatus::TIMEOUT:
+      result->status = Status::kTimeout;
+      return;
+    case PlannerStatus::INVALID_START:
+      result->status = Status::kInvalidStart;
+      return;
+    case PlannerStatus::INVALID_GOAL:
+    case PlannerStatus::UNRECOGNIZED_GOAL_TYPE:
+      result->status = Status::kInvalidGoal;
+      return;
+    default:
+      result->status = Status::kCrash;
+      return;
+  }
 }
 
 uint32_t OmplSeed(uint64_t seed) { return static_cast<uint32_t>(seed % 0xffffffffULL) + 1u; }

@@ -1,6 +1,7 @@
 #pragma once
 /// What the OMPL adapters share, behind an OMPL-free header: seeding OMPL's process-global
-/// random number generation for one run, and watching an anytime planner's best cost.
+/// random number generation for one run, watching an anytime planner's best cost, and reading
+/// how a run ended.
 
 #include <chrono>
 #include <cstdint>
@@ -11,8 +12,10 @@
 #include "geometry/method.h"
 
 namespace ompl::base {
+class ProblemDefinition;
 class RealVectorBounds;
-}
+struct PlannerStatus;
+}  // namespace ompl::base
 
 namespace planbench::geometry {
 class World;
@@ -27,6 +30,20 @@ void SetCentreBounds(const geometry::World& world, ompl::base::RealVectorBounds*
 /// OMPL's seed for a run seed: OMPL seeds are 32-bit and non-zero, so the run seed is reduced
 /// modulo 2^32 - 1 and shifted by one (injective for seeds below 2^32 - 1).
 uint32_t OmplSeed(uint64_t seed);
+
+/// Whether the start and the goal point are valid poses, as OMPL's planners need; if not, sets
+/// result's status (kInvalidStart when the start is not, else kInvalidGoal) and note.
+bool EndsAreValid(const geometry::Problem& problem, geometry::MethodResult* result);
+
+/// Sets result->status from how an OMPL planner's solve() ended: `status` is what it returned
+/// (CRASH when it threw), `pdef` the problem it solved. Only a solution that `pdef` holds as
+/// exact is kExact. An approximate one (or an exact status without an exact solution) is
+/// kTimeout: a sampler cannot prove the goal unreachable, so the budget ran out, which the
+/// contract calls a timeout; OMPL's approximate path ends elsewhere and is never returned, and
+/// how far off it ended goes into the note and extra["approximate_distance"]. Invalid start and
+/// goal keep their names; everything else (crash, abort, unknown) is kCrash.
+void SetStatusFromOmpl(const ompl::base::PlannerStatus& status,
+                       const ompl::base::ProblemDefinition& pdef, geometry::MethodResult* result);
 
 /// One OMPL run's hold on OMPL's process-global state.
 ///
