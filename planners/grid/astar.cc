@@ -14,11 +14,14 @@ namespace {
 constexpr double kSqrt2 = 1.41421356237309504880;
 constexpr double kInf = std::numeric_limits<double>::infinity();
 
+// The check of `neighbours`, for the options and their declaration alike.
+std::string CheckNeighbours(int v) { return geometry::OneOf(4, 8)(v); }
+
 }  // namespace
 
 std::string AStarOptions::Validate() const {
-  if (neighbours != 4 && neighbours != 8) return "neighbours must be 4 or 8";
-  return "";
+  const std::string bad = CheckNeighbours(neighbours);
+  return bad.empty() ? "" : "neighbours " + bad;
 }
 
 LatticeSearchResult LatticeAStarSearch(const maps::Lattice& lattice, int start_cell,
@@ -90,7 +93,7 @@ LatticeSearchResult LatticeAStarSearch(const maps::Lattice& lattice, int start_c
 AStarMethod::AStarMethod() {
   params().Declare("neighbours", &options_.neighbours,
                    "moves per lattice point: 4 (axis-aligned) or 8 (with diagonals)",
-                   [](int v) { return AStarOptions{v}.Validate(); });
+                   CheckNeighbours);
 }
 
 geometry::Capabilities AStarMethod::capabilities() const {

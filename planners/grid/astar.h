@@ -13,7 +13,7 @@
 
 namespace planbench::planners {
 
-/// Options of the lattice A*.
+/// Options of the lattice A*: the one place of its settings and defaults.
 struct AStarOptions {
   int neighbours = 8;  ///< 4 (even compass directions) or 8
   /// Returns an empty string when valid, else the bad field and why.
@@ -47,6 +47,7 @@ class AStarMethod : public geometry::Method {
   AStarMethod();
   std::string name() const override { return "astar"; }
   geometry::Capabilities capabilities() const override;
+  std::string Validate() const override { return options_.Validate(); }
   geometry::MethodResult Solve(const geometry::Problem& problem, const geometry::Budget& budget,
                                uint64_t seed) override;
 

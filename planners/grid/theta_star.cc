@@ -16,13 +16,21 @@ namespace {
 
 constexpr double kInf = std::numeric_limits<double>::infinity();
 
+// The check of `resolution`, for the options and their declaration alike.
+std::string CheckResolution(int v) { return geometry::IntWithin(1, 16)(v); }
+
 }  // namespace
 
+std::string ThetaStarOptions::Validate() const {
+  const std::string bad = CheckResolution(resolution);
+  return bad.empty() ? "" : "resolution " + bad;
+}
+
 ThetaStarMethod::ThetaStarMethod() {
-  params().Declare("resolution", &resolution_,
+  params().Declare("resolution", &options_.resolution,
                    "lattice points per scene lattice spacing along each axis (1: the scene's "
                    "lattice)",
-                   [](int v) { return v >= 1 && v <= 16 ? "" : "must be in [1, 16]"; });
+                   CheckResolution);
 }
 
 geometry::Capabilities ThetaStarMethod::capabilities() const {
@@ -43,8 +51,8 @@ geometry::MethodResult ThetaStarMethod::Solve(const geometry::Problem& problem,
   // lattice points do not run exactly tangent to the corners of obstacles aligned with it,
   // which the World's sweep resolves only slowly (it refines towards the touching point).
   geometry::Problem fine = problem;
-  fine.lattice_spacing = problem.lattice_spacing / resolution_;
-  if (resolution_ > 1) {
+  fine.lattice_spacing = problem.lattice_spacing / options_.resolution;
+  if (options_.resolution > 1) {
     fine.lattice_origin.x += 0.5 * fine.lattice_spacing;
     fine.lattice_origin.y += 0.5 * fine.lattice_spacing;
   }

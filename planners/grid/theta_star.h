@@ -8,6 +8,13 @@
 
 namespace planbench::planners {
 
+/// Options of Theta*: the one place of its settings and defaults.
+struct ThetaStarOptions {
+  int resolution = 2;  ///< refined lattice points per scene lattice spacing, in [1, 16]
+  /// Returns an empty string when valid, else the bad field and why.
+  std::string Validate() const;
+};
+
 /// `theta-star`: Basic Theta* over the move graph of a lattice `resolution` times finer than the
 /// scene's (its points at the centres of the scene lattice's cells split resolution x
 /// resolution; resolution 1 is the scene's lattice). A vertex's parent may be any vertex it sees
@@ -23,11 +30,12 @@ class ThetaStarMethod : public geometry::Method {
   ThetaStarMethod();
   std::string name() const override { return "theta-star"; }
   geometry::Capabilities capabilities() const override;
+  std::string Validate() const override { return options_.Validate(); }
   geometry::MethodResult Solve(const geometry::Problem& problem, const geometry::Budget& budget,
                                uint64_t seed) override;
 
  private:
-  int resolution_ = 2;
+  ThetaStarOptions options_;
 };
 
 }  // namespace planbench::planners

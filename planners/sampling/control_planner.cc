@@ -184,27 +184,41 @@ bool AppendArc(const geometry::World& world, const geometry::DiffDriveModel& mod
 
 }  // namespace
 
+std::string ControlPlannerOptions::Validate() const {
+  if (max_steps < min_steps) {
+    return "max_steps (" + std::to_string(max_steps) + ") must be >= min_steps (" +
+           std::to_string(min_steps) + ")";
+  }
+  // OMPL's control SpaceInformation::setup() replaces a propagation step below machine epsilon
+  // by one of its own, which the record would not show.
+  if (step < std::numeric_limits<double>::epsilon()) {
+    return "step must be at least machine epsilon (2.2e-16 s), below which OMPL substitutes "
+           "its own propagation step";
+  }
+  return "";
+}
+
 OmplControlMethod::OmplControlMethod(ControlPlanner planner) : planner_(planner) {
-  auto positive = [](double v) { return v > 0.0 ? "" : "must be > 0"; };
-  auto fraction = [](double v) { return v >= 0.0 && v <= 1.0 ? "" : "must be in [0, 1]"; };
-  params().Declare("step", &step_, "propagation step, seconds", positive);
-  params().Declare("min_steps", &min_steps_, "fewest steps a control is held",
-                   [](int v) { return v >= 1 ? "" : "must be >= 1"; });
-  params().Declare("max_steps", &max_steps_, "most steps a control is held",
-                   [](int v) { return v >= 1 ? "" : "must be >= 1"; });
-  params().Declare("goal_bias", &goal_bias_, "probability of sampling the goal disc", fraction);
+  const auto positive = geometry::Above(0.0);
+  params().Declare("step", &options_.step, "propagation step, seconds", positive);
+  params().Declare("min_steps", &options_.min_steps, "fewest steps a control is held",
+                   geometry::IntAtLeast(1));
+  params().Declare("max_steps", &options_.max_steps, "most steps a control is held",
+                   geometry::IntAtLeast(1));
+  params().Declare("goal_bias", &options_.goal_bias, "probability of sampling the goal disc",
+                   geometry::Within(0.0, 1.0));
   if (planner_ == ControlPlanner::kSst) {
-    params().Declare("selection_radius", &selection_radius_,
+    params().Declare("selection_radius", &options_.selection_radius,
                      "SST's best-near selection radius, in robot radii (SE(2) distance)", positive);
-    params().Declare("pruning_radius", &pruning_radius_,
+    params().Declare("pruning_radius", &options_.pruning_radius,
                      "SST's witness (pruning) radius, in robot radii (SE(2) distance)", positive);
-    params().Declare("stop_on_first_solution", &stop_on_first_solution_,
+    params().Declare("stop_on_first_solution", &options_.stop_on_first_solution,
                      "stop at the first solution instead of improving it until the budget ends");
   } else {
-    params().Declare("control_samples", &control_samples_,
+    params().Declare("control_samples", &options_.control_samples,
                      "random controls tried per extension; the one ending nearest the sample wins",
-                     [](int v) { return v >= 1 ? "" : "must be >= 1"; });
-    params().Declare("intermediate_states", &intermediate_states_,
+                     geometry::IntAtLeast(1));
+    params().Declare("intermediate_states", &options_.intermediate_states,
                      "add the state after every propagation step to the tree");
   }
 }
@@ -232,11 +246,6 @@ geometry::MethodResult OmplControlMethod::Solve(const geometry::Problem& problem
     return result;
   }
   const double v_max = problem.robot.max_wheel_speed;
-  if (max_steps_ < min_steps_) {
-    result.status = Status::kCrash;
-    result.note = "max_steps is below min_steps";
-    return result;
-  }
   const ob::StateSpacePtr space = MakeStateSpace(world);
   auto cspace = std::make_shared<oc::RealVectorControlSpace>(space, 2);
   ob::RealVectorBounds cbounds(2);
@@ -246,10 +255,10 @@ geometry::MethodResult OmplControlMethod::Solve(const geometry::Problem& problem
   auto si = std::make_shared<oc::SpaceInformation>(space, cspace);
   si->setStateValidityChecker(std::make_shared<PoseValidityChecker>(si, world));
   si->setStatePropagator(std::make_shared<ArcPropagator>(si, world, model));
-  si->setPropagationStepSize(step_);
-  si->setMinMaxControlDuration(static_cast<unsigned>(min_steps_),
-                               static_cast<unsigned>(max_steps_));
-  const unsigned k = static_cast<unsigned>(control_samples_);
+  si->setPropagationStepSize(options_.step);
+  si->setMinMaxControlDuration(static_cast<unsigned>(options_.min_steps),
+                               static_cast<unsigned>(options_.max_steps));
+  const unsigned k = static_cast<unsigned>(options_.control_samples);
   si->setDirectedControlSamplerAllocator([k](const oc::SpaceInformation* s) {
     auto sampler = std::make_shared<oc::SimpleDirectedControlSampler>(s, k);
     return sampler;
@@ -266,21 +275,21 @@ geometry::MethodResult OmplControlMethod::Solve(const geometry::Problem& problem
   ob::PlannerPtr planner;
   if (planner_ == ControlPlanner::kSst) {
     auto p = std::make_shared<oc::SST>(si);
-    p->setGoalBias(goal_bias_);
-    p->setSelectionRadius(selection_radius_ * world.robot_radius());
-    p->setPruningRadius(pruning_radius_ * world.robot_radius());
+    p->setGoalBias(options_.goal_bias);
+    p->setSelectionRadius(options_.selection_radius * world.robot_radius());
+    p->setPruningRadius(options_.pruning_radius * world.robot_radius());
     planner = p;
   } else {
     auto p = std::make_shared<oc::RRT>(si);
-    p->setGoalBias(goal_bias_);
-    p->setIntermediateStates(intermediate_states_);
+    p->setGoalBias(options_.goal_bias);
+    p->setIntermediateStates(options_.intermediate_states);
     planner = p;
   }
   planner->setProblemDefinition(pdef);
-  planner->setup();
 
-  sampling::AnytimeMonitor monitor(t0, budget.time_limit_s, nullptr,
-                                   stop_on_first_solution_ && planner_ == ControlPlanner::kSst);
+  sampling::AnytimeMonitor monitor(
+      t0, budget.time_limit_s, nullptr,
+      options_.stop_on_first_solution && planner_ == ControlPlanner::kSst);
   auto solution_cost = [&] {
     const auto& path = *pdef->getSolutionPath()->as<oc::PathControl>();
     double cost = 0.0;
@@ -293,6 +302,7 @@ geometry::MethodResult OmplControlMethod::Solve(const geometry::Problem& problem
   };
   ob::PlannerStatus status = ob::PlannerStatus::CRASH;
   try {
+    planner->setup();
     if (planner_ == ControlPlanner::kRrt) {
       status =
           planner->solve(ob::PlannerTerminationCondition([&] { return monitor.ShouldStop(); }));
@@ -326,7 +336,7 @@ geometry::MethodResult OmplControlMethod::Solve(const geometry::Problem& problem
       const geometry::WheelSpeeds u = SpeedsOf(solution.getControl(i));
       const double duration = solution.getControlDuration(i);
       const double arc = std::abs(geometry::DiffDriveModel::LinearSpeed(u)) * duration;
-      const int steps = std::max(1, static_cast<int>(std::lround(duration / step_)));
+      const int steps = std::max(1, static_cast<int>(std::lround(duration / options_.step)));
       const int n = std::max(steps, static_cast<int>(std::ceil(arc / 1.0)));
       for (int j = 0; ok && j < n; ++j) {
         ok = AppendArc(world, model, from, u, duration * j / n, duration * (j + 1) / n, &path);

@@ -146,37 +146,35 @@ geometry::Path ToPath(const og::PathGeometric& p, const geometry::Problem& probl
 }  // namespace
 
 OmplGeometricMethod::OmplGeometricMethod(GeometricPlanner planner) : planner_(planner) {
-  auto non_negative = [](double v) { return v >= 0.0 ? "" : "must be >= 0"; };
-  auto fraction = [](double v) { return v >= 0.0 && v <= 1.0 ? "" : "must be in [0, 1]"; };
-  auto positive = [](double v) { return v > 0.0 ? "" : "must be > 0"; };
-  auto positive_int = [](int v) { return v > 0 ? "" : "must be > 0"; };
   if (HasRange(planner_)) {
-    params().Declare("range", &range_,
+    params().Declare("range", &options_.range,
                      "longest tree extension in world units (0: OMPL's default, a fifth of the "
                      "space's diagonal)",
-                     non_negative);
+                     geometry::AtLeast(0.0));
   }
   if (HasGoalBias(planner_)) {
-    params().Declare("goal_bias", &goal_bias_, "probability of sampling the goal", fraction);
+    params().Declare("goal_bias", &options_.goal_bias, "probability of sampling the goal",
+                     geometry::Within(0.0, 1.0));
   }
   if (HasRewireFactor(planner_)) {
-    params().Declare("rewire_factor", &rewire_factor_,
+    params().Declare("rewire_factor", &options_.rewire_factor,
                      planner_ == GeometricPlanner::kFmt
                          ? "multiplier of FMT*'s connection radius"
                          : "multiplier of the rewiring radius (k-nearest) over its optimal bound",
-                     positive);
+                     geometry::Above(0.0));
   }
   if (HasBatches(planner_)) {
-    params().Declare("samples_per_batch", &samples_per_batch_, "samples added per batch",
-                     positive_int);
+    params().Declare("samples_per_batch", &options_.samples_per_batch, "samples added per batch",
+                     geometry::IntAtLeast(1));
   }
   if (planner_ == GeometricPlanner::kFmt) {
-    params().Declare("num_samples", &num_samples_, "samples of FMT*'s first batch", positive_int);
+    params().Declare("num_samples", &options_.num_samples, "samples of FMT*'s first batch",
+                     geometry::IntAtLeast(1));
   }
-  params().Declare("simplify", &simplify_,
+  params().Declare("simplify", &options_.simplify,
                    "shortcut the solution with OMPL's PathSimplifier (re-checked by the World)");
   if (IsAnytime(planner_)) {
-    params().Declare("stop_on_first_solution", &stop_on_first_solution_,
+    params().Declare("stop_on_first_solution", &options_.stop_on_first_solution,
                      "stop at the first solution instead of improving it until the budget ends");
   }
 }
@@ -248,14 +246,14 @@ geometry::MethodResult OmplGeometricMethod::Solve(const geometry::Problem& probl
   switch (planner_) {
     case GeometricPlanner::kRrt: {
       auto p = std::make_shared<og::RRT>(si);
-      if (range_ > 0.0) p->setRange(range_);
-      p->setGoalBias(goal_bias_);
+      if (options_.range > 0.0) p->setRange(options_.range);
+      p->setGoalBias(options_.goal_bias);
       planner = p;
       break;
     }
     case GeometricPlanner::kRrtConnect: {
       auto p = std::make_shared<og::RRTConnect>(si);
-      if (range_ > 0.0) p->setRange(range_);
+      if (options_.range > 0.0) p->setRange(options_.range);
       planner = p;
       break;
     }
@@ -267,9 +265,9 @@ geometry::MethodResult OmplGeometricMethod::Solve(const geometry::Problem& probl
       } else {
         p = std::make_shared<og::InformedRRTstar>(si);
       }
-      if (range_ > 0.0) p->setRange(range_);
-      p->setGoalBias(goal_bias_);
-      p->setRewireFactor(rewire_factor_);
+      if (options_.range > 0.0) p->setRange(options_.range);
+      p->setGoalBias(options_.goal_bias);
+      p->setRewireFactor(options_.rewire_factor);
       planner = p;
       break;
     }
@@ -285,24 +283,20 @@ geometry::MethodResult OmplGeometricMethod::Solve(const geometry::Problem& probl
       } else {
         p = std::make_shared<og::ABITstar>(si, "kABITstar");
       }
-      p->setSamplesPerBatch(static_cast<unsigned int>(samples_per_batch_));
-      p->setRewireFactor(rewire_factor_);
+      p->setSamplesPerBatch(static_cast<unsigned int>(options_.samples_per_batch));
+      p->setRewireFactor(options_.rewire_factor);
       planner = p;
       break;
     }
     case GeometricPlanner::kFmt: {
       auto p = std::make_shared<og::FMT>(si);
-      p->setNumSamples(static_cast<unsigned int>(num_samples_));
-      p->setRadiusMultiplier(rewire_factor_);
+      p->setNumSamples(static_cast<unsigned int>(options_.num_samples));
+      p->setRadiusMultiplier(options_.rewire_factor);
       planner = p;
       break;
     }
   }
   planner->setProblemDefinition(pdef);
-  planner->setup();
-  if (std::string range; planner->params().getParam("range", range)) {
-    result.extra["range"] = std::strtod(range.c_str(), nullptr);
-  }
 
   std::function<double()> best_cost;
   const auto& properties = planner->getPlannerProgressProperties();
@@ -312,15 +306,19 @@ geometry::MethodResult OmplGeometricMethod::Solve(const geometry::Problem& probl
     }
   }
   sampling::AnytimeMonitor monitor(t0, budget.time_limit_s, best_cost,
-                                   stop_on_first_solution_ && IsAnytime(planner_));
+                                   options_.stop_on_first_solution && IsAnytime(planner_));
   const ob::PlannerTerminationCondition ptc([&monitor] { return monitor.ShouldStop(); });
   ob::PlannerStatus status = ob::PlannerStatus::CRASH;
   try {
+    planner->setup();
     status = planner->solve(ptc);
   } catch (const ompl::Exception& e) {
     result.note = std::string("OMPL: ") + e.what();
   }
   const double solve_s = elapsed();
+  if (std::string range; planner->params().getParam("range", range)) {
+    result.extra["range"] = std::strtod(range.c_str(), nullptr);
+  }
   for (const auto& [key, fn] : properties) {
     if (key.rfind("iterations", 0) == 0)
       result.extra["iterations"] = std::strtod(fn().c_str(), nullptr);
@@ -333,7 +331,7 @@ geometry::MethodResult OmplGeometricMethod::Solve(const geometry::Problem& probl
       result.status = Status::kCrash;
       result.path.clear();
       result.note = "the planner's path failed the World's re-check";
-    } else if (simplify_) {
+    } else if (options_.simplify) {
       og::PathGeometric shorter(solution);
       og::PathSimplifier(si, pdef->getGoal()).simplifyMax(shorter);
       geometry::Path simplified = ToPath(shorter, problem);

@@ -25,6 +25,19 @@ enum class GeometricPlanner {
   kFmt,
 };
 
+/// Options of the OMPL geometric planners: the one place of their settings and defaults. Each
+/// planner declares (and the run record lists) only the fields it uses; their ranges are the
+/// checks of those declarations. No combination of them is invalid.
+struct GeometricPlannerOptions {
+  double range = 0.0;           ///< rrt, rrt-connect, (informed) rrt-star; 0: OMPL's default
+  double goal_bias = 0.05;      ///< rrt, (informed) rrt-star
+  double rewire_factor = 1.1;   ///< (informed) rrt-star, bit-star, abit-star; fmt's radius
+  int samples_per_batch = 100;  ///< bit-star, abit-star
+  int num_samples = 1000;       ///< fmt
+  bool simplify = false;
+  bool stop_on_first_solution = false;  ///< anytime planners
+};
+
 /// An OMPL geometric planner as a Method. The state space is the plane (a disc robot's heading
 /// does not change what it collides with), bounded by the centres that keep the disc inside the
 /// world; states are checked by World::IsValid and straight motions by World::IsMotionValid,
@@ -47,13 +60,7 @@ class OmplGeometricMethod : public geometry::Method {
 
  private:
   GeometricPlanner planner_;
-  double range_ = 0.0;  ///< 0: OMPL's default (a fifth of the space's extent)
-  double goal_bias_ = 0.05;
-  double rewire_factor_ = 1.1;
-  int samples_per_batch_ = 100;
-  int num_samples_ = 1000;
-  bool simplify_ = false;
-  bool stop_on_first_solution_ = false;
+  GeometricPlannerOptions options_;
 };
 
 }  // namespace planbench::planners

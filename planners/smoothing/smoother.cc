@@ -6,9 +6,11 @@
 #include <chrono>
 #include <cmath>
 #include <cstdio>
+#include <utility>
 #include <vector>
 
 #include "geometry/metrics.h"
+#include "geometry/params.h"
 #include "geometry/world.h"
 
 namespace planbench::planners {
@@ -134,16 +136,21 @@ std::vector<geometry::Vec2> Resample(const geometry::Path& path, double spacing)
 }  // namespace
 
 std::string SmootherOptions::Validate() const {
-  if (!(spacing >= 0.0)) return "spacing must be >= 0";
-  if (!(smoothness_weight >= 0.0)) return "smoothness_weight must be >= 0";
-  if (!(length_weight >= 0.0)) return "length_weight must be >= 0";
-  if (!(obstacle_weight >= 0.0)) return "obstacle_weight must be >= 0";
-  if (!(clearance_margin >= 0.0)) return "clearance_margin must be >= 0";
+  const auto non_negative = geometry::AtLeast(0.0);
+  const auto at_least_one = geometry::IntAtLeast(1);
+  for (const auto& [name, bad] :
+       {std::pair<const char*, std::string>{"spacing", non_negative(spacing)},
+        {"smoothness_weight", non_negative(smoothness_weight)},
+        {"length_weight", non_negative(length_weight)},
+        {"obstacle_weight", non_negative(obstacle_weight)},
+        {"clearance_margin", non_negative(clearance_margin)},
+        {"max_iterations", at_least_one(max_iterations)},
+        {"max_rounds", at_least_one(max_rounds)}}) {
+    if (!bad.empty()) return std::string(name) + " " + bad;
+  }
   if (smoothness_weight + length_weight == 0.0) {
     return "smoothness_weight and length_weight cannot both be 0";
   }
-  if (max_iterations < 1) return "max_iterations must be >= 1";
-  if (max_rounds < 1) return "max_rounds must be >= 1";
   return "";
 }
 

@@ -2,7 +2,7 @@
 # binary runs the full budgets and the 30-seed length-ratio report (ctest -L slow).
 file(GLOB PLANNERS_TESTS ${CMAKE_CURRENT_SOURCE_DIR}/*_test.cc)
 planbench_test(planners_tests SOURCES ${PLANNERS_TESTS}
-  LIBS planbench::planners nlohmann_json::nlohmann_json)
+  LIBS planbench::planners planbench::bench nlohmann_json::nlohmann_json)
 add_dependencies(planners_tests planbench)
 
 # Like planbench_test, with the `slow` label so that the default run (-LE slow) skips it.

@@ -87,6 +87,8 @@ TEST(AStarMethod, RejectsOtherNeighbourCounts) {
   AStarMethod astar;
   EXPECT_NE(astar.params().Set("neighbours", "6"), "");
   EXPECT_EQ(astar.params().Values().at("neighbours"), "8");
+  EXPECT_EQ(astar.Validate(), "");
+  EXPECT_EQ(AStarOptions{6}.Validate(), "neighbours must be 4 or 8");
 }
 
 TEST(AStarMethod, EnclosedGoalIsInfeasibleWithNoPath) {

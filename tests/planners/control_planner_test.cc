@@ -76,6 +76,26 @@ TEST(OmplControl, SstCostIsTheTrajectorysArcLength) {
   EXPECT_LE(arc, 1.001 * chords);
 }
 
+TEST(OmplControl, ValidateRefusesMaxStepsBelowMinStepsForBothPlanners) {
+  for (auto planner : {ControlPlanner::kSst, ControlPlanner::kRrt}) {
+    OmplControlMethod method(planner);
+    EXPECT_EQ(method.Validate(), "") << method.name();
+    ASSERT_EQ(method.params().Set("min_steps", "5"), "");
+    ASSERT_EQ(method.params().Set("max_steps", "2"), "");  // each value fine on its own
+    EXPECT_NE(method.Validate().find("max_steps"), std::string::npos) << method.name();
+    ASSERT_EQ(method.params().Set("max_steps", "5"), "");
+    EXPECT_EQ(method.Validate(), "") << method.name();
+  }
+}
+
+TEST(OmplControl, ValidateRefusesAStepThatOmplWouldReplace) {
+  ControlPlannerOptions options;
+  options.step = 1e-17;
+  EXPECT_NE(options.Validate().find("step"), std::string::npos);
+  options.step = 1e-3;
+  EXPECT_EQ(options.Validate(), "");
+}
+
 TEST(OmplControl, KinodynamicRrtIsReproduciblePerSeed) {
   const auto s = Load("P2");
   OmplControlMethod krrt(ControlPlanner::kRrt);

@@ -1,4 +1,5 @@
-// The planners through the planbench binary: exit statuses, --smooth, and `movingai`.
+// The planners through the planbench binary: exit statuses, refused configurations, --smooth,
+// and `movingai`.
 #include <gtest/gtest.h>
 #include <sys/wait.h>
 
@@ -7,8 +8,11 @@
 #include <fstream>
 #include <nlohmann/json.hpp>
 #include <string>
+#include <vector>
 
+#include "bench/registry.h"
 #include "planner_test_util.h"
+#include "support/run_command.h"
 
 namespace {
 
@@ -64,6 +68,60 @@ TEST(PlanbenchPlan, SmoothRecordsTheSmoothedPathAndTheSmoothersOutcome) {
 TEST(PlanbenchPlan, UnknownPlannerParameterIsExitTwo) {
   const Outcome run = Planbench("plan P1 --method rrt-star --set no_such=1");
   EXPECT_EQ(run.exit_code, 2);
+}
+
+// For every planner a configuration it cannot run: a bad combination where the planner has
+// one, else a bad single value; `parameter` is the one the message must name.
+struct Refused {
+  const char* method;
+  std::vector<std::string> settings;
+  const char* parameter;
+};
+
+const std::vector<Refused>& RefusedConfigurations() {
+  static const std::vector<Refused> kRefused = {
+      {"astar", {"neighbours=6"}, "neighbours"},
+      {"theta-star", {"resolution=17"}, "resolution"},
+      {"rrt", {"goal_bias=1.5"}, "goal_bias"},
+      {"rrt-connect", {"range=-1"}, "range"},
+      {"rrt-star", {"rewire_factor=0"}, "rewire_factor"},
+      {"informed-rrt-star", {"goal_bias=-0.1"}, "goal_bias"},
+      {"prm-star", {"stop_on_first_solution=2"}, "stop_on_first_solution"},
+      {"bit-star", {"samples_per_batch=0"}, "samples_per_batch"},
+      {"abit-star", {"rewire_factor=-1"}, "rewire_factor"},
+      {"fmt", {"num_samples=0"}, "num_samples"},
+      {"sst", {"min_steps=5", "max_steps=2"}, "max_steps"},
+      {"krrt", {"min_steps=3", "max_steps=1"}, "min_steps"},
+      {"krrt", {"step=1e-17"}, "step"},
+  };
+  return kRefused;
+}
+
+TEST(PlanbenchPlan, EveryPlannerRefusesABadConfigurationWithExitTwoNamingTheParameter) {
+  for (const auto& bad : RefusedConfigurations()) {
+    std::string error;
+    EXPECT_EQ(planbench::bench::MakeMethod(bad.method, bad.settings, &error), nullptr)
+        << bad.method;
+    EXPECT_EQ(error.rfind(std::string(bad.method) + ": ", 0), 0u) << error;
+    EXPECT_NE(error.find(bad.parameter), std::string::npos) << bad.method << ": " << error;
+    std::string args = std::string("plan P1 --method ") + bad.method;
+    for (const auto& kv : bad.settings) args += " --set " + kv;
+    const auto run = planbench::testing::RunCommand(std::string(PLANBENCH_BINARY) + " " + args);
+    EXPECT_EQ(run.exit_code, 2) << args << ": " << run.output;
+    EXPECT_NE(run.output.find(error), std::string::npos) << args << ": " << run.output;
+  }
+}
+
+TEST(PlanbenchPlan, SstWithMaxStepsBelowMinStepsIsRefusedBeforeItRunsNotACrashRecord) {
+  const Outcome run =
+      Planbench("plan P1 --method sst --set min_steps=5 --set max_steps=2 --json -");
+  EXPECT_EQ(run.exit_code, 2);
+  EXPECT_EQ(run.out, "");  // no run, so no record (a crash record would be a line of JSON)
+  const auto both = planbench::testing::RunCommand(
+      std::string(PLANBENCH_BINARY) + " plan P1 --method sst --set min_steps=5 --set max_steps=2");
+  EXPECT_NE(both.output.find("max_steps (2) must be >= min_steps (5)"), std::string::npos)
+      << both.output;
+  EXPECT_EQ(both.output.find("crash"), std::string::npos) << both.output;
 }
 
 TEST(PlanbenchMovingAi, LastLineCountsTheMatchedProblems) {

@@ -48,6 +48,15 @@ TEST(ThetaStar, OnTheScenesOwnLatticeItIsStillCollisionFree) {
   EXPECT_TRUE(ExactlyCollisionFree(s.problem, r.path));
 }
 
+TEST(ThetaStar, ResolutionOutsideOneToSixteenIsRefusedByNameAndKeepsTheDefault) {
+  ThetaStarMethod theta;
+  EXPECT_NE(theta.params().Set("resolution", "17").find("resolution"), std::string::npos);
+  EXPECT_EQ(theta.params().Values().at("resolution"), "2");
+  ThetaStarOptions options;
+  options.resolution = 0;
+  EXPECT_NE(options.Validate().find("resolution"), std::string::npos);
+}
+
 TEST(ThetaStar, EnclosedGoalIsInfeasibleWithNoPath) {
   const auto s = testing::LoadEnclosed();
   ThetaStarMethod theta;
