@@ -47,9 +47,9 @@ geometry::MethodResult ThetaStarMethod::Solve(const geometry::Problem& problem,
   };
   const geometry::World& world = *problem.world;
   // The refined lattice: each scene lattice cell split resolution x resolution, its points at
-  // the centres of the small cells. Off the scene lattice's lines, lines of sight between
-  // lattice points do not run exactly tangent to the corners of obstacles aligned with it,
-  // which the World's sweep resolves only slowly (it refines towards the touching point).
+  // the centres of the small cells. That keeps them off the scene lattice's lines, where the
+  // disc exactly touches obstacles aligned with that lattice and lines of sight run exactly
+  // tangent to their corners: ties that touching-is-a-collision and rounding would decide.
   geometry::Problem fine = problem;
   fine.lattice_spacing = problem.lattice_spacing / options_.resolution;
   if (options_.resolution > 1) {

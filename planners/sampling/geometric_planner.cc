@@ -53,8 +53,9 @@ class WorldValidityChecker : public ob::StateValidityChecker {
   const geometry::World& world_;
 };
 
-/// Straight motions are checked by World::IsMotionValid, whose clearance-adaptive sweep cannot
-/// miss a collision, instead of OMPL's default of checking states at a fixed resolution.
+/// Straight motions are checked by World::IsMotionValid, the exact swept-disc test (nothing is
+/// sampled, so it cannot miss a collision), instead of OMPL's default of checking states at a
+/// fixed resolution.
 class WorldMotionValidator : public ob::MotionValidator {
  public:
   WorldMotionValidator(const ob::SpaceInformationPtr& si, const geometry::World& world)
@@ -66,11 +67,9 @@ class WorldMotionValidator : public ob::MotionValidator {
     return ok;
   }
 
-  // The last valid state is found by bisection on the fraction t of the motion: the prefix
-  // s1 -> s(t_lo) is always a verified valid motion, so lastValid never lies past a collision.
-  // It is then backed off until its clearance is at least a twentieth of the robot radius (or
-  // back to s1): a state grazing an obstacle would make every later motion from it that runs
-  // along that obstacle expensive to sweep (the sweep's pieces shrink with the clearance).
+  // The last valid state is found by bisection on the fraction t of the motion, to within an
+  // 80th of the robot radius: the prefix s1 -> s(t_lo) is always a verified valid motion, so
+  // lastValid never lies past a collision.
   bool checkMotion(const ob::State* s1, const ob::State* s2,
                    std::pair<ob::State*, double>& last_valid) const override {
     if (checkMotion(s1, s2)) return true;
@@ -79,15 +78,12 @@ class WorldMotionValidator : public ob::MotionValidator {
       return geometry::Pose2{a.x + t * (b.x - a.x), a.y + t * (b.y - a.y), 0.0};
     };
     const double length = geometry::Distance(a, b);
-    const double margin = 0.05 * world_.robot_radius();
+    const double resolution = world_.robot_radius() / 80.0;
     double lo = 0.0, hi = 1.0;
     if (world_.IsValid(a) && length > 0.0) {
-      while ((hi - lo) * length > 0.25 * margin) {
+      while ((hi - lo) * length > resolution) {
         const double mid = 0.5 * (lo + hi);
         (world_.IsMotionValid(a, at(mid)) ? lo : hi) = mid;
-      }
-      while (lo > 0.0 && world_.Clearance(at(lo).position()) < margin) {
-        lo = std::max(0.0, lo - margin / length);
       }
     }
     if (last_valid.first != nullptr) {
