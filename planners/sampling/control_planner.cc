@@ -15,6 +15,7 @@
 #include <ompl/control/spaces/RealVectorControlSpace.h>
 #include <ompl/util/RandomNumbers.h>
 
+#include <chrono>
 #include <cmath>
 #include <cstdlib>
 #include <limits>
@@ -94,18 +95,23 @@ class PoseValidityChecker : public ob::StateValidityChecker {
 /// The exact differential-drive arc. OMPL's control layer validates only the state at the end of
 /// each propagation step, so the propagator sweeps the step's arc itself (World::IsArcValid) and
 /// reports a colliding step by returning a NaN position, which the validity checker rejects:
-/// propagateWhileValid then stops before that step and keeps the last valid state.
+/// propagateWhileValid then stops before that step and keeps the last valid state. Past the
+/// deadline every step is reported so: OMPL propagates a control for all its steps without
+/// asking the termination condition, and a control that never meets an obstacle (a turn on the
+/// spot, a small circle) held for a large max_steps would otherwise run on far past the budget.
 class ArcPropagator : public oc::StatePropagator {
  public:
   ArcPropagator(const oc::SpaceInformationPtr& si, const geometry::World& world,
-                const geometry::DiffDriveModel& model)
-      : oc::StatePropagator(si), world_(world), model_(model) {}
+                const geometry::DiffDriveModel& model,
+                sampling::AnytimeMonitor::Clock::time_point deadline)
+      : oc::StatePropagator(si), world_(world), model_(model), deadline_(deadline) {}
 
   void propagate(const ob::State* state, const oc::Control* control, double duration,
                  ob::State* result) const override {
     const geometry::Pose2 start = PoseOf(state);
     const geometry::WheelSpeeds u = SpeedsOf(control);
-    if (duration > 0.0 && world_.IsArcValid(start, u, duration, model_)) {
+    if (duration > 0.0 && sampling::AnytimeMonitor::Clock::now() < deadline_ &&
+        world_.IsArcValid(start, u, duration, model_)) {
       const double arc = std::abs(geometry::DiffDriveModel::LinearSpeed(u)) * duration;
       SetPose(result, model_.Propagate(start, u, duration), Odometer(state) + arc);
     } else {
@@ -117,6 +123,7 @@ class ArcPropagator : public oc::StatePropagator {
  private:
   const geometry::World& world_;
   const geometry::DiffDriveModel& model_;
+  sampling::AnytimeMonitor::Clock::time_point deadline_;
 };
 
 /// The goal disc, heading free. Sampleable (uniform valid positions in the disc, uniform
@@ -254,7 +261,9 @@ geometry::MethodResult OmplControlMethod::Solve(const geometry::Problem& problem
   cspace->setBounds(cbounds);
   auto si = std::make_shared<oc::SpaceInformation>(space, cspace);
   si->setStateValidityChecker(std::make_shared<PoseValidityChecker>(si, world));
-  si->setStatePropagator(std::make_shared<ArcPropagator>(si, world, model));
+  const auto deadline = t0 + std::chrono::duration_cast<sampling::AnytimeMonitor::Clock::duration>(
+                                 std::chrono::duration<double>(budget.time_limit_s));
+  si->setStatePropagator(std::make_shared<ArcPropagator>(si, world, model, deadline));
   si->setPropagationStepSize(options_.step);
   si->setMinMaxControlDuration(static_cast<unsigned>(options_.min_steps),
                                static_cast<unsigned>(options_.max_steps));

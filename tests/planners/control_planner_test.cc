@@ -96,6 +96,20 @@ TEST(OmplControl, ValidateRefusesAStepThatOmplWouldReplace) {
   EXPECT_EQ(options.Validate(), "");
 }
 
+TEST(OmplControl, ControlsHeldForAVeryLargeMaxStepsStillEndWithinTheBudget) {
+  const auto s = Load("P1");
+  for (auto planner : {ControlPlanner::kSst, ControlPlanner::kRrt}) {
+    OmplControlMethod method(planner);
+    ASSERT_EQ(method.params().Set("max_steps", "100000000"), "");
+    ASSERT_EQ(method.Validate(), "");
+    geometry::Budget budget;
+    budget.time_limit_s = 0.2;
+    const auto r = method.Solve(s.problem, budget, 3);
+    EXPECT_LE(r.planning_time_s, budget.time_limit_s + 0.3) << method.name();
+    EXPECT_NE(r.status, geometry::Status::kCrash) << method.name() << ": " << r.note;
+  }
+}
+
 TEST(OmplControl, KinodynamicRrtIsReproduciblePerSeed) {
   const auto s = Load("P2");
   OmplControlMethod krrt(ControlPlanner::kRrt);
