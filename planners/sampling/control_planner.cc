@@ -222,9 +222,12 @@ OmplControlMethod::OmplControlMethod(ControlPlanner planner) : planner_(planner)
     params().Declare("stop_on_first_solution", &options_.stop_on_first_solution,
                      "stop at the first solution instead of improving it until the budget ends");
   } else {
+    // OMPL tries all of an extension's controls without looking at the termination condition;
+    // past the deadline each costs a sample and a distance (the propagator refuses every step),
+    // so a bound keeps one extension short: 10^9 controls ran for more than 30 s.
     params().Declare("control_samples", &options_.control_samples,
                      "random controls tried per extension; the one ending nearest the sample wins",
-                     geometry::IntAtLeast(1));
+                     geometry::IntWithin(1, 100000));
     params().Declare("intermediate_states", &options_.intermediate_states,
                      "add the state after every propagation step to the tree");
   }

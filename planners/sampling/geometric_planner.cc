@@ -160,8 +160,11 @@ OmplGeometricMethod::OmplGeometricMethod(GeometricPlanner planner) : planner_(pl
                      geometry::Above(0.0));
   }
   if (HasBatches(planner_)) {
+    // BIT* and ABIT* draw a whole batch without looking at the termination condition (about
+    // 10 us a sample on P3: 10^5 samples end a 0.2 s budget after 1.1 s, and 2 * 10^9 throw
+    // std::bad_alloc out of OMPL), so a batch is bounded where that stays a fraction of a run.
     params().Declare("samples_per_batch", &options_.samples_per_batch, "samples added per batch",
-                     geometry::IntAtLeast(1));
+                     geometry::IntWithin(1, 100000));
   }
   if (planner_ == GeometricPlanner::kFmt) {
     params().Declare("num_samples", &options_.num_samples, "samples of FMT*'s first batch",

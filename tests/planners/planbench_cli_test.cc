@@ -93,6 +93,8 @@ const std::vector<Refused>& RefusedConfigurations() {
       {"sst", {"min_steps=5", "max_steps=2"}, "max_steps"},
       {"krrt", {"min_steps=3", "max_steps=1"}, "min_steps"},
       {"krrt", {"step=1e-17"}, "step"},
+      {"krrt", {"control_samples=1000000000"}, "control_samples"},
+      {"abit-star", {"samples_per_batch=2000000000"}, "samples_per_batch"},
   };
   return kRefused;
 }
