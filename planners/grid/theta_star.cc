@@ -16,13 +16,21 @@ namespace {
 
 constexpr double kInf = std::numeric_limits<double>::infinity();
 
+// The check of `resolution`, for the options and their declaration alike.
+std::string CheckResolution(int v) { return geometry::IntWithin(1, 16)(v); }
+
 }  // namespace
 
+std::string ThetaStarOptions::Validate() const {
+  const std::string bad = CheckResolution(resolution);
+  return bad.empty() ? "" : "resolution " + bad;
+}
+
 ThetaStarMethod::ThetaStarMethod() {
-  params().Declare("resolution", &resolution_,
+  params().Declare("resolution", &options_.resolution,
                    "lattice points per scene lattice spacing along each axis (1: the scene's "
                    "lattice)",
-                   [](int v) { return v >= 1 && v <= 16 ? "" : "must be in [1, 16]"; });
+                   CheckResolution);
 }
 
 geometry::Capabilities ThetaStarMethod::capabilities() const {
@@ -39,12 +47,12 @@ geometry::MethodResult ThetaStarMethod::Solve(const geometry::Problem& problem,
   };
   const geometry::World& world = *problem.world;
   // The refined lattice: each scene lattice cell split resolution x resolution, its points at
-  // the centres of the small cells. Off the scene lattice's lines, lines of sight between
-  // lattice points do not run exactly tangent to the corners of obstacles aligned with it,
-  // which the World's sweep resolves only slowly (it refines towards the touching point).
+  // the centres of the small cells. That keeps them off the scene lattice's lines, where the
+  // disc exactly touches obstacles aligned with that lattice and lines of sight run exactly
+  // tangent to their corners: ties that touching-is-a-collision and rounding would decide.
   geometry::Problem fine = problem;
-  fine.lattice_spacing = problem.lattice_spacing / resolution_;
-  if (resolution_ > 1) {
+  fine.lattice_spacing = problem.lattice_spacing / options_.resolution;
+  if (options_.resolution > 1) {
     fine.lattice_origin.x += 0.5 * fine.lattice_spacing;
     fine.lattice_origin.y += 0.5 * fine.lattice_spacing;
   }
@@ -86,16 +94,17 @@ geometry::MethodResult ThetaStarMethod::Solve(const geometry::Problem& problem,
   }
   bool any_goal = goal_valid;
   for (int c = 0; c < n && !any_goal; ++c) any_goal = lattice.IsGoal(c);
-  if (!world.IsValid(problem.start)) {
-    auto r = grid::FailedResult(geometry::Status::kInvalidStart, "the start is not a valid pose");
+  auto fail = [&](geometry::Status status, const std::string& note) {
+    auto r = grid::FailedResult(status, note);
     r.planning_time_s = seconds();
     return r;
+  };
+  if (!world.IsValid(problem.start)) {
+    return fail(geometry::Status::kInvalidStart, "the start is not a valid pose");
   }
   if (!any_goal) {
-    auto r = grid::FailedResult(geometry::Status::kInvalidGoal,
-                                "no valid pose at the goal or lattice point within its tolerance");
-    r.planning_time_s = seconds();
-    return r;
+    return fail(geometry::Status::kInvalidGoal,
+                "no valid pose at the goal or lattice point within its tolerance");
   }
   // Euclidean distance to the goal disc: admissible for every target, and consistent.
   auto heuristic = [&](int v) {
@@ -127,10 +136,8 @@ geometry::MethodResult ThetaStarMethod::Solve(const geometry::Problem& problem,
     open.push({g[c] + heuristic(c), g[c], c});
   }
   if (open.empty()) {
-    auto r = grid::FailedResult(geometry::Status::kInvalidStart,
-                                "no lattice point around the start is reachable from it");
-    r.planning_time_s = seconds();
-    return r;
+    return fail(geometry::Status::kInvalidStart,
+                "no lattice point around the start is reachable from it");
   }
   // Path 2 of Theta*: straight from s's parent when it sees `next`; else path 1 via s, along a
   // swept lattice move (or the checked segment to the goal point).

@@ -15,6 +15,7 @@
 #include <ompl/control/spaces/RealVectorControlSpace.h>
 #include <ompl/util/RandomNumbers.h>
 
+#include <chrono>
 #include <cmath>
 #include <cstdlib>
 #include <limits>
@@ -94,18 +95,23 @@ class PoseValidityChecker : public ob::StateValidityChecker {
 /// The exact differential-drive arc. OMPL's control layer validates only the state at the end of
 /// each propagation step, so the propagator sweeps the step's arc itself (World::IsArcValid) and
 /// reports a colliding step by returning a NaN position, which the validity checker rejects:
-/// propagateWhileValid then stops before that step and keeps the last valid state.
+/// propagateWhileValid then stops before that step and keeps the last valid state. Past the
+/// deadline every step is reported so: OMPL propagates a control for all its steps without
+/// asking the termination condition, and a control that never meets an obstacle (a turn on the
+/// spot, a small circle) held for a large max_steps would otherwise run on far past the budget.
 class ArcPropagator : public oc::StatePropagator {
  public:
   ArcPropagator(const oc::SpaceInformationPtr& si, const geometry::World& world,
-                const geometry::DiffDriveModel& model)
-      : oc::StatePropagator(si), world_(world), model_(model) {}
+                const geometry::DiffDriveModel& model,
+                sampling::AnytimeMonitor::Clock::time_point deadline)
+      : oc::StatePropagator(si), world_(world), model_(model), deadline_(deadline) {}
 
   void propagate(const ob::State* state, const oc::Control* control, double duration,
                  ob::State* result) const override {
     const geometry::Pose2 start = PoseOf(state);
     const geometry::WheelSpeeds u = SpeedsOf(control);
-    if (duration > 0.0 && world_.IsArcValid(start, u, duration, model_)) {
+    if (duration > 0.0 && sampling::AnytimeMonitor::Clock::now() < deadline_ &&
+        world_.IsArcValid(start, u, duration, model_)) {
       const double arc = std::abs(geometry::DiffDriveModel::LinearSpeed(u)) * duration;
       SetPose(result, model_.Propagate(start, u, duration), Odometer(state) + arc);
     } else {
@@ -117,6 +123,7 @@ class ArcPropagator : public oc::StatePropagator {
  private:
   const geometry::World& world_;
   const geometry::DiffDriveModel& model_;
+  sampling::AnytimeMonitor::Clock::time_point deadline_;
 };
 
 /// The goal disc, heading free. Sampleable (uniform valid positions in the disc, uniform
@@ -184,27 +191,44 @@ bool AppendArc(const geometry::World& world, const geometry::DiffDriveModel& mod
 
 }  // namespace
 
+std::string ControlPlannerOptions::Validate() const {
+  if (max_steps < min_steps) {
+    return "max_steps (" + std::to_string(max_steps) + ") must be >= min_steps (" +
+           std::to_string(min_steps) + ")";
+  }
+  // OMPL's control SpaceInformation::setup() replaces a propagation step below machine epsilon
+  // by one of its own, which the record would not show.
+  if (step < std::numeric_limits<double>::epsilon()) {
+    return "step must be at least machine epsilon (2.2e-16 s), below which OMPL substitutes "
+           "its own propagation step";
+  }
+  return "";
+}
+
 OmplControlMethod::OmplControlMethod(ControlPlanner planner) : planner_(planner) {
-  auto positive = [](double v) { return v > 0.0 ? "" : "must be > 0"; };
-  auto fraction = [](double v) { return v >= 0.0 && v <= 1.0 ? "" : "must be in [0, 1]"; };
-  params().Declare("step", &step_, "propagation step, seconds", positive);
-  params().Declare("min_steps", &min_steps_, "fewest steps a control is held",
-                   [](int v) { return v >= 1 ? "" : "must be >= 1"; });
-  params().Declare("max_steps", &max_steps_, "most steps a control is held",
-                   [](int v) { return v >= 1 ? "" : "must be >= 1"; });
-  params().Declare("goal_bias", &goal_bias_, "probability of sampling the goal disc", fraction);
+  const auto positive = geometry::Above(0.0);
+  params().Declare("step", &options_.step, "propagation step, seconds", positive);
+  params().Declare("min_steps", &options_.min_steps, "fewest steps a control is held",
+                   geometry::IntAtLeast(1));
+  params().Declare("max_steps", &options_.max_steps, "most steps a control is held",
+                   geometry::IntAtLeast(1));
+  params().Declare("goal_bias", &options_.goal_bias, "probability of sampling the goal disc",
+                   geometry::Within(0.0, 1.0));
   if (planner_ == ControlPlanner::kSst) {
-    params().Declare("selection_radius", &selection_radius_,
+    params().Declare("selection_radius", &options_.selection_radius,
                      "SST's best-near selection radius, in robot radii (SE(2) distance)", positive);
-    params().Declare("pruning_radius", &pruning_radius_,
+    params().Declare("pruning_radius", &options_.pruning_radius,
                      "SST's witness (pruning) radius, in robot radii (SE(2) distance)", positive);
-    params().Declare("stop_on_first_solution", &stop_on_first_solution_,
+    params().Declare("stop_on_first_solution", &options_.stop_on_first_solution,
                      "stop at the first solution instead of improving it until the budget ends");
   } else {
-    params().Declare("control_samples", &control_samples_,
+    // OMPL tries all of an extension's controls without looking at the termination condition;
+    // past the deadline each costs a sample and a distance (the propagator refuses every step),
+    // so a bound keeps one extension short: 10^9 controls ran for more than 30 s.
+    params().Declare("control_samples", &options_.control_samples,
                      "random controls tried per extension; the one ending nearest the sample wins",
-                     [](int v) { return v >= 1 ? "" : "must be >= 1"; });
-    params().Declare("intermediate_states", &intermediate_states_,
+                     geometry::IntWithin(1, 100000));
+    params().Declare("intermediate_states", &options_.intermediate_states,
                      "add the state after every propagation step to the tree");
   }
 }
@@ -227,18 +251,11 @@ geometry::MethodResult OmplControlMethod::Solve(const geometry::Problem& problem
   const geometry::DiffDriveModel model(problem.robot.wheel_base);
   geometry::MethodResult result;
   result.extra["ompl_seed"] = run.ompl_seed();
-  if (!world.IsValid(problem.start) || !world.IsValid(problem.goal)) {
-    result.status = world.IsValid(problem.start) ? Status::kInvalidGoal : Status::kInvalidStart;
-    result.note = "the start or the goal point is not a valid pose";
+  if (!sampling::EndsAreValid(problem, &result)) {
     result.planning_time_s = elapsed();
     return result;
   }
   const double v_max = problem.robot.max_wheel_speed;
-  if (max_steps_ < min_steps_) {
-    result.status = Status::kCrash;
-    result.note = "max_steps is below min_steps";
-    return result;
-  }
   const ob::StateSpacePtr space = MakeStateSpace(world);
   auto cspace = std::make_shared<oc::RealVectorControlSpace>(space, 2);
   ob::RealVectorBounds cbounds(2);
@@ -247,11 +264,13 @@ geometry::MethodResult OmplControlMethod::Solve(const geometry::Problem& problem
   cspace->setBounds(cbounds);
   auto si = std::make_shared<oc::SpaceInformation>(space, cspace);
   si->setStateValidityChecker(std::make_shared<PoseValidityChecker>(si, world));
-  si->setStatePropagator(std::make_shared<ArcPropagator>(si, world, model));
-  si->setPropagationStepSize(step_);
-  si->setMinMaxControlDuration(static_cast<unsigned>(min_steps_),
-                               static_cast<unsigned>(max_steps_));
-  const unsigned k = static_cast<unsigned>(control_samples_);
+  const auto deadline = t0 + std::chrono::duration_cast<sampling::AnytimeMonitor::Clock::duration>(
+                                 std::chrono::duration<double>(budget.time_limit_s));
+  si->setStatePropagator(std::make_shared<ArcPropagator>(si, world, model, deadline));
+  si->setPropagationStepSize(options_.step);
+  si->setMinMaxControlDuration(static_cast<unsigned>(options_.min_steps),
+                               static_cast<unsigned>(options_.max_steps));
+  const unsigned k = static_cast<unsigned>(options_.control_samples);
   si->setDirectedControlSamplerAllocator([k](const oc::SpaceInformation* s) {
     auto sampler = std::make_shared<oc::SimpleDirectedControlSampler>(s, k);
     return sampler;
@@ -268,21 +287,21 @@ geometry::MethodResult OmplControlMethod::Solve(const geometry::Problem& problem
   ob::PlannerPtr planner;
   if (planner_ == ControlPlanner::kSst) {
     auto p = std::make_shared<oc::SST>(si);
-    p->setGoalBias(goal_bias_);
-    p->setSelectionRadius(selection_radius_ * world.robot_radius());
-    p->setPruningRadius(pruning_radius_ * world.robot_radius());
+    p->setGoalBias(options_.goal_bias);
+    p->setSelectionRadius(options_.selection_radius * world.robot_radius());
+    p->setPruningRadius(options_.pruning_radius * world.robot_radius());
     planner = p;
   } else {
     auto p = std::make_shared<oc::RRT>(si);
-    p->setGoalBias(goal_bias_);
-    p->setIntermediateStates(intermediate_states_);
+    p->setGoalBias(options_.goal_bias);
+    p->setIntermediateStates(options_.intermediate_states);
     planner = p;
   }
   planner->setProblemDefinition(pdef);
-  planner->setup();
 
-  sampling::AnytimeMonitor monitor(t0, budget.time_limit_s, nullptr,
-                                   stop_on_first_solution_ && planner_ == ControlPlanner::kSst);
+  sampling::AnytimeMonitor monitor(
+      t0, budget.time_limit_s, nullptr,
+      options_.stop_on_first_solution && planner_ == ControlPlanner::kSst);
   auto solution_cost = [&] {
     const auto& path = *pdef->getSolutionPath()->as<oc::PathControl>();
     double cost = 0.0;
@@ -295,6 +314,7 @@ geometry::MethodResult OmplControlMethod::Solve(const geometry::Problem& problem
   };
   ob::PlannerStatus status = ob::PlannerStatus::CRASH;
   try {
+    planner->setup();
     if (planner_ == ControlPlanner::kRrt) {
       status =
           planner->solve(ob::PlannerTerminationCondition([&] { return monitor.ShouldStop(); }));
@@ -315,27 +335,8 @@ geometry::MethodResult OmplControlMethod::Solve(const geometry::Problem& problem
     result.note = std::string("OMPL: ") + e.what();
   }
   const double solve_s = elapsed();
-  const bool exact = status == ob::PlannerStatus::EXACT_SOLUTION && pdef->hasExactSolution();
-  if (exact) {
-    result.status = Status::kExact;
-  } else if (status == ob::PlannerStatus::APPROXIMATE_SOLUTION ||
-             status == ob::PlannerStatus::EXACT_SOLUTION) {
-    // As for the geometric planners: no exact solution within the budget is a timeout, and the
-    // approximate path (ending elsewhere) is never returned.
-    result.status = Status::kTimeout;
-    result.extra["approximate_distance"] = pdef->getSolutionDifference();
-    result.note = "no exact solution within the budget; the best approximate one ends " +
-                  std::to_string(pdef->getSolutionDifference()) +
-                  " beyond the goal tolerance; no path returned";
-  } else if (status == ob::PlannerStatus::TIMEOUT) {
-    result.status = Status::kTimeout;
-  } else if (status == ob::PlannerStatus::INVALID_START) {
-    result.status = Status::kInvalidStart;
-  } else if (status == ob::PlannerStatus::INVALID_GOAL) {
-    result.status = Status::kInvalidGoal;
-  } else {
-    result.status = Status::kCrash;
-  }
+  sampling::SetStatusFromOmpl(status, *pdef, &result);
+  const bool exact = result.status == Status::kExact;
 
   double final_cost = std::numeric_limits<double>::infinity();
   if (exact) {
@@ -347,14 +348,13 @@ geometry::MethodResult OmplControlMethod::Solve(const geometry::Problem& problem
       const geometry::WheelSpeeds u = SpeedsOf(solution.getControl(i));
       const double duration = solution.getControlDuration(i);
       const double arc = std::abs(geometry::DiffDriveModel::LinearSpeed(u)) * duration;
-      const int steps = std::max(1, static_cast<int>(std::lround(duration / step_)));
+      const int steps = std::max(1, static_cast<int>(std::lround(duration / options_.step)));
       const int n = std::max(steps, static_cast<int>(std::ceil(arc / 1.0)));
       for (int j = 0; ok && j < n; ++j) {
         ok = AppendArc(world, model, from, u, duration * j / n, duration * (j + 1) / n, &path);
       }
     }
-    const bool reaches = ok && problem.InGoal(path.back());
-    if (reaches && geometry::IsCollisionFree(world, path)) {
+    if (ok && geometry::CheckSolutionPath(problem, path).valid()) {
       result.path = std::move(path);
       final_cost = solution_cost();  // the objective's (arc length), as reported in progress
       result.extra["controls"] = static_cast<double>(solution.getControlCount());

@@ -53,8 +53,9 @@ class WorldValidityChecker : public ob::StateValidityChecker {
   const geometry::World& world_;
 };
 
-/// Straight motions are checked by World::IsMotionValid, whose clearance-adaptive sweep cannot
-/// miss a collision, instead of OMPL's default of checking states at a fixed resolution.
+/// Straight motions are checked by World::IsMotionValid, the exact swept-disc test (nothing is
+/// sampled, so it cannot miss a collision), instead of OMPL's default of checking states at a
+/// fixed resolution.
 class WorldMotionValidator : public ob::MotionValidator {
  public:
   WorldMotionValidator(const ob::SpaceInformationPtr& si, const geometry::World& world)
@@ -66,11 +67,9 @@ class WorldMotionValidator : public ob::MotionValidator {
     return ok;
   }
 
-  // The last valid state is found by bisection on the fraction t of the motion: the prefix
-  // s1 -> s(t_lo) is always a verified valid motion, so lastValid never lies past a collision.
-  // It is then backed off until its clearance is at least a twentieth of the robot radius (or
-  // back to s1): a state grazing an obstacle would make every later motion from it that runs
-  // along that obstacle expensive to sweep (the sweep's pieces shrink with the clearance).
+  // The last valid state is found by bisection on the fraction t of the motion, to within an
+  // 80th of the robot radius: the prefix s1 -> s(t_lo) is always a verified valid motion, so
+  // lastValid never lies past a collision.
   bool checkMotion(const ob::State* s1, const ob::State* s2,
                    std::pair<ob::State*, double>& last_valid) const override {
     if (checkMotion(s1, s2)) return true;
@@ -79,15 +78,12 @@ class WorldMotionValidator : public ob::MotionValidator {
       return geometry::Pose2{a.x + t * (b.x - a.x), a.y + t * (b.y - a.y), 0.0};
     };
     const double length = geometry::Distance(a, b);
-    const double margin = 0.05 * world_.robot_radius();
+    const double resolution = world_.robot_radius() / 80.0;
     double lo = 0.0, hi = 1.0;
     if (world_.IsValid(a) && length > 0.0) {
-      while ((hi - lo) * length > 0.25 * margin) {
+      while ((hi - lo) * length > resolution) {
         const double mid = 0.5 * (lo + hi);
         (world_.IsMotionValid(a, at(mid)) ? lo : hi) = mid;
-      }
-      while (lo > 0.0 && world_.Clearance(at(lo).position()) < margin) {
-        lo = std::max(0.0, lo - margin / length);
       }
     }
     if (last_valid.first != nullptr) {
@@ -132,24 +128,6 @@ bool HasBatches(GeometricPlanner p) {
   return p == GeometricPlanner::kBitStar || p == GeometricPlanner::kAbitStar;
 }
 
-Status FromOmpl(ob::PlannerStatus status) {
-  switch (static_cast<ob::PlannerStatus::StatusType>(status)) {
-    case ob::PlannerStatus::EXACT_SOLUTION:
-      return Status::kExact;
-    case ob::PlannerStatus::APPROXIMATE_SOLUTION:
-      return Status::kApproximate;
-    case ob::PlannerStatus::TIMEOUT:
-      return Status::kTimeout;
-    case ob::PlannerStatus::INVALID_START:
-      return Status::kInvalidStart;
-    case ob::PlannerStatus::INVALID_GOAL:
-    case ob::PlannerStatus::UNRECOGNIZED_GOAL_TYPE:
-      return Status::kInvalidGoal;
-    default:
-      return Status::kCrash;
-  }
-}
-
 geometry::Path ToPath(const og::PathGeometric& p, const geometry::Problem& problem) {
   geometry::Path path;
   for (std::size_t i = 0; i < p.getStateCount(); ++i) path.push_back(PoseOf(p.getState(i)));
@@ -161,46 +139,41 @@ geometry::Path ToPath(const og::PathGeometric& p, const geometry::Problem& probl
   return path;
 }
 
-// The checks of the run record, made before a path is returned.
-bool PassesWorldCheck(const geometry::Path& path, const geometry::Problem& problem) {
-  return !path.empty() && geometry::Distance(path.front(), problem.start) <= 1e-6 &&
-         problem.InGoal(path.back()) && geometry::IsCollisionFree(*problem.world, path);
-}
-
 }  // namespace
 
 OmplGeometricMethod::OmplGeometricMethod(GeometricPlanner planner) : planner_(planner) {
-  auto non_negative = [](double v) { return v >= 0.0 ? "" : "must be >= 0"; };
-  auto fraction = [](double v) { return v >= 0.0 && v <= 1.0 ? "" : "must be in [0, 1]"; };
-  auto positive = [](double v) { return v > 0.0 ? "" : "must be > 0"; };
-  auto positive_int = [](int v) { return v > 0 ? "" : "must be > 0"; };
   if (HasRange(planner_)) {
-    params().Declare("range", &range_,
+    params().Declare("range", &options_.range,
                      "longest tree extension in world units (0: OMPL's default, a fifth of the "
                      "space's diagonal)",
-                     non_negative);
+                     geometry::AtLeast(0.0));
   }
   if (HasGoalBias(planner_)) {
-    params().Declare("goal_bias", &goal_bias_, "probability of sampling the goal", fraction);
+    params().Declare("goal_bias", &options_.goal_bias, "probability of sampling the goal",
+                     geometry::Within(0.0, 1.0));
   }
   if (HasRewireFactor(planner_)) {
-    params().Declare("rewire_factor", &rewire_factor_,
+    params().Declare("rewire_factor", &options_.rewire_factor,
                      planner_ == GeometricPlanner::kFmt
                          ? "multiplier of FMT*'s connection radius"
                          : "multiplier of the rewiring radius (k-nearest) over its optimal bound",
-                     positive);
+                     geometry::Above(0.0));
   }
   if (HasBatches(planner_)) {
-    params().Declare("samples_per_batch", &samples_per_batch_, "samples added per batch",
-                     positive_int);
+    // BIT* and ABIT* draw a whole batch without looking at the termination condition (about
+    // 10 us a sample on P3: 10^5 samples end a 0.2 s budget after 1.1 s, and 2 * 10^9 throw
+    // std::bad_alloc out of OMPL), so a batch is bounded where that stays a fraction of a run.
+    params().Declare("samples_per_batch", &options_.samples_per_batch, "samples added per batch",
+                     geometry::IntWithin(1, 100000));
   }
   if (planner_ == GeometricPlanner::kFmt) {
-    params().Declare("num_samples", &num_samples_, "samples of FMT*'s first batch", positive_int);
+    params().Declare("num_samples", &options_.num_samples, "samples of FMT*'s first batch",
+                     geometry::IntAtLeast(1));
   }
-  params().Declare("simplify", &simplify_,
+  params().Declare("simplify", &options_.simplify,
                    "shortcut the solution with OMPL's PathSimplifier (re-checked by the World)");
   if (IsAnytime(planner_)) {
-    params().Declare("stop_on_first_solution", &stop_on_first_solution_,
+    params().Declare("stop_on_first_solution", &options_.stop_on_first_solution,
                      "stop at the first solution instead of improving it until the budget ends");
   }
 }
@@ -244,9 +217,7 @@ geometry::MethodResult OmplGeometricMethod::Solve(const geometry::Problem& probl
   auto elapsed = [&] {
     return std::chrono::duration<double>(sampling::AnytimeMonitor::Clock::now() - t0).count();
   };
-  if (!world.IsValid(problem.start) || !world.IsValid(problem.goal)) {
-    result.status = world.IsValid(problem.start) ? Status::kInvalidGoal : Status::kInvalidStart;
-    result.note = "the start or the goal point is not a valid pose";
+  if (!sampling::EndsAreValid(problem, &result)) {
     result.planning_time_s = elapsed();
     return result;
   }
@@ -274,14 +245,14 @@ geometry::MethodResult OmplGeometricMethod::Solve(const geometry::Problem& probl
   switch (planner_) {
     case GeometricPlanner::kRrt: {
       auto p = std::make_shared<og::RRT>(si);
-      if (range_ > 0.0) p->setRange(range_);
-      p->setGoalBias(goal_bias_);
+      if (options_.range > 0.0) p->setRange(options_.range);
+      p->setGoalBias(options_.goal_bias);
       planner = p;
       break;
     }
     case GeometricPlanner::kRrtConnect: {
       auto p = std::make_shared<og::RRTConnect>(si);
-      if (range_ > 0.0) p->setRange(range_);
+      if (options_.range > 0.0) p->setRange(options_.range);
       planner = p;
       break;
     }
@@ -293,9 +264,9 @@ geometry::MethodResult OmplGeometricMethod::Solve(const geometry::Problem& probl
       } else {
         p = std::make_shared<og::InformedRRTstar>(si);
       }
-      if (range_ > 0.0) p->setRange(range_);
-      p->setGoalBias(goal_bias_);
-      p->setRewireFactor(rewire_factor_);
+      if (options_.range > 0.0) p->setRange(options_.range);
+      p->setGoalBias(options_.goal_bias);
+      p->setRewireFactor(options_.rewire_factor);
       planner = p;
       break;
     }
@@ -311,24 +282,20 @@ geometry::MethodResult OmplGeometricMethod::Solve(const geometry::Problem& probl
       } else {
         p = std::make_shared<og::ABITstar>(si, "kABITstar");
       }
-      p->setSamplesPerBatch(static_cast<unsigned int>(samples_per_batch_));
-      p->setRewireFactor(rewire_factor_);
+      p->setSamplesPerBatch(static_cast<unsigned int>(options_.samples_per_batch));
+      p->setRewireFactor(options_.rewire_factor);
       planner = p;
       break;
     }
     case GeometricPlanner::kFmt: {
       auto p = std::make_shared<og::FMT>(si);
-      p->setNumSamples(static_cast<unsigned int>(num_samples_));
-      p->setRadiusMultiplier(rewire_factor_);
+      p->setNumSamples(static_cast<unsigned int>(options_.num_samples));
+      p->setRadiusMultiplier(options_.rewire_factor);
       planner = p;
       break;
     }
   }
   planner->setProblemDefinition(pdef);
-  planner->setup();
-  if (std::string range; planner->params().getParam("range", range)) {
-    result.extra["range"] = std::strtod(range.c_str(), nullptr);
-  }
 
   std::function<double()> best_cost;
   const auto& properties = planner->getPlannerProgressProperties();
@@ -338,44 +305,36 @@ geometry::MethodResult OmplGeometricMethod::Solve(const geometry::Problem& probl
     }
   }
   sampling::AnytimeMonitor monitor(t0, budget.time_limit_s, best_cost,
-                                   stop_on_first_solution_ && IsAnytime(planner_));
+                                   options_.stop_on_first_solution && IsAnytime(planner_));
   const ob::PlannerTerminationCondition ptc([&monitor] { return monitor.ShouldStop(); });
   ob::PlannerStatus status = ob::PlannerStatus::CRASH;
   try {
+    planner->setup();
     status = planner->solve(ptc);
   } catch (const ompl::Exception& e) {
     result.note = std::string("OMPL: ") + e.what();
   }
   const double solve_s = elapsed();
+  if (std::string range; planner->params().getParam("range", range)) {
+    result.extra["range"] = std::strtod(range.c_str(), nullptr);
+  }
   for (const auto& [key, fn] : properties) {
     if (key.rfind("iterations", 0) == 0)
       result.extra["iterations"] = std::strtod(fn().c_str(), nullptr);
   }
-  result.status = FromOmpl(status);
-  if (result.status == Status::kExact && !pdef->hasExactSolution())
-    result.status = Status::kApproximate;
-  if (result.status == Status::kApproximate) {
-    // A sampler cannot prove the goal unreachable: the budget ran out without an exact solution,
-    // which the contract calls a timeout. OMPL's best approximate path ends elsewhere and is
-    // never returned; how far off it ended stays in the record.
-    result.extra["approximate_distance"] = pdef->getSolutionDifference();
-    result.note = "no exact solution within the budget; the best approximate one ends " +
-                  std::to_string(pdef->getSolutionDifference()) +
-                  " beyond the goal tolerance; no path returned";
-    result.status = Status::kTimeout;
-  }
+  sampling::SetStatusFromOmpl(status, *pdef, &result);
   if (result.status == Status::kExact) {
     const auto& solution = *pdef->getSolutionPath()->as<og::PathGeometric>();
     result.path = ToPath(solution, problem);
-    if (!PassesWorldCheck(result.path, problem)) {
+    if (!geometry::CheckSolutionPath(problem, result.path).valid()) {
       result.status = Status::kCrash;
       result.path.clear();
       result.note = "the planner's path failed the World's re-check";
-    } else if (simplify_) {
+    } else if (options_.simplify) {
       og::PathGeometric shorter(solution);
       og::PathSimplifier(si, pdef->getGoal()).simplifyMax(shorter);
       geometry::Path simplified = ToPath(shorter, problem);
-      if (PassesWorldCheck(simplified, problem)) {
+      if (geometry::CheckSolutionPath(problem, simplified).valid()) {
         result.extra["unsimplified_length"] = geometry::PathLength(result.path);
         result.path = std::move(simplified);
       } else {
