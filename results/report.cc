@@ -319,21 +319,9 @@ std::vector<Run> SelectRuns(const ExperimentInfo& info, const std::vector<Run>& 
   return out;
 }
 
-std::string Table1Scene(const ExperimentInfo& info) {
-  std::set<std::string> m_labels;
-  for (const auto& row : paper::Table1()) m_labels.insert(row.label);
-  std::string first;
-  for (const auto& r : info.runs) {
-    if (!m_labels.count(r.label)) continue;
-    if (r.scene == "P1") return "P1";
-    if (first.empty()) first = r.scene;
-  }
-  return first;
-}
-
-std::string LearnerScene(const ExperimentInfo& info) {
-  std::set<std::string> labels;
-  for (const auto& l : paper::Learners()) labels.insert(l.label);
+namespace {
+// P1 when some run of `labels` is on P1 (the paper's scene), else the first scene they ran on.
+std::string SceneOfLabels(const ExperimentInfo& info, const std::set<std::string>& labels) {
   std::string first;
   for (const auto& r : info.runs) {
     if (!labels.count(r.label)) continue;
@@ -341,6 +329,19 @@ std::string LearnerScene(const ExperimentInfo& info) {
     if (first.empty()) first = r.scene;
   }
   return first;
+}
+}  // namespace
+
+std::string Table1Scene(const ExperimentInfo& info) {
+  std::set<std::string> labels;
+  for (const auto& row : paper::Table1()) labels.insert(row.label);
+  return SceneOfLabels(info, labels);
+}
+
+std::string LearnerScene(const ExperimentInfo& info) {
+  std::set<std::string> labels;
+  for (const auto& l : paper::Learners()) labels.insert(l.label);
+  return SceneOfLabels(info, labels);
 }
 
 TestResult EvaluateTest(const std::string& base, const std::string& other,
