@@ -1,4 +1,4 @@
-add_library(planbench_bench commands.cc experiment.cc movingai_command.cc record.cc registry.cc
+add_library(planbench_bench commands.cc experiment.cc movingai_command.cc record.cc registry.cc solve.cc
   run_command.cc runner.cc scene_options.cc test_methods.cc verify_command.cc)
 add_library(planbench::bench ALIAS planbench_bench)
 target_link_libraries(planbench_bench PUBLIC planbench::maps planbench::planners planbench::learners planbench::results nlohmann_json::nlohmann_json PRIVATE CLI11::CLI11 yaml-cpp)
@@ -17,3 +17,6 @@ target_link_libraries(planbench-micro PRIVATE planbench::learners)
 target_sources(planbench-micro PRIVATE micro/nn_bench.cc)
 # The continuous learner's micro-benchmarks (DriveEnvStep, DdpgUpdate).
 target_sources(planbench-micro PRIVATE micro/ddpg_bench.cc)
+# `cmake --install build --prefix DIR`: DIR/bin/planbench knows P1-P3 (compiled in) and finds
+# DIR/share/planbench/figures.py.
+install(TARGETS planbench planbench-micro RUNTIME DESTINATION bin)

@@ -249,7 +249,7 @@ SceneEntry ReadScene(const Reader& r, const YAML::Node& node) {
   }
   if (!e.scene.has_query) r.Fail(node, "scene '" + given + "' has no start and goal");
   e.source = is_builtin ? "built-in " + given : given;
-  e.identity = Canonical(path);
+  e.identity = is_builtin && path == given ? e.source : Canonical(path);
   e.where = r.Where(node);
   return e;
 }
@@ -296,10 +296,6 @@ class Builder {
     if (node["smooth"]) m.smooth = r.Bool(node["smooth"], "smooth");
     m.budget = node["budget"] ? ReadBudget(r, node["budget"], file_budget, "budget") : file_budget;
     m.where = r.Where(node);
-    if (m.smooth) {
-      r.Fail(node["smooth"],
-             "smooth: true needs the Ceres smoother, which this build does not have");
-    }
 
     const auto& all = AllMethods();
     const bool known = std::any_of(
@@ -499,41 +495,15 @@ std::string MethodFamily(const std::string& method, const geometry::Capabilities
   return "sampling";
 }
 
-results::SceneInfo ToSceneInfo(const maps::Scene& scene, const std::string& source) {
-  results::SceneInfo s;
-  s.name = scene.name;
-  s.source = source;
-  s.bounds = scene.bounds;
-  s.robot = scene.robot;
-  s.start = scene.start;
-  s.goal = scene.goal;
-  s.goal_tolerance = scene.goal_tolerance;
-  s.lattice_spacing = scene.lattice_spacing;
-  s.lattice_origin = scene.lattice_origin;
-  s.obstacles = scene.obstacles;
-  return s;
-}
-
-maps::Scene FromSceneInfo(const results::SceneInfo& s) {
-  maps::Scene scene;
-  scene.name = s.name;
-  scene.source = s.source;
-  scene.bounds = s.bounds;
-  scene.robot = s.robot;
-  scene.start = s.start;
-  scene.goal = s.goal;
-  scene.goal_tolerance = s.goal_tolerance;
-  scene.lattice_spacing = s.lattice_spacing;
-  scene.lattice_origin = s.lattice_origin;
-  scene.obstacles = s.obstacles;
-  return scene;
-}
-
 results::ExperimentInfo MakeExperimentInfo(const Experiment& x) {
   results::ExperimentInfo info;
   info.name = x.name;
   info.file = x.file;
-  for (const auto& e : x.scenes) info.scenes.push_back(ToSceneInfo(e.scene, e.source));
+  for (const auto& e : x.scenes) {
+    geometry::SceneSpec spec = e.scene;  // the report names a scene as the experiment did
+    spec.source = e.source;
+    info.scenes.push_back(std::move(spec));
+  }
   for (const auto& m : x.methods) {
     results::ConfigInfo c;
     c.label = m.label;

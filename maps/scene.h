@@ -1,6 +1,7 @@
 #pragma once
 /// A planning scene: the world, the robot, the query and the lattice of the grid learners.
 
+#include <map>
 #include <memory>
 #include <optional>
 #include <string>
@@ -8,6 +9,7 @@
 
 #include "geometry/pose.h"
 #include "geometry/problem.h"
+#include "geometry/scene_spec.h"
 #include "geometry/shapes.h"
 
 namespace planbench::geometry {
@@ -16,19 +18,8 @@ class World;
 
 namespace planbench::maps {
 
-/// Everything one scene file says (`planbench-scene/1`, a ROS map or a MovingAI problem).
-struct Scene {
-  std::string name;
-  std::string source;  ///< file it came from
-  geometry::Bounds bounds;
-  geometry::Robot robot;
-  geometry::Pose2 start;
-  geometry::Vec2 goal;
-  double goal_tolerance = 2.5;
-  double lattice_spacing = 5.0;
-  /// World position of lattice point (0, 0); the scene format puts it at the world origin.
-  geometry::Vec2 lattice_origin{0.0, 0.0};
-  std::vector<geometry::Obstacle> obstacles;
+/// A loaded scene: its data (geometry::SceneSpec) and how to build its world and problem.
+struct Scene : geometry::SceneSpec {
   bool has_query = true;  ///< false for a map loaded without start and goal
 
   /// Builds the FCL collision world of this scene.
@@ -60,9 +51,15 @@ Scene ParseScene(const std::string& text, const std::string& file);
 /// Throws geometry::ConfigError naming the problem.
 void ValidateQuery(const Scene& scene, const geometry::World& world);
 
-/// Names of the built-in scenes (the paper's P1, P2, P3 in shared/scenes).
+/// Names of the built-in scenes: the paper's P1, P2, P3, compiled in from shared/scenes.
 std::vector<std::string> BuiltinSceneNames();
-/// Resolves a built-in scene name ("P1") to its file, or returns `name_or_path` unchanged.
+/// Whether `name` is a built-in scene's name.
+bool IsBuiltinScene(const std::string& name);
+/// The built-in scenes' text by name (generated at build time, cmake/embed_scenes.cmake).
+const std::map<std::string, std::string>& EmbeddedScenes();
+/// With PLANBENCH_SHARED_DIR set, a built-in name resolves to that folder's scenes/NAME.yaml;
+/// anything else (and a built-in name without it, which LoadScene reads from the binary) is
+/// returned unchanged.
 std::string ResolveScenePath(const std::string& name_or_path);
 
 }  // namespace planbench::maps

@@ -14,3 +14,4 @@ target_compile_definitions(learners_slow_tests PRIVATE
   PLANBENCH_SHARED_DIR="${PLANBENCH_SHARED_DIR}")
 add_test(NAME learners_slow_tests COMMAND learners_slow_tests)
 set_tests_properties(learners_slow_tests PROPERTIES LABELS slow TIMEOUT 1800)
+
