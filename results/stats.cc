@@ -164,4 +164,49 @@ RelativeChange RelativeChangeOfMeans(const std::vector<double>& a, const std::ve
   return r;
 }
 
+Effect RatioOfMedians(const std::vector<double>& a, const std::vector<double>& b,
+                      const StatsOptions& options) {
+  Effect r{kNaN, {kNaN, kNaN}};
+  if (a.empty() || b.empty()) return r;
+  const double ma = Median(a);
+  if (ma == 0.0) return r;
+  r.estimate = Median(b) / ma;
+  std::mt19937_64 rng(options.seed);
+  std::vector<double> ratios;
+  ratios.reserve(options.resamples);
+  for (int i = 0; i < options.resamples; ++i) {
+    const double ra = Median(Resample(a, rng));
+    const double rb = Median(Resample(b, rng));
+    if (ra != 0.0) ratios.push_back(rb / ra);
+  }
+  r.ci = PercentileInterval(std::move(ratios), options.confidence);
+  return r;
+}
+
+namespace {
+double PairwiseShift(const std::vector<double>& a, const std::vector<double>& b) {
+  std::vector<double> d;
+  d.reserve(a.size() * b.size());
+  for (double x : a) {
+    for (double y : b) d.push_back(y - x);
+  }
+  return Median(std::move(d));
+}
+}  // namespace
+
+Effect HodgesLehmannShift(const std::vector<double>& a, const std::vector<double>& b,
+                          const StatsOptions& options) {
+  Effect r{kNaN, {kNaN, kNaN}};
+  if (a.empty() || b.empty()) return r;
+  r.estimate = PairwiseShift(a, b);
+  std::mt19937_64 rng(options.seed);
+  std::vector<double> shifts(options.resamples);
+  for (auto& s : shifts) {
+    const auto ra = Resample(a, rng);
+    s = PairwiseShift(ra, Resample(b, rng));
+  }
+  r.ci = PercentileInterval(std::move(shifts), options.confidence);
+  return r;
+}
+
 }  // namespace planbench::results

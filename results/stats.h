@@ -80,4 +80,23 @@ struct RelativeChange {
 RelativeChange RelativeChangeOfMeans(const std::vector<double>& a, const std::vector<double>& b,
                                      const StatsOptions& options);
 
+/// A robust effect of b against a with its percentile bootstrap interval (a and b resampled
+/// independently). Robust because a few slow runs on a loaded machine move a mean of
+/// millisecond timings by tens of percent but leave medians where they were.
+struct Effect {
+  double estimate = 0.0;
+  Interval ci;
+};
+
+/// median(b) / median(a): 0.5 is "b takes half the time of a". NaN when a sample is empty or
+/// median(a) is 0; resamples whose median(a) is 0 are left out of the interval.
+Effect RatioOfMedians(const std::vector<double>& a, const std::vector<double>& b,
+                      const StatsOptions& options);
+
+/// The Hodges-Lehmann shift of b against a (Hodges & Lehmann 1963): the median of the n_a * n_b
+/// pairwise differences b_j - a_i, the location shift that the Mann-Whitney test tests. NaN
+/// when a sample is empty.
+Effect HodgesLehmannShift(const std::vector<double>& a, const std::vector<double>& b,
+                          const StatsOptions& options);
+
 }  // namespace planbench::results

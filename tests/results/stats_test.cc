@@ -133,5 +133,43 @@ TEST(Stats, RelativeChangeOfMeansWithItsInterval) {
   EXPECT_TRUE(std::isnan(RelativeChangeOfMeans({}, {1}, StatsOptions{}).estimate));
 }
 
+TEST(Stats, RatioOfMediansOfAHandComputedPair) {
+  // Medians 3 and 1.5; the outlier 100 moves the mean of a, not its median.
+  const Effect r = RatioOfMedians({1, 2, 3, 4, 100}, {0.5, 1, 1.5, 2, 3}, StatsOptions{});
+  EXPECT_DOUBLE_EQ(r.estimate, 0.5);
+  const Effect constant = RatioOfMedians({4, 4, 4}, {1, 1, 1}, StatsOptions{});
+  EXPECT_DOUBLE_EQ(constant.estimate, 0.25);
+  EXPECT_DOUBLE_EQ(constant.ci.low, 0.25);
+  EXPECT_DOUBLE_EQ(constant.ci.high, 0.25);
+  EXPECT_TRUE(std::isnan(RatioOfMedians({0, 0}, {1}, StatsOptions{}).estimate));
+  EXPECT_TRUE(std::isnan(RatioOfMedians({}, {1}, StatsOptions{}).estimate));
+}
+
+TEST(Stats, HodgesLehmannShiftIsTheMedianOfThePairwiseDifferences) {
+  // b - a over all pairs: 3 5 7 / 2 4 6 / 1 3 5, sorted 1 2 3 3 4 5 5 6 7: median 4.
+  const Effect s = HodgesLehmannShift({1, 2, 3}, {4, 6, 8}, StatsOptions{});
+  EXPECT_DOUBLE_EQ(s.estimate, 4.0);
+  EXPECT_GE(s.ci.low, 1.0);
+  EXPECT_LE(s.ci.high, 7.0);
+  const Effect constant = HodgesLehmannShift({2, 2}, {3, 3, 3}, StatsOptions{});
+  EXPECT_DOUBLE_EQ(constant.estimate, 1.0);
+  EXPECT_DOUBLE_EQ(constant.ci.low, 1.0);
+  EXPECT_DOUBLE_EQ(constant.ci.high, 1.0);
+  EXPECT_TRUE(std::isnan(HodgesLehmannShift({1}, {}, StatsOptions{}).estimate));
+}
+
+TEST(Stats, ARobustEffectSeesWhatOneSlowRunHidesInTheMeans) {
+  // Nine of ten runs take half the time; one slow run brings the mean back to the base's.
+  const std::vector<double> base(10, 1.0);
+  const std::vector<double> other = {0.5, 0.5, 0.5, 0.5, 0.5, 0.5, 0.5, 0.5, 0.5, 5.5};
+  EXPECT_NEAR(RelativeChangeOfMeans(base, other, StatsOptions{}).estimate, 0.0, 1e-12);
+  const Effect ratio = RatioOfMedians(base, other, StatsOptions{});
+  EXPECT_DOUBLE_EQ(ratio.estimate, 0.5);
+  EXPECT_LT(ratio.ci.high, 1.0);
+  const Effect shift = HodgesLehmannShift(base, other, StatsOptions{});
+  EXPECT_DOUBLE_EQ(shift.estimate, -0.5);
+  EXPECT_LT(shift.ci.high, 0.0);
+}
+
 }  // namespace
 }  // namespace planbench::results
