@@ -67,10 +67,37 @@ std::string Fmt(double v) {
   return buf;
 }
 
+/// A relative change as "+12.3%"; from +900% on as the ratio it is ("8828x"), since nobody
+/// reads "+882743.6%".
 std::string Percent(double fraction) {
   if (!std::isfinite(fraction)) return "nan";
   char buf[64];
-  std::snprintf(buf, sizeof buf, "%+.1f%%", 100.0 * fraction);
+  if (fraction >= 9.0) {
+    std::snprintf(buf, sizeof buf, "%.4gx", 1.0 + fraction);
+  } else {
+    std::snprintf(buf, sizeof buf, "%+.1f%%", 100.0 * fraction);
+  }
+  return buf;
+}
+
+/// A change with its interval in one format: all three as ratios when one of them is past
+/// the size where Percent switches, so that no interval reads "[+463.3%, 19.32x]".
+std::string ChangeText(double estimate, const Interval& ci) {
+  const bool ratio = estimate >= 9.0 || ci.low >= 9.0 || ci.high >= 9.0;
+  auto one = [ratio](double f) {
+    if (!ratio || !std::isfinite(f)) return Percent(f);
+    char buf[64];
+    std::snprintf(buf, sizeof buf, "%.4gx", 1.0 + f);
+    return std::string(buf);
+  };
+  return one(estimate) + " [" + one(ci.low) + ", " + one(ci.high) + "]";
+}
+
+/// A ratio of medians as "0.091x".
+std::string Ratio(double r) {
+  if (!std::isfinite(r)) return "nan";
+  char buf[64];
+  std::snprintf(buf, sizeof buf, "%.3gx", r);
   return buf;
 }
 
@@ -183,11 +210,38 @@ std::string Absence(const ExperimentInfo& info, const std::string& label) {
   return "not in this experiment";
 }
 
+/// Why no run of a group solved: each status with its count, and the first run's note of it
+/// ("5 infeasible: the goal is enclosed"), so that a 0/N row explains itself in the report.
+std::string WhyUnsolved(const Group& g) {
+  std::map<std::string, std::pair<int, std::string>> by_status;
+  std::vector<std::string> order;
+  for (const Run* r : g) {
+    auto& [count, note] = by_status[r->status];
+    if (count++ == 0) {
+      order.push_back(r->status);
+      note = r->note;
+    }
+  }
+  std::string s;
+  for (const auto& status : order) {
+    const auto& [count, note] = by_status[status];
+    std::string one = std::to_string(count) + " " + status;
+    if (!note.empty()) {
+      std::string n = note.substr(0, note.find('\n'));
+      if (n.size() > 120) n = n.substr(0, 117) + "...";
+      one += ": " + n;
+    }
+    s += (s.empty() ? "" : "; ") + one;
+  }
+  return s;
+}
+
 std::string SolvedCell(const ExperimentInfo& info, const Group& g, const std::string& scene,
                        const std::string& label) {
   const int planned = Planned(info, scene, label);
   std::string s = std::to_string(Successes(g)) + "/" + std::to_string(g.size());
   if (static_cast<int>(g.size()) < planned) s += " (of " + std::to_string(planned) + " planned)";
+  if (!g.empty() && Successes(g) == 0) s += " (" + WhyUnsolved(g) + ")";
   return s;
 }
 
@@ -197,46 +251,112 @@ std::string LatticePoint(const geometry::SceneSpec& s) {
   return "(" + std::to_string(i) + ", " + std::to_string(j) + ")";
 }
 
-Verdict Combine(const std::vector<TestResult>& tests) {
-  bool untestable = false;
-  for (const auto& t : tests) {
-    if (t.verdict == Verdict::kDoesNotHold) return Verdict::kDoesNotHold;
-    if (t.verdict == Verdict::kNotTestable) untestable = true;
+/// A claim's verdict from its tests': the worst of them, an opposite direction first.
+const TestResult* Decisive(const std::vector<TestResult>& tests) {
+  for (const Verdict v :
+       {Verdict::kOppositeDirection, Verdict::kNoSignificantDifference, Verdict::kNotTestable}) {
+    for (const auto& t : tests) {
+      if (t.verdict == v) return &t;
+    }
   }
-  return untestable ? Verdict::kNotTestable : Verdict::kHolds;
+  return nullptr;
+}
+
+Verdict Combine(const std::vector<TestResult>& tests) {
+  const TestResult* t = Decisive(tests);
+  return t ? t->verdict : Verdict::kHolds;
+}
+
+/// "opposite direction, p = 0.013": a verdict with the p-value that makes it.
+std::string VerdictText(Verdict v, const TestResult* t) {
+  std::string s = ToString(v);
+  if (t && v == Verdict::kOppositeDirection) s += ", p = " + PValue(t->test.p);
+  return s;
+}
+
+/// The effect a verdict is judged on, with its interval: "0.091x [0.08x, 0.1x] (ratio of
+/// medians)" or "-53.0% [-55.1%, -50.9%] (change of means)".
+std::string EffectText(const TestResult& t) {
+  if (t.n_base == 0 || t.n_other == 0) return "-";
+  if (t.ratio) {
+    return Ratio(t.effect.estimate) + " [" + Ratio(t.effect.ci.low) + ", " +
+           Ratio(t.effect.ci.high) + "] (ratio of medians)";
+  }
+  return ChangeText(t.effect.estimate, t.effect.ci) + " (change of means)";
 }
 
 std::vector<std::string> TestRow(const TestResult& t, const paper::Test& pt) {
-  const std::string ours = t.n_base > 0 && t.n_other > 0
-                               ? Percent(t.change.estimate) + " [" + Percent(t.change.ci.low) +
-                                     ", " + Percent(t.change.ci.high) + "]"
-                               : "-";
   const bool tested = t.n_base >= 2 && t.n_other >= 2;
+  const std::string means =
+      t.n_base > 0 && t.n_other > 0 ? ChangeText(t.change.estimate, t.change.ci) : "-";
   return {std::string(pt.other) + " vs " + pt.base + ", " + Metric(pt.metric).title,
           pt.paper_change ? Percent(*pt.paper_change) : "(direction only)",
-          ours,
+          EffectText(t),
+          means,
           tested ? Fmt(t.test.cliffs_delta) : "-",
           tested ? PValue(t.test.p) : "-",
           std::to_string(t.n_other) + " / " + std::to_string(t.n_base),
-          std::string(ToString(t.verdict)) + (t.why.empty() ? "" : ": " + t.why)};
+          VerdictText(t.verdict, &t) + (t.why.empty() ? "" : ": " + t.why)};
 }
+
+const std::vector<std::string> kTestHeader = {"test",
+                                              "paper change",
+                                              "ours: effect judged [95% CI]",
+                                              "ours: change of means [95% CI]",
+                                              "Cliff's delta",
+                                              "p (Mann-Whitney)",
+                                              "n (other / base)",
+                                              "verdict"};
 
 void ClaimCsvRows(Csv& csv, const paper::Claim& claim, const std::vector<TestResult>& results) {
   for (size_t i = 0; i < results.size(); ++i) {
     const auto& t = results[i];
     const auto& pt = claim.tests[i];
-    csv.Row({claim.id, claim.text, t.scene, pt.base, pt.other, pt.metric,
-             std::to_string(pt.expected_sign), pt.paper_change ? Num(*pt.paper_change) : "",
-             Num(t.change.estimate), Num(t.change.ci.low), Num(t.change.ci.high),
-             Num(t.test.cliffs_delta), Num(t.test.p), std::to_string(t.n_base),
-             std::to_string(t.n_other), ToString(t.verdict), t.why});
+    csv.Row({claim.id,
+             claim.text,
+             t.scene,
+             pt.base,
+             pt.other,
+             pt.metric,
+             std::to_string(pt.expected_sign),
+             pt.paper_change ? Num(*pt.paper_change) : "",
+             Num(t.change.estimate),
+             Num(t.change.ci.low),
+             Num(t.change.ci.high),
+             Num(t.test.cliffs_delta),
+             Num(t.test.p),
+             std::to_string(t.n_base),
+             std::to_string(t.n_other),
+             ToString(t.verdict),
+             t.why,
+             t.ratio ? "ratio_of_medians" : "change_of_means",
+             Num(t.effect.estimate),
+             Num(t.effect.ci.low),
+             Num(t.effect.ci.high)});
   }
 }
 
-const std::vector<std::string> kClaimCsvHeader = {
-    "claim",        "text",       "scene",  "base",    "other",        "metric", "expected_sign",
-    "paper_change", "our_change", "ci_low", "ci_high", "cliffs_delta", "p",      "n_base",
-    "n_other",      "verdict",    "why"};
+const std::vector<std::string> kClaimCsvHeader = {"claim",
+                                                  "text",
+                                                  "scene",
+                                                  "base",
+                                                  "other",
+                                                  "metric",
+                                                  "expected_sign",
+                                                  "paper_change",
+                                                  "our_change",
+                                                  "ci_low",
+                                                  "ci_high",
+                                                  "cliffs_delta",
+                                                  "p",
+                                                  "n_base",
+                                                  "n_other",
+                                                  "verdict",
+                                                  "why",
+                                                  "effect",
+                                                  "effect_estimate",
+                                                  "effect_ci_low",
+                                                  "effect_ci_high"};
 
 /// The family comparison of one scene: per family the fastest, shortest and smoothest label.
 struct FamilyPick {
@@ -300,12 +420,18 @@ const char* ToString(Verdict v) {
   switch (v) {
     case Verdict::kHolds:
       return "holds";
-    case Verdict::kDoesNotHold:
-      return "does not hold";
+    case Verdict::kOppositeDirection:
+      return "opposite direction";
+    case Verdict::kNoSignificantDifference:
+      return "no significant difference";
     case Verdict::kNotTestable:
       break;
   }
-  return "not testable yet";
+  return "not testable";
+}
+
+bool IsTiming(const std::string& metric) {
+  return metric.size() > 2 && metric.compare(metric.size() - 2, 2, "_s") == 0;
 }
 
 std::vector<Run> SelectRuns(const ExperimentInfo& info, const std::vector<Run>& records) {
@@ -367,6 +493,8 @@ TestResult EvaluateTest(const std::string& base, const std::string& other,
   t.n_base = static_cast<int>(a.size());
   t.n_other = static_cast<int>(b.size());
   t.change = RelativeChangeOfMeans(a, b, options.stats);
+  t.ratio = IsTiming(metric);
+  t.effect = t.ratio ? RatioOfMedians(a, b, options.stats) : Effect{t.change.estimate, t.change.ci};
   if (a.size() < 2 || b.size() < 2) {
     t.why = "too few runs with a " + std::string(Metric(metric).title) + " (" +
             std::to_string(b.size()) + " and " + std::to_string(a.size()) + ")";
@@ -382,16 +510,27 @@ TestResult EvaluateTest(const std::string& base, const std::string& other,
             ") for a Mann-Whitney test to reach p < " + Fmt(options.alpha);
     return t;
   }
-  const int sign = t.change.estimate > 0 ? 1 : (t.change.estimate < 0 ? -1 : 0);
-  if (t.test.p < options.alpha && sign == expected_sign) {
+  // The direction is the effect's: the ratio of medians against 1, the change of the means
+  // against 0. The interval must exclude no change on the claimed side, so that a verdict never
+  // contradicts the effect printed beside it.
+  const double none = t.ratio ? 1.0 : 0.0;
+  const double e = t.effect.estimate;
+  const int sign = e > none ? 1 : (e < none ? -1 : 0);
+  const bool excludes = expected_sign < 0 ? t.effect.ci.high < none : t.effect.ci.low > none;
+  const std::string kind = t.ratio ? "ratio of medians" : "change of the means";
+  if (t.test.p < options.alpha && sign == expected_sign && excludes) {
     t.verdict = Verdict::kHolds;
+  } else if (t.test.p < options.alpha && sign == -expected_sign) {
+    t.verdict = Verdict::kOppositeDirection;
+    t.why = "the " + kind + " goes against the claim";
   } else if (t.test.p < options.alpha) {
-    t.verdict = Verdict::kDoesNotHold;
-    t.why = "significant in the opposite direction";
+    t.verdict = Verdict::kNoSignificantDifference;
+    t.why = "Mann-Whitney p = " + PValue(t.test.p) + ", but the interval of the " + kind +
+            " includes no change";
   } else {
-    t.verdict = Verdict::kDoesNotHold;
+    t.verdict = Verdict::kNoSignificantDifference;
     t.why = std::string(sign == expected_sign ? "direction as claimed, but " : "") +
-            "no significant difference (Mann-Whitney p >= " + Fmt(options.alpha) + ")";
+            "Mann-Whitney p = " + PValue(t.test.p) + " >= " + Fmt(options.alpha);
   }
   return t;
 }
@@ -412,6 +551,7 @@ class ReportWriter {
 
   void Write() {
     Header();
+    Configurations();
     Statuses();
     Scenes();
     PaperTables();
@@ -440,7 +580,7 @@ class ReportWriter {
     }
     if (!info_.missing.empty()) {
       md_ << "**Asked for but not in this build** (left out of every table, and the claims that "
-             "need them are not testable yet):\n\n";
+             "need them are not testable):\n\n";
       for (const auto& m : info_.missing) {
         md_ << "- `" << m.label << "` (method `" << m.method << "`, " << m.where << ")\n";
       }
@@ -455,6 +595,22 @@ class ReportWriter {
            "world units (the paper's px) and in lattice units (world units / lattice spacing, the "
            "unit of the paper's tables). Planning time of a learner includes its training. "
            "Standard deviations and medians are in `summary.csv`.\n\n";
+  }
+
+  /// Every configuration with its method, settings and budget: what each run was given.
+  void Configurations() {
+    md_ << "## Configurations and their budgets\n\n";
+    md_ << "Each run of a configuration had this budget: the time limit (the runner kills a run "
+           "at 1.2 times it plus a grace), the learners' training episode cap, and the memory "
+           "limit of the run's address space.\n\n";
+    std::vector<std::vector<std::string>> rows;
+    for (const auto& c : info_.configs) {
+      rows.push_back({c.label, Settings(c), c.family, Fmt(c.budget.time_limit_s),
+                      std::to_string(c.budget.max_episodes), Fmt(c.budget.memory_limit_mb)});
+    }
+    md_ << Table({"label", "method and settings", "family", "time limit, s", "episode cap",
+                  "memory limit, MB"},
+                 rows);
   }
 
   /// Every configuration's statuses per scene (statuses.csv).
@@ -648,7 +804,22 @@ class ReportWriter {
         md_ << "No learner of the paper's comparison (";
         for (const auto& l : paper::Learners())
           md_ << l.label << (&l == &paper::Learners().back() ? "" : ", ");
-        md_ << ") ran in this experiment.\n\n";
+        md_ << ") ran in this experiment under its own label, so this section compares "
+               "nothing.";
+        // A learner that ran only under other labels (q-learning as Table 1's M1..M6) is not
+        // in this comparison, which reads the label that is the method's name.
+        for (const auto& l : paper::Learners()) {
+          std::vector<std::string> as;
+          for (const auto& c : info_.configs) {
+            if (c.method == l.label && c.label != l.label) as.push_back(c.label);
+          }
+          if (as.empty()) continue;
+          md_ << " " << l.label << " ran only as ";
+          for (size_t i = 0; i < as.size(); ++i) md_ << (i ? ", " : "") << as[i];
+          md_ << " (other configurations); give it a configuration labelled `" << l.label
+              << "` to compare it here.";
+        }
+        md_ << "\n\n";
       }
       const std::vector<std::string> keys = {"planning_time_s", "path_steps", "convergence_time_s",
                                              "cumulative_reward"};
@@ -691,8 +862,8 @@ class ReportWriter {
         for (size_t i = 0; i < absent.size(); ++i) md_ << (i ? "; " : "") << absent[i];
         md_ << ".\n\n";
       }
-      header = {"statement",     "test", "paper change",     "ours [95% CI]",
-                "Cliff's delta", "p",    "n (other / base)", "verdict"};
+      header = kTestHeader;
+      header.insert(header.begin(), "statement");
       rows.clear();
       for (const auto& claim : paper::FigureComparisons()) {
         std::vector<TestResult> results;
@@ -712,14 +883,17 @@ class ReportWriter {
   /// Sampling planners against learners, per scene (families.csv).
   void Families() {
     Csv csv(dir_ + "/families.csv", {"scene", "family", "configurations", "runs", "solved",
-                                     "fastest", "median_planning_time_s", "shortest",
+                                     "fastest", "median_time_to_solution_s", "shortest",
                                      "mean_path_length", "smoothest", "mean_total_corner_rad"});
     md_ << "## Sampling planners against learners\n\n";
     md_ << "Per scene and family: the configurations that solve at least half of their runs "
-           "compete for fastest (median planning time of solved runs, training included for "
-           "learners), shortest (mean path length, world units) and smoothest (mean total "
-           "corner). Head-to-head lines compare the winners of two families with a Mann-Whitney "
-           "U test on their solved runs (Cliff's delta < 0: the first is lower).\n\n";
+           "compete for fastest, shortest (mean path length, world units) and smoothest (mean "
+           "total corner). Fastest is the median over solved runs of `convergence_time_s`: for a "
+           "planner the time to its first solution, for a learner the time until its "
+           "convergence rule held (training included). Planning time would mislead here: an "
+           "anytime planner spends its whole budget improving a path it already has. "
+           "Head-to-head lines compare the winners of two families with a Mann-Whitney U test "
+           "on their solved runs (Cliff's delta < 0: the first is lower).\n\n";
     for (const auto& scene : info_.scenes) {
       std::map<std::string, std::vector<const ConfigInfo*>> families;
       for (const ConfigInfo* c : ConfigsOn(info_, scene.name)) families[c->family].push_back(c);
@@ -732,7 +906,7 @@ class ReportWriter {
           total += static_cast<int>(g.size());
           solved += Successes(g);
         }
-        fastest[family] = Best(configs, index_, scene.name, "planning_time_s", true);
+        fastest[family] = Best(configs, index_, scene.name, "convergence_time_s", true);
         shortest[family] = Best(configs, index_, scene.name, "path_length", false);
         const auto smoothest = Best(configs, index_, scene.name, "total_corner_rad", false);
         auto show = [](const std::optional<FamilyPick>& p) {
@@ -749,14 +923,17 @@ class ReportWriter {
                  smoothest ? smoothest->label : "", smoothest ? Num(smoothest->value) : ""});
       }
       md_ << "### " << scene.name << "\n\n";
-      md_ << Table({"family", "configurations", "solved", "fastest (median s)",
+      md_ << Table({"family", "configurations", "solved",
+                    "fastest (median s: planners to first solution, learners to convergence)",
                     "shortest (mean length)", "smoothest (mean corner rad)"},
                    rows);
       bool compared = false;
       for (const char* planner_family : {"grid", "sampling"}) {
         if (!families.count(planner_family) || !families.count("learner")) continue;
         for (const auto& [what, picks, key] :
-             {std::make_tuple("planning time", &fastest, "planning_time_s"),
+             {std::make_tuple("time to first solution (planner) against time to convergence "
+                              "(learner)",
+                              &fastest, "convergence_time_s"),
               std::make_tuple("path length", &shortest, "path_length")}) {
           const auto& p = (*picks)[planner_family];
           const auto& l = (*picks)["learner"];
@@ -764,12 +941,20 @@ class ReportWriter {
           const auto a = SolvedValues(index_.Find(scene.name, p->label), key);
           const auto b = SolvedValues(index_.Find(scene.name, l->label), key);
           const MannWhitney mw = MannWhitneyU(a, b);
-          const RelativeChange ch = RelativeChangeOfMeans(b, a, options_.stats);
           md_ << "- " << what << ": " << planner_family << " `" << p->label << "` against learner `"
-              << l->label << "`: mean " << Fmt(Mean(a)) << " vs " << Fmt(Mean(b)) << " ("
-              << Percent(ch.estimate) << " [" << Percent(ch.ci.low) << ", " << Percent(ch.ci.high)
-              << "] relative to the learner), Cliff's delta " << Fmt(mw.cliffs_delta) << ", p "
-              << PValue(mw.p) << ", n " << a.size() << " / " << b.size() << "\n";
+              << l->label << "`: ";
+          if (IsTiming(key)) {  // timings by their medians, as the claims
+            const Effect r = RatioOfMedians(b, a, options_.stats);
+            md_ << "median " << Fmt(Median(a)) << " vs " << Fmt(Median(b)) << " (ratio of medians "
+                << Ratio(r.estimate) << " [" << Ratio(r.ci.low) << ", " << Ratio(r.ci.high)
+                << "], planner over learner)";
+          } else {
+            const RelativeChange ch = RelativeChangeOfMeans(b, a, options_.stats);
+            md_ << "mean " << Fmt(Mean(a)) << " vs " << Fmt(Mean(b)) << " ("
+                << ChangeText(ch.estimate, ch.ci) << " relative to the learner)";
+          }
+          md_ << ", Cliff's delta " << Fmt(mw.cliffs_delta) << ", p " << PValue(mw.p) << ", n "
+              << a.size() << " / " << b.size() << "\n";
           compared = true;
         }
       }
@@ -788,11 +973,20 @@ class ReportWriter {
   /// The paper's directional claims, each on the scene of what it compares (claims.csv).
   void Claims() {
     md_ << "## The paper's directional claims\n\n";
-    md_ << "A test holds when our relative change of the means has the claimed sign and a "
-           "two-sided Mann-Whitney U test finds the difference significant at "
+    md_ << "A test **holds** when a two-sided Mann-Whitney U test finds the difference "
+           "significant at "
+        << Fmt(options_.alpha) << " and the effect's " << Fmt(100 * options_.stats.confidence)
+        << "% bootstrap interval lies wholly on the claimed side of no change. The effect of a "
+           "timing is the ratio of medians, median(other) / median(base), since a few slow runs "
+           "on a loaded machine dominate a mean of milliseconds; the effect of any other metric "
+           "is the relative change of the means, (other - base) / |base|. A test goes in the "
+           "**opposite direction** when the difference is significant against the claim, shows "
+           "**no significant difference** when p >= "
         << Fmt(options_.alpha)
-        << "; a claim holds when all its tests hold. The relative change is "
-           "(other - base) / |base| with a bootstrap interval; Cliff's delta is P(other > base) - "
+        << " or the interval includes no change, and is **not testable** when a configuration "
+           "is missing or too few runs exist for any outcome to reach p < "
+        << Fmt(options_.alpha)
+        << ". A claim takes the worst verdict of its tests. Cliff's delta is P(other > base) - "
            "P(other < base).\n\n";
     const std::string t1 = Table1Scene(info_), learners = LearnerScene(info_);
     std::vector<std::vector<std::string>> rows;
@@ -809,8 +1003,8 @@ class ReportWriter {
       }
       ClaimCsvRows(claims_csv_, claim, results);
       const Verdict v = Combine(results);
-      std::string line =
-          "- **Claim " + std::string(claim.id) + "** (" + claim.text + "): **" + ToString(v) + "**";
+      std::string line = "- **Claim " + std::string(claim.id) + "** (" + claim.text + "): **" +
+                         VerdictText(v, Decisive(results)) + "**";
       if (v == Verdict::kNotTestable) {
         // Name each missing label once, in the order the tests meet them.
         std::vector<std::string> missing, other;
@@ -831,13 +1025,14 @@ class ReportWriter {
         for (const auto& r : results) {
           if (r.verdict == Verdict::kNotTestable) {  // no numbers to show: say why
             line += "; " + r.other + " vs " + r.base + " " + Metric(r.metric).title +
-                    " not testable yet (" + r.why + ")";
+                    " not testable (" + r.why + ")";
             continue;
           }
           line += "; " + r.other + " vs " + r.base + " " + Metric(r.metric).title + " " +
-                  Percent(r.change.estimate) + " [" + Percent(r.change.ci.low) + ", " +
-                  Percent(r.change.ci.high) + "], p " + PValue(r.test.p) +
-                  (r.verdict == Verdict::kDoesNotHold ? " (" + r.why + ")" : "");
+                  EffectText(r) + ", p " + PValue(r.test.p) +
+                  (r.verdict != Verdict::kHolds
+                       ? " (" + std::string(ToString(r.verdict)) + ": " + r.why + ")"
+                       : "");
         }
         if (!scene.empty()) line += " (scene " + scene + ")";
       }
@@ -845,9 +1040,9 @@ class ReportWriter {
     }
     for (const auto& v : verdicts) md_ << v << "\n";
     md_ << "\n";
-    md_ << Table({"claim", "test", "paper change", "ours [95% CI]", "Cliff's delta", "p",
-                  "n (other / base)", "verdict"},
-                 rows);
+    std::vector<std::string> header = kTestHeader;
+    header.insert(header.begin(), "claim");
+    md_ << Table(header, rows);
   }
 
   /// The files of the run directory.

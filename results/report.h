@@ -26,10 +26,15 @@ struct ReportOptions {
   std::string Validate() const;
 };
 
-/// A verdict on one test or claim.
-enum class Verdict { kHolds, kDoesNotHold, kNotTestable };
-/// "holds", "does not hold", "not testable yet".
+/// A verdict on one test or claim. A claim that could not be tested is never "does not hold":
+/// too few runs say nothing either way.
+enum class Verdict { kHolds, kOppositeDirection, kNoSignificantDifference, kNotTestable };
+/// "holds", "opposite direction", "no significant difference", "not testable".
 const char* ToString(Verdict v);
+
+/// Whether a metric is a timing (its key ends in "_s"): timings are judged on the ratio of
+/// medians, since a few slow runs on a loaded machine dominate a mean of milliseconds.
+bool IsTiming(const std::string& metric);
 
 /// The evaluation of one paper::Test on our runs.
 struct TestResult {
@@ -38,7 +43,12 @@ struct TestResult {
   std::string why;                  ///< missing labels, reversed direction, not significant, ...
   std::vector<std::string> absent;  ///< "label (why)" for each label without runs here
   int n_base = 0, n_other = 0;
-  RelativeChange change;
+  RelativeChange change;  ///< of the means, printed for every metric
+  /// The effect the verdict is judged on: for a timing the ratio of medians (no change: 1),
+  /// else the relative change of the means (no change: 0). The verdict holds only when its
+  /// interval excludes no change on the claimed side.
+  Effect effect;
+  bool ratio = false;  ///< effect is a ratio of medians
   MannWhitney test;
 };
 

@@ -107,8 +107,12 @@ inline Fixture MakeFixture(int seeds) {
                              : nlohmann::json();
     r["total_corner_rad"] = metric(m.corner);
     r["min_clearance"] = metric(3.0);
-    r["convergence_time_s"] =
-        learner && solved ? nlohmann::json(noisy(m.conv_time)) : nlohmann::json();
+    // A planner's convergence_time_s is the time of its first solution (CONTRACTS.md): the
+    // first progress sample of an anytime planner, the planning time of the others.
+    r["convergence_time_s"] = !solved   ? nlohmann::json()
+                              : learner ? nlohmann::json(noisy(m.conv_time))
+                              : anytime ? nlohmann::json(0.1)
+                                        : r["planning_time_s"];
     r["convergence_episodes"] =
         learner && solved ? nlohmann::json(std::lround(noisy(m.episodes))) : nlohmann::json();
     r["last_improvement_s"] = anytime ? nlohmann::json(noisy(m.time) * 0.8) : nlohmann::json();

@@ -50,12 +50,13 @@ TEST(Report, GivesAVerdictOnEachDirectionalClaim) {
   // Claim 1: M2's corner (10.2) is far below M1's (21.7) in every run.
   EXPECT_NE(Line(md, "- **Claim 1**").find("**holds**"), std::string::npos)
       << Line(md, "- **Claim 1**");
-  // Claim 4: M5 converges as slowly as M1 in this data set.
-  EXPECT_NE(Line(md, "- **Claim 4**").find("**does not hold**"), std::string::npos)
-      << Line(md, "- **Claim 4**");
+  // Claim 4: M5 converges as slowly as M1 in this data set (its noise puts M5 4% above M1).
+  const std::string c4 = Line(md, "- **Claim 4**");
+  EXPECT_EQ(c4.find("**holds**"), std::string::npos) << c4;
+  EXPECT_NE(c4.find("**opposite direction, p = 0.0435**"), std::string::npos) << c4;
   // Claim 6 needs hrl-ddpg and dqn, which are not in this build.
   const std::string c6 = Line(md, "- **Claim 6**");
-  EXPECT_NE(c6.find("**not testable yet**"), std::string::npos) << c6;
+  EXPECT_NE(c6.find("**not testable**"), std::string::npos) << c6;
   EXPECT_NE(c6.find("hrl-ddpg (method hrl-ddpg not in this build (paper.yaml:30))"),
             std::string::npos)
       << c6;
@@ -80,8 +81,10 @@ TEST(Report, EvaluatesOneTestWithItsEffectAndInterval) {
   EXPECT_DOUBLE_EQ(t.test.cliffs_delta, -1.0);
   const TestResult reversed =
       EvaluateTest("M6", "M1", "convergence_time_s", -1, "P1", f.runs, f.info, options);
-  EXPECT_EQ(reversed.verdict, Verdict::kDoesNotHold);
-  EXPECT_EQ(reversed.why, "significant in the opposite direction");
+  EXPECT_EQ(reversed.verdict, Verdict::kOppositeDirection);
+  EXPECT_EQ(reversed.why, "the ratio of medians goes against the claim");
+  EXPECT_TRUE(reversed.ratio);
+  EXPECT_GT(reversed.effect.ci.low, 1.0);
   const TestResult missing =
       EvaluateTest("M1", "hrl-ddpg", "path_steps", -1, "P1", f.runs, f.info, options);
   EXPECT_EQ(missing.verdict, Verdict::kNotTestable);
@@ -122,7 +125,57 @@ TEST(Report, SaysWhenTheTablesAreNotInTheExperiment) {
   EXPECT_NE(
       md.find("Not in this experiment: they need the q-learning configurations labelled M1..M6"),
       std::string::npos);
-  EXPECT_NE(Line(md, "- **Claim 1**").find("not testable yet"), std::string::npos);
+  EXPECT_NE(Line(md, "- **Claim 1**").find("not testable"), std::string::npos);
+}
+
+TEST(Report, ATimingIsJudgedOnItsMediansNotOnMeansThatOneSlowRunDominates) {
+  auto f = MakeFixture(10);
+  // M5 converges in half M1's time in nine runs of ten; one slow run (a loaded machine) lifts
+  // M5's mean above M1's.
+  for (auto& r : f.runs) {
+    if (r.label == "M1" && r.metrics["convergence_time_s"])
+      r.metrics["convergence_time_s"] = 1.0 + 0.01 * static_cast<double>(r.seed);
+    if (r.label == "M5")
+      r.metrics["convergence_time_s"] =
+          r.seed == 10 ? 6.0 : 0.5 + 0.01 * static_cast<double>(r.seed);
+  }
+  const TestResult t =
+      EvaluateTest("M1", "M5", "convergence_time_s", -1, "P1", f.runs, f.info, ReportOptions{});
+  EXPECT_GT(t.change.estimate, 0.0);  // the means say "slower"
+  EXPECT_TRUE(t.ratio);
+  EXPECT_NEAR(t.effect.estimate, 0.555 / 1.06, 1e-9);  // medians 0.555 and 1.06
+  EXPECT_LT(t.effect.ci.high, 1.0);
+  EXPECT_LT(t.test.p, 0.05);
+  EXPECT_EQ(t.verdict, Verdict::kHolds);
+  TempDir dir;
+  WriteReport(dir.path(), f.info, f.runs, ReportOptions{});
+  const std::string c4 = Line(ReadText(dir.path() + "/report.md"), "- **Claim 4**");
+  EXPECT_NE(c4.find("**holds**"), std::string::npos) << c4;
+  EXPECT_NE(c4.find("(ratio of medians)"), std::string::npos) << c4;
+}
+
+TEST(Report, AVerdictAgainstTheClaimSaysOppositeDirectionWithItsP) {
+  auto f = MakeFixture(10);
+  for (auto& r : f.runs) {  // M2 turns more than M1: claim 1 reversed
+    if (r.label == "M2" && r.metrics["total_corner_rad"])
+      r.metrics["total_corner_rad"] = 40.0 + static_cast<double>(r.seed);
+  }
+  TempDir dir;
+  WriteReport(dir.path(), f.info, f.runs, ReportOptions{});
+  const std::string c1 = Line(ReadText(dir.path() + "/report.md"), "- **Claim 1**");
+  EXPECT_NE(c1.find("**opposite direction, p = "), std::string::npos) << c1;
+}
+
+TEST(Report, AHugeRelativeChangeIsPrintedAsARatio) {
+  auto f = MakeFixture(10);
+  for (auto& r : f.runs) {
+    if (r.label == "M2" && r.metrics["total_corner_rad"]) r.metrics["total_corner_rad"] = 21700.0;
+  }
+  TempDir dir;
+  WriteReport(dir.path(), f.info, f.runs, ReportOptions{});
+  const std::string c1 = Line(ReadText(dir.path() + "/report.md"), "- **Claim 1**");
+  EXPECT_EQ(c1.find("00.0%"), std::string::npos) << c1;
+  EXPECT_NE(c1.find("x ["), std::string::npos) << c1;
 }
 
 TEST(Report, SelectsTheFirstRecordOfEachPlannedRun) {
