@@ -98,10 +98,12 @@ std::string ColumnName(const std::string& key) {
   return name;
 }
 
+/// The planner's name in Planner Arena: OMPL's "geometric_"/"control_" prefix for planners, and
+/// the method beside the label when they differ ("q-learning M1"), so that a reader of the
+/// database sees what ran without the experiment file.
 std::string PlannerName(const ConfigInfo& c) {
-  const char* prefix =
-      c.kinematic ? "control_" : (c.family == "learner" ? "learner_" : "geometric_");
-  return prefix + c.label;
+  const std::string prefix = c.family == "learner" ? "" : (c.kinematic ? "control_" : "geometric_");
+  return prefix + (c.label == c.method ? c.method : c.method + " " + c.label);
 }
 
 /// Settings values on one line (the database script reads one line per common property).
@@ -132,13 +134,18 @@ std::string OmplLog(const ExperimentInfo& info, const std::string& scene_name,
     if (r.scene == scene_name) ++planned[r.label];
   }
   std::vector<const ConfigInfo*> configs;
+  // The header has room for one time and one memory limit: the largest any run here had, and
+  // the comment block says when configurations differ (each has its own as common properties).
   double time_limit = 0.0, memory_limit = 0.0;
+  double min_time_limit = INFINITY, min_memory_limit = INFINITY;
   int runs_per_planner = 0;
   for (const auto& c : info.configs) {
     if (!planned.count(c.label)) continue;
     configs.push_back(&c);
     time_limit = std::max(time_limit, c.budget.time_limit_s);
     memory_limit = std::max(memory_limit, c.budget.memory_limit_mb);
+    min_time_limit = std::min(min_time_limit, c.budget.time_limit_s);
+    min_memory_limit = std::min(min_memory_limit, c.budget.memory_limit_mb);
     runs_per_planner = std::max(runs_per_planner, planned[c.label]);
   }
   std::map<std::string, std::vector<const Run*>> by_label;
@@ -173,6 +180,13 @@ std::string OmplLog(const ExperimentInfo& info, const std::string& scene_name,
       << Real(scene->start.theta) << ", goal " << Real(scene->goal.x) << " " << Real(scene->goal.y)
       << "\n";
   out << "every run has its own seed: see the run property 'seed'\n";
+  if (!configs.empty() && (min_time_limit < time_limit || min_memory_limit < memory_limit)) {
+    out << "budgets differ between planners: time limit " << Real(min_time_limit) << " to "
+        << Real(time_limit) << " s, memory limit " << Real(min_memory_limit) << " to "
+        << Real(memory_limit)
+        << " MB; the header gives the largest, each planner its own as the common properties "
+           "time_limit_s and memory_limit_mb\n";
+  }
   out << "|>>>\n";
   out << "<<<|\n" << (options.cpu_info.empty() ? std::string("unknown\n") : options.cpu_info);
   if (!options.cpu_info.empty() && options.cpu_info.back() != '\n') out << "\n";

@@ -123,10 +123,10 @@ TEST(Runner, CrashesHangsAndMemoryHogsAreRecordedAndTheExperimentCompletes) {
                          dir.File("names"))
                             .c_str()),
             0);
-  EXPECT_EQ(
-      ReadText(dir.File("names")),
-      "geometric_test-straight|4\ngeometric_segfault|4\ngeometric_abort|4\ngeometric_throw|4\n"
-      "geometric_exit|4\ngeometric_test-hang|4\ngeometric_test-hog|4\n");
+  EXPECT_EQ(ReadText(dir.File("names")),
+            "geometric_test-straight|4\ngeometric_test-crash segfault|4\n"
+            "geometric_test-crash abort|4\ngeometric_test-crash throw|4\n"
+            "geometric_test-crash exit|4\ngeometric_test-hang|4\ngeometric_test-hog|4\n");
 }
 
 std::string SlowExperiment(const TempDir& dir, int seeds) {

@@ -22,7 +22,9 @@ TEST(OmplLog, FollowsTheBenchmarkLogGrammar) {
       0u);
   EXPECT_NE(log.find("\n1 enum type\nstatus|Unknown status|Invalid start|"), std::string::npos);
   EXPECT_NE(log.find("\n10 planners\n"), std::string::npos);  // every configuration run on P1
-  EXPECT_NE(log.find("\nlearner_M1\n"), std::string::npos);
+  // A configuration's name carries its method: Planner Arena shows no experiment file.
+  EXPECT_NE(log.find("\nq-learning M1\n"), std::string::npos);
+  EXPECT_NE(log.find("\nddqn\n"), std::string::npos);
   EXPECT_NE(log.find("\ngeometric_rrt-star\n"), std::string::npos);
   EXPECT_NE(log.find("\nconvergence time REAL\n"), std::string::npos);
   EXPECT_NE(log.find("\ncumulative reward REAL\n"), std::string::npos);
@@ -64,19 +66,20 @@ TEST(OmplLog, OmplBenchmarkStatisticsBuildsADatabaseWithEveryConfiguration) {
   std::map<std::string, int> per_label;
   for (const auto& r : f.info.runs) ++per_label[r.label];
   for (const auto& c : f.info.configs) {
-    const std::string prefix = c.family == "learner" ? "learner_" : "geometric_";
+    const std::string prefix = c.family == "learner" ? "" : "geometric_";
+    const std::string name = prefix + (c.label == c.method ? c.method : c.method + " " + c.label);
     EXPECT_EQ(
         Count(db,
               "SELECT COUNT(*) FROM runs JOIN plannerConfigs ON runs.plannerid = plannerConfigs.id "
               "WHERE plannerConfigs.name = '" +
-                  prefix + c.label + "'"),
+                  name + "'"),
         per_label[c.label])
         << c.label;
   }
   EXPECT_EQ(Count(db, "SELECT COUNT(*) FROM runs"), static_cast<int>(f.runs.size()));
   // Typed learner columns and NULL for what a run does not have.
   EXPECT_EQ(Count(db, "SELECT COUNT(*) FROM runs WHERE convergence_time IS NOT NULL"),
-            4 * 8 - 1 + 4 * 2);
+            4 * 8 - 1 + 4 * 2 + 4 * 2);  // planners: the time of their first solution
   EXPECT_EQ(Count(db, "SELECT COUNT(*) FROM runs WHERE solution_length IS NULL"), 1);
   EXPECT_EQ(Count(db, "SELECT COUNT(*) FROM runs WHERE status = 4"), 1);  // the one timeout
   EXPECT_GT(Count(db, "SELECT COUNT(*) FROM runs WHERE graph_states = 1200"), 0);
@@ -86,6 +89,21 @@ TEST(OmplLog, OmplBenchmarkStatisticsBuildsADatabaseWithEveryConfiguration) {
   EXPECT_EQ(Count(db, "SELECT COUNT(*) FROM progress WHERE best_cost IS NOT NULL"), 4 * 3);
   EXPECT_EQ(Count(db, "SELECT COUNT(*) FROM enums WHERE name = 'status'"), 10);
   sqlite3_close(db);
+}
+
+TEST(OmplLog, TheHeaderGivesTheRealBudgetOfTheRuns) {
+  auto f = MakeFixture(2);
+  for (auto& c : f.info.configs) {
+    c.budget.time_limit_s = 0.5;
+    c.budget.memory_limit_mb = 2048;
+  }
+  std::string log = OmplLog(f.info, "P1", f.runs, OmplLogOptions{});
+  EXPECT_NE(log.find("\n0.5 seconds per run\n2048 MB per run\n"), std::string::npos);
+  EXPECT_EQ(log.find("budgets differ"), std::string::npos);
+  f.info.configs.front().budget.time_limit_s = 5;
+  log = OmplLog(f.info, "P1", f.runs, OmplLogOptions{});
+  EXPECT_NE(log.find("\n5 seconds per run\n"), std::string::npos);
+  EXPECT_NE(log.find("budgets differ between planners: time limit 0.5 to 5 s"), std::string::npos);
 }
 
 }  // namespace
