@@ -8,16 +8,38 @@ namespace planbench::planners::grid {
 
 LatticeEnds FindLatticeEnds(const geometry::Problem& problem, const maps::Lattice& lattice) {
   LatticeEnds ends;
+  const geometry::Vec2 start = problem.start.position();
+  auto joins = [&](int cell) {
+    const geometry::Vec2 p = lattice.Point(cell);
+    return problem.world->IsMotionValid(problem.start, {p.x, p.y, 0.0});
+  };
   ends.start_cell = lattice.start_cell();
-  if (ends.start_cell < 0) {
-    ends.failure = FailedResult(geometry::Status::kInvalidStart,
-                                "no valid lattice point within half a spacing of the start");
-    return ends;
+  if (ends.start_cell < 0 || !joins(ends.start_cell)) {
+    // A start off the lattice (a ROS map's start in metres, beside a wall) is valid for
+    // `check` when the robot fits there: join it to the nearest valid lattice point within
+    // 1.5 spacings that a checked straight motion reaches, as theta-star does.
+    ends.start_cell = -1;
+    const double spacing = lattice.spacing();
+    double best = 1.5 * spacing + 1e-9;
+    const int c = lattice.NearestCell(start);
+    for (int dj = -2; c >= 0 && dj <= 2; ++dj) {
+      for (int di = -2; di <= 2; ++di) {
+        const int i = lattice.I(c) + di, j = lattice.J(c) + dj;
+        if (i < 0 || j < 0 || i >= lattice.nx() || j >= lattice.ny()) continue;
+        const int cell = lattice.Cell(i, j);
+        const double d = geometry::Distance(start, lattice.Point(cell));
+        if (lattice.IsState(cell) && d < best && joins(cell)) {
+          best = d;
+          ends.start_cell = cell;
+        }
+      }
+    }
   }
-  const geometry::Vec2 p = lattice.Point(ends.start_cell);
-  if (!problem.world->IsMotionValid(problem.start, {p.x, p.y, 0.0})) {
-    ends.failure = FailedResult(geometry::Status::kInvalidStart,
-                                "the motion from the start to its lattice point collides");
+  if (ends.start_cell < 0) {
+    ends.failure = FailedResult(
+        geometry::Status::kInvalidStart,
+        "the start is valid, but no valid lattice point within 1.5 lattice spacings of it is "
+        "reachable by a collision-free straight motion (try a finer --spacing)");
     return ends;
   }
   bool any_goal = false;
@@ -36,7 +58,8 @@ LatticeEnds FindLatticeEnds(const geometry::Problem& problem, const maps::Lattic
   }
   if (!any_goal) {
     ends.failure = FailedResult(geometry::Status::kInvalidGoal,
-                                "no valid lattice point lies within the goal tolerance");
+                                "no valid lattice point lies within the goal tolerance, which the "
+                                "path must end in (try a larger --tolerance or a finer --spacing)");
   }
   return ends;
 }

@@ -22,9 +22,9 @@ struct LatticeEnds {
 };
 
 /// Finds the start cell (the lattice point nearest the start, joined to it by a valid straight
-/// motion) and the goal cells; a query the lattice cannot pose comes back as `failure`:
-/// kInvalidStart when no valid lattice point is within half a spacing of the start or the motion
-/// to it collides, kInvalidGoal when no lattice state lies within the goal tolerance.
+/// motion; else the nearest valid lattice point within 1.5 spacings so joined) and the goal
+/// cells; a query the lattice cannot pose comes back as `failure`: kInvalidStart when no such
+/// lattice point exists, kInvalidGoal when no lattice state lies within the goal tolerance.
 LatticeEnds FindLatticeEnds(const geometry::Problem& problem, const maps::Lattice& lattice);
 
 /// The path problem.start -> lattice points of `cells` (in order, first the start cell), with
