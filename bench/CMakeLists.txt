@@ -5,6 +5,7 @@ target_link_libraries(planbench_bench PUBLIC planbench::maps planbench::planners
 
 add_executable(planbench main.cc)
 target_link_libraries(planbench PRIVATE planbench::bench CLI11::CLI11)
+target_compile_definitions(planbench PRIVATE PLANBENCH_VERSION="${PROJECT_VERSION}")
 
 add_executable(planbench-micro micro/geometry_bench.cc micro/maps_bench.cc micro/planners_bench.cc
   micro/results_bench.cc micro/runner_bench.cc)

@@ -66,7 +66,10 @@ void AddList(CLI::App* app) {
   cmd->callback([params] {
     for (const auto& m : AllMethods()) {
       std::cout << "method " << m.name << "  " << m.summary << "\n";
-      if (*params) std::cout << m.make()->params().Describe();
+      if (*params) {
+        std::cout << "  (plan's default time limit: " << m.default_time_limit_s << " s)\n";
+        std::cout << m.make()->params().Describe();
+      }
     }
     for (const auto& name : maps::BuiltinSceneNames()) std::cout << "scene " << name << "\n";
     g_exit_code = 0;
@@ -105,7 +108,7 @@ struct PlanArgs {
   std::string method, label, json_file, save, policy;
   std::vector<std::string> settings;
   uint64_t seed = 1;
-  double time_limit = 1.0;
+  double time_limit = 0.0;  ///< 0: the method's default (MethodInfo::default_time_limit_s)
   long episodes = 0;
   bool smooth = false;
 };
@@ -124,7 +127,8 @@ void AddPlan(CLI::App* app) {
   // The budget's flags carry the experiment file's key names as well (budget: {time_limit_s,
   // max_episodes}), so one vocabulary serves both.
   cmd->add_option("--time-limit,--time-limit-s", args->time_limit,
-                  "wall-time budget in seconds, > 0 (experiment key time_limit_s; default 1)")
+                  "wall-time budget in seconds, > 0 (experiment key time_limit_s; default: the "
+                  "method's, which `planbench list --params` shows)")
       ->check(PositiveSeconds());
   cmd->add_option("--episodes,--max-episodes", args->episodes,
                   "learners: training episode budget, >= 1 (experiment key max_episodes; "
@@ -155,6 +159,12 @@ void AddPlan(CLI::App* app) {
       }
       geometry::Budget budget;
       budget.time_limit_s = args->time_limit;
+      if (!(budget.time_limit_s > 0.0)) {
+        budget.time_limit_s = 1.0;
+        for (const auto& m : AllMethods()) {
+          if (m.name == args->method) budget.time_limit_s = m.default_time_limit_s;
+        }
+      }
       if (args->episodes > 0) budget.max_episodes = args->episodes;
       const std::string bad = budget.Validate();
       if (!bad.empty()) throw geometry::ConfigError("budget", 0, bad);
@@ -164,12 +174,22 @@ void AddPlan(CLI::App* app) {
                          args->seed,   budget,      method->params().Values()};
       geometry::MethodResult result;
       const nlohmann::json record = SolveAndRecord(*method, problem, spec, args->smooth, &result);
-      std::cout << record["label"].get<std::string>() << " on " << scene.name << ": "
-                << record["status"].get<std::string>()
-                << (record["solved"].get<bool>() ? ", solved" : ", not solved");
-      if (!record["path_length"].is_null())
-        std::cout << ", length " << record["path_length"].dump();
-      std::cout << ", " << result.planning_time_s << " s\n";
+      // With --json - stdout carries the record alone (for | jq): the summary goes to stderr.
+      std::ostream& summary = args->json_file == "-" ? std::cerr : std::cout;
+      summary << record["label"].get<std::string>() << " on " << scene.name << ": "
+              << record["status"].get<std::string>()
+              << (record["solved"].get<bool>() ? ", solved" : ", not solved");
+      if (!record["path_length"].is_null()) summary << ", length " << record["path_length"].dump();
+      summary << ", " << result.planning_time_s << " s";
+      if (record["status"] == "timeout") {
+        summary << " (timeout at the " << budget.time_limit_s
+                << " s budget: give more with --time-limit)";
+      }
+      summary << "\n";
+      // Why a run did not solve is the method's note: say it here, not only in the record.
+      if (!record["solved"].get<bool>() && !result.note.empty()) {
+        summary << "  " << result.note << "\n";
+      }
       if (args->json_file == "-") {
         std::cout << record.dump() << "\n";
       } else if (!args->json_file.empty()) {

@@ -93,6 +93,9 @@ struct MethodInfo {
   std::string name;     ///< command-line name, lower case with dashes
   std::string summary;  ///< one line for `planbench list`
   std::unique_ptr<Method> (*make)();
+  /// The time limit `plan` gives when --time-limit is not: enough for the method to solve P1
+  /// (a deep learner trains for seconds where a planner needs milliseconds).
+  double default_time_limit_s = 1.0;
 };
 
 }  // namespace planbench::geometry

@@ -6,7 +6,13 @@
 namespace planbench::learners {
 
 std::vector<geometry::MethodInfo> LearnerMethods() {
-  return {QLearningInfo(), DqnInfo(), DdqnInfo(), PdqnInfo()};
+  std::vector<geometry::MethodInfo> methods = {QLearningInfo(), DqnInfo(), DdqnInfo(), PdqnInfo()};
+  // The deep learners train for seconds on P1 (dqn 4.2 s, ddqn 2.6 s, pdqn 0.7 s on a 2-core
+  // machine at load 12): `plan` gives them room so that its default does not read as failure.
+  for (auto& m : methods) {
+    if (m.name != "q-learning") m.default_time_limit_s = 15.0;
+  }
+  return methods;
 }
 
 }  // namespace planbench::learners

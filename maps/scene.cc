@@ -256,7 +256,16 @@ Scene LoadScene(const std::string& given_path, const LoadOptions& options) {
   if (::stat(path.c_str(), &st) == 0 && S_ISDIR(st.st_mode))
     throw ConfigError(path, 0, "is a directory, not a scene file");
   std::ifstream in(path, std::ios::binary);
-  if (!in) throw ConfigError(path, 0, "cannot open file");
+  if (!in) {
+    // A mistyped name ("P4", "p1") reads as a missing file: say which names are built in.
+    if (::stat(path.c_str(), &st) != 0) {
+      std::string names;
+      for (const auto& n : BuiltinSceneNames()) names += (names.empty() ? "" : ", ") + n;
+      throw ConfigError(path, 0,
+                        "no such file, and not a built-in scene (built-in: " + names + ")");
+    }
+    throw ConfigError(path, 0, "cannot open file");
+  }
   std::stringstream buffer;
   buffer << in.rdbuf();
   const std::string text = buffer.str();

@@ -79,7 +79,8 @@ INSTANTIATE_TEST_SUITE_P(
         BadInput{"short_row.map", ":6: row 1 has 2 cells, width is 4"},
         BadInput{"truncated_rows.map", ":7: truncated map: 3 rows declared, 2 present"},
         BadInput{"bad_char.map", ":5: unknown map character 'X'"},
-        BadInput{"does_not_exist.yaml", "cannot open file"}));
+        BadInput{"does_not_exist.yaml",
+                 "no such file, and not a built-in scene (built-in: P1, P2, P3)"}));
 
 TEST(CheckCommand, RejectsBadOptionsAndUnknownCommands) {
   EXPECT_EQ(RunCommand(kBin + " check").exit_code, 2);
