@@ -7,8 +7,10 @@ Reads DIR/experiment.json (scenes with their obstacles, configurations, planned 
 DIR/records.jsonl (one run record a line) and the report's CSV tables, and writes DIR/figures/:
   paths_SCENE.png     every configuration's paths over the map (the paper's Figures 7 and 10)
   learning_SCENE.png  learners' return and steps per episode, mean and 95% CI band over seeds
-  anytime_SCENE.png   anytime planners' best cost over time, every run and the median
-  metrics_SCENE.png   per-metric box plots of every configuration (the paper's Figures 8 and 9)
+  anytime_SCENE.png   anytime planners' best cost over time: every run, the median of the runs
+                      with a path by then, and the fraction that have one (log time axis)
+  metrics_SCENE.png   success rate and per-metric box plots of every configuration (the paper's
+                      Figures 8 and 9; log axes where values span decades)
   table1.png          Table 1's columns, ours (mean, 95% CI) beside the paper's values
   learners.png        the Figures 8-9 learners, ours beside the paper's values
 Every figure is drawn from the records; nothing is drawn for data that is not there.
@@ -63,6 +65,10 @@ def labels_on(info, scene):
 
 
 def draw_map(ax, scene):
+    """The map in world units: obstacles, the robot's disc at the start and the goal, the goal
+    tolerance. Returns the legend handles of what it drew."""
+    from matplotlib.lines import Line2D
+    from matplotlib.patches import Patch
     x0, y0, x1, y1 = scene["bounds"]
     ax.add_patch(Rectangle((x0, y0), x1 - x0, y1 - y0, fill=False, lw=1.0, ec="black"))
     for o in scene["obstacles"]:
@@ -76,28 +82,39 @@ def draw_map(ax, scene):
             ax.add_patch(Polygon(o["polygon"], closed=True, fc="0.25", ec="none"))
     sx, sy, _ = scene["start"]
     gx, gy = scene["goal"]
-    ax.plot([sx], [sy], marker="o", color="tab:green", ms=5, zorder=5)
-    ax.add_patch(Circle((gx, gy), max(scene["goal_tolerance"], 0.01 * (x1 - x0)), fc="tab:red",
-                        ec="none", alpha=0.8, zorder=5))
+    radius = scene.get("robot", {}).get("radius", 0.0)
+    # The robot's disc, to scale: what a path must keep clear of the obstacles.
+    for (x, y), colour in (((sx, sy), "tab:green"), ((gx, gy), "tab:red")):
+        if radius > 0:
+            ax.add_patch(Circle((x, y), radius, fc="none", ec=colour, lw=1.2, zorder=6))
+        ax.plot([x], [y], marker="o", color=colour, ms=3, zorder=6)
+    ax.add_patch(Circle((gx, gy), scene["goal_tolerance"], fc="tab:red", ec="none", alpha=0.35,
+                        zorder=5))
     ax.set_xlim(x0, x1)
     ax.set_ylim(y0, y1)
     ax.set_aspect("equal")
-    ax.set_xticks([])
-    ax.set_yticks([])
+    ax.tick_params(labelsize=6)
+    return [Patch(fc="0.25", label="obstacle"),
+            Line2D([], [], marker="o", color="tab:green", ls="none", mfc="none", ms=7,
+                   label="robot disc at start (radius %g)" % radius),
+            Line2D([], [], marker="o", color="tab:red", ls="none", mfc="none", ms=7,
+                   label="robot disc at goal"),
+            Patch(fc="tab:red", alpha=0.35, label="goal tolerance (%g)" % scene["goal_tolerance"])]
 
 
 def paths_figure(info, records, scene, out):
+    from matplotlib.lines import Line2D
     labels = labels_on(info, scene["name"])
     if not labels:
         return None
     cols = min(4, len(labels))
     rows = math.ceil(len(labels) / cols)
-    fig, axes = plt.subplots(rows, cols, figsize=(3.2 * cols, 3.6 * rows), squeeze=False,
-                             constrained_layout=True)
+    fig, axes = plt.subplots(rows, cols, figsize=(3.2 * cols, 3.6 * rows + 0.7), squeeze=False)
     for ax in axes.flat[len(labels):]:
         ax.axis("off")
+    handles = []
     for ax, label in zip(axes.flat, labels):
-        draw_map(ax, scene)
+        handles = draw_map(ax, scene)
         runs = sorted((r for r in records if r["scene"] == scene["name"] and r["label"] == label),
                       key=lambda r: r["seed"])
         solved = [r for r in runs if r["solved"] and r["path"]]
@@ -109,9 +126,15 @@ def paths_figure(info, records, scene, out):
             ax.plot(xs, ys, color="tab:blue", lw=1.8)
             title = "%s\n%d/%d solved (bold: seed %d)" % (label, len(solved), len(runs), solved[0]["seed"])
         else:
-            title = "%s\nno path (%d/%d solved)" % (label, 0, len(runs))
+            statuses = sorted({r["status"] for r in runs})
+            title = "%s\nno path: 0/%d solved (%s)" % (label, len(runs), ", ".join(statuses) or "not run")
         ax.set_title(title, fontsize=9)
-    fig.suptitle("Paths on %s" % scene["name"])
+    handles += [Line2D([], [], color="tab:blue", lw=1.8, label="path of the lowest solved seed"),
+                Line2D([], [], color="tab:blue", lw=0.8, alpha=0.4, label="paths of the other seeds")]
+    fig.legend(handles=handles, loc="lower center", ncol=3, fontsize=7, frameon=False)
+    x0, y0, x1, y1 = scene["bounds"]
+    fig.suptitle("Paths on %s (axes in world units, %g x %g)" % (scene["name"], x1 - x0, y1 - y0))
+    fig.tight_layout(rect=(0, 0.7 / (3.6 * rows + 0.7), 1, 0.96))
     name = "paths_%s.png" % safe(scene["name"])
     fig.savefig(os.path.join(out, name), dpi=110)
     plt.close(fig)
@@ -171,70 +194,113 @@ def learning_figure(info, records, scene, out):
 
 
 def anytime_figure(info, records, scene, out):
+    """Per anytime planner, at each time: the median best cost over the runs that have a path
+    by then, and below it the fraction of runs that do. A median that rises is then read
+    beside the runs that joined it, not as a defect."""
     progress = {}
     for label in labels_on(info, scene["name"]):
-        runs = [r["progress"] for r in records if r["scene"] == scene["name"] and r["label"] == label
-                and r.get("progress")]
-        if runs:
-            progress[label] = runs
+        runs = [r for r in records if r["scene"] == scene["name"] and r["label"] == label
+                and (info_config(info, label) or {}).get("anytime")]
+        if any(r.get("progress") for r in runs):
+            progress[label] = [r.get("progress") or [] for r in runs]
     if not progress:
         return None
-    fig, ax = plt.subplots(figsize=(7, 4.4), constrained_layout=True)
+    fig, (ax, ax_f) = plt.subplots(2, 1, figsize=(7.5, 6.0), sharex=True, constrained_layout=True,
+                                   gridspec_kw={"height_ratios": [3, 1.3]})
+    starts = [s[0] for runs in progress.values() for run in runs for s in run if s[0] > 0]
+    t_min = max(min(starts) / 2 if starts else 1e-4, 1e-6)
+    t_max = max(s[0] for runs in progress.values() for run in runs for s in run)
     for label, runs in progress.items():
-        end = max(s[0] for run in runs for s in run)
-        grid = [end * i / 200.0 for i in range(201)]
-        medians = []
+        end = max([s[0] for run in runs for s in run] + [t_max])
+        grid = [t_min * (end / t_min) ** (i / 200.0) for i in range(201)]
+        medians, fractions = [], []
         for t in grid:
             # Each run's best cost at time t (none before its first solution).
-            at = [next((c for time, c in reversed(run) if time <= t and c is not None), None) for run in runs]
-            at = sorted(c for c in at if c is not None)
-            medians.append(at[len(at) // 2] if 2 * len(at) > len(runs) else float("nan"))
-        line, = ax.plot(grid, medians, lw=1.6, label="%s (median of %d runs)" % (label, len(runs)))
+            at = [next((c for time, c in reversed(run) if time <= t and c is not None), None)
+                  for run in runs]
+            have = sorted(c for c in at if c is not None)
+            fractions.append(len(have) / len(runs))
+            if have:
+                n = len(have)
+                medians.append(have[n // 2] if n % 2 else 0.5 * (have[n // 2 - 1] + have[n // 2]))
+            else:
+                medians.append(float("nan"))
+        line, = ax.plot(grid, medians, lw=1.6, label="%s (median over the %d runs with a path)"
+                        % (label, len(runs)))
         for run in runs:
-            ax.step([s[0] for s in run], [s[1] for s in run], where="post", color=line.get_color(),
-                    lw=0.6, alpha=0.25)
-    ax.set_xlabel("time (s)")
+            if run:
+                ax.step([s[0] for s in run], [s[1] for s in run], where="post",
+                        color=line.get_color(), lw=0.6, alpha=0.25)
+        ax_f.step(grid, fractions, where="post", color=line.get_color(), lw=1.2)
+    ax.set_xscale("log")
     ax.set_ylabel("best path cost (world units)")
-    ax.legend(fontsize=8)
-    ax.set_title("Anytime planners on %s: best cost over time (median where most runs have a path)"
+    ax.legend(fontsize=7)
+    ax.set_title("Anytime planners on %s: median best cost of the runs that have a path by then"
                  % scene["name"], fontsize=10)
+    ax_f.set_ylim(-0.05, 1.05)
+    ax_f.set_ylabel("fraction of runs\nwith a path", fontsize=8)
+    ax_f.set_xlabel("time (s, log scale)")
     name = "anytime_%s.png" % safe(scene["name"])
     fig.savefig(os.path.join(out, name), dpi=110)
     plt.close(fig)
     return name
 
 
+def info_config(info, label):
+    return next((c for c in info["configs"] if c["label"] == label), None)
+
+
+def spans_decades(values):
+    """Whether positive values span more than 30x: a linear axis would flatten all but
+    the largest."""
+    v = [x for x in values if x is not None and x > 0]
+    return len(v) > 1 and max(v) / min(v) > 30 and len(v) == len([x for x in values if x is not None])
+
+
 def metrics_figure(info, records, scene, out):
     labels = labels_on(info, scene["name"])
+    runs_of = {label: [r for r in records if r["scene"] == scene["name"] and r["label"] == label]
+               for label in labels}
     panels = []
     for key, title in METRICS:
-        data = []
-        for label in labels:
-            v = [r[key] for r in records if r["scene"] == scene["name"] and r["label"] == label
-                 and r.get(key) is not None]
-            data.append(v)
+        data = [[r[key] for r in runs_of[label] if r.get(key) is not None] for label in labels]
         if any(data):
-            panels.append((title, data))
+            panels.append((key, title, data))
     if not panels:
         return None
-    cols = min(3, len(panels))
-    rows = math.ceil(len(panels) / cols)
+    cols = min(3, len(panels) + 1)
+    rows = math.ceil((len(panels) + 1) / cols)
     fig, axes = plt.subplots(rows, cols, figsize=(max(4.5, 0.45 * len(labels) + 2) * cols, 3.8 * rows),
                              squeeze=False, constrained_layout=True)
-    for ax in axes.flat[len(panels):]:
+    for ax in axes.flat[len(panels) + 1:]:
         ax.axis("off")
-    for ax, (title, data) in zip(axes.flat, panels):
+    # First panel: solved out of runs, per configuration.
+    ax = axes.flat[0]
+    solved = [sum(1 for r in runs_of[label] if r["solved"]) for label in labels]
+    totals = [len(runs_of[label]) for label in labels]
+    ax.bar(range(1, len(labels) + 1), [s / t if t else 0 for s, t in zip(solved, totals)],
+           color="tab:green", alpha=0.7)
+    for i, (s_, t) in enumerate(zip(solved, totals)):
+        ax.text(i + 1, 0.02, "%d/%d" % (s_, t), ha="center", va="bottom", fontsize=6, rotation=90)
+    ax.set_ylim(0, 1.05)
+    ax.set_title("success rate (solved / runs)", fontsize=9)
+    for ax, (key, title, data) in zip(axes.flat[1:], panels):
         positions = [i + 1 for i, d in enumerate(data) if d]
+        log = spans_decades([x for d in data for x in d])
         ax.boxplot([d for d in data if d], positions=positions, widths=0.6)
-        ax.set_xticks(range(1, len(labels) + 1))
-        ax.set_xticklabels(labels, rotation=60, ha="right", fontsize=7)
-        ax.set_xlim(0.4, len(labels) + 0.6)
-        ax.set_title(title, fontsize=9)
+        if log:
+            ax.set_yscale("log")
+        ax.set_title(title + (" (log scale)" if log else ""), fontsize=9)
         for i, d in enumerate(data):
             if not d:
                 ax.text(i + 1, 0.5, "none", transform=ax.get_xaxis_transform(), ha="center",
                         fontsize=6, color="0.5")
-    fig.suptitle("Metrics on %s (boxes over the runs that have a value)" % scene["name"])
+    for ax in axes.flat[:len(panels) + 1]:
+        ax.set_xticks(range(1, len(labels) + 1))
+        ax.set_xticklabels(labels, rotation=60, ha="right", fontsize=7)
+        ax.set_xlim(0.4, len(labels) + 0.6)
+    fig.suptitle("Metrics on %s (boxes over the runs that have a value; 'none': no run has one)"
+                 % scene["name"])
     name = "metrics_%s.png" % safe(scene["name"])
     fig.savefig(os.path.join(out, name), dpi=110)
     plt.close(fig)
@@ -256,7 +322,8 @@ def number(text):
 
 
 def ours_beside_paper(rows, key_field, keys, metrics, title, out, name):
-    """Bars of our means with CI whiskers; the paper's values as black diamonds."""
+    """Bars of our means with CI whiskers; the paper's values as black diamonds; a key that did
+    not run is marked "not run" in each panel, never left blank. Time panels are logarithmic."""
     present = [k for k in keys if any(r[key_field] == k and number(r["ours_mean"]) == number(r["ours_mean"])
                                       for r in rows)]
     if not present:
@@ -264,18 +331,29 @@ def ours_beside_paper(rows, key_field, keys, metrics, title, out, name):
     fig, axes = plt.subplots(1, len(metrics), figsize=(3.6 * len(metrics), 3.8), squeeze=False,
                              constrained_layout=True)
     for ax, (metric, label) in zip(axes.flat, metrics):
+        values = []
         for i, k in enumerate(keys):
             row = next((r for r in rows if r[key_field] == k and r["metric"] == metric), None)
-            if row is None:
-                continue
-            m, lo, hi, paper = (number(row[c]) for c in ("ours_mean", "ours_ci_low", "ours_ci_high", "paper"))
+            m, lo, hi, paper = ((number(row[c]) for c in ("ours_mean", "ours_ci_low", "ours_ci_high", "paper"))
+                                if row else [float("nan")] * 4)
             if math.isfinite(m):
                 err = [[m - lo if math.isfinite(lo) else 0], [hi - m if math.isfinite(hi) else 0]]
                 ax.bar(i, m, color="tab:blue", alpha=0.7, yerr=err, capsize=3)
+                values.append(m)
+            else:
+                ax.text(i, 0.5, "not run" if row is None or row.get("values") in ("0", None) and
+                        row.get("runs") in ("0", None) else "no value",
+                        transform=ax.get_xaxis_transform(), rotation=90, ha="center", va="center",
+                        fontsize=7, color="0.4")
             if math.isfinite(paper):
                 ax.plot(i, paper, marker="D", color="black", ms=5, ls="none")
+                values.append(paper)
+        if metric.endswith("_s") and values and min(values) > 0:
+            ax.set_yscale("log")
+            label += " (log scale)"
         ax.set_xticks(range(len(keys)))
         ax.set_xticklabels(keys, rotation=45, ha="right", fontsize=8)
+        ax.set_xlim(-0.6, len(keys) - 0.4)
         ax.set_title(label, fontsize=9)
     fig.suptitle(title + " (bars: ours, mean and 95% CI; diamonds: the paper)")
     fig.savefig(os.path.join(out, name), dpi=110)
