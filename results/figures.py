@@ -225,8 +225,7 @@ def anytime_figure(info, records, scene, out):
                 medians.append(have[n // 2] if n % 2 else 0.5 * (have[n // 2 - 1] + have[n // 2]))
             else:
                 medians.append(float("nan"))
-        line, = ax.plot(grid, medians, lw=1.6, label="%s (median over the %d runs with a path)"
-                        % (label, len(runs)))
+        line, = ax.plot(grid, medians, lw=1.6, label="%s (%d runs)" % (label, len(runs)))
         for run in runs:
             if run:
                 ax.step([s[0] for s in run], [s[1] for s in run], where="post",
@@ -235,8 +234,9 @@ def anytime_figure(info, records, scene, out):
     ax.set_xscale("log")
     ax.set_ylabel("best path cost (world units)")
     ax.legend(fontsize=7)
-    ax.set_title("Anytime planners on %s: median best cost of the runs that have a path by then"
-                 % scene["name"], fontsize=10)
+    ax.set_title("Anytime planners on %s: median best cost of the runs that have a path by then\n"
+                 "(thin: each run; below: the fraction of runs with a path)" % scene["name"],
+                 fontsize=10)
     ax_f.set_ylim(-0.05, 1.05)
     ax_f.set_ylabel("fraction of runs\nwith a path", fontsize=8)
     ax_f.set_xlabel("time (s, log scale)")
