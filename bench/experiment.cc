@@ -235,7 +235,56 @@ SceneEntry ReadGenerated(const Reader& r, const YAML::Node& node) {
   return e;
 }
 
+/// A map file without a query of its own (a ROS map_server YAML), given one by the entry:
+/// {file: map.yaml, start: [x, y] or [x, y, theta], goal: [x, y], robot: {radius, wheel_base,
+/// max_wheel_speed}, tolerance, spacing, name}, as `plan` takes --start, --goal and --robot-*.
+SceneEntry ReadMapWithQuery(const Reader& r, const YAML::Node& node) {
+  r.ExpectMap(node, "a map scene", {"file", "start", "goal"},
+              {"robot", "tolerance", "spacing", "name"});
+  const std::string given = r.Text(node["file"], "file");
+  const std::string path = Relative(r.file(), given);
+  maps::LoadOptions o;
+  const YAML::Node start = node["start"];
+  if (!start.IsSequence() || (start.size() != 2 && start.size() != 3))
+    r.Fail(start, "start must be [x, y] or [x, y, theta]");
+  o.start = geometry::Pose2{r.Number(start[0], "start x"), r.Number(start[1], "start y"),
+                            start.size() == 3 ? r.Number(start[2], "start theta") : 0.0};
+  o.goal = ReadPoint(r, node["goal"], "goal");
+  if (const YAML::Node robot = node["robot"]) {
+    r.ExpectMap(robot, "robot", {}, {"radius", "wheel_base", "max_wheel_speed"});
+    geometry::Robot b;
+    if (robot["radius"]) b.radius = r.Positive(robot["radius"], "robot.radius");
+    b.wheel_base =
+        robot["wheel_base"] ? r.Positive(robot["wheel_base"], "robot.wheel_base") : 2.0 * b.radius;
+    if (robot["max_wheel_speed"])
+      b.max_wheel_speed = r.Positive(robot["max_wheel_speed"], "robot.max_wheel_speed");
+    o.robot = b;
+  }
+  if (node["tolerance"]) o.goal_tolerance = r.Positive(node["tolerance"], "tolerance");
+  if (node["spacing"]) o.lattice_spacing = r.Positive(node["spacing"], "spacing");
+  SceneEntry e;
+  try {
+    e.scene = maps::LoadScene(path, o);
+  } catch (const ConfigError& err) {
+    r.Fail(node, "scene '" + given + "': " + err.what());
+  }
+  if (node["name"]) e.scene.name = r.Text(node["name"], "name");
+  std::ostringstream id;
+  id << Canonical(path) << " start=" << o.start->x << "," << o.start->y << "," << o.start->theta
+     << " goal=" << o.goal->x << "," << o.goal->y;
+  if (o.robot)
+    id << " robot=" << o.robot->radius << "," << o.robot->wheel_base << ","
+       << o.robot->max_wheel_speed;
+  if (o.goal_tolerance) id << " tolerance=" << *o.goal_tolerance;
+  if (o.lattice_spacing) id << " spacing=" << *o.lattice_spacing;
+  e.identity = id.str();
+  e.source = given;
+  e.where = r.Where(node);
+  return e;
+}
+
 SceneEntry ReadScene(const Reader& r, const YAML::Node& node) {
+  if (node.IsMap() && node["file"]) return ReadMapWithQuery(r, node);
   if (node.IsMap()) return ReadGenerated(r, node);
   const std::string given = r.Text(node, "a scene");
   const auto& builtin = maps::BuiltinSceneNames();
@@ -424,7 +473,7 @@ class Builder {
       std::vector<size_t> scene_ids;
       std::set<std::string> names;
       for (const auto& item : scenes) {
-        SceneEntry e = item.IsMap() ? ReadGenerated(r, item) : ReadScene(r, item);
+        SceneEntry e = ReadScene(r, item);  // a name, a file, generate: or file: with a query
         if (!names.insert(e.scene.name).second)
           r.Fail(item, "scene '" + e.scene.name + "' is listed twice");
         scene_ids.push_back(*AddScene(std::move(e), r, item));

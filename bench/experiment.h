@@ -21,6 +21,10 @@
 ///                                    #   goal_tolerance, lattice_spacing, max_attempts,
 ///                                    #   robot {radius, wheel_base, max_wheel_speed};
 ///                                    #   name defaults to random-SEED
+///   - {file: map.yaml, start: [x, y, theta], goal: [x, y], robot: {radius: 0.105}}
+///                                    # a map without a query (ROS map_server YAML), given one;
+///                                    #   optional: robot {radius, wheel_base, max_wheel_speed},
+///                                    #   tolerance, spacing, name
 /// methods:                           # required unless `include` is given
 ///   - {method: q-learning, label: M1, set: {actions: 4, step: 1}, smooth: false,
 ///      budget: {time_limit_s: 5}}    # label (default: the method), set (parameters, scalars),

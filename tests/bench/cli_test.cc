@@ -161,6 +161,34 @@ TEST(Cli, AGoalWithoutALatticePointInItsToleranceSaysWhatToChange) {
       << r.out;
 }
 
+TEST(Cli, AnExperimentGivesAMapWithoutAQueryItsStartGoalAndRobot) {
+  TempDir dir;
+  const std::string map = std::string(PLANBENCH_SHARED_DIR) + "/data/ros/turtlebot3_world.yaml";
+  WriteText(dir.File("x.yaml"),
+            "format: planbench-experiment/1\nname: ros\nseeds: 1\nscenes:\n"
+            "  - {file: " +
+                map +
+                ", start: [-2, -0.5], goal: [1.5, 0.5], robot: {radius: 0.105}, name: tb3}\n"
+                "methods:\n  - {method: astar}\n");
+  const auto run = Planbench(
+      {"run", dir.File("x.yaml"), "--out", dir.File("out"), "--progress", "quiet", "--no-report"});
+  EXPECT_EQ(run.status, 0) << run.out << run.err;
+  const auto records = testing::Lines(testing::ReadText(dir.File("out/records.jsonl")));
+  ASSERT_EQ(records.size(), 1u);
+  const auto record = nlohmann::json::parse(records[0]);
+  EXPECT_EQ(record["scene"], "tb3");
+  EXPECT_EQ(record["solved"], true) << record["status"];
+  // Without its start the entry is refused with its line, before any run.
+  WriteText(dir.File("bad.yaml"),
+            "format: planbench-experiment/1\nname: ros\nseeds: 1\nscenes:\n"
+            "  - {file: " +
+                map + ", goal: [1.5, 0.5]}\nmethods:\n  - {method: astar}\n");
+  const auto bad = Planbench({"run", dir.File("bad.yaml"), "--out", dir.File("out2")});
+  EXPECT_EQ(bad.status, 2);
+  EXPECT_NE(bad.err.find("bad.yaml:5"), std::string::npos) << bad.err;
+  EXPECT_NE(bad.err.find("start"), std::string::npos) << bad.err;
+}
+
 // README, "Adding your own planner": test-straight is that example, registered in the build
 // (with PLANBENCH_TEST_METHODS=1); it runs through `plan` and `run` as any method does.
 TEST(Cli, TheReadmesExampleMethodRunsThroughPlanAndRun) {
