@@ -2,6 +2,7 @@
 #include <CLI/CLI.hpp>
 #include <iostream>
 #include <memory>
+#include <tuple>
 
 #include "bench/commands.h"
 #include "bench/experiment.h"
@@ -17,6 +18,7 @@ struct RunArgs {
   bool allow_missing = false;
   std::string progress = "auto";
   bool no_report = false;
+  std::string shard;
 };
 
 }  // namespace
@@ -48,6 +50,9 @@ void AddRunCommand(CLI::App* app) {
   cmd->add_option("--progress", args->progress,
                   "auto (a bar on a terminal, lines otherwise), bar, lines or quiet")
       ->check(CLI::IsMember({"auto", "bar", "lines", "quiet"}));
+  cmd->add_option("--shard", args->shard,
+                  "K/N: run only share K (0 <= K < N) of the experiment's runs, balanced by "
+                  "expected cost; each shard needs its own --out, `planbench merge` joins them");
   cmd->add_flag("--no-report", args->no_report,
                 "only run; `planbench report DIR` writes the report later");
   cmd->callback([args] {
@@ -65,6 +70,7 @@ void AddRunCommand(CLI::App* app) {
                          : args->progress == "quiet" ? ProgressStyle::kQuiet
                                                      : ProgressStyle::kAuto;
       options.report = !args->no_report;
+      if (!args->shard.empty()) std::tie(options.shard, options.shards) = ParseShard(args->shard);
       const RunnerSummary s = RunExperiment(x, options);
       std::cout << "planbench run: " << x.name << ": " << s.planned << " runs, " << s.ran
                 << " run now, " << s.skipped << " already recorded, " << s.failures

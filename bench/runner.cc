@@ -309,7 +309,50 @@ std::string RunnerOptions::Validate() const {
   if (!(grace_s >= 0.0) || !std::isfinite(grace_s)) return "grace_s must be >= 0";
   if (!(grace_fraction >= 0.0) || !std::isfinite(grace_fraction))
     return "grace_fraction must be >= 0";
+  if (shards < 1 || shards > 100000) return "--shard K/N needs N in [1, 100000]";
+  if (shard < 0 || shard >= shards) return "--shard K/N needs 0 <= K < N";
   return "";
+}
+
+double ExpectedRunCost(const MethodEntry& method) {
+  const double limit = method.budget.time_limit_s;
+  const bool whole = method.capabilities.anytime || method.capabilities.learns;
+  return 0.01 + (whole ? limit : 0.1 * limit);
+}
+
+std::vector<size_t> ShardRuns(const Experiment& x, int shard, int shards) {
+  std::vector<size_t> order(x.runs.size());
+  for (size_t i = 0; i < order.size(); ++i) order[i] = i;
+  std::vector<double> cost(x.runs.size());
+  for (size_t i = 0; i < cost.size(); ++i) cost[i] = ExpectedRunCost(x.methods[x.runs[i].method]);
+  std::stable_sort(order.begin(), order.end(),
+                   [&](size_t a, size_t b) { return cost[a] > cost[b]; });
+  std::vector<double> load(static_cast<size_t>(std::max(1, shards)), 0.0);
+  std::vector<size_t> mine;
+  for (size_t i : order) {
+    const size_t k = static_cast<size_t>(std::min_element(load.begin(), load.end()) - load.begin());
+    load[k] += cost[i];
+    if (static_cast<int>(k) == shard) mine.push_back(i);
+  }
+  std::sort(mine.begin(), mine.end());
+  return mine;
+}
+
+std::pair<int, int> ParseShard(const std::string& text) {
+  const size_t slash = text.find('/');
+  const auto digits = [](const std::string& t) {
+    return !t.empty() && t.size() < 7 && t.find_first_not_of("0123456789") == std::string::npos;
+  };
+  if (slash != std::string::npos) {
+    const std::string k = text.substr(0, slash), n = text.substr(slash + 1);
+    if (digits(k) && digits(n)) {
+      const int kk = std::stoi(k), nn = std::stoi(n);
+      if (nn >= 1 && kk < nn) return {kk, nn};
+    }
+  }
+  throw ConfigError(
+      "--shard", 0,
+      "must be K/N with 0 <= K < N (K counts from 0, as SLURM_ARRAY_TASK_ID), not '" + text + "'");
 }
 
 std::vector<json> ReadRecordFile(const std::string& path, bool repair, std::string* warning) {
@@ -656,7 +699,29 @@ class RunPool {
   std::vector<Child> active_;
 };
 
-/// The runs of the experiment that records.jsonl does not hold yet (all without `resume`).
+/// A shard's directory says which shard it holds (shard.json): resuming it as another shard, or
+/// as the whole experiment, would mix shares.
+void CheckShardFile(const RunnerOptions& options) {
+  const std::string path = options.out_dir + "/shard.json";
+  std::ifstream in(path);
+  if (!in) return;
+  json j;
+  try {
+    j = json::parse(in);
+  } catch (const json::exception& e) {
+    throw ConfigError(path, 0, std::string("malformed: ") + e.what());
+  }
+  const int k = j.value("shard", -1), n = j.value("shards", -1);
+  if (k != options.shard || n != options.shards) {
+    throw ConfigError(path, 0,
+                      "this directory holds shard " + std::to_string(k) + "/" + std::to_string(n) +
+                          ", not " + std::to_string(options.shard) + "/" +
+                          std::to_string(options.shards) + ": give each shard its own --out");
+  }
+}
+
+/// The runs of the experiment (of its shard) that records.jsonl does not hold yet (all without
+/// `resume`).
 std::vector<size_t> RunsToDo(const Experiment& x, const RunnerOptions& options,
                              const std::string& records_path, RunnerSummary* summary) {
   struct stat st;
@@ -671,7 +736,7 @@ std::vector<size_t> RunsToDo(const Experiment& x, const RunnerOptions& options,
   std::set<std::tuple<std::string, std::string, uint64_t>> done;
   for (const auto& r : existing) done.insert(KeyOf(r));
   std::vector<size_t> todo;
-  for (size_t i = 0; i < x.runs.size(); ++i) {
+  for (size_t i : ShardRuns(x, options.shard, options.shards)) {
     const auto& r = x.runs[i];
     if (done.count({x.methods[r.method].label, x.scenes[r.scene].scene.name, r.seed})) {
       ++summary->skipped;
@@ -690,8 +755,13 @@ RunnerSummary RunExperiment(const Experiment& x, const RunnerOptions& options) {
   MakeDirectory(options.out_dir);
   const std::string records_path = options.out_dir + "/records.jsonl";
   RunnerSummary summary;
-  summary.planned = static_cast<int>(x.runs.size());
+  CheckShardFile(options);
   const std::vector<size_t> todo = RunsToDo(x, options, records_path, &summary);
+  summary.planned = static_cast<int>(todo.size()) + summary.skipped;
+  if (options.shards > 1) {
+    WriteFile(options.out_dir + "/shard.json",
+              json{{"shard", options.shard}, {"shards", options.shards}}.dump() + "\n");
+  }
 
   const results::ExperimentInfo info = MakeExperimentInfo(x);
   WriteFile(options.out_dir + "/experiment.json", results::ToJson(info).dump(1) + "\n");

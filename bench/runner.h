@@ -11,6 +11,7 @@
 
 #include <nlohmann/json_fwd.hpp>
 #include <string>
+#include <utility>
 #include <vector>
 
 #include "bench/experiment.h"
@@ -29,6 +30,9 @@ struct RunnerOptions {
   double grace_fraction = 0.2;  ///< part of the margin proportional to the time limit
   ProgressStyle progress = ProgressStyle::kAuto;  ///< kAuto: a bar on a terminal, lines otherwise
   bool report = true;  ///< write the report, OMPL logs, database and figures at the end
+  /// `--shard K/N`: run only share K (0-based, as Slurm's SLURM_ARRAY_TASK_ID) of N (ShardRuns).
+  int shard = 0;
+  int shards = 1;
 
   /// Returns "" when valid, else the bad field and why.
   std::string Validate() const;
@@ -43,6 +47,21 @@ struct RunnerSummary {
   double wall_s = 0.0;
   bool interrupted = false;  ///< stopped by SIGINT or SIGTERM; the finished runs are recorded
 };
+
+/// The expected seconds of one run of a configuration, for balancing shards: an anytime planner
+/// or a learner may spend its whole time limit; a one-shot planner mostly returns early (a
+/// tenth of it), and every run pays the child process's start (10 ms).
+double ExpectedRunCost(const MethodEntry& method);
+
+/// The runs of shard `shard` of `shards` (indices into x.runs, in file order): the runs sorted by
+/// expected cost, longest first (file order among equals), each given to the shard with the least
+/// expected cost so far (the lowest index among equals), after Graham's LPT rule. Deterministic:
+/// the same experiment and N give every shard the same share on any machine, so N independent
+/// `--shard K/N` runs cover each run exactly once.
+std::vector<size_t> ShardRuns(const Experiment& x, int shard, int shards);
+
+/// Parses "K/N" (0 <= K < N); throws geometry::ConfigError naming the text.
+std::pair<int, int> ParseShard(const std::string& text);
 
 /// Runs what is not yet recorded, then (options.report) writes the report. Throws
 /// geometry::ConfigError for bad options, an unusable DIR, or records already in DIR without
