@@ -215,6 +215,9 @@ void RegisterCommands(CLI::App* app) {
   AddReportCommand(app);
   AddVerifyCommand(app);
   AddMovingAiCommand(app);
+  AddMergeCommand(app);
+  AddSlurmCommand(app);
+  AddCompareCommand(app);
 }
 
 int ExitCode() { return g_exit_code; }

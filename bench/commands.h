@@ -1,6 +1,7 @@
 #pragma once
 /// The planbench sub-commands.
 
+#include <nlohmann/json_fwd.hpp>
 #include <string>
 
 namespace CLI {
@@ -20,6 +21,18 @@ void AddReportCommand(CLI::App* app);
 void AddVerifyCommand(CLI::App* app);
 /// `planbench movingai MAP SCEN --method M [--limit N]` (bench/movingai_command.cc).
 void AddMovingAiCommand(CLI::App* app);
+/// `planbench merge DIR... --out DIR`: shards into one run directory (bench/merge_command.cc).
+void AddMergeCommand(CLI::App* app);
+/// `planbench slurm EXPERIMENT --out DIR --shards N`: a Slurm array of shards and a dependent
+/// merge (bench/slurm_command.cc).
+void AddSlurmCommand(CLI::App* app);
+/// `planbench compare BASE_DIR NEW_DIR`: regressions between two run directories
+/// (bench/compare_command.cc).
+void AddCompareCommand(CLI::App* app);
+
+/// A hash of a resolved experiment (DIR/experiment.json without the file's path): 16 hex digits,
+/// equal for the shards of one experiment on any machine.
+std::string ExperimentHash(const nlohmann::json& experiment);
 
 /// Exit status of the command that ran (0 done/solved, 1 not solved, 2 bad input, 3 a failure
 /// of the machine or an internal error).

@@ -1,6 +1,8 @@
 #include "bench/test_methods.h"
 
+#include <algorithm>
 #include <chrono>
+#include <cmath>
 #include <csignal>
 #include <cstdlib>
 #include <cstring>
@@ -25,23 +27,45 @@ class StraightLine : public geometry::Method {
  public:
   struct Options {
     double delay_s = 0.0;  ///< seconds to sleep before answering
+    /// A method made worse on purpose (the tests of `planbench compare`): the path bends
+    /// sideways through a point this far off the line's midpoint.
+    double detour = 0.0;
+    int unsolved_seeds = 0;  ///< seeds below this answer "infeasible" (a success-rate drop)
   };
   StraightLine() {
     params().Declare("delay_s", &options_.delay_s, "seconds to sleep before answering",
                      geometry::Within(0.0, 60.0));
+    params().Declare("detour", &options_.detour,
+                     "world units the path bends off the straight line (a worse path on purpose)",
+                     geometry::Within(0.0, 1000.0));
+    params().Declare("unsolved_seeds", &options_.unsolved_seeds,
+                     "seeds below this are not solved (a lower success rate on purpose)",
+                     geometry::IntWithin(0, 1000000));
   }
   std::string name() const override { return "test-straight"; }
   geometry::Capabilities capabilities() const override { return {}; }
   geometry::MethodResult Solve(const geometry::Problem& problem, const geometry::Budget&,
-                               uint64_t) override {
+                               uint64_t seed) override {
     const auto t0 = Clock::now();
     if (options_.delay_s > 0)
       std::this_thread::sleep_for(std::chrono::duration<double>(options_.delay_s));
     geometry::MethodResult r;
     const geometry::Pose2 goal{problem.goal.x, problem.goal.y, problem.start.theta};
-    if (problem.world->IsMotionValid(problem.start, goal)) {
+    // Perpendicular to the line, through its midpoint.
+    const double dx = goal.x - problem.start.x, dy = goal.y - problem.start.y;
+    const double norm = std::max(1e-9, std::hypot(dx, dy));
+    const geometry::Pose2 bend{(problem.start.x + goal.x) / 2 - dy / norm * options_.detour,
+                               (problem.start.y + goal.y) / 2 + dx / norm * options_.detour, 0.0};
+    const bool bent = options_.detour > 0.0;
+    if (seed < static_cast<uint64_t>(options_.unsolved_seeds)) {
+      r.status = geometry::Status::kInfeasible;
+      r.note = "unsolved on purpose (unsolved_seeds)";
+    } else if (bent ? problem.world->IsMotionValid(problem.start, bend) &&
+                          problem.world->IsMotionValid(bend, goal)
+                    : problem.world->IsMotionValid(problem.start, goal)) {
       r.status = geometry::Status::kExact;
-      r.path = {problem.start, goal};
+      r.path =
+          bent ? geometry::Path{problem.start, bend, goal} : geometry::Path{problem.start, goal};
       geometry::AssignSegmentHeadings(r.path);
       r.path.front() = problem.start;
     } else {

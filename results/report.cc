@@ -436,7 +436,18 @@ class ReportWriter {
     if (runs_.size() < info_.runs.size()) {
       md_ << "**" << info_.runs.size() - runs_.size()
           << " planned runs have no record yet** (an interrupted experiment: `planbench run ... "
-             "--resume` finishes it).\n\n";
+             "--resume` finishes it; a partial merge of shards: the shards still to come):";
+      std::set<std::tuple<std::string, std::string, uint64_t>> recorded;
+      for (const auto& r : runs_) recorded.insert({r.label, r.scene, r.seed});
+      int listed = 0;
+      for (const auto& r : info_.runs) {
+        if (recorded.count({r.label, r.scene, r.seed})) continue;
+        if (++listed <= 50)
+          md_ << (listed > 1 ? "," : "") << " `" << r.label << "` on " << r.scene << " seed "
+              << r.seed;
+      }
+      if (listed > 50) md_ << " and " << listed - 50 << " more";
+      md_ << ".\n\n";
     }
     if (!info_.missing.empty()) {
       md_ << "**Asked for but not in this build** (left out of every table, and the claims that "

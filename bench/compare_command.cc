@@ -1,0 +1,270 @@
+// `planbench compare BASE_DIR NEW_DIR` (CONTRACTS.md): per scene, label and metric, the change
+// from one run directory to another, its Mann-Whitney p and Cliff's delta, and the regressions
+// that CI fails on.
+#include <CLI/CLI.hpp>
+#include <cmath>
+#include <cstdio>
+#include <fstream>
+#include <iostream>
+#include <map>
+#include <memory>
+#include <nlohmann/json.hpp>
+#include <set>
+#include <sstream>
+#include <tuple>
+
+#include "bench/commands.h"
+#include "bench/runner.h"
+#include "geometry/errors.h"
+#include "results/run.h"
+#include "results/stats.h"
+
+namespace planbench::bench {
+namespace {
+
+using geometry::ConfigError;
+
+/// What counts as a regression (the rule: a success-rate drop, or a metric that is
+/// significantly worse with a large effect).
+struct CompareOptions {
+  double alpha = 0.01;            ///< a metric is worse only when p < alpha
+  double min_delta = 0.3;         ///< ... and |Cliff's delta| > min_delta
+  double max_success_drop = 0.0;  ///< a success rate may fall by this much (a fraction)
+  bool timings = false;           ///< a timing regression fails too
+  std::string markdown;           ///< also write the Markdown here
+
+  std::string Validate() const {
+    if (!(alpha > 0.0 && alpha <= 1.0)) return "--alpha must be in (0, 1]";
+    if (!(min_delta >= 0.0 && min_delta < 1.0)) return "--min-delta must be in [0, 1)";
+    if (!(max_success_drop >= 0.0 && max_success_drop <= 1.0))
+      return "--max-success-drop must be in [0, 1]";
+    return "";
+  }
+};
+
+struct CompareArgs {
+  std::string base, fresh;
+  CompareOptions options;
+};
+
+/// Metrics that measure the machine as much as the method: flagged, but failing only with
+/// --timings, because shared machines are noisy. Peak memory counts among them: it moves with
+/// the allocator and the libraries of the machine.
+bool IsTiming(const std::string& key) {
+  return key == "planning_time_s" || key == "convergence_time_s" || key == "last_improvement_s" ||
+         key == "memory_mb";
+}
+
+using Group = std::vector<results::Run>;
+using GroupKey = std::pair<std::string, std::string>;  // scene, label
+
+/// The runs of a run directory by (scene, label), the first record of each run.
+std::map<GroupKey, Group> ReadRuns(const std::string& dir, std::vector<std::string>* scene_order) {
+  const std::string path = dir + "/records.jsonl";
+  std::ifstream probe(path);
+  if (!probe)
+    throw ConfigError(path, 0, "cannot open file (is this the --out of a planbench run?)");
+  std::string warning;
+  std::map<GroupKey, Group> groups;
+  std::set<std::tuple<std::string, std::string, uint64_t>> seen;
+  int line = 0;
+  for (const auto& r : ReadRecordFile(path, false, &warning)) {
+    ++line;
+    results::Run run;
+    try {
+      run = results::RunFromJson(r);
+    } catch (const std::exception& e) {
+      throw ConfigError(path, line, e.what());
+    }
+    if (!seen.insert({run.label, run.scene, run.seed}).second) continue;
+    if (std::find(scene_order->begin(), scene_order->end(), run.scene) == scene_order->end())
+      scene_order->push_back(run.scene);
+    groups[{run.scene, run.label}].push_back(std::move(run));
+  }
+  if (!warning.empty()) std::cerr << "planbench compare: " << warning << "\n";
+  return groups;
+}
+
+std::string Num(double v) {
+  if (!std::isfinite(v)) return "-";
+  char buf[32];
+  std::snprintf(buf, sizeof buf, "%.4g", v);
+  return buf;
+}
+
+struct Row {
+  std::string scene, label, metric;
+  double base_mean = NAN, new_mean = NAN, change = NAN, p = 1.0, delta = 0.0;
+  int base_values = 0, new_values = 0, base_solved = 0, base_runs = 0, new_solved = 0, new_runs = 0;
+  std::string flag;  ///< "", "regression", "timing regression", "improvement"
+  std::string why;
+};
+
+std::string RowText(const Row& r) {
+  return "| " + r.scene + " | " + r.label + " | " + r.metric + " | " + Num(r.base_mean) + " (" +
+         std::to_string(r.base_values) + ") | " + Num(r.new_mean) + " (" +
+         std::to_string(r.new_values) + ") | " +
+         (std::isfinite(r.change) ? Num(100.0 * r.change) + "%" : "-") + " | " + Num(r.p) + " | " +
+         Num(r.delta) + " | " + std::to_string(r.base_solved) + "/" + std::to_string(r.base_runs) +
+         " | " + std::to_string(r.new_solved) + "/" + std::to_string(r.new_runs) + " | " +
+         (r.flag.empty() ? "" : "**" + r.flag + "**" + (r.why.empty() ? "" : ": " + r.why)) +
+         " |\n";
+}
+
+constexpr const char* kTableHead =
+    "| scene | label | metric | base mean (values) | new mean (values) | change | "
+    "Mann-Whitney p | Cliff's delta | base solved | new solved | flag |\n"
+    "|---|---|---|---|---|---|---|---|---|---|---|\n";
+
+/// Compares; writes the Markdown to `md`; returns the exit status (0, or 1 on a regression).
+int Compare(const CompareArgs& args, std::ostream& md) {
+  const CompareOptions& o = args.options;
+  const std::string bad = o.Validate();
+  if (!bad.empty()) throw ConfigError("planbench compare", 0, bad);
+  std::vector<std::string> scenes;
+  const auto base = ReadRuns(args.base, &scenes);
+  const auto fresh = ReadRuns(args.fresh, &scenes);
+  std::vector<Row> rows;
+  std::vector<std::string> only_base, only_new;
+  for (const auto& [key, b] : fresh) {
+    if (!base.count(key)) only_new.push_back(key.second + " on " + key.first);
+  }
+  for (const auto& scene : scenes) {
+    for (const auto& [key, a] : base) {
+      if (key.first != scene) continue;
+      const auto it = fresh.find(key);
+      if (it == fresh.end()) {
+        only_base.push_back(key.second + " on " + key.first);
+        continue;
+      }
+      const Group& b = it->second;
+      const auto solved = [](const Group& g) {
+        return static_cast<int>(
+            std::count_if(g.begin(), g.end(), [](const auto& r) { return r.solved; }));
+      };
+      Row success;
+      success.scene = scene;
+      success.label = key.second;
+      success.metric = "success rate";
+      success.base_runs = static_cast<int>(a.size());
+      success.new_runs = static_cast<int>(b.size());
+      success.base_solved = solved(a);
+      success.new_solved = solved(b);
+      success.base_mean = static_cast<double>(success.base_solved) / a.size();
+      success.new_mean = static_cast<double>(success.new_solved) / b.size();
+      success.base_values = success.base_runs;
+      success.new_values = success.new_runs;
+      success.change = success.new_mean - success.base_mean;  // in points, not relative
+      if (success.new_mean < success.base_mean - o.max_success_drop - 1e-12) {
+        success.flag = "regression";
+        success.why = "success rate fell";
+      } else if (success.new_mean > success.base_mean + 1e-12) {
+        success.flag = "improvement";
+      }
+      rows.push_back(success);
+      for (const auto& m : results::Metrics()) {
+        std::vector<double> va, vb;
+        for (const auto& r : a)
+          if (const auto v = r.Value(m.key)) va.push_back(*v);
+        for (const auto& r : b)
+          if (const auto v = r.Value(m.key)) vb.push_back(*v);
+        if (va.empty() && vb.empty()) continue;
+        Row row = success;
+        row.metric = m.key;
+        row.flag.clear();
+        row.why.clear();
+        row.base_values = static_cast<int>(va.size());
+        row.new_values = static_cast<int>(vb.size());
+        row.base_mean = results::Mean(va);
+        row.new_mean = results::Mean(vb);
+        row.change = std::isfinite(row.base_mean) && row.base_mean != 0.0
+                         ? (row.new_mean - row.base_mean) / std::fabs(row.base_mean)
+                         : NAN;
+        // Cliff's delta of new against base: > 0 when the new values tend to be larger.
+        const results::MannWhitney t = results::MannWhitneyU(vb, va);
+        row.p = t.p;
+        row.delta = t.cliffs_delta;
+        const bool worse = m.higher_is_better ? row.delta < 0 : row.delta > 0;
+        if (row.p < o.alpha && std::fabs(row.delta) > o.min_delta) {
+          if (worse) {
+            row.flag = IsTiming(m.key) ? "timing regression" : "regression";
+            row.why = "significantly " + std::string(m.higher_is_better ? "lower" : "higher");
+          } else {
+            row.flag = "improvement";
+          }
+        }
+        rows.push_back(row);
+      }
+    }
+  }
+  int regressions = 0, timing = 0;
+  for (const auto& r : rows) {
+    regressions += r.flag == "regression";
+    timing += r.flag == "timing regression";
+  }
+  regressions += static_cast<int>(only_base.size());
+  const bool fail = regressions > 0 || (o.timings && timing > 0);
+  md << "# planbench compare\n\n";
+  md << "Base `" << args.base << "`, new `" << args.fresh << "`. A regression: a success rate "
+     << "that fell" << (o.max_success_drop > 0 ? " by more than " + Num(o.max_success_drop) : "")
+     << ", or a metric that is worse with Mann-Whitney p < " << Num(o.alpha)
+     << " and |Cliff's delta| > " << Num(o.min_delta)
+     << ", or a configuration that the new run lacks. Timings (planning, convergence and "
+        "last-improvement time, peak memory) are flagged but fail only with --timings.\n\n";
+  md << "**" << (fail ? "FAIL" : "PASS") << "**: " << regressions << " regression"
+     << (regressions == 1 ? "" : "s") << ", " << timing << " timing regression"
+     << (timing == 1 ? "" : "s") << (o.timings ? "" : " (not failing without --timings)") << ", "
+     << rows.size() << " comparisons.\n\n";
+  for (const auto& l : only_base) md << "- **regression**: `" << l << "` is not in the new run\n";
+  for (const auto& l : only_new) md << "- new configuration `" << l << "` (nothing to compare)\n";
+  if (!only_base.empty() || !only_new.empty()) md << "\n";
+  if (regressions + timing > static_cast<int>(only_base.size())) {
+    md << "## Regressions\n\n" << kTableHead;
+    for (const auto& r : rows)
+      if (r.flag == "regression" || r.flag == "timing regression") md << RowText(r);
+    md << "\n";
+  }
+  md << "## Every comparison\n\nThe change of a success rate is in points (0.2 = 20 points); "
+        "of a metric, relative to the base mean.\n\n"
+     << kTableHead;
+  for (const auto& r : rows) md << RowText(r);
+  return fail ? 1 : 0;
+}
+
+}  // namespace
+
+void AddCompareCommand(CLI::App* app) {
+  auto args = std::make_shared<CompareArgs>();
+  auto* cmd = app->add_subcommand(
+      "compare",
+      "compare two run directories: per scene, label and metric the change, Mann-Whitney p, "
+      "Cliff's delta and success counts, as Markdown. Exit 0 no regression, 1 a regression that "
+      "is not a timing (or any with --timings), 2 bad input");
+  cmd->add_option("base", args->base, "the baseline's run directory")->required();
+  cmd->add_option("new", args->fresh, "the run directory to check")->required();
+  auto& o = args->options;
+  cmd->add_option("--alpha", o.alpha, "a worse metric is a regression when p < alpha (0.01)");
+  cmd->add_option("--min-delta", o.min_delta,
+                  "... and |Cliff's delta| > this (0.3, a medium effect)");
+  cmd->add_option("--max-success-drop", o.max_success_drop,
+                  "a success rate may fall by this fraction before it is a regression (0)");
+  cmd->add_flag("--timings", o.timings, "a timing regression fails too (exit 1)");
+  cmd->add_option("--markdown", o.markdown, "also write the Markdown to this file");
+  cmd->callback([args] {
+    try {
+      std::ostringstream md;
+      const int code = Compare(*args, md);
+      std::cout << md.str();
+      if (!args->options.markdown.empty()) {
+        std::ofstream out(args->options.markdown);
+        out << md.str();
+        if (!out) throw geometry::SystemError(args->options.markdown + ": cannot write the file");
+      }
+      SetExitCode(code);
+    } catch (...) {
+      SetExitCode(ReportException("compare"));
+    }
+  });
+}
+
+}  // namespace planbench::bench

@@ -1,0 +1,92 @@
+// `planbench compare BASE NEW` (bench/compare_command.cc): a method made worse on purpose is a
+// regression (exit 1), an unchanged rerun is not (exit 0), and a timing only fails with --timings.
+#include <gtest/gtest.h>
+
+#include "test_support.h"
+
+namespace planbench::bench {
+namespace {
+
+using testing::Planbench;
+using testing::ReadText;
+using testing::TempDir;
+using testing::WriteText;
+
+/// Runs test-straight with `set` under the label `line`, 6 seeds, into DIR/NAME.
+std::string RunWith(const TempDir& dir, const std::string& name, const std::string& set) {
+  const std::string file = dir.File(name + ".yaml");
+  WriteText(file,
+            "format: planbench-experiment/1\nname: c\nseeds: 6\nscenes: [{generate: {seed: 1, "
+            "num_boxes: 0, num_circles: 0}, name: empty}]\nmethods:\n"
+            "  - {method: test-straight, label: line, set: {" +
+                set + "}}\n  - {method: astar}\n");
+  const std::string out = dir.File(name);
+  const auto r = Planbench({"run", file, "--out", out, "--no-report"});
+  EXPECT_EQ(r.status, 0) << r.err;
+  return out;
+}
+
+TEST(Compare, AnUnchangedRerunPasses) {
+  TempDir dir;
+  const std::string base = RunWith(dir, "base", "");
+  const std::string again = RunWith(dir, "again", "");
+  const auto r = Planbench({"compare", base, again, "--markdown", dir.File("c.md")});
+  EXPECT_EQ(r.status, 0) << r.out << r.err;
+  EXPECT_NE(r.out.find("**PASS**: 0 regressions"), std::string::npos) << r.out;
+  EXPECT_NE(r.out.find("| empty | line | path_length |"), std::string::npos) << r.out;
+  EXPECT_EQ(ReadText(dir.File("c.md")), r.out);
+}
+
+TEST(Compare, AMethodMadeWorseOnPurposeIsARegression) {
+  TempDir dir;
+  const std::string base = RunWith(dir, "base", "");
+  const std::string worse = RunWith(dir, "worse", "detour: 30");
+  const auto r = Planbench({"compare", base, worse});
+  EXPECT_EQ(r.status, 1) << r.out << r.err;
+  EXPECT_NE(r.out.find("**FAIL**"), std::string::npos) << r.out;
+  const size_t row = r.out.find("| empty | line | path_length |");
+  ASSERT_NE(row, std::string::npos) << r.out;
+  const std::string line = r.out.substr(row, r.out.find('\n', row) - row);
+  EXPECT_NE(line.find("**regression**: significantly higher"), std::string::npos) << line;
+  EXPECT_NE(line.find("| 1 |"), std::string::npos) << "Cliff's delta 1: " << line;
+  EXPECT_EQ(r.out.find("| empty | astar | path_length | 1"), std::string::npos)
+      << "the unchanged method is not flagged";
+  // Reversed, the same change is an improvement, not a regression.
+  EXPECT_EQ(Planbench({"compare", worse, base}).status, 0);
+}
+
+TEST(Compare, ASuccessRateDropIsARegressionUnlessWithinTheAllowedDrop) {
+  TempDir dir;
+  const std::string base = RunWith(dir, "base", "");
+  const std::string fewer = RunWith(dir, "fewer", "unsolved_seeds: 2");  // seed 1 fails
+  const auto r = Planbench({"compare", base, fewer});
+  EXPECT_EQ(r.status, 1) << r.out;
+  EXPECT_NE(r.out.find("| empty | line | success rate |"), std::string::npos);
+  EXPECT_NE(r.out.find("success rate fell"), std::string::npos) << r.out;
+  EXPECT_NE(r.out.find("| 6/6 | 5/6 |"), std::string::npos) << r.out;
+  EXPECT_EQ(Planbench({"compare", base, fewer, "--max-success-drop", "0.2"}).status, 0);
+}
+
+TEST(Compare, ATimingRegressionIsFlaggedButFailsOnlyWithTimings) {
+  TempDir dir;
+  const std::string base = RunWith(dir, "base", "");
+  const std::string slow = RunWith(dir, "slow", "delay_s: 0.05");
+  const auto r = Planbench({"compare", base, slow});
+  EXPECT_EQ(r.status, 0) << r.out;
+  const size_t row = r.out.find("| empty | line | planning_time_s |");
+  ASSERT_NE(row, std::string::npos) << r.out;
+  const std::string line = r.out.substr(row, r.out.find('\n', row) - row);
+  EXPECT_NE(line.find("**timing regression**"), std::string::npos) << line;
+  EXPECT_NE(r.out.find("**PASS**: 0 regressions"), std::string::npos) << r.out;
+  EXPECT_EQ(Planbench({"compare", base, slow, "--timings"}).status, 1);
+}
+
+TEST(Compare, BadInputExitsTwo) {
+  TempDir dir;
+  const std::string base = RunWith(dir, "base", "");
+  EXPECT_EQ(Planbench({"compare", base, dir.File("nowhere")}).status, 2);
+  EXPECT_EQ(Planbench({"compare", base, base, "--alpha", "0"}).status, 2);
+}
+
+}  // namespace
+}  // namespace planbench::bench
