@@ -60,9 +60,11 @@ json MakeRecord(const RunSpec& spec, const geometry::MethodResult& result,
   if (!result.learning_curve.empty()) {
     json curve = json::array();
     for (const auto& e : result.learning_curve) {
-      curve.push_back({e.episode, e.time_s, e.return_, e.steps, e.reached_goal});
+      curve.push_back(
+          {e.episode, e.time_s, e.return_, e.steps, e.reached_goal, Optional(e.greedy_length)});
     }
-    r["learning_curve"] = curve;  // [episode, time_s, return, steps, reached_goal]
+    // [episode, time_s, return, steps, reached_goal, greedy_length (null: does not reach)]
+    r["learning_curve"] = curve;
   }
   if (!result.extra.empty()) {
     json extra;

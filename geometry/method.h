@@ -36,6 +36,10 @@ struct EpisodeSample {
   double return_ = 0.0;  ///< undiscounted sum of rewards
   int steps = 0;
   bool reached_goal = false;
+  /// Length (world units) of the path the greedy policy would return after this episode, or
+  /// none when its rollout does not reach the goal: what the learner offers at this time, for
+  /// the equal-budget curves that put learners and planners on one time axis.
+  std::optional<double> greedy_length;
 };
 
 /// What one Solve returns. The metrics of the run record are computed from `path` by the caller.

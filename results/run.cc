@@ -104,15 +104,18 @@ Run RunFromJson(const json& r) {
     }
   }
   if (r.contains("learning_curve")) {
-    for (const auto& e : r["learning_curve"]) {  // [episode, time_s, return, steps, reached_goal]
-      if (!e.is_array() || e.size() != 5)
-        throw std::runtime_error("a learning-curve entry needs 5 values");
+    // [episode, time_s, return, steps, reached_goal, greedy_length]; records written before the
+    // greedy length have 5 values, and no greedy length.
+    for (const auto& e : r["learning_curve"]) {
+      if (!e.is_array() || (e.size() != 5 && e.size() != 6))
+        throw std::runtime_error("a learning-curve entry needs 5 or 6 values");
       geometry::EpisodeSample s;
       s.episode = e[0].get<long>();
       s.time_s = e[1].get<double>();
       s.return_ = e[2].is_number() ? e[2].get<double>() : std::numeric_limits<double>::quiet_NaN();
       s.steps = e[3].get<int>();
       s.reached_goal = e[4].get<bool>();
+      if (e.size() == 6 && e[5].is_number()) s.greedy_length = e[5].get<double>();
       run.learning_curve.push_back(s);
     }
   }

@@ -44,6 +44,16 @@ bool RefuseUnlearnable(const geometry::Problem& problem, const LatticeMdp& mdp,
   return true;
 }
 
+std::optional<double> GreedyLength(const LatticeMdp& mdp, const Rollout& rollout) {
+  if (!rollout.reached_goal) return std::nullopt;
+  double length = 0.0;
+  for (size_t i = 1; i < rollout.states.size(); ++i) {
+    length +=
+        geometry::Distance(mdp.StatePose(rollout.states[i - 1]), mdp.StatePose(rollout.states[i]));
+  }
+  return length;
+}
+
 bool TrainUntilConverged(LatticeLearner& learner, const LatticeMdp& mdp,
                          const ConvergenceOptions& convergence, const geometry::Budget& budget,
                          Clock::time_point t0, geometry::MethodResult* result) {
@@ -65,8 +75,9 @@ bool TrainUntilConverged(LatticeLearner& learner, const LatticeMdp& mdp,
     collisions += stats.collided;
     goals += stats.reached_goal;
     const double t = SecondsSince(t_train);
-    result->learning_curve.push_back({episode, t, stats.return_, stats.steps, stats.reached_goal});
     const Rollout& rollout = learner.GreedyRollout();
+    result->learning_curve.push_back(
+        {episode, t, stats.return_, stats.steps, stats.reached_goal, GreedyLength(mdp, rollout)});
     signature.assign(rollout.states.begin(), rollout.states.end());
     converged = monitor.Observe(episode, t, rollout.reached_goal, signature);
   }

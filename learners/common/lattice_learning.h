@@ -123,6 +123,11 @@ std::optional<Refusal> CheckLatticeProblem(const geometry::Problem& problem, con
 bool RefuseUnlearnable(const geometry::Problem& problem, const LatticeMdp& mdp,
                        Clock::time_point t0, geometry::MethodResult* result);
 
+/// Length (world units) of the rollout's path from the start's lattice point, as
+/// AttachGreedyPath would return it (less the start's offset to that point, at most half a
+/// spacing); none when the rollout does not reach the goal.
+std::optional<double> GreedyLength(const LatticeMdp& mdp, const Rollout& rollout);
+
 /// Trains `learner` episode after episode until the convergence rule holds or the budget is
 /// spent (budget.max_episodes; budget.time_limit_s counted from `t0`, the query's start).
 /// Fills result->learning_curve, convergence_episodes / convergence_time_s (training time, from
