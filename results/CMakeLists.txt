@@ -1,6 +1,6 @@
 # Reports of experiments: statistics, Markdown and CSV tables, OMPL logs, figures (via Python).
 # May depend on geometry only (DESIGN.md).
-add_library(planbench_results experiment_info.cc ompl_log.cc paper.cc report.cc run.cc stats.cc tools.cc)
+add_library(planbench_results budget_curves.cc experiment_info.cc ompl_log.cc paper.cc report.cc run.cc stats.cc tools.cc)
 add_library(planbench::results ALIAS planbench_results)
 target_link_libraries(planbench_results PUBLIC planbench::geometry nlohmann_json::nlohmann_json)
 target_compile_definitions(planbench_results PRIVATE

@@ -11,6 +11,8 @@ DIR/records.jsonl (one run record a line) and the report's CSV tables, and write
   metrics_SCENE.png   per-metric box plots of every configuration (the paper's Figures 8 and 9)
   table1.png          Table 1's columns, ours (mean, 95% CI) beside the paper's values
   learners.png        the Figures 8-9 learners, ours beside the paper's values
+  budget_SCENE.png    equal-budget curves: success rate and median best path length against
+                      time, every configuration on one log axis (from budget_curves.csv)
 Every figure is drawn from the records; nothing is drawn for data that is not there.
 """
 
@@ -283,6 +285,60 @@ def ours_beside_paper(rows, key_field, keys, metrics, title, out, name):
     return name
 
 
+FAMILY_COLOURS = {"grid": "Blues", "sampling": "Oranges", "learner": "Greens"}
+
+
+def budget_figures(out_dir, out):
+    """budget_SCENE.png from budget_curves.csv (results/budget_curves.cc): one step line per
+    configuration, coloured by family, on a log time axis from 1 ms to the budget."""
+    rows = read_csv(os.path.join(out_dir, "budget_curves.csv"))
+    scenes = []
+    for r in rows:
+        if r["scene"] not in scenes:
+            scenes.append(r["scene"])
+    made = []
+    for scene in scenes:
+        curves = {}
+        for r in rows:
+            if r["scene"] == scene:
+                curves.setdefault((r["family"], r["label"]), []).append(r)
+        fig, (ax_s, ax_l) = plt.subplots(1, 2, figsize=(13, 5.2), sharex=True, constrained_layout=True)
+        families = sorted({f for f, _ in curves}, key=lambda f: list(FAMILY_COLOURS).index(f)
+                          if f in FAMILY_COLOURS else 99)
+        for family in families:
+            labels = [l for f, l in curves if f == family]
+            cmap = plt.get_cmap(FAMILY_COLOURS.get(family, "Purples"))
+            for i, label in enumerate(labels):
+                pts = curves[(family, label)]
+                t = [float(p["time_s"]) for p in pts]
+                success = [100 * float(p["success_rate"]) for p in pts]
+                median = [number(p["median_length"]) for p in pts]
+                colour = cmap(0.45 + 0.5 * i / max(1, len(labels) - 1))
+                name = "%s (%s)" % (label, family)
+                ax_s.step(t, success, where="post", color=colour, lw=1.4, label=name)
+                ax_l.step(t, [m if m is not None else float("nan") for m in median], where="post",
+                          color=colour, lw=1.4)
+        ax_s.set_xscale("log")
+        ax_s.set_ylim(-3, 103)
+        ax_s.set_ylabel("runs holding a path to the goal (%)")
+        ax_l.set_ylabel("median best path length (world units)")
+        for ax in (ax_s, ax_l):
+            ax.set_xlabel("wall-clock time since the query (s, log)")
+            ax.grid(True, which="both", alpha=0.25)
+        ax_l.set_title("drawn once more than half the runs hold a path", fontsize=9)
+        ax_s.set_title("success rate", fontsize=9)
+        handles, names = ax_s.get_legend_handles_labels()
+        ax_l.legend(handles, names, loc="upper left", bbox_to_anchor=(1.02, 1.0), fontsize=7,
+                    ncol=1 if len(names) <= 24 else 2)
+        fig.suptitle("Equal budgets on %s: planners from their progress and planning time, learners "
+                     "from the greedy path after each episode" % scene, fontsize=10)
+        name = "budget_%s.png" % safe(scene)
+        fig.savefig(os.path.join(out, name), dpi=110)
+        plt.close(fig)
+        made.append(name)
+    return made
+
+
 def safe(name):
     s = "".join(c if c.isalnum() or c in "-_." else "_" for c in name)
     return "_" + s if not s or s[0] == "." else s
@@ -319,6 +375,7 @@ def main():
                              "Figures 8-9: learners", out, "learners.png")
     if name:
         made.append(name)
+    made += budget_figures(out_dir, out)
     print("figures.py: %d figures in %s" % (len(made), out))
     return 0
 

@@ -10,6 +10,7 @@
 #include <stdexcept>
 #include <tuple>
 
+#include "results/budget_curves.h"
 #include "results/paper.h"
 
 namespace planbench::results {
@@ -417,6 +418,7 @@ class ReportWriter {
     PaperTables();
     LearnerComparison();
     Families();
+    EqualBudgets();
     Claims();
     Files();
     std::ofstream out(dir_ + "/report.md");
@@ -860,6 +862,9 @@ class ReportWriter {
                   "n (other / base)", "verdict"},
                  rows);
   }
+
+  /// Sampling and learning on one time axis (results/budget_curves.h; budget_*.csv).
+  void EqualBudgets() { md_ << WriteBudgetSection(dir_, info_, runs_, options_.figures); }
 
   /// The files of the run directory.
   void Files() {

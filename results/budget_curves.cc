@@ -1,0 +1,242 @@
+#include "results/budget_curves.h"
+
+#include <algorithm>
+#include <cmath>
+#include <cstdio>
+#include <fstream>
+#include <limits>
+#include <map>
+#include <sstream>
+
+#include "results/stats.h"
+
+namespace planbench::results {
+namespace {
+
+constexpr double kNaN = std::numeric_limits<double>::quiet_NaN();
+constexpr double kInf = std::numeric_limits<double>::infinity();
+
+std::string Num(double v) {
+  if (!std::isfinite(v)) return "";
+  char buf[32];
+  std::snprintf(buf, sizeof buf, "%.6g", v);
+  return buf;
+}
+
+std::string Seconds(double s) {
+  char buf[32];
+  if (s < 1.0) {
+    std::snprintf(buf, sizeof buf, "%.3g ms", s * 1e3);
+  } else {
+    std::snprintf(buf, sizeof buf, "%.3g s", s);
+  }
+  return buf;
+}
+
+/// A CSV field: quoted when it holds a comma, a quote or a newline.
+std::string Field(const std::string& f) {
+  if (f.find_first_of(",\"\n") == std::string::npos) return f;
+  std::string q = "\"";
+  for (char c : f) q += c == '"' ? std::string("\"\"") : std::string(1, c);
+  return q + "\"";
+}
+
+std::optional<double> FinalLength(const Run& run) {
+  const bool learner = !run.learning_curve.empty();
+  const bool holds = learner ? run.path_valid.value_or(false) && run.reaches_goal : run.solved;
+  if (!holds) return std::nullopt;
+  return run.Value("path_length");
+}
+
+}  // namespace
+
+std::optional<double> BestLengthAt(const Run& run, double t) {
+  const auto planning = run.Value("planning_time_s");
+  if (planning && t >= *planning) return FinalLength(run);
+  std::optional<double> best;
+  if (!run.learning_curve.empty()) {
+    for (const auto& e : run.learning_curve) {
+      if (e.time_s > t) break;
+      best = e.greedy_length;
+    }
+    return best;
+  }
+  for (const auto& s : run.progress) {
+    if (s.time_s > t) break;
+    if (std::isfinite(s.best_cost)) best = best ? std::min(*best, s.best_cost) : s.best_cost;
+  }
+  return best;
+}
+
+std::vector<double> BudgetTimes(double budget_s, const BudgetCurveOptions& options) {
+  std::vector<double> times;
+  if (!(budget_s > 0)) return times;
+  const double start = std::min(options.start_s, budget_s);
+  const double step = 1.0 / std::max(1, options.points_per_decade);
+  for (int k = 0;; ++k) {
+    const double t = start * std::pow(10.0, k * step);
+    if (t >= budget_s * (1 - 1e-9)) break;
+    times.push_back(t);
+  }
+  times.push_back(budget_s);
+  return times;
+}
+
+std::vector<BudgetCurve> BudgetCurves(const ExperimentInfo& info, const std::vector<Run>& runs,
+                                      const BudgetCurveOptions& options) {
+  double budget = 0.0;
+  for (const auto& c : info.configs) budget = std::max(budget, c.budget.time_limit_s);
+  const std::vector<double> times = BudgetTimes(budget, options);
+  std::map<std::pair<std::string, std::string>, std::vector<const Run*>> groups;
+  for (const auto& r : runs) groups[{r.scene, r.label}].push_back(&r);
+  std::vector<BudgetCurve> curves;
+  for (const auto& scene : info.scenes) {
+    for (const auto& c : info.configs) {
+      const auto it = groups.find({scene.name, c.label});
+      if (it == groups.end() || c.family == "test") continue;
+      BudgetCurve curve{scene.name, c.label, c.method, c.family, {}};
+      for (const double t : times) {
+        BudgetPoint p;
+        p.time_s = t;
+        p.runs = static_cast<int>(it->second.size());
+        std::vector<double> lengths;
+        for (const Run* r : it->second) {
+          const auto l = BestLengthAt(*r, t);
+          lengths.push_back(l ? *l : kInf);
+          p.with_path += l.has_value();
+        }
+        p.success_rate = p.runs ? static_cast<double>(p.with_path) / p.runs : 0.0;
+        const double m = Median(lengths);
+        p.median_length = std::isfinite(m) && 2 * p.with_path > p.runs ? m : kNaN;
+        curve.points.push_back(p);
+      }
+      curves.push_back(std::move(curve));
+    }
+  }
+  return curves;
+}
+
+std::vector<FamilyReadOff> ReadOffFamilies(const std::vector<BudgetCurve>& curves,
+                                           const BudgetCurveOptions& options) {
+  std::vector<std::string> scenes, families;
+  for (const auto& c : curves) {
+    if (std::find(scenes.begin(), scenes.end(), c.scene) == scenes.end()) scenes.push_back(c.scene);
+    if (std::find(families.begin(), families.end(), c.family) == families.end())
+      families.push_back(c.family);
+  }
+  std::vector<FamilyReadOff> out;
+  for (const auto& scene : scenes) {
+    double best = kInf;
+    for (const auto& c : curves) {
+      if (c.scene == scene && !c.points.empty() && std::isfinite(c.points.back().median_length))
+        best = std::min(best, c.points.back().median_length);
+    }
+    for (const auto& family : families) {
+      FamilyReadOff f;
+      f.scene = scene;
+      f.family = family;
+      f.best_length = std::isfinite(best) ? best : kNaN;
+      f.median_length = kNaN;
+      bool any = false;
+      for (const auto& c : curves) {
+        if (c.scene != scene || c.family != family || c.points.empty()) continue;
+        any = true;
+        f.success_at_budget = std::max(f.success_at_budget, c.points.back().success_rate);
+        for (const auto& p : c.points) {
+          const bool reaches = p.success_rate >= options.success_target - 1e-12 &&
+                               std::isfinite(p.median_length) && std::isfinite(best) &&
+                               p.median_length <= best * (1 + options.length_tolerance) + 1e-9;
+          if (!reaches) continue;
+          if (!f.earliest_s || p.time_s < *f.earliest_s) {
+            f.earliest_s = p.time_s;
+            f.label = c.label;
+            f.median_length = p.median_length;
+          }
+          break;
+        }
+      }
+      if (any) out.push_back(f);
+    }
+  }
+  return out;
+}
+
+std::string WriteBudgetSection(const std::string& dir, const ExperimentInfo& info,
+                               const std::vector<Run>& runs,
+                               const std::vector<std::string>& figures,
+                               const BudgetCurveOptions& options) {
+  const auto curves = BudgetCurves(info, runs, options);
+  const auto readoff = ReadOffFamilies(curves, options);
+  {
+    std::ofstream csv(dir + "/budget_curves.csv");
+    csv << "scene,label,method,family,time_s,runs,with_path,success_rate,median_length\n";
+    for (const auto& c : curves) {
+      for (const auto& p : c.points) {
+        csv << Field(c.scene) << "," << Field(c.label) << "," << c.method << "," << c.family << ","
+            << Num(p.time_s) << "," << p.runs << "," << p.with_path << "," << Num(p.success_rate)
+            << "," << Num(p.median_length) << "\n";
+      }
+    }
+    if (!csv) throw std::runtime_error("cannot write " + dir + "/budget_curves.csv");
+  }
+  {
+    std::ofstream csv(dir + "/budget_readoff.csv");
+    csv << "scene,family,label,earliest_s,median_length,best_length,success_at_budget\n";
+    for (const auto& f : readoff) {
+      csv << Field(f.scene) << "," << f.family << "," << Field(f.label) << ","
+          << (f.earliest_s ? Num(*f.earliest_s) : "") << "," << Num(f.median_length) << ","
+          << Num(f.best_length) << "," << Num(f.success_at_budget) << "\n";
+    }
+    if (!csv) throw std::runtime_error("cannot write " + dir + "/budget_readoff.csv");
+  }
+  std::ostringstream md;
+  md << "## Equal budgets: which gives a better path for the same time?\n\n";
+  if (curves.empty()) {
+    md << "No configuration has runs yet.\n\n";
+    return md.str();
+  }
+  md << "Every configuration on one time axis (`budget_curves.csv`, `figures/budget_SCENE.png`): "
+        "at each time from "
+     << Seconds(options.start_s)
+     << " to the largest time limit, the share of runs holding a path to the goal and the "
+        "median best path length (a run without a path counts as infinitely long, so the median "
+        "exists once more than half have one). Anytime planners from their progress samples, "
+        "one-shot planners from their planning time on, learners from their learning curve (the "
+        "greedy rollout's path after each episode, measured from the start's lattice point). "
+        "The table reads off, per family, the earliest grid time at which one of its "
+        "configurations has at least "
+     << Num(100 * options.success_target) << "% success and a median within "
+     << Num(100 * options.length_tolerance)
+     << "% of the scene's best (the shortest median any configuration holds at its budget); "
+        "the grid has "
+     << options.points_per_decade << " times a decade, so a time is an upper bound within "
+     << Num(100 * (std::pow(10.0, 1.0 / std::max(1, options.points_per_decade)) - 1)) << "%.\n\n";
+  for (const auto& scene : info.scenes) {
+    bool any = false;
+    for (const auto& f : readoff) any |= f.scene == scene.name;
+    if (!any) continue;
+    md << "### " << scene.name << "\n\n";
+    double best = kNaN;
+    for (const auto& f : readoff)
+      if (f.scene == scene.name) best = f.best_length;
+    md << "Best median path length: " << (std::isfinite(best) ? Num(best) : "none") << ".\n\n";
+    md << "| family | earliest time to " << Num(100 * options.success_target) << "% success within "
+       << Num(100 * options.length_tolerance)
+       << "% of the best | by | its median length | best success at the budget |\n";
+    md << "|---|---|---|---|---|\n";
+    for (const auto& f : readoff) {
+      if (f.scene != scene.name) continue;
+      md << "| " << f.family << " | " << (f.earliest_s ? Seconds(*f.earliest_s) : "not reached")
+         << " | " << (f.label.empty() ? "-" : "`" + f.label + "`") << " | "
+         << (std::isfinite(f.median_length) ? Num(f.median_length) : "-") << " | "
+         << Num(100 * f.success_at_budget) << "% |\n";
+    }
+    md << "\n";
+    const std::string fig = "figures/budget_" + scene.name + ".png";
+    if (std::find(figures.begin(), figures.end(), fig) != figures.end())
+      md << "![equal-budget curves on " << scene.name << "](" << fig << ")\n\n";
+  }
+  return md.str();
+}
+
+}  // namespace planbench::results
