@@ -36,8 +36,10 @@ TEST(Figures, DrawsPathsLearningCurvesMetricsAndTheTables) {
                            "table1.png", "learners.png"}) {
     EXPECT_TRUE(Exists(dir.path() + "/figures/" + name)) << name;
   }
-  // Paths, learning curves and metrics on each scene, rrt-star's best cost on P1, two tables.
-  EXPECT_EQ(out.files.size(), 3u * 3u + 1u + 2u);
+  // Paths, learning curves and metrics on each scene, rrt-star's best cost on P1, two tables,
+  // and the equal-budget curves on each scene.
+  EXPECT_TRUE(Exists(dir.path() + "/figures/budget_P1.png"));
+  EXPECT_EQ(out.files.size(), 3u * 3u + 1u + 2u + 3u);
 }
 
 TEST(Figures, ExperimentInfoRoundTripsThroughJson) {
