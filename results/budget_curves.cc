@@ -23,6 +23,12 @@ std::string Num(double v) {
   return buf;
 }
 
+std::string Percent(double fraction) {
+  char buf[32];
+  std::snprintf(buf, sizeof buf, "%.0f%%", 100 * fraction);
+  return buf;
+}
+
 std::string Seconds(double s) {
   char buf[32];
   if (s < 1.0) {
@@ -95,7 +101,13 @@ std::vector<BudgetCurve> BudgetCurves(const ExperimentInfo& info, const std::vec
       const auto it = groups.find({scene.name, c.label});
       if (it == groups.end() || c.family == "test") continue;
       BudgetCurve curve{scene.name, c.label, c.method, c.family, {}};
-      for (const double t : times) {
+      // A configuration's curve ends at its own time limit: drawn beyond it, a flat line would
+      // claim a path it was never given the time to improve.
+      std::vector<double> own;
+      for (const double t : times)
+        if (t < c.budget.time_limit_s * (1 - 1e-9)) own.push_back(t);
+      own.push_back(c.budget.time_limit_s);
+      for (const double t : own) {
         BudgetPoint p;
         p.time_s = t;
         p.runs = static_cast<int>(it->second.size());
@@ -137,11 +149,16 @@ std::vector<FamilyReadOff> ReadOffFamilies(const std::vector<BudgetCurve>& curve
       f.family = family;
       f.best_length = std::isfinite(best) ? best : kNaN;
       f.median_length = kNaN;
+      f.median_at_budget = kNaN;
       bool any = false;
       for (const auto& c : curves) {
         if (c.scene != scene || c.family != family || c.points.empty()) continue;
         any = true;
         f.success_at_budget = std::max(f.success_at_budget, c.points.back().success_rate);
+        if (std::isfinite(c.points.back().median_length))
+          f.median_at_budget = std::isfinite(f.median_at_budget)
+                                   ? std::min(f.median_at_budget, c.points.back().median_length)
+                                   : c.points.back().median_length;
         for (const auto& p : c.points) {
           const bool reaches = p.success_rate >= options.success_target - 1e-12 &&
                                std::isfinite(p.median_length) && std::isfinite(best) &&
@@ -181,11 +198,13 @@ std::string WriteBudgetSection(const std::string& dir, const ExperimentInfo& inf
   }
   {
     std::ofstream csv(dir + "/budget_readoff.csv");
-    csv << "scene,family,label,earliest_s,median_length,best_length,success_at_budget\n";
+    csv << "scene,family,label,earliest_s,median_length,best_length,success_at_budget,"
+           "median_at_budget\n";
     for (const auto& f : readoff) {
       csv << Field(f.scene) << "," << f.family << "," << Field(f.label) << ","
           << (f.earliest_s ? Num(*f.earliest_s) : "") << "," << Num(f.median_length) << ","
-          << Num(f.best_length) << "," << Num(f.success_at_budget) << "\n";
+          << Num(f.best_length) << "," << Num(f.success_at_budget) << "," << Num(f.median_at_budget)
+          << "\n";
     }
     if (!csv) throw std::runtime_error("cannot write " + dir + "/budget_readoff.csv");
   }
@@ -210,7 +229,8 @@ std::string WriteBudgetSection(const std::string& dir, const ExperimentInfo& inf
      << "% of the scene's best (the shortest median any configuration holds at its budget); "
         "the grid has "
      << options.points_per_decade << " times a decade, so a time is an upper bound within "
-     << Num(100 * (std::pow(10.0, 1.0 / std::max(1, options.points_per_decade)) - 1)) << "%.\n\n";
+     << Percent(std::pow(10.0, 1.0 / std::max(1, options.points_per_decade)) - 1)
+     << ". Each configuration's curve ends at its own time limit.\n\n";
   for (const auto& scene : info.scenes) {
     bool any = false;
     for (const auto& f : readoff) any |= f.scene == scene.name;
@@ -222,14 +242,17 @@ std::string WriteBudgetSection(const std::string& dir, const ExperimentInfo& inf
     md << "Best median path length: " << (std::isfinite(best) ? Num(best) : "none") << ".\n\n";
     md << "| family | earliest time to " << Num(100 * options.success_target) << "% success within "
        << Num(100 * options.length_tolerance)
-       << "% of the best | by | its median length | best success at the budget |\n";
-    md << "|---|---|---|---|---|\n";
+       << "% of the best | by | its median length | best success at the budget | best median at "
+          "the "
+          "budget |\n";
+    md << "|---|---|---|---|---|---|\n";
     for (const auto& f : readoff) {
       if (f.scene != scene.name) continue;
       md << "| " << f.family << " | " << (f.earliest_s ? Seconds(*f.earliest_s) : "not reached")
          << " | " << (f.label.empty() ? "-" : "`" + f.label + "`") << " | "
          << (std::isfinite(f.median_length) ? Num(f.median_length) : "-") << " | "
-         << Num(100 * f.success_at_budget) << "% |\n";
+         << Num(100 * f.success_at_budget) << "% | "
+         << (std::isfinite(f.median_at_budget) ? Num(f.median_at_budget) : "-") << " |\n";
     }
     md << "\n";
     const std::string fig = "figures/budget_" + scene.name + ".png";

@@ -50,20 +50,22 @@ std::optional<double> BestLengthAt(const Run& run, double t);
 /// The grid: start_s, then points_per_decade a decade, up to and including budget_s.
 std::vector<double> BudgetTimes(double budget_s, const BudgetCurveOptions& options);
 
-/// The curves of every configuration with runs, scene by scene in the experiment's order.
+/// The curves of every configuration with runs, scene by scene in the experiment's order; each
+/// on the grid of the experiment's largest time limit, cut at its own limit (its last point).
 std::vector<BudgetCurve> BudgetCurves(const ExperimentInfo& info, const std::vector<Run>& runs,
                                       const BudgetCurveOptions& options);
 
 /// Per scene and family, the earliest time a configuration of it reaches the success target
 /// with a median path within the tolerance of the scene's best (the shortest median that any
-/// configuration holds at the budget).
+/// configuration holds at its time limit).
 struct FamilyReadOff {
   std::string scene, family;
   std::string label;  ///< the configuration that gets there first ("" never)
   std::optional<double> earliest_s;
   double median_length = 0.0;      ///< its median then (NaN when never)
   double best_length = 0.0;        ///< the scene's best median (NaN when none)
-  double success_at_budget = 0.0;  ///< the family's best success rate at the budget
+  double success_at_budget = 0.0;  ///< the family's best success rate at its time limit
+  double median_at_budget = 0.0;   ///< the family's shortest median there (NaN when none)
 };
 
 /// Reads the earliest times off the curves.

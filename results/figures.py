@@ -313,11 +313,16 @@ def budget_figures(out_dir, out):
                 t = [float(p["time_s"]) for p in pts]
                 success = [100 * float(p["success_rate"]) for p in pts]
                 median = [number(p["median_length"]) for p in pts]
-                colour = cmap(0.45 + 0.5 * i / max(1, len(labels) - 1))
+                # Shades of the family's colour, and dash patterns, so that neighbours differ.
+                colour = cmap(0.55 + 0.45 * i / max(1, len(labels) - 1))
+                style = ["-", "--", ":", "-."][i % 4]
                 name = "%s (%s)" % (label, family)
-                ax_s.step(t, success, where="post", color=colour, lw=1.4, label=name)
-                ax_l.step(t, [m if m is not None else float("nan") for m in median], where="post",
-                          color=colour, lw=1.4)
+                ax_s.step(t, success, where="post", color=colour, ls=style, lw=1.5, label=name)
+                ax_l.step(t, median, where="post", color=colour, ls=style, lw=1.5)
+                # A dot at each line's time limit: where it ends, and a median that only
+                # exists there (a single point draws no step).
+                ax_s.plot(t[-1:], success[-1:], "o", color=colour, ms=3.5)
+                ax_l.plot(t[-1:], median[-1:], "o", color=colour, ms=3.5)
         ax_s.set_xscale("log")
         ax_s.set_ylim(-3, 103)
         ax_s.set_ylabel("runs holding a path to the goal (%)")
@@ -325,7 +330,8 @@ def budget_figures(out_dir, out):
         for ax in (ax_s, ax_l):
             ax.set_xlabel("wall-clock time since the query (s, log)")
             ax.grid(True, which="both", alpha=0.25)
-        ax_l.set_title("drawn once more than half the runs hold a path", fontsize=9)
+        ax_l.set_title("median over all runs, drawn once more than half hold a path; "
+                       "each line ends (dot) at its time limit", fontsize=9)
         ax_s.set_title("success rate", fontsize=9)
         handles, names = ax_s.get_legend_handles_labels()
         ax_l.legend(handles, names, loc="upper left", bbox_to_anchor=(1.02, 1.0), fontsize=7,

@@ -7,7 +7,8 @@
 namespace planbench::results {
 namespace {
 
-results::Run Base(const std::string& label, uint64_t seed, double planning_s, std::optional<double> length) {
+results::Run Base(const std::string& label, uint64_t seed, double planning_s,
+                  std::optional<double> length) {
   results::Run r;
   r.method = label;
   r.label = label;
@@ -97,6 +98,7 @@ TEST(BudgetCurves, TheMedianWaitsForMoreThanHalfTheRunsAndTheReadOffNamesTheFirs
   EXPECT_EQ(readoff[1].family, "sampling");
   EXPECT_FALSE(readoff[1].earliest_s.has_value()) << "75% success never reaches 95%";
   EXPECT_DOUBLE_EQ(readoff[1].success_at_budget, 0.75);
+  EXPECT_DOUBLE_EQ(readoff[1].median_at_budget, 100.0);
 }
 
 }  // namespace
