@@ -26,3 +26,16 @@ foreach(folder planners learners results)
     add_subdirectory(${folder})
   endif()
 endforeach()
+
+# The cluster test (label `cluster`): a real Slurm submission (scripts/slurm-local up first).
+# It skips, saying why, when no cluster answers; ctest then lists it as skipped, never passed.
+add_executable(cluster_tests bench/cluster/cluster_test.cc)
+target_link_libraries(cluster_tests PRIVATE nlohmann_json::nlohmann_json GTest::gtest
+  GTest::gtest_main)
+target_include_directories(cluster_tests PRIVATE ${PLANBENCH_INCLUDE_ROOT}/tests)
+target_compile_definitions(cluster_tests PRIVATE PLANBENCH_SOURCE_DIR="${PLANBENCH_INCLUDE_ROOT}"
+  PLANBENCH_BINARY="$<TARGET_FILE:planbench>")
+add_dependencies(cluster_tests planbench)
+add_test(NAME cluster_tests COMMAND cluster_tests)
+set_tests_properties(cluster_tests PROPERTIES LABELS cluster TIMEOUT 1800
+  SKIP_REGULAR_EXPRESSION "\\[  SKIPPED \\]")
