@@ -43,7 +43,8 @@ std::vector<json> Records(const std::string& dir) {
 }
 
 TEST(Cluster, AThreeShardSlurmArrayOfTheCiExperimentEqualsASingleMachineRun) {
-  const auto status = RunCommand(kRoot + "/scripts/slurm-local status");
+  auto status = RunCommand(kRoot + "/scripts/slurm-local status");
+  while (!status.output.empty() && status.output.back() == '\n') status.output.pop_back();
   if (status.exit_code != 0) {
     GTEST_SKIP() << "no Slurm cluster answers (" << status.output
                  << "): start the single-node one with `scripts/slurm-local up` (as root), then "
