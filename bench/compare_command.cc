@@ -2,6 +2,7 @@
 // from one run directory to another, its Mann-Whitney p and Cliff's delta, and the regressions
 // that CI fails on.
 #include <CLI/CLI.hpp>
+#include <algorithm>
 #include <cmath>
 #include <cstdio>
 #include <fstream>
@@ -155,9 +156,25 @@ int Compare(const CompareArgs& args, std::ostream& md) {
       success.base_values = success.base_runs;
       success.new_values = success.new_runs;
       success.change = success.new_mean - success.base_mean;  // in points, not relative
+      success.p = NAN;  // counts, not a sample: no rank test
+      success.delta = NAN;
       if (success.new_mean < success.base_mean - o.max_success_drop - 1e-12) {
-        success.flag = "regression";
-        success.why = "success rate fell";
+        // Seed by seed: a run that now stops at its time limit lost to the clock (a loaded
+        // machine gives an anytime or control planner fewer iterations); any other loss
+        // (infeasible, approximate, crash, a seed missing) is the method's.
+        int lost_to_time = 0, lost_otherwise = 0;
+        for (const auto& ra : a) {
+          if (!ra.solved) continue;
+          const auto rb =
+              std::find_if(b.begin(), b.end(), [&](const auto& r) { return r.seed == ra.seed; });
+          if (rb != b.end() && rb->solved) continue;
+          ++(rb != b.end() && rb->status == "timeout" ? lost_to_time : lost_otherwise);
+        }
+        const bool clock = lost_otherwise == 0 && lost_to_time > 0;
+        success.flag = clock ? "timing regression" : "regression";
+        success.why = "success rate fell" + (clock ? " (" + std::to_string(lost_to_time) +
+                                                         " seeds now stop at their time limit)"
+                                                   : "");
       } else if (success.new_mean > success.base_mean + 1e-12) {
         success.flag = "improvement";
       }
@@ -170,6 +187,8 @@ int Compare(const CompareArgs& args, std::ostream& md) {
           if (const auto v = r.Value(m.key)) vb.push_back(*v);
         if (va.empty() && vb.empty()) continue;
         Row row = success;
+        row.p = 1.0;
+        row.delta = 0.0;
         row.metric = m.key;
         row.flag.clear();
         row.why.clear();
@@ -210,7 +229,8 @@ int Compare(const CompareArgs& args, std::ostream& md) {
      << ", or a metric that is worse with Mann-Whitney p < " << Num(o.alpha)
      << " and |Cliff's delta| > " << Num(o.min_delta)
      << ", or a configuration that the new run lacks. Timings (planning, convergence and "
-        "last-improvement time, peak memory) are flagged but fail only with --timings.\n\n";
+        "last-improvement time, peak memory, and a success rate that fell only because seeds "
+        "now stop at their time limit) are flagged but fail only with --timings.\n\n";
   md << "**" << (fail ? "FAIL" : "PASS") << "**: " << regressions << " regression"
      << (regressions == 1 ? "" : "s") << ", " << timing << " timing regression"
      << (timing == 1 ? "" : "s") << (o.timings ? "" : " (not failing without --timings)") << ", "

@@ -67,6 +67,27 @@ TEST(Compare, ASuccessRateDropIsARegressionUnlessWithinTheAllowedDrop) {
   EXPECT_EQ(Planbench({"compare", base, fewer, "--max-success-drop", "0.2"}).status, 0);
 }
 
+TEST(Compare, SeedsLostToTheTimeLimitAreATimingRegressionNotAFailure) {
+  TempDir dir;
+  const std::string base = RunWith(dir, "base", "");
+  // The same configuration on a machine too slow for its time limit: killed as timeouts.
+  const std::string file = dir.File("late.yaml");
+  WriteText(file,
+            "format: planbench-experiment/1\nname: c\nseeds: 6\nscenes: [{generate: {seed: 1, "
+            "num_boxes: 0, num_circles: 0}, name: empty}]\nbudget: {time_limit_s: 0.05}\n"
+            "methods:\n  - {method: test-straight, label: line, set: {delay_s: 0.5}}\n"
+            "  - {method: astar}\n");
+  ASSERT_EQ(
+      Planbench({"run", file, "--out", dir.File("late"), "--no-report", "--grace", "0"}).status, 0);
+  const auto r = Planbench({"compare", base, dir.File("late")});
+  EXPECT_EQ(r.status, 0) << r.out;
+  EXPECT_NE(r.out.find("**timing regression**: success rate fell (6 seeds now stop at their time "
+                       "limit)"),
+            std::string::npos)
+      << r.out;
+  EXPECT_EQ(Planbench({"compare", base, dir.File("late"), "--timings"}).status, 1);
+}
+
 TEST(Compare, ATimingRegressionIsFlaggedButFailsOnlyWithTimings) {
   TempDir dir;
   const std::string base = RunWith(dir, "base", "");
