@@ -156,7 +156,7 @@ int Compare(const CompareArgs& args, std::ostream& md) {
       success.base_values = success.base_runs;
       success.new_values = success.new_runs;
       success.change = success.new_mean - success.base_mean;  // in points, not relative
-      success.p = NAN;  // counts, not a sample: no rank test
+      success.p = NAN;                                        // counts, not a sample: no rank test
       success.delta = NAN;
       if (success.new_mean < success.base_mean - o.max_success_drop - 1e-12) {
         // Seed by seed: a run that now stops at its time limit lost to the clock (a loaded
