@@ -7,6 +7,7 @@ add_library(planbench_planners
   registry.cc
   grid/astar.cc
   grid/lattice_query.cc
+  grid/lazy_lattice.cc
   grid/grid_astar.cc
   grid/theta_star.cc
   sampling/ompl_support.cc

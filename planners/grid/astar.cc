@@ -24,22 +24,18 @@ std::string AStarOptions::Validate() const {
   return bad.empty() ? "" : "neighbours " + bad;
 }
 
-LatticeSearchResult LatticeAStarSearch(const maps::Lattice& lattice, int start_cell,
-                                       const AStarOptions& options,
-                                       std::chrono::steady_clock::time_point start,
-                                       double deadline_s) {
+namespace {
+
+// The search over either lattice: `Lattice` is maps::Lattice (prebuilt tables) or
+// grid::LazyLattice (states and moves checked when first asked for); the goal cells lie in the
+// box (gi0, gj0)-(gi1, gj1).
+template <class Lattice>
+LatticeSearchResult Search(const Lattice& lattice, int start_cell, const AStarOptions& options,
+                           std::chrono::steady_clock::time_point start, double deadline_s, int gi0,
+                           int gj0, int gi1, int gj1) {
   LatticeSearchResult result;
   const int n = lattice.num_cells();
-  if (start_cell < 0 || start_cell >= n || !lattice.IsState(start_cell)) return result;
-  int gi0 = lattice.nx(), gj0 = lattice.ny(), gi1 = -1, gj1 = -1;
-  for (int c = 0; c < n; ++c) {
-    if (!lattice.IsGoal(c)) continue;
-    gi0 = std::min(gi0, lattice.I(c));
-    gj0 = std::min(gj0, lattice.J(c));
-    gi1 = std::max(gi1, lattice.I(c));
-    gj1 = std::max(gj1, lattice.J(c));
-  }
-  if (gi1 < 0) return result;
+  if (start_cell < 0 || start_cell >= n || !lattice.IsState(start_cell) || gi1 < 0) return result;
   const double s = lattice.spacing();
   const bool eight = options.neighbours == 8;
   // Distance, in moves, to the goal cells' box; every goal cell lies inside it.
@@ -62,7 +58,9 @@ LatticeSearchResult LatticeAStarSearch(const maps::Lattice& lattice, int start_c
     open.pop();
     if (closed[top.vertex]) continue;  // a stale duplicate
     closed[top.vertex] = 1;
-    if (++result.expanded % 64 == 0 &&
+    // An expansion costs at most 8 swept checks (about 0.1 ms on a MovingAI map), so a check
+    // every 16 keeps the overrun to a few milliseconds.
+    if (++result.expanded % 16 == 0 &&
         std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count() >
             deadline_s) {
       result.timed_out = true;
@@ -90,6 +88,37 @@ LatticeSearchResult LatticeAStarSearch(const maps::Lattice& lattice, int start_c
   return result;
 }
 
+}  // namespace
+
+LatticeSearchResult LatticeAStarSearch(const maps::Lattice& lattice, int start_cell,
+                                       const AStarOptions& options,
+                                       std::chrono::steady_clock::time_point start,
+                                       double deadline_s) {
+  int gi0 = lattice.nx(), gj0 = lattice.ny(), gi1 = -1, gj1 = -1;
+  for (int c = 0; c < lattice.num_cells(); ++c) {
+    if (!lattice.IsGoal(c)) continue;
+    gi0 = std::min(gi0, lattice.I(c));
+    gj0 = std::min(gj0, lattice.J(c));
+    gi1 = std::max(gi1, lattice.I(c));
+    gj1 = std::max(gj1, lattice.J(c));
+  }
+  return Search(lattice, start_cell, options, start, deadline_s, gi0, gj0, gi1, gj1);
+}
+
+LatticeSearchResult LatticeAStarSearch(const grid::LazyLattice& lattice, int start_cell,
+                                       const AStarOptions& options,
+                                       std::chrono::steady_clock::time_point start,
+                                       double deadline_s) {
+  int gi0 = lattice.nx(), gj0 = lattice.ny(), gi1 = -1, gj1 = -1;
+  for (int c : lattice.goal_cells()) {
+    gi0 = std::min(gi0, lattice.I(c));
+    gj0 = std::min(gj0, lattice.J(c));
+    gi1 = std::max(gi1, lattice.I(c));
+    gj1 = std::max(gj1, lattice.J(c));
+  }
+  return Search(lattice, start_cell, options, start, deadline_s, gi0, gj0, gi1, gj1);
+}
+
 AStarMethod::AStarMethod() {
   params().Declare("neighbours", &options_.neighbours,
                    "moves per lattice point: 4 (axis-aligned) or 8 (with diagonals)",
@@ -108,8 +137,8 @@ geometry::MethodResult AStarMethod::Solve(const geometry::Problem& problem,
   auto seconds = [&] {
     return std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
   };
-  const maps::Lattice lattice(problem, maps::LatticeOptions{1});
-  const double build_s = seconds();
+  // States and moves are checked as the search reaches them, inside its deadline checks.
+  const grid::LazyLattice lattice(problem);
   grid::LatticeEnds ends = grid::FindLatticeEnds(problem, lattice);
   if (ends.failure) {
     ends.failure->planning_time_s = seconds();
@@ -119,15 +148,15 @@ geometry::MethodResult AStarMethod::Solve(const geometry::Problem& problem,
       LatticeAStarSearch(lattice, ends.start_cell, options_, t0, budget.time_limit_s);
   geometry::MethodResult result;
   result.extra["expanded"] = static_cast<double>(search.expanded);
-  result.extra["lattice_states"] = lattice.num_states();
-  result.extra["lattice_build_s"] = build_s;
+  result.extra["lattice_checks"] = static_cast<double>(lattice.checks());
   if (search.timed_out) {
     result.status = geometry::Status::kTimeout;
     result.note = "the budget ended before the search did";
   } else if (!search.found) {
     result.status = geometry::Status::kInfeasible;
     result.note =
-        "no lattice path reaches the goal region (every reachable lattice state expanded)";
+        "no path at this resolution: no lattice path reaches the goal region (every reachable "
+        "lattice state expanded)";
   } else {
     result.status = geometry::Status::kExact;
     result.path = grid::LatticePath(problem, lattice, search.cells);

@@ -10,6 +10,7 @@
 
 #include "geometry/method.h"
 #include "maps/lattice.h"
+#include "planners/grid/lazy_lattice.h"
 
 namespace planbench::planners {
 
@@ -34,9 +35,15 @@ struct LatticeSearchResult {
 /// times 1 or sqrt(2). The heuristic is the octile (8 neighbours) or Manhattan (4) distance to
 /// the goal cells' bounding box: admissible and consistent, so the first goal popped is optimal.
 /// The search gives up (found false, timed_out true) once `deadline_s` seconds have passed
-/// since `start`, checked every 64 expansions.
+/// since `start`, checked every 16 expansions.
 LatticeSearchResult LatticeAStarSearch(
     const maps::Lattice& lattice, int start_cell, const AStarOptions& options,
+    std::chrono::steady_clock::time_point start = std::chrono::steady_clock::now(),
+    double deadline_s = std::numeric_limits<double>::infinity());
+/// The same search on a lattice checked on demand (what `astar` runs): identical moves, so the
+/// same path, but only the reached cells are paid for, inside the deadline.
+LatticeSearchResult LatticeAStarSearch(
+    const grid::LazyLattice& lattice, int start_cell, const AStarOptions& options,
     std::chrono::steady_clock::time_point start = std::chrono::steady_clock::now(),
     double deadline_s = std::numeric_limits<double>::infinity());
 

@@ -6,7 +6,7 @@
 
 namespace planbench::planners::grid {
 
-LatticeEnds FindLatticeEnds(const geometry::Problem& problem, const maps::Lattice& lattice) {
+LatticeEnds FindLatticeEnds(const geometry::Problem& problem, const LazyLattice& lattice) {
   LatticeEnds ends;
   ends.start_cell = lattice.start_cell();
   if (ends.start_cell < 0) {
@@ -20,28 +20,24 @@ LatticeEnds FindLatticeEnds(const geometry::Problem& problem, const maps::Lattic
                                 "the motion from the start to its lattice point collides");
     return ends;
   }
-  bool any_goal = false;
-  for (int c = 0; c < lattice.num_cells(); ++c) {
-    if (!lattice.IsGoal(c)) continue;
-    const int i = lattice.I(c), j = lattice.J(c);
-    if (!any_goal) {
-      ends.goal_i_min = ends.goal_i_max = i;
-      ends.goal_j_min = ends.goal_j_max = j;
-      any_goal = true;
-    }
-    ends.goal_i_min = std::min(ends.goal_i_min, i);
-    ends.goal_i_max = std::max(ends.goal_i_max, i);
-    ends.goal_j_min = std::min(ends.goal_j_min, j);
-    ends.goal_j_max = std::max(ends.goal_j_max, j);
-  }
-  if (!any_goal) {
+  const std::vector<int>& goals = lattice.goal_cells();
+  if (goals.empty()) {
     ends.failure = FailedResult(geometry::Status::kInvalidGoal,
                                 "no valid lattice point lies within the goal tolerance");
+    return ends;
+  }
+  ends.goal_i_min = ends.goal_i_max = lattice.I(goals.front());
+  ends.goal_j_min = ends.goal_j_max = lattice.J(goals.front());
+  for (int c : goals) {
+    ends.goal_i_min = std::min(ends.goal_i_min, lattice.I(c));
+    ends.goal_i_max = std::max(ends.goal_i_max, lattice.I(c));
+    ends.goal_j_min = std::min(ends.goal_j_min, lattice.J(c));
+    ends.goal_j_max = std::max(ends.goal_j_max, lattice.J(c));
   }
   return ends;
 }
 
-geometry::Path LatticePath(const geometry::Problem& problem, const maps::Lattice& lattice,
+geometry::Path LatticePath(const geometry::Problem& problem, const LazyLattice& lattice,
                            const std::vector<int>& cells) {
   geometry::Path path;
   path.push_back(problem.start);

@@ -8,7 +8,7 @@
 
 #include "geometry/method.h"
 #include "geometry/problem.h"
-#include "maps/lattice.h"
+#include "planners/grid/lazy_lattice.h"
 
 namespace planbench::planners::grid {
 
@@ -25,11 +25,11 @@ struct LatticeEnds {
 /// motion) and the goal cells; a query the lattice cannot pose comes back as `failure`:
 /// kInvalidStart when no valid lattice point is within half a spacing of the start or the motion
 /// to it collides, kInvalidGoal when no lattice state lies within the goal tolerance.
-LatticeEnds FindLatticeEnds(const geometry::Problem& problem, const maps::Lattice& lattice);
+LatticeEnds FindLatticeEnds(const geometry::Problem& problem, const LazyLattice& lattice);
 
 /// The path problem.start -> lattice points of `cells` (in order, first the start cell), with
 /// segment headings. The start cell is dropped when it coincides with the start.
-geometry::Path LatticePath(const geometry::Problem& problem, const maps::Lattice& lattice,
+geometry::Path LatticePath(const geometry::Problem& problem, const LazyLattice& lattice,
                            const std::vector<int>& cells);
 
 /// An entry of the searches' open lists (lazy deletion: stale entries are skipped when popped).

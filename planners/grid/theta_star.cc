@@ -8,8 +8,8 @@
 #include <unordered_map>
 
 #include "geometry/world.h"
-#include "maps/lattice.h"
 #include "planners/grid/lattice_query.h"
+#include "planners/grid/lazy_lattice.h"
 
 namespace planbench::planners {
 namespace {
@@ -46,17 +46,15 @@ geometry::MethodResult ThetaStarMethod::Solve(const geometry::Problem& problem,
     return std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
   };
   const geometry::World& world = *problem.world;
-  // The refined lattice: each scene lattice cell split resolution x resolution, its points at
-  // the centres of the small cells. That keeps them off the scene lattice's lines, where the
-  // disc exactly touches obstacles aligned with that lattice and lines of sight run exactly
-  // tangent to their corners: ties that touching-is-a-collision and rounding would decide.
+  // The refined lattice: resolution points per scene lattice spacing, with the scene lattice's
+  // origin, so that it contains every scene lattice point and every one-unit move between them
+  // (a scene move is two or more refined moves along the same segment). Whatever path `astar`
+  // finds is then a path of this lattice too, and Theta* (which never loses a move-graph path)
+  // cannot call a gap infeasible that the scene's lattice passes. States and moves are checked
+  // as the search reaches them (LazyLattice), inside its deadline.
   geometry::Problem fine = problem;
   fine.lattice_spacing = problem.lattice_spacing / options_.resolution;
-  if (options_.resolution > 1) {
-    fine.lattice_origin.x += 0.5 * fine.lattice_spacing;
-    fine.lattice_origin.y += 0.5 * fine.lattice_spacing;
-  }
-  const maps::Lattice lattice(fine, maps::LatticeOptions{1});
+  const grid::LazyLattice lattice(fine);
   const double spacing = lattice.spacing();
   const int n = lattice.num_cells();
   const int root = n;        // the real start
@@ -92,8 +90,7 @@ geometry::MethodResult ThetaStarMethod::Solve(const geometry::Problem& problem,
   if (goal_valid) {
     for (int c : cells_near(problem.goal)) near_goal[c] = 1;
   }
-  bool any_goal = goal_valid;
-  for (int c = 0; c < n && !any_goal; ++c) any_goal = lattice.IsGoal(c);
+  const bool any_goal = goal_valid || !lattice.goal_cells().empty();
   auto fail = [&](geometry::Status status, const std::string& note) {
     auto r = grid::FailedResult(status, note);
     r.planning_time_s = seconds();
@@ -167,7 +164,9 @@ geometry::MethodResult ThetaStarMethod::Solve(const geometry::Problem& problem,
     const int s = top.vertex;
     if (closed[s]) continue;
     closed[s] = 1;
-    if (++expanded % 64 == 0 && seconds() > budget.time_limit_s) {
+    // Every expansion: one costs up to 16 swept checks, some of them long lines of sight.
+    ++expanded;
+    if (seconds() > budget.time_limit_s) {
       timed_out = true;
       break;
     }
@@ -190,7 +189,8 @@ geometry::MethodResult ThetaStarMethod::Solve(const geometry::Problem& problem,
   if (reached < 0) {
     result.status = timed_out ? geometry::Status::kTimeout : geometry::Status::kInfeasible;
     result.note = timed_out ? "the budget ended before the search did"
-                            : "no lattice path reaches the goal region (every reachable "
+                            : "no path at this resolution: no path through the refined "
+                              "lattice's points reaches the goal region (every reachable "
                               "lattice state expanded)";
   } else {
     result.status = geometry::Status::kExact;

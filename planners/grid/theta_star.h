@@ -16,8 +16,9 @@ struct ThetaStarOptions {
 };
 
 /// `theta-star`: Basic Theta* over the move graph of a lattice `resolution` times finer than the
-/// scene's (its points at the centres of the scene lattice's cells split resolution x
-/// resolution; resolution 1 is the scene's lattice). A vertex's parent may be any vertex it sees
+/// scene's and containing its points (same origin; resolution 1 is the scene's lattice), so that
+/// it finds a path wherever `astar` does and its `infeasible` says "no path at this resolution".
+/// A vertex's parent may be any vertex it sees
 /// (World::IsMotionValid), so paths leave the lattice's 45-degree headings. The real start is
 /// the root vertex, joined to the lattice points around it, and the goal point is a vertex
 /// joined to the lattice points around it, so paths run from the start to the goal itself (or
