@@ -299,9 +299,15 @@ geometry::MethodResult OmplControlMethod::Solve(const geometry::Problem& problem
   }
   planner->setProblemDefinition(pdef);
 
-  sampling::AnytimeMonitor monitor(
-      t0, budget.time_limit_s, nullptr,
-      options_.stop_on_first_solution && planner_ == ControlPlanner::kSst);
+  // SST stops at its first solution inside OMPL when the objective's threshold accepts any
+  // finite cost (its `sufficientlyShort`), so that the same seed runs the same iterations;
+  // a clock-driven stop would end after a varying number of them.
+  const bool stop_on_first = options_.stop_on_first_solution && planner_ == ControlPlanner::kSst;
+  if (stop_on_first) {
+    pdef->getOptimizationObjective()->setCostThreshold(
+        ob::Cost(std::numeric_limits<double>::infinity()));
+  }
+  sampling::AnytimeMonitor monitor(t0, budget.time_limit_s, nullptr, false);
   auto solution_cost = [&] {
     const auto& path = *pdef->getSolutionPath()->as<oc::PathControl>();
     double cost = 0.0;
@@ -315,9 +321,11 @@ geometry::MethodResult OmplControlMethod::Solve(const geometry::Problem& problem
   ob::PlannerStatus status = ob::PlannerStatus::CRASH;
   try {
     planner->setup();
-    if (planner_ == ControlPlanner::kRrt) {
+    if (planner_ == ControlPlanner::kRrt || stop_on_first) {
+      // One solve: SST publishes its solution when solve() returns, which it does at the first.
       status =
           planner->solve(ob::PlannerTerminationCondition([&] { return monitor.ShouldStop(); }));
+      if (stop_on_first && pdef->hasExactSolution()) monitor.Report(solution_cost());
     } else {
       // OMPL 1.5's SST neither exposes its best cost nor calls back on improvements, and it
       // publishes its solution only when solve() returns. It keeps its tree between calls, so

@@ -1,9 +1,11 @@
 #include "planners/sampling/geometric_planner.h"
 
 #include <ompl/base/MotionValidator.h>
+#include <ompl/base/PlannerTerminationCondition.h>
 #include <ompl/base/ProblemDefinition.h>
 #include <ompl/base/SpaceInformation.h>
 #include <ompl/base/StateValidityChecker.h>
+#include <ompl/base/goals/GoalState.h>
 #include <ompl/base/objectives/PathLengthOptimizationObjective.h>
 #include <ompl/base/spaces/RealVectorStateSpace.h>
 #include <ompl/geometric/PathGeometric.h>
@@ -95,6 +97,22 @@ class WorldMotionValidator : public ob::MotionValidator {
 
  private:
   const geometry::World& world_;
+};
+
+/// The goal disc of setStartAndGoalStates, for PRM*: once the budget has ended it calls no
+/// start-goal pair valid, so that PRM::solve skips its approximate solution, an A* over the
+/// whole roadmap after the deadline (30-100 ms past a 0.2 s budget on an unreachable goal of
+/// P1's size, more on larger roadmaps). planbench never returns approximate paths anyway.
+class DeadlineGoal : public ob::GoalState {
+ public:
+  DeadlineGoal(const ob::SpaceInformationPtr& si, std::function<bool()> expired)
+      : ob::GoalState(si), expired_(std::move(expired)) {}
+  bool isStartGoalPairValid(const ob::State* /*goal*/, const ob::State* /*start*/) const override {
+    return !expired_();
+  }
+
+ private:
+  std::function<bool()> expired_;
 };
 
 bool IsAnytime(GeometricPlanner p) {
@@ -238,7 +256,17 @@ geometry::MethodResult OmplGeometricMethod::Solve(const geometry::Problem& probl
   start[1] = problem.start.y;
   goal[0] = problem.goal.x;
   goal[1] = problem.goal.y;
-  pdef->setStartAndGoalStates(start, goal, problem.goal_tolerance);
+  const double time_limit_s = budget.time_limit_s;
+  if (planner_ == GeometricPlanner::kPrmStar) {
+    pdef->addStartState(start);
+    auto disc = std::make_shared<DeadlineGoal>(
+        si, [elapsed, time_limit_s] { return elapsed() >= time_limit_s; });
+    disc->setState(goal);
+    disc->setThreshold(problem.goal_tolerance);
+    pdef->setGoal(disc);
+  } else {
+    pdef->setStartAndGoalStates(start, goal, problem.goal_tolerance);
+  }
   pdef->setOptimizationObjective(std::make_shared<ob::PathLengthOptimizationObjective>(si));
 
   ob::PlannerPtr planner;
@@ -304,9 +332,24 @@ geometry::MethodResult OmplGeometricMethod::Solve(const geometry::Problem& probl
       best_cost = [fn = fn] { return std::strtod(fn().c_str(), nullptr); };
     }
   }
-  sampling::AnytimeMonitor monitor(t0, budget.time_limit_s, best_cost,
-                                   options_.stop_on_first_solution && IsAnytime(planner_));
-  const ob::PlannerTerminationCondition ptc([&monitor] { return monitor.ShouldStop(); });
+  // The first solution ends the run inside OMPL, where the planners evaluate it, not at the
+  // monitor's next poll of a clock: an objective whose threshold every finite cost satisfies
+  // makes RRT*, Informed RRT*, BIT* and PRM*'s solution check stop as soon as they hold a
+  // solution (OMPL's `opt_->isSatisfied(bestCost_)`), and exactSolnPlannerTerminationCondition
+  // catches a planner that publishes its solution during solve(). With the same seed the same
+  // iterations then run, so the same path comes back (PRM* aside: its roadmap and its solution
+  // check are two threads).
+  const bool stop_on_first = options_.stop_on_first_solution && IsAnytime(planner_);
+  if (stop_on_first) {
+    pdef->getOptimizationObjective()->setCostThreshold(
+        ob::Cost(std::numeric_limits<double>::infinity()));
+  }
+  sampling::AnytimeMonitor monitor(t0, budget.time_limit_s, best_cost, false);
+  const ob::PlannerTerminationCondition deadline([&monitor] { return monitor.ShouldStop(); });
+  const ob::PlannerTerminationCondition ptc =
+      stop_on_first ? ob::plannerOrTerminationCondition(
+                          deadline, ob::exactSolnPlannerTerminationCondition(pdef))
+                    : deadline;
   ob::PlannerStatus status = ob::PlannerStatus::CRASH;
   try {
     planner->setup();
