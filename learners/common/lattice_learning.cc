@@ -1,6 +1,11 @@
 #include "learners/common/lattice_learning.h"
 
+#include <algorithm>
+#include <cmath>
+#include <vector>
+
 #include "geometry/world.h"
+#include "maps/lattice.h"
 
 namespace planbench::learners {
 
@@ -30,6 +35,86 @@ std::optional<Refusal> CheckLatticeProblem(const geometry::Problem& problem,
             "step, and every route to the goal leaves them)"};
   }
   return std::nullopt;
+}
+
+SetupForecast ForecastLatticeMdpSetup(const geometry::Problem& problem,
+                                      const LatticeMdpOptions& options) {
+  const geometry::World& world = *problem.world;
+  const auto& b = world.bounds();
+  const double s = problem.lattice_spacing;
+  const geometry::Vec2 o = problem.lattice_origin;
+  // maps::Lattice's extent.
+  const double nx = std::max(0.0, std::ceil((b.x_max - o.x) / s - 1e-9));
+  const double ny = std::max(0.0, std::ceil((b.y_max - o.y) / s - 1e-9));
+  SetupForecast forecast;
+  forecast.cells = static_cast<long>(nx * ny);
+  if (forecast.cells <= 0) return forecast;
+  constexpr long kSamples = 64;
+  const long samples = std::min(kSamples, forecast.cells);
+  // The first queries pay for cold caches; one of each, untimed, first.
+  const geometry::Vec2 p0 = problem.start.position();
+  (void)world.IsValid(p0);
+  (void)world.ObstacleClearance(p0);
+  (void)world.IsMotionValid(problem.start, problem.start);
+  const long stride = std::max(1L, forecast.cells / samples);
+  std::vector<double> seconds;
+  seconds.reserve(samples);
+  for (long k = 0; k < samples; ++k) {
+    // One cell in each of `samples` equal runs of cells, at a pseudo-random place in its run,
+    // so that the sample is not one column of the map.
+    const long cell = (k * forecast.cells) / samples + (k * 7919) % stride;
+    const long i = cell % static_cast<long>(nx), j = cell / static_cast<long>(nx);
+    const geometry::Vec2 p{o.x + i * s, o.y + j * s};
+    const auto t = Clock::now();
+    if (world.IsValid(p)) {
+      (void)world.ObstacleClearance(p);  // the potential field's query
+      for (int d = 0; d < maps::Lattice::kDirections; ++d) {
+        geometry::Pose2 a{p.x, p.y, 0.0};
+        for (int m = 1; m <= options.step; ++m) {
+          const geometry::Pose2 q{p.x + m * s * maps::Lattice::kDx[d],
+                                  p.y + m * s * maps::Lattice::kDy[d], 0.0};
+          if (!world.IsMotionValid(a, q)) break;
+          a = q;
+        }
+      }
+    }
+    seconds.push_back(SecondsSince(t));
+  }
+  // The slowest sixteenth is dropped: on a loaded machine one preempted sample would otherwise
+  // be scaled by the map's size (1000 times on a 256 x 256 map) and refuse a small scene.
+  std::sort(seconds.begin(), seconds.end());
+  const size_t kept = seconds.size() - seconds.size() / 16;
+  double sum = 0.0;
+  for (size_t k = 0; k < kept; ++k) sum += seconds[k];
+  forecast.seconds = sum / static_cast<double>(kept) * static_cast<double>(forecast.cells);
+  return forecast;
+}
+
+bool RefuseSetupOverBudget(const geometry::Problem& problem, const LatticeMdpOptions& options,
+                           const geometry::Budget& budget, Clock::time_point t0,
+                           geometry::MethodResult* result) {
+  const SetupForecast forecast = ForecastLatticeMdpSetup(problem, options);
+  result->extra["setup_forecast_s"] = forecast.seconds;
+  const double left = budget.time_limit_s - SecondsSince(t0);
+  if (forecast.seconds < left) return false;
+  result->status = geometry::Status::kTimeout;
+  result->extra["lattice_cells"] = static_cast<double>(forecast.cells);
+  AppendNote("the lattice MDP's tables (" + std::to_string(forecast.cells) +
+                 " cells) would take about " + std::to_string(forecast.seconds) +
+                 " s to build, more than the budget's " + std::to_string(std::max(0.0, left)) +
+                 " s left: not built",
+             result);
+  result->planning_time_s = SecondsSince(t0);
+  return true;
+}
+
+bool OutOfTime(const char* phase, const geometry::Budget& budget, Clock::time_point t0,
+               geometry::MethodResult* result) {
+  if (SecondsSince(t0) < budget.time_limit_s) return false;
+  result->status = geometry::Status::kTimeout;
+  AppendNote(std::string("the budget ended ") + phase + ", before training", result);
+  result->planning_time_s = SecondsSince(t0);
+  return true;
 }
 
 bool RefuseUnlearnable(const geometry::Problem& problem, const LatticeMdp& mdp,

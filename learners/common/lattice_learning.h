@@ -4,6 +4,7 @@
 /// under the one convergence rule (convergence.h) and the budget, and the filling of the
 /// MethodResult (path, cumulative reward, learning curve, status and note).
 
+#include <algorithm>
 #include <chrono>
 #include <cstdint>
 #include <optional>
@@ -22,6 +23,14 @@ using Clock = std::chrono::steady_clock;
 /// Seconds since t.
 inline double SecondsSince(Clock::time_point t) {
   return std::chrono::duration<double>(Clock::now() - t).count();
+}
+
+/// The end of a budget of `seconds` from t0; a budget beyond a year (which the clock's 64-bit
+/// nanoseconds would overflow near 292 years) is a year.
+inline Clock::time_point DeadlineAfter(Clock::time_point t0, double seconds) {
+  constexpr double kYear = 365.0 * 24 * 3600;
+  return t0 + std::chrono::duration_cast<Clock::duration>(
+                  std::chrono::duration<double>(std::min(seconds, kYear)));
 }
 
 /// A deterministic policy's path from the start.
@@ -122,6 +131,34 @@ std::optional<Refusal> CheckLatticeProblem(const geometry::Problem& problem, con
 /// time from `t0`) and returns true: the learner then returns it as it is.
 bool RefuseUnlearnable(const geometry::Problem& problem, const LatticeMdp& mdp,
                        Clock::time_point t0, geometry::MethodResult* result);
+
+/// What building a lattice MDP will cost, forecast before it is built.
+struct SetupForecast {
+  long cells = 0;        ///< lattice points the tables cover
+  double seconds = 0.0;  ///< forecast wall time of the World queries that build them
+};
+
+/// Times, on a fixed sample of lattice cells spread over the map, the World queries that
+/// maps::Lattice and the potential field make for each cell (its validity, its 8 moves of
+/// `options.step` swept units, its clearance), and scales them to every cell. The tables are
+/// built in one piece by maps::Lattice, which takes no deadline: this is how a learner honours
+/// a budget that its MDP alone would overrun (MovingAI's 256 x 256 maps: seconds, issue 13).
+/// Costs about 1/64 of a P1 build (at most 64 cells are sampled).
+SetupForecast ForecastLatticeMdpSetup(const geometry::Problem& problem,
+                                      const LatticeMdpOptions& options);
+
+/// The first step of a lattice learner's Solve: when the forecast set-up does not fit the time
+/// left of the budget (counted from `t0`), fills `result` as a timeout (no path, a note with the
+/// forecast, extra setup_forecast_s and lattice_cells) and returns true; the learner returns it
+/// as it is. Sets extra["setup_forecast_s"] either way.
+bool RefuseSetupOverBudget(const geometry::Problem& problem, const LatticeMdpOptions& options,
+                           const geometry::Budget& budget, Clock::time_point t0,
+                           geometry::MethodResult* result);
+
+/// Between the set-up's phases (the MDP built, the agent made, pre-training): when the budget
+/// has ended, fills `result` as a timeout whose note names `phase` and returns true.
+bool OutOfTime(const char* phase, const geometry::Budget& budget, Clock::time_point t0,
+               geometry::MethodResult* result);
 
 /// Trains `learner` episode after episode until the convergence rule holds or the budget is
 /// spent (budget.max_episodes; budget.time_limit_s counted from `t0`, the query's start).

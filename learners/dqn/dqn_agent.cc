@@ -251,7 +251,7 @@ const Rollout& DqnAgent::GreedyRollout() {
   });
 }
 
-double DqnAgent::Pretrain(int epochs, double goal) {
+double DqnAgent::Pretrain(int epochs, double goal, Clock::time_point deadline) {
   const std::vector<double>& q0 = initial_q_;
   // The states the robot can stand on: reachable from the start (with step k a fraction of the
   // valid lattice points), found by breadth-first search over the MDP's table.
@@ -279,7 +279,7 @@ double DqnAgent::Pretrain(int epochs, double goal) {
   const nn::Loss mse({nn::LossOptions::Kind::kMse, 1.0});
   auto optimizer = nn::MakeOptimizer<Real>(online_.parameters().size(), options_.optimizer);
   double mean_squared = 0.0;
-  for (int epoch = 0; epoch < epochs; ++epoch) {
+  for (int epoch = 0; epoch < epochs && Clock::now() < deadline; ++epoch) {
     // Loss::Mean is e^2 / 2 per element; MATLAB's mse (the paper's goal) is the mean of e^2.
     mean_squared = 2.0 * mse.Mean<Real>(online_.Forward(x), y, &grad);
     if (mean_squared < goal) break;

@@ -123,8 +123,9 @@ class DqnAgent : public LatticeLearner {
   /// batch's mean loss before the step.
   double TrainStep();
   /// Fits the online network to the MDP's initial Q-values (see DqnOptions::pretrain_epochs)
-  /// and copies it to the target; returns the final mean squared error.
-  double Pretrain(int epochs, double goal);
+  /// and copies it to the target; returns the final mean squared error. Stops early (after the
+  /// epoch that passes it) at `deadline`, so that pre-training stays inside the run's budget.
+  double Pretrain(int epochs, double goal, Clock::time_point deadline = Clock::time_point::max());
 
   /// The parameters of the network the greedy rollouts use (the average, or the online one).
   const Network& greedy_network() const { return options_.eval_tau > 0 ? average_ : online_; }

@@ -170,9 +170,14 @@ geometry::MethodResult DqnMethod::Solve(const geometry::Problem& problem,
   geometry::MethodResult result;
   const LatticeLearnerOptions& lattice_options = options_.lattice;
   const LatticeMdpOptions& mdp_options = lattice_options.mdp;
+  if (RefuseSetupOverBudget(problem, mdp_options, budget, t0, &result)) return result;
   const LatticeMdp mdp(problem, mdp_options);
+  if (OutOfTime("while the lattice MDP was built", budget, t0, &result)) return result;
   if (RefuseUnlearnable(problem, mdp, t0, &result)) return result;
   DqnAgent agent(problem, mdp, lattice_options.episodes, options_.agent, seed);
+  if (OutOfTime("while the state features and networks were made", budget, t0, &result)) {
+    return result;
+  }
   result.extra["features"] = agent.features().size();
   result.extra["network_parameters"] = static_cast<double>(agent.online().parameters().size());
   result.extra["max_episode_steps"] = static_cast<double>(agent.max_episode_steps());
@@ -205,7 +210,9 @@ geometry::MethodResult DqnMethod::Solve(const geometry::Problem& problem,
   if ((mdp_options.field_use.init || mdp_options.q_init != 0.0) &&
       agent_options.pretrain_epochs > 0) {
     result.extra["pretrain_mse"] =
-        agent.Pretrain(agent_options.pretrain_epochs, agent_options.pretrain_goal);
+        agent.Pretrain(agent_options.pretrain_epochs, agent_options.pretrain_goal,
+                       DeadlineAfter(t0, budget.time_limit_s));
+    if (OutOfTime("during pre-training", budget, t0, &result)) return result;
   }
   result.extra["setup_s"] = SecondsSince(t0);
 

@@ -111,7 +111,9 @@ geometry::MethodResult QLearningMethod::Solve(const geometry::Problem& problem,
   const auto t0 = Clock::now();
   geometry::MethodResult result;
   const LatticeLearnerOptions& lattice_options = options_.lattice;
+  if (RefuseSetupOverBudget(problem, lattice_options.mdp, budget, t0, &result)) return result;
   const LatticeMdp mdp(problem, lattice_options.mdp);
+  if (OutOfTime("while the lattice MDP was built", budget, t0, &result)) return result;
   if (RefuseUnlearnable(problem, mdp, t0, &result)) return result;
   const maps::Lattice& lattice = mdp.lattice();
   QLearner agent(mdp, lattice_options.episodes, options_.learner, seed);

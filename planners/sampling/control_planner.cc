@@ -264,8 +264,9 @@ geometry::MethodResult OmplControlMethod::Solve(const geometry::Problem& problem
   cspace->setBounds(cbounds);
   auto si = std::make_shared<oc::SpaceInformation>(space, cspace);
   si->setStateValidityChecker(std::make_shared<PoseValidityChecker>(si, world));
-  const auto deadline = t0 + std::chrono::duration_cast<sampling::AnytimeMonitor::Clock::duration>(
-                                 std::chrono::duration<double>(budget.time_limit_s));
+  const auto deadline =
+      t0 + std::chrono::duration_cast<sampling::AnytimeMonitor::Clock::duration>(
+               std::chrono::duration<double>(std::min(budget.time_limit_s, 365.0 * 24 * 3600)));
   si->setStatePropagator(std::make_shared<ArcPropagator>(si, world, model, deadline));
   si->setPropagationStepSize(options_.step);
   si->setMinMaxControlDuration(static_cast<unsigned>(options_.min_steps),

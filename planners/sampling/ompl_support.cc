@@ -6,6 +6,7 @@
 #include <ompl/util/Console.h>
 #include <ompl/util/RandomNumbers.h>
 
+#include <algorithm>
 #include <cmath>
 #include <limits>
 #include <string>
@@ -87,8 +88,10 @@ AnytimeMonitor::AnytimeMonitor(Clock::time_point start, double time_limit_s,
                                std::function<double()> best_cost, bool stop_on_first_solution,
                                double poll_interval_s)
     : start_(start),
-      deadline_(start + std::chrono::duration_cast<Clock::duration>(
-                            std::chrono::duration<double>(time_limit_s))),
+      // A budget beyond a year is a year: the clock's 64-bit nanoseconds overflow near 292
+      // years, and an overflowed deadline would end every run at once.
+      deadline_(start + std::chrono::duration_cast<Clock::duration>(std::chrono::duration<double>(
+                            std::min(time_limit_s, 365.0 * 24 * 3600)))),
       best_cost_(std::move(best_cost)),
       stop_on_first_(stop_on_first_solution),
       poll_interval_s_(poll_interval_s) {}
