@@ -119,6 +119,28 @@ void AnytimeMonitor::Report(double cost) {
 bool AnytimeMonitor::ShouldStop() {
   const Clock::time_point now = Clock::now();
   if (now >= deadline_) return true;
+  {
+    // Stop when the planner's next look at its condition would come well after the deadline:
+    // BIT* and ABIT* start a batch, PRM* a roadmap step, without looking (30-60 ms of ABIT* on
+    // MovingAI's Berlin), so a condition that fires only at the deadline returns one such wait
+    // past it. The forecast of the next wait is the second longest so far: a planner's own
+    // long steps recur, while one preempted thread on a loaded machine would otherwise stop
+    // every planner early. Waits that would overrun by less than kOverrun (RRT*'s iterations)
+    // run to the deadline, so that anytime planners spend their whole budget.
+    std::lock_guard<std::mutex> lock(gap_mutex_);
+    if (last_call_ != Clock::time_point{}) {
+      const Clock::duration gap = now - last_call_;
+      if (gap > longest_gap_) {
+        second_gap_ = longest_gap_;
+        longest_gap_ = gap;
+      } else if (gap > second_gap_) {
+        second_gap_ = gap;
+      }
+    }
+    last_call_ = now;
+    constexpr Clock::duration kOverrun = std::chrono::milliseconds(20);
+    if (now + second_gap_ >= deadline_ + kOverrun) return true;
+  }
   if (!best_cost_) {
     if (!stop_on_first_) return false;
     std::lock_guard<std::mutex> lock(mutex_);

@@ -81,7 +81,9 @@ class AnytimeMonitor {
   AnytimeMonitor(Clock::time_point start, double time_limit_s, std::function<double()> best_cost,
                  bool stop_on_first_solution, double poll_interval_s = 2e-4);
 
-  /// True once the deadline has passed (or, with stop_on_first_solution, a solution exists).
+  /// True once the deadline has passed, or when the next call, if it waits as long as the
+  /// second longest wait between two calls so far, would come more than 20 ms after it (or, with
+  /// stop_on_first_solution, once a solution exists).
   bool ShouldStop();
 
   /// Reports a new best cost now (for planners that call back on each improvement instead of
@@ -104,6 +106,10 @@ class AnytimeMonitor {
   bool stop_on_first_;
   bool reported_ = false;  // progress came through Report()
   double poll_interval_s_;
+  std::mutex gap_mutex_;           // guards the three below
+  Clock::time_point last_call_{};  // of ShouldStop
+  Clock::duration longest_gap_{};  // between two calls of ShouldStop
+  Clock::duration second_gap_{};   // the second longest
   std::mutex mutex_;
   double last_poll_s_ = -1.0;
   bool solved_ = false;

@@ -8,8 +8,8 @@ add_dependencies(planners_tests planbench)
 # Like planbench_test, with the `slow` label so that the default run (-LE slow) skips it.
 file(GLOB PLANNERS_SLOW_TESTS ${CMAKE_CURRENT_SOURCE_DIR}/slow/*_test.cc)
 add_executable(planners_slow_tests ${PLANNERS_SLOW_TESTS})
-target_link_libraries(planners_slow_tests PRIVATE planbench::planners GTest::gtest
-  GTest::gtest_main)
+target_link_libraries(planners_slow_tests PRIVATE planbench::planners planbench::bench
+  GTest::gtest GTest::gtest_main)
 target_include_directories(planners_slow_tests PRIVATE ${PLANBENCH_INCLUDE_ROOT}/tests
   ${CMAKE_CURRENT_SOURCE_DIR})
 target_compile_definitions(planners_slow_tests PRIVATE

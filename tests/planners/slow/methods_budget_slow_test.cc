@@ -1,0 +1,45 @@
+// Issue 13's budgets: every method in the registry, on MovingAI's Berlin_0_256 (a 256 x 256
+// map, where building full lattice tables alone took seconds) with a 0.2 s budget, returns
+// within 0.3 s a problem: each method checks its own deadline, the runner's kill is not needed.
+#include <gtest/gtest.h>
+
+#include <chrono>
+#include <string>
+
+#include "bench/registry.h"
+#include "geometry/world.h"
+#include "maps/movingai.h"
+#include "maps/scene.h"
+
+namespace planbench::planners {
+namespace {
+
+constexpr double kBudgetS = 0.2;
+constexpr double kSlackS = 0.1;  // the stated slack: at most half the budget again
+
+TEST(MethodBudgets, EveryMethodReturnsWithinItsBudgetPlusSlackOnBerlin) {
+  const std::string map = std::string(PLANBENCH_SHARED_DIR) + "/data/movingai/Berlin_0_256.map";
+  for (const int scenario : {100, 500, 900}) {
+    maps::LoadOptions options;
+    options.scenario_file = map + ".scen";
+    options.scenario_index = scenario;
+    const maps::Scene scene = maps::LoadMovingAiScene(map, options);
+    const auto world = scene.BuildWorld();
+    const geometry::Problem problem = scene.MakeProblem(world);
+    geometry::Budget budget;
+    budget.time_limit_s = kBudgetS;
+    for (const auto& info : bench::AllMethods()) {
+      auto method = info.make();
+      const auto t0 = std::chrono::steady_clock::now();
+      const auto r = method->Solve(problem, budget, 1);
+      const double wall_s =
+          std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+      EXPECT_LE(wall_s, kBudgetS + kSlackS) << info.name << " on scenario " << scenario << ": "
+                                            << geometry::ToString(r.status) << ", " << r.note;
+      EXPECT_LE(r.planning_time_s, kBudgetS + kSlackS) << info.name << " on scenario " << scenario;
+    }
+  }
+}
+
+}  // namespace
+}  // namespace planbench::planners
