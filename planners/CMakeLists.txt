@@ -12,6 +12,7 @@ add_library(planbench_planners
   grid/theta_star.cc
   sampling/ompl_support.cc
   sampling/geometric_planner.cc
+  sampling/plain_ompl.cc
   sampling/control_planner.cc
   smoothing/smoother.cc)
 add_library(planbench::planners ALIAS planbench_planners)

@@ -13,6 +13,7 @@
 #include "planners/grid/grid_astar.h"
 #include "planners/grid/theta_star.h"
 #include "planners/sampling/geometric_planner.h"
+#include "planners/sampling/plain_ompl.h"
 #include "planners/smoothing/smoother.h"
 
 namespace {
@@ -92,6 +93,36 @@ void BM_RrtStarFirstSolutionP1(benchmark::State& state) {
   }
 }
 BENCHMARK(BM_RrtStarFirstSolutionP1)->Unit(benchmark::kMillisecond);
+
+// planbench's first-solution query (rrt-star, stop_on_first_solution) beside the plain OMPL
+// program with the same settings (PlainOmplFirstSolution), on the same 32 seeds, which give
+// both the same paths (tests/planners/plain_ompl_test.cc): the difference is planbench's
+// overhead per query. Arg: the scene (1-3).
+const char* SceneName(int64_t k) { return k == 1 ? "P1" : k == 2 ? "P2" : "P3"; }
+
+void BM_FirstSolutionPlanbench(benchmark::State& state) {
+  const SceneFixture f(SceneName(state.range(0)));
+  planners::OmplGeometricMethod rrt_star(planners::GeometricPlanner::kRrtStar);
+  rrt_star.params().Set("stop_on_first_solution", "true");
+  uint64_t seed = 0;
+  for (auto _ : state) {
+    auto r = rrt_star.Solve(f.problem, {}, ++seed % 32);
+    benchmark::DoNotOptimize(r.path.size());
+  }
+}
+BENCHMARK(BM_FirstSolutionPlanbench)->DenseRange(1, 3)->Unit(benchmark::kMicrosecond);
+
+void BM_FirstSolutionPlainOmpl(benchmark::State& state) {
+  const SceneFixture f(SceneName(state.range(0)));
+  const planners::GeometricPlannerOptions options;
+  uint64_t seed = 0;
+  for (auto _ : state) {
+    auto path = planners::PlainOmplFirstSolution(f.problem, planners::GeometricPlanner::kRrtStar,
+                                                 options, ++seed % 32, 1.0);
+    benchmark::DoNotOptimize(path.size());
+  }
+}
+BENCHMARK(BM_FirstSolutionPlainOmpl)->DenseRange(1, 3)->Unit(benchmark::kMicrosecond);
 
 // The smoother on P1's 8-neighbour lattice A* path (74 poses, every 45-degree corner) resampled
 // to 100 waypoints or more (every vertex is kept), and on the Theta* path resampled to about 100.
