@@ -48,8 +48,10 @@ struct GeometricPlannerOptions {
 /// Reproducibility: OMPL's random streams are seeded from the run seed (see OmplRun), so a seed
 /// fixes every sample the planner draws. Planners that stop on their own (rrt, rrt-connect, fmt)
 /// then return the same path for the same seed; anytime planners improve along the same
-/// sequence of solutions, but where the clock stops them depends on the machine. PRM*'s roadmap
-/// growth alternates phases by the clock and is reproducible only in distribution.
+/// sequence of solutions, but where the clock stops them depends on the machine, unless
+/// stop_on_first_solution ends them inside OMPL at the first solution (then the same seed gives
+/// the same path). PRM*'s roadmap growth and its solution check are two threads, and its
+/// phases alternate by the clock: it is reproducible only in distribution.
 class OmplGeometricMethod : public geometry::Method {
  public:
   explicit OmplGeometricMethod(GeometricPlanner planner);
