@@ -92,6 +92,8 @@ AnytimeMonitor::AnytimeMonitor(Clock::time_point start, double time_limit_s,
       // years, and an overflowed deadline would end every run at once.
       deadline_(start + std::chrono::duration_cast<Clock::duration>(std::chrono::duration<double>(
                             std::min(time_limit_s, 365.0 * 24 * 3600)))),
+      overrun_(std::chrono::duration_cast<Clock::duration>(
+          std::chrono::duration<double>(std::clamp(0.1 * time_limit_s, 0.02, 3600.0)))),
       best_cost_(std::move(best_cost)),
       stop_on_first_(stop_on_first_solution),
       poll_interval_s_(poll_interval_s) {}
@@ -125,8 +127,9 @@ bool AnytimeMonitor::ShouldStop() {
     // MovingAI's Berlin), so a condition that fires only at the deadline returns one such wait
     // past it. The forecast of the next wait is the second longest so far: a planner's own
     // long steps recur, while one preempted thread on a loaded machine would otherwise stop
-    // every planner early. Waits that would overrun by less than kOverrun (RRT*'s iterations)
-    // run to the deadline, so that anytime planners spend their whole budget.
+    // every planner early. Waits that would overrun by less than the allowed overrun (20 ms or
+    // a tenth of the budget, whichever is more: RRT*'s iterations, most preemptions) run to the
+    // deadline, so that anytime planners spend their whole budget.
     std::lock_guard<std::mutex> lock(gap_mutex_);
     if (last_call_ != Clock::time_point{}) {
       const Clock::duration gap = now - last_call_;
@@ -138,8 +141,7 @@ bool AnytimeMonitor::ShouldStop() {
       }
     }
     last_call_ = now;
-    constexpr Clock::duration kOverrun = std::chrono::milliseconds(20);
-    if (now + second_gap_ >= deadline_ + kOverrun) return true;
+    if (now + second_gap_ >= deadline_ + overrun_) return true;
   }
   if (!best_cost_) {
     if (!stop_on_first_) return false;

@@ -82,8 +82,9 @@ class AnytimeMonitor {
                  bool stop_on_first_solution, double poll_interval_s = 2e-4);
 
   /// True once the deadline has passed, or when the next call, if it waits as long as the
-  /// second longest wait between two calls so far, would come more than 20 ms after it (or, with
-  /// stop_on_first_solution, once a solution exists).
+  /// second longest wait between two calls so far, would come after it by more than 20 ms or a
+  /// tenth of the budget, whichever is more (or, with stop_on_first_solution, once a solution
+  /// exists).
   bool ShouldStop();
 
   /// Reports a new best cost now (for planners that call back on each improvement instead of
@@ -102,6 +103,7 @@ class AnytimeMonitor {
 
   Clock::time_point start_;
   Clock::time_point deadline_;
+  Clock::duration overrun_;  // allowed past the deadline before a wait is cut short
   std::function<double()> best_cost_;
   bool stop_on_first_;
   bool reported_ = false;  // progress came through Report()
