@@ -3,7 +3,10 @@
 // within 0.3 s a problem: each method checks its own deadline, the runner's kill is not needed.
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <chrono>
+#include <cstdio>
+#include <map>
 #include <string>
 
 #include "bench/registry.h"
@@ -18,6 +21,7 @@ constexpr double kBudgetS = 0.2;
 constexpr double kSlackS = 0.1;  // the stated slack: at most half the budget again
 
 TEST(MethodBudgets, EveryMethodReturnsWithinItsBudgetPlusSlackOnBerlin) {
+  std::map<std::string, double> longest_s;  // per method, over the problems: printed
   const std::string map = std::string(PLANBENCH_SHARED_DIR) + "/data/movingai/Berlin_0_256.map";
   for (const int scenario : {100, 500, 900}) {
     maps::LoadOptions options;
@@ -34,11 +38,13 @@ TEST(MethodBudgets, EveryMethodReturnsWithinItsBudgetPlusSlackOnBerlin) {
       const auto r = method->Solve(problem, budget, 1);
       const double wall_s =
           std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+      longest_s[info.name] = std::max(longest_s[info.name], wall_s);
       EXPECT_LE(wall_s, kBudgetS + kSlackS) << info.name << " on scenario " << scenario << ": "
                                             << geometry::ToString(r.status) << ", " << r.note;
       EXPECT_LE(r.planning_time_s, kBudgetS + kSlackS) << info.name << " on scenario " << scenario;
     }
   }
+  for (const auto& [name, s] : longest_s) std::printf("%-18s longest %.3f s\n", name.c_str(), s);
 }
 
 }  // namespace
