@@ -308,7 +308,7 @@ geometry::MethodResult OmplControlMethod::Solve(const geometry::Problem& problem
     pdef->getOptimizationObjective()->setCostThreshold(
         ob::Cost(std::numeric_limits<double>::infinity()));
   }
-  sampling::AnytimeMonitor monitor(t0, budget.time_limit_s, nullptr, false);
+  sampling::AnytimeMonitor monitor(t0, budget.time_limit_s, nullptr);
   auto solution_cost = [&] {
     const auto& path = *pdef->getSolutionPath()->as<oc::PathControl>();
     double cost = 0.0;

@@ -344,7 +344,7 @@ geometry::MethodResult OmplGeometricMethod::Solve(const geometry::Problem& probl
     pdef->getOptimizationObjective()->setCostThreshold(
         ob::Cost(std::numeric_limits<double>::infinity()));
   }
-  sampling::AnytimeMonitor monitor(t0, budget.time_limit_s, best_cost, false);
+  sampling::AnytimeMonitor monitor(t0, budget.time_limit_s, best_cost);
   const ob::PlannerTerminationCondition deadline([&monitor] { return monitor.ShouldStop(); });
   const ob::PlannerTerminationCondition ptc =
       stop_on_first ? ob::plannerOrTerminationCondition(

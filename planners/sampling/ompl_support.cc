@@ -85,8 +85,7 @@ OmplRun::OmplRun(uint64_t seed) : lock_(OmplMutex()), ompl_seed_(OmplSeed(seed))
 }
 
 AnytimeMonitor::AnytimeMonitor(Clock::time_point start, double time_limit_s,
-                               std::function<double()> best_cost, bool stop_on_first_solution,
-                               double poll_interval_s)
+                               std::function<double()> best_cost, double poll_interval_s)
     : start_(start),
       // A budget beyond a year is a year: the clock's 64-bit nanoseconds overflow near 292
       // years, and an overflowed deadline would end every run at once.
@@ -95,7 +94,6 @@ AnytimeMonitor::AnytimeMonitor(Clock::time_point start, double time_limit_s,
       overrun_(std::chrono::duration_cast<Clock::duration>(
           std::chrono::duration<double>(std::clamp(0.1 * time_limit_s, 0.02, 3600.0)))),
       best_cost_(std::move(best_cost)),
-      stop_on_first_(stop_on_first_solution),
       poll_interval_s_(poll_interval_s) {}
 
 double AnytimeMonitor::Elapsed() const {
@@ -106,7 +104,6 @@ void AnytimeMonitor::Poll(double now_s) {
   const double cost = best_cost_();
   if (!std::isfinite(cost)) return;
   if (progress_.empty() || cost < progress_.back().best_cost) progress_.push_back({now_s, cost});
-  solved_ = true;
 }
 
 void AnytimeMonitor::Report(double cost) {
@@ -115,7 +112,6 @@ void AnytimeMonitor::Report(double cost) {
   if (!std::isfinite(cost)) return;
   if (progress_.empty() || cost < progress_.back().best_cost)
     progress_.push_back({Elapsed(), cost});
-  solved_ = true;
 }
 
 bool AnytimeMonitor::ShouldStop() {
@@ -143,11 +139,7 @@ bool AnytimeMonitor::ShouldStop() {
     last_call_ = now;
     if (now + second_gap_ >= deadline_ + overrun_) return true;
   }
-  if (!best_cost_) {
-    if (!stop_on_first_) return false;
-    std::lock_guard<std::mutex> lock(mutex_);
-    return solved_;
-  }
+  if (!best_cost_) return false;
   std::unique_lock<std::mutex> lock(mutex_, std::try_to_lock);
   if (!lock.owns_lock()) return false;  // the other thread is polling
   const double now_s = std::chrono::duration<double>(now - start_).count();
@@ -155,7 +147,7 @@ bool AnytimeMonitor::ShouldStop() {
     last_poll_s_ = now_s;
     Poll(now_s);
   }
-  return stop_on_first_ && solved_;
+  return false;
 }
 
 void AnytimeMonitor::Finish(double final_cost, double time_s, geometry::MethodResult* result) {

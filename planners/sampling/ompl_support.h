@@ -77,14 +77,14 @@ class AnytimeMonitor {
 
   /// `best_cost` returns the planner's current best cost (+inf before a solution); null for a
   /// planner that is not anytime or that reports improvements through Report() (then only the
-  /// deadline, and stop_on_first_solution after a Report(), are watched).
+  /// deadline is watched).
   AnytimeMonitor(Clock::time_point start, double time_limit_s, std::function<double()> best_cost,
-                 bool stop_on_first_solution, double poll_interval_s = 2e-4);
+                 double poll_interval_s = 2e-4);
 
   /// True once the deadline has passed, or when the next call, if it waits as long as the
   /// second longest wait between two calls so far, would come after it by more than 20 ms or a
-  /// tenth of the budget, whichever is more (or, with stop_on_first_solution, once a solution
-  /// exists).
+  /// tenth of the budget, whichever is more. (A first solution is not watched here: OMPL stops
+  /// there itself, see stop_on_first_solution in the adapters.)
   bool ShouldStop();
 
   /// Reports a new best cost now (for planners that call back on each improvement instead of
@@ -105,7 +105,6 @@ class AnytimeMonitor {
   Clock::time_point deadline_;
   Clock::duration overrun_;  // allowed past the deadline before a wait is cut short
   std::function<double()> best_cost_;
-  bool stop_on_first_;
   bool reported_ = false;  // progress came through Report()
   double poll_interval_s_;
   std::mutex gap_mutex_;           // guards the three below
@@ -114,7 +113,6 @@ class AnytimeMonitor {
   Clock::duration second_gap_{};   // the second longest
   std::mutex mutex_;
   double last_poll_s_ = -1.0;
-  bool solved_ = false;
   std::vector<geometry::ProgressSample> progress_;
 };
 
