@@ -7,10 +7,12 @@ add_library(planbench_planners
   registry.cc
   grid/astar.cc
   grid/lattice_query.cc
+  grid/lazy_lattice.cc
   grid/grid_astar.cc
   grid/theta_star.cc
   sampling/ompl_support.cc
   sampling/geometric_planner.cc
+  sampling/plain_ompl.cc
   sampling/control_planner.cc
   smoothing/smoother.cc)
 add_library(planbench::planners ALIAS planbench_planners)

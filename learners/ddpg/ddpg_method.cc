@@ -1,6 +1,7 @@
 #include "learners/ddpg/ddpg_method.h"
 
 #include <chrono>
+#include <optional>
 
 #include "geometry/errors.h"
 #include "geometry/world.h"
@@ -192,17 +193,22 @@ geometry::MethodResult DdpgMethod::Solve(const geometry::Problem& problem,
   long episode = 0, goals = 0, collisions = 0;
   DriveRollout last;
   bool have_last = false;
+  std::optional<double> greedy_length;
   while (episode < budget.max_episodes && Clock::now() < deadline) {
     const DriveEpisode stats = agent.TrainEpisode(episode, deadline);
     ++episode;
     goals += stats.reached_goal;
     collisions += stats.collided;
     const double t = SecondsSince(t_train);
-    result.learning_curve.push_back(
-        {episode, t, stats.return_, static_cast<int>(stats.steps), stats.reached_goal});
+    // The greedy length of a sample is the latest noise-free rollout's (every eval_interval
+    // episodes; none before the first or when it misses the goal).
+    result.learning_curve.push_back({episode, t, stats.return_, static_cast<int>(stats.steps),
+                                     stats.reached_goal, greedy_length});
     if (episode % options_.convergence.eval_interval == 0) {
       last = agent.Rollout();
       have_last = true;
+      greedy_length = last.reached_goal ? std::optional<double>(last.length) : std::nullopt;
+      result.learning_curve.back().greedy_length = greedy_length;
       if (monitor.Observe(episode, t, last.reached_goal, last.length)) break;
     }
   }

@@ -6,6 +6,7 @@
 #include <ompl/util/Console.h>
 #include <ompl/util/RandomNumbers.h>
 
+#include <algorithm>
 #include <cmath>
 #include <limits>
 #include <string>
@@ -84,13 +85,15 @@ OmplRun::OmplRun(uint64_t seed) : lock_(OmplMutex()), ompl_seed_(OmplSeed(seed))
 }
 
 AnytimeMonitor::AnytimeMonitor(Clock::time_point start, double time_limit_s,
-                               std::function<double()> best_cost, bool stop_on_first_solution,
-                               double poll_interval_s)
+                               std::function<double()> best_cost, double poll_interval_s)
     : start_(start),
-      deadline_(start + std::chrono::duration_cast<Clock::duration>(
-                            std::chrono::duration<double>(time_limit_s))),
+      // A budget beyond a year is a year: the clock's 64-bit nanoseconds overflow near 292
+      // years, and an overflowed deadline would end every run at once.
+      deadline_(start + std::chrono::duration_cast<Clock::duration>(std::chrono::duration<double>(
+                            std::min(time_limit_s, 365.0 * 24 * 3600)))),
+      overrun_(std::chrono::duration_cast<Clock::duration>(
+          std::chrono::duration<double>(std::clamp(0.1 * time_limit_s, 0.02, 3600.0)))),
       best_cost_(std::move(best_cost)),
-      stop_on_first_(stop_on_first_solution),
       poll_interval_s_(poll_interval_s) {}
 
 double AnytimeMonitor::Elapsed() const {
@@ -101,7 +104,6 @@ void AnytimeMonitor::Poll(double now_s) {
   const double cost = best_cost_();
   if (!std::isfinite(cost)) return;
   if (progress_.empty() || cost < progress_.back().best_cost) progress_.push_back({now_s, cost});
-  solved_ = true;
 }
 
 void AnytimeMonitor::Report(double cost) {
@@ -110,17 +112,34 @@ void AnytimeMonitor::Report(double cost) {
   if (!std::isfinite(cost)) return;
   if (progress_.empty() || cost < progress_.back().best_cost)
     progress_.push_back({Elapsed(), cost});
-  solved_ = true;
 }
 
 bool AnytimeMonitor::ShouldStop() {
   const Clock::time_point now = Clock::now();
   if (now >= deadline_) return true;
-  if (!best_cost_) {
-    if (!stop_on_first_) return false;
-    std::lock_guard<std::mutex> lock(mutex_);
-    return solved_;
+  {
+    // Stop when the planner's next look at its condition would come well after the deadline:
+    // BIT* and ABIT* start a batch, PRM* a roadmap step, without looking (30-60 ms of ABIT* on
+    // MovingAI's Berlin), so a condition that fires only at the deadline returns one such wait
+    // past it. The forecast of the next wait is the second longest so far: a planner's own
+    // long steps recur, while one preempted thread on a loaded machine would otherwise stop
+    // every planner early. Waits that would overrun by less than the allowed overrun (20 ms or
+    // a tenth of the budget, whichever is more: RRT*'s iterations, most preemptions) run to the
+    // deadline, so that anytime planners spend their whole budget.
+    std::lock_guard<std::mutex> lock(gap_mutex_);
+    if (last_call_ != Clock::time_point{}) {
+      const Clock::duration gap = now - last_call_;
+      if (gap > longest_gap_) {
+        second_gap_ = longest_gap_;
+        longest_gap_ = gap;
+      } else if (gap > second_gap_) {
+        second_gap_ = gap;
+      }
+    }
+    last_call_ = now;
+    if (now + second_gap_ >= deadline_ + overrun_) return true;
   }
+  if (!best_cost_) return false;
   std::unique_lock<std::mutex> lock(mutex_, std::try_to_lock);
   if (!lock.owns_lock()) return false;  // the other thread is polling
   const double now_s = std::chrono::duration<double>(now - start_).count();
@@ -128,7 +147,7 @@ bool AnytimeMonitor::ShouldStop() {
     last_poll_s_ = now_s;
     Poll(now_s);
   }
-  return stop_on_first_ && solved_;
+  return false;
 }
 
 void AnytimeMonitor::Finish(double final_cost, double time_s, geometry::MethodResult* result) {
