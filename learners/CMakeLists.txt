@@ -11,3 +11,7 @@ target_sources(planbench_learners PRIVATE nn/mlp.cc nn/loss.cc nn/optimizer.cc)
 target_sources(planbench_learners PRIVATE
   dqn/dqn_agent.cc dqn/dqn_method.cc dqn/lattice_features.cc dqn/q_network_file.cc
   dqn/replay_buffer.cc)
+# a3c: the asynchronous actor-critic on real threads.
+find_package(Threads REQUIRED)
+target_sources(planbench_learners PRIVATE a3c/a3c_agent.cc a3c/a3c_method.cc)
+target_link_libraries(planbench_learners PUBLIC Threads::Threads)

@@ -44,49 +44,65 @@ bool RefuseUnlearnable(const geometry::Problem& problem, const LatticeMdp& mdp,
   return true;
 }
 
+TrainingLog::TrainingLog(const LatticeMdp& mdp, const ConvergenceOptions& convergence,
+                         const geometry::Budget& budget, Clock::time_point t0)
+    : budget_(budget),
+      t0_(t0),
+      t_train_(Clock::now()),
+      monitor_(convergence),
+      start_in_goal_(mdp.IsGoal(mdp.start_state())),
+      converged_(start_in_goal_) {}  // nothing to learn: the start lies in the goal region
+
+bool TrainingLog::Done() const {
+  return converged_ || episode_ >= budget_.max_episodes || OutOfTime();
+}
+
+bool TrainingLog::Record(const EpisodeStats& stats, const Rollout& rollout) {
+  if (converged_) return true;
+  ++episode_;
+  total_steps_ += stats.steps;
+  collisions_ += stats.collided;
+  goals_ += stats.reached_goal;
+  const double t = SecondsSince(t_train_);
+  curve_.push_back({episode_, t, stats.return_, stats.steps, stats.reached_goal});
+  signature_.assign(rollout.states.begin(), rollout.states.end());
+  converged_ = monitor_.Observe(episode_, t, rollout.reached_goal, signature_);
+  return converged_;
+}
+
+void TrainingLog::Finish(double final_exploration, geometry::MethodResult* result) const {
+  result->learning_curve = curve_;
+  if (start_in_goal_) {
+    result->convergence_episodes = 0;
+    result->convergence_time_s = 0.0;
+  } else if (monitor_.converged()) {
+    result->convergence_episodes = *monitor_.convergence_episode();
+    result->convergence_time_s = *monitor_.convergence_time_s();
+  }
+  auto& extra = result->extra;
+  extra["episodes"] = static_cast<double>(episode_);
+  extra["train_s"] = SecondsSince(t_train_);
+  extra["total_steps"] = static_cast<double>(total_steps_);
+  extra["collision_episodes"] = static_cast<double>(collisions_);
+  extra["goal_episodes"] = static_cast<double>(goals_);
+  extra["longest_stable_run"] = monitor_.longest_run();
+  extra["final_exploration"] = final_exploration;
+  if (monitor_.first_goal_episode()) {
+    extra["first_goal_episode"] = static_cast<double>(*monitor_.first_goal_episode());
+  }
+  if (!start_in_goal_) result->note = monitor_.Summary();
+}
+
 bool TrainUntilConverged(LatticeLearner& learner, const LatticeMdp& mdp,
                          const ConvergenceOptions& convergence, const geometry::Budget& budget,
                          Clock::time_point t0, geometry::MethodResult* result) {
-  ConvergenceMonitor monitor(convergence);
-  std::vector<int64_t> signature;
-  const auto t_train = Clock::now();
-  long episode = 0, total_steps = 0, collisions = 0, goals = 0;
-  const bool start_in_goal = mdp.IsGoal(mdp.start_state());
-  bool converged = false;
-  if (start_in_goal) {
-    converged = true;  // nothing to learn: the start lies in the goal region
-    result->convergence_episodes = 0;
-    result->convergence_time_s = 0.0;
+  TrainingLog log(mdp, convergence, budget, t0);
+  while (!log.Done()) {
+    const EpisodeStats stats = learner.TrainEpisode(log.episodes());
+    log.Record(stats, learner.GreedyRollout());
   }
-  while (!converged && episode < budget.max_episodes && SecondsSince(t0) < budget.time_limit_s) {
-    const EpisodeStats stats = learner.TrainEpisode(episode);
-    ++episode;
-    total_steps += stats.steps;
-    collisions += stats.collided;
-    goals += stats.reached_goal;
-    const double t = SecondsSince(t_train);
-    result->learning_curve.push_back({episode, t, stats.return_, stats.steps, stats.reached_goal});
-    const Rollout& rollout = learner.GreedyRollout();
-    signature.assign(rollout.states.begin(), rollout.states.end());
-    converged = monitor.Observe(episode, t, rollout.reached_goal, signature);
-  }
-  if (monitor.converged()) {
-    result->convergence_episodes = *monitor.convergence_episode();
-    result->convergence_time_s = *monitor.convergence_time_s();
-  }
-  auto& extra = result->extra;
-  extra["episodes"] = static_cast<double>(episode);
-  extra["train_s"] = SecondsSince(t_train);
-  extra["total_steps"] = static_cast<double>(total_steps);
-  extra["collision_episodes"] = static_cast<double>(collisions);
-  extra["goal_episodes"] = static_cast<double>(goals);
-  extra["longest_stable_run"] = monitor.longest_run();
-  extra["final_exploration"] = learner.exploration_value();
-  if (monitor.first_goal_episode()) {
-    extra["first_goal_episode"] = static_cast<double>(*monitor.first_goal_episode());
-  }
-  if (!start_in_goal) result->note = monitor.Summary();
-  return converged;
+  log.Finish(learner.exploration_value(), result);
+  return log.converged();
 }
 
 void AttachGreedyPath(const geometry::Problem& problem, const LatticeMdp& mdp,

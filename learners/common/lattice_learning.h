@@ -123,6 +123,41 @@ std::optional<Refusal> CheckLatticeProblem(const geometry::Problem& problem, con
 bool RefuseUnlearnable(const geometry::Problem& problem, const LatticeMdp& mdp,
                        Clock::time_point t0, geometry::MethodResult* result);
 
+/// The one episode loop's bookkeeping: the convergence rule on the greedy rollouts, the budget,
+/// the learning curve and the counters, and the filling of the result. TrainUntilConverged runs
+/// it one episode at a time; an asynchronous learner (a3c) feeds it from its workers, one call
+/// at a time under its own lock, in the order the episodes end, so that every learner keeps the
+/// same rule, budget and record. Not thread-safe.
+class TrainingLog {
+ public:
+  /// Training starts now; `t0` is the query's start (budget.time_limit_s counts from it).
+  TrainingLog(const LatticeMdp& mdp, const ConvergenceOptions& convergence,
+              const geometry::Budget& budget, Clock::time_point t0);
+  /// Whether training must stop: the rule held, or budget.max_episodes episodes were recorded,
+  /// or the time limit passed.
+  bool Done() const;
+  /// Whether the time limit has passed (thread-safe: it reads only the clock).
+  bool OutOfTime() const { return SecondsSince(t0_) >= budget_.time_limit_s; }
+  /// Records a finished training episode (numbered in the order of the calls, from 1) and the
+  /// greedy rollout after it; returns whether the rule holds.
+  bool Record(const EpisodeStats& stats, const Rollout& rollout);
+  bool converged() const { return converged_; }
+  /// Episodes recorded so far.
+  long episodes() const { return episode_; }
+  /// Fills the result as TrainUntilConverged documents; `final_exploration` goes to
+  /// extra["final_exploration"].
+  void Finish(double final_exploration, geometry::MethodResult* result) const;
+
+ private:
+  const geometry::Budget budget_;
+  const Clock::time_point t0_, t_train_;
+  ConvergenceMonitor monitor_;
+  std::vector<int64_t> signature_;
+  std::vector<geometry::EpisodeSample> curve_;
+  long episode_ = 0, total_steps_ = 0, collisions_ = 0, goals_ = 0;
+  bool start_in_goal_, converged_;
+};
+
 /// Trains `learner` episode after episode until the convergence rule holds or the budget is
 /// spent (budget.max_episodes; budget.time_limit_s counted from `t0`, the query's start).
 /// Fills result->learning_curve, convergence_episodes / convergence_time_s (training time, from

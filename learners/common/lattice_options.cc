@@ -3,6 +3,8 @@
 #include <algorithm>
 #include <memory>
 
+#include "learners/nn/mlp.h"
+
 namespace planbench::learners {
 namespace {
 
@@ -63,6 +65,28 @@ std::function<std::string(double)> AboveAtMost(double lo, double hi) {
                              : "must be in (" + geometry::FormatNumber(lo) + ", " +
                                    geometry::FormatNumber(hi) + "]";
   };
+}
+
+void DeclareHiddenLayers(geometry::ParamSet& p, std::vector<int>* hidden,
+                         const std::string& description) {
+  p.DeclareText(
+      "hidden", description,
+      [hidden](const std::string& text) -> std::string {
+        std::vector<int> layers;
+        if (!nn::ParseLayers(text, &layers)) {
+          return "expects comma-separated positive widths (e.g. 64,64)";
+        }
+        if (!nn::MlpShape{1, layers, 1}.Validate().empty()) {
+          return "expects at most 8 widths, each in [1, 4096]";
+        }
+        *hidden = layers;
+        return "";
+      },
+      [hidden] {
+        std::string text;
+        for (int h : *hidden) text += (text.empty() ? "" : ",") + std::to_string(h);
+        return text;
+      });
 }
 
 const std::vector<std::string>& FieldUseChoices() {

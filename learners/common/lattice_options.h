@@ -57,6 +57,11 @@ struct LatticeLearnerOptions {
   std::string Validate() const;
 };
 
+/// Declares `hidden`, the widths of a network's tanh hidden layers ("64,64"; "" = none), onto
+/// `hidden` (the DQN family's Q-network, a3c's actor and critic).
+void DeclareHiddenLayers(geometry::ParamSet& params, std::vector<int>* hidden,
+                         const std::string& description);
+
 /// The name potential_field writes for a combination of uses: off, on (= reward+init, the
 /// paper's reading) or the uses joined by '+' (reward, shaping, init in this order).
 std::string FieldUseName(const FieldUse& use);

@@ -7,32 +7,6 @@
 
 namespace planbench::learners {
 
-namespace {
-
-// hidden: the widths of the hidden layers, "64,64" ("" = none).
-void DeclareHidden(geometry::ParamSet& p, std::vector<int>* hidden) {
-  p.DeclareText(
-      "hidden", "hidden layer widths of the Q-network, comma-separated (tanh)",
-      [hidden](const std::string& text) -> std::string {
-        std::vector<int> layers;
-        if (!nn::ParseLayers(text, &layers)) {
-          return "expects comma-separated positive widths (e.g. 64,64)";
-        }
-        if (!nn::MlpShape{1, layers, 1}.Validate().empty()) {
-          return "expects at most 8 widths, each in [1, 4096]";
-        }
-        *hidden = layers;
-        return "";
-      },
-      [hidden] {
-        std::string text;
-        for (int h : *hidden) text += (text.empty() ? "" : ",") + std::to_string(h);
-        return text;
-      });
-}
-
-}  // namespace
-
 DqnMethodOptions DqnDefaults(DqnVariant variant) {
   DqnMethodOptions o;
   LatticeMdpOptions& mdp = o.lattice.mdp;
@@ -52,7 +26,7 @@ DqnMethod::DqnMethod(DqnVariant variant) : variant_(variant), options_(DqnDefaul
   auto& p = params();
   options_.lattice.Declare(p);
   DqnOptions& a = options_.agent;
-  DeclareHidden(p, &a.hidden);
+  DeclareHiddenLayers(p, &a.hidden, "hidden layer widths of the Q-network, comma-separated (tanh)");
   p.DeclareChoice<nn::OptimizerOptions::Kind>(
       "optimizer", &a.optimizer.kind,
       "adam | sgd (gradient descent with momentum; adaptive_lr = the paper's traingdx)",

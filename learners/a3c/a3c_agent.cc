@@ -1,0 +1,258 @@
+#include "learners/a3c/a3c_agent.h"
+
+#include <algorithm>
+#include <cmath>
+#include <exception>
+#include <random>
+#include <stdexcept>
+#include <thread>
+
+#include "learners/common/exploration.h"
+
+namespace planbench::learners {
+
+namespace {
+
+// Softmax of n logits into p (shifted by the maximum, so that exp cannot overflow); returns
+// the entropy -sum p log p.
+double Softmax(const double* z, int n, double* p) {
+  const double top = *std::max_element(z, z + n);
+  double sum = 0.0;
+  for (int i = 0; i < n; ++i) sum += p[i] = std::exp(z[i] - top);
+  double entropy = 0.0;
+  for (int i = 0; i < n; ++i) {
+    p[i] /= sum;
+    if (p[i] > 0) entropy -= p[i] * std::log(p[i]);
+  }
+  return entropy;
+}
+
+// The actor's logits for `state`, as doubles.
+void Logits(A3cAgent::Network& actor, const LatticeFeatures& features, int state, double* z) {
+  const auto& out = actor.Predict(features.Of(state));
+  for (Eigen::Index i = 0; i < out.rows(); ++i) z[i] = out(i, 0);
+}
+
+// The greedy action (highest logit, lowest index among ties); adds the policy's entropy at
+// the state to *entropy.
+int GreedyAction(A3cAgent::Network& actor, const LatticeFeatures& features, int state,
+                 int num_actions, double* entropy) {
+  double z[kMaxActions], p[kMaxActions];
+  Logits(actor, features, state, z);
+  *entropy += Softmax(z, num_actions, p);
+  return ArgMax(z, num_actions);
+}
+
+}  // namespace
+
+std::string A3cOptions::Validate() const {
+  if (!nn::MlpShape{1, hidden, 1}.Validate().empty()) {
+    return "hidden: expects at most 8 widths, each in [1, 4096]";
+  }
+  if (!(learning_rate > 0)) return "learning_rate must be > 0";
+  if (!(critic_learning_rate > 0)) return "critic_learning_rate must be > 0";
+  if (n_steps < 1) return "n_steps must be >= 1";
+  if (!(entropy_beta >= 0)) return "entropy_beta must be >= 0";
+  if (workers < 1) return "workers must be >= 1";
+  if (!(max_grad_norm >= 0)) return "max_grad_norm must be >= 0";
+  if (!(exploration_bonus >= 0)) return "exploration_bonus must be >= 0";
+  return features.Validate();
+}
+
+void NStepReturns(const double* rewards, int n, double bootstrap, double gamma, double* returns) {
+  double r = bootstrap;
+  for (int t = n - 1; t >= 0; --t) returns[t] = r = rewards[t] + gamma * r;
+}
+
+double PolicyLoss(const double* logits, int num_actions, int action, double advantage, double beta,
+                  double* d_logits) {
+  double p[kMaxActions];
+  const double entropy = Softmax(logits, num_actions, p);
+  // d(-log p_a)/dz_j = p_j - [j = a];  dH/dz_j = -p_j (log p_j + H).
+  for (int j = 0; j < num_actions; ++j) {
+    const double log_p = p[j] > 0 ? std::log(p[j]) : 0.0;
+    d_logits[j] = advantage * (p[j] - (j == action ? 1.0 : 0.0)) + beta * p[j] * (log_p + entropy);
+  }
+  return -std::log(p[action]) * advantage - beta * entropy;
+}
+
+A3cAgent::A3cAgent(const geometry::Problem& problem, const LatticeMdp& mdp,
+                   const EpisodeOptions& episodes, A3cOptions options, uint64_t seed)
+    : mdp_(mdp),
+      features_(problem, mdp, options.features),
+      options_(std::move(options)),
+      max_steps_(episodes.max_episode_steps > 0 ? episodes.max_episode_steps
+                                                : mdp.num_valid_states()),
+      seed_(seed),
+      actor_({features_.size(), options_.hidden, mdp.num_actions()}),
+      critic_({features_.size(), options_.hidden, 1}),
+      visits_(new std::atomic<uint32_t>[mdp.num_states()]),
+      roller_(mdp) {
+  for (int i = 0; i < mdp.num_states(); ++i) visits_[i].store(0, std::memory_order_relaxed);
+  const std::string bad = options_.Validate();
+  if (!bad.empty()) throw std::invalid_argument("A3cOptions: " + bad);
+  if (mdp.num_actions() > kMaxActions) throw std::invalid_argument("A3cAgent: too many actions");
+  // Glorot weights with the output layers zeroed: the policy starts uniform and V at 0.
+  std::mt19937_64 rng(seed);
+  actor_.Initialize(rng);
+  actor_.ZeroOutputLayer();
+  critic_.Initialize(rng);
+  critic_.ZeroOutputLayer();
+  nn::OptimizerOptions adam{nn::OptimizerOptions::Kind::kAdam, options_.learning_rate};
+  actor_optimizer_ = nn::MakeOptimizer<Real>(actor_.parameters().size(), adam);
+  adam.learning_rate = options_.critic_learning_rate;
+  critic_optimizer_ = nn::MakeOptimizer<Real>(critic_.parameters().size(), adam);
+}
+
+void A3cAgent::Train(TrainingLog* log) {
+  stop_ = log->Done();
+  std::vector<std::exception_ptr> errors(options_.workers);
+  std::vector<std::thread> threads;
+  for (int i = 0; i < options_.workers; ++i) {
+    threads.emplace_back([this, i, log, &errors] {
+      try {
+        RunWorker(i, log);
+      } catch (...) {
+        errors[i] = std::current_exception();
+        stop_ = true;
+      }
+    });
+  }
+  for (auto& t : threads) t.join();
+  for (const auto& e : errors) {
+    if (e) std::rethrow_exception(e);
+  }
+}
+
+void A3cAgent::RunWorker(int index, TrainingLog* log) {
+  // Each worker's stream is derived from the run's seed and its index (a seed_seq mixes them,
+  // so that neighbouring seeds and workers do not give correlated streams).
+  std::seed_seq seq{static_cast<uint32_t>(seed_), static_cast<uint32_t>(seed_ >> 32),
+                    static_cast<uint32_t>(index), 0xa3cu};
+  std::mt19937_64 rng(seq);
+  Network actor(actor_.shape()), critic(critic_.shape());
+  GreedyRoller roller(mdp_);
+  const int num_actions = mdp_.num_actions(), n = options_.n_steps;
+  const double gamma = mdp_.options().discount;
+  Matrix x(features_.size(), n), d_logits(num_actions, n), d_value(1, n);
+  std::vector<int> actions(n);
+  std::vector<double> rewards(n), returns(n);
+  double z[kMaxActions], p[kMaxActions], dz[kMaxActions];
+
+  while (!stop_) {
+    int s = mdp_.start_state();
+    EpisodeStats stats;
+    bool episode_over = false;
+    while (!episode_over) {
+      if (stop_ || log->OutOfTime()) {
+        stop_ = true;  // the episode is cut short: not recorded
+        return;
+      }
+      {
+        std::lock_guard<std::mutex> lock(params_mutex_);
+        actor.CopyParametersFrom(actor_);
+        critic.CopyParametersFrom(critic_);
+      }
+      // A segment of up to n moves, sampled from the local copy of the policy.
+      int t = 0;
+      bool terminal = false;
+      for (; t < n && !episode_over; ++t) {
+        x.col(t) = features_.Of(s);
+        Logits(actor, features_, s, z);
+        Softmax(z, num_actions, p);
+        const double u = Uniform01(rng);
+        int a = 0;
+        for (double c = p[0]; a + 1 < num_actions && u >= c; c += p[++a]) {
+        }
+        const LatticeMdp::Transition& tr = mdp_.Step(s, a);
+        actions[t] = a;
+        rewards[t] = tr.reward;
+        stats.return_ += tr.reward;
+        ++stats.steps;
+        if (tr.outcome == LatticeMdp::kCollision || tr.outcome == LatticeMdp::kGoal) {
+          (tr.outcome == LatticeMdp::kGoal ? stats.reached_goal : stats.collided) = true;
+          terminal = episode_over = true;
+        } else {
+          s = tr.next;
+          if (options_.exploration_bonus > 0) {
+            const uint32_t visits = visits_[s].fetch_add(1, std::memory_order_relaxed) + 1;
+            rewards[t] += options_.exploration_bonus / std::sqrt(static_cast<double>(visits));
+          }
+          // A cut episode is not terminal: its last segment bootstraps from V(s).
+          episode_over = stats.steps >= max_steps_;
+        }
+      }
+      const double bootstrap =
+          terminal ? 0.0 : static_cast<double>(critic.Predict(features_.Of(s))(0, 0));
+      NStepReturns(rewards.data(), t, bootstrap, gamma, returns.data());
+      // The gradients of the segment's summed losses, on the local copies.
+      const Matrix& v = critic.Forward(x.leftCols(t));
+      std::vector<double> advantage(t);
+      for (int j = 0; j < t; ++j) {
+        advantage[j] = returns[j] - v(0, j);
+        d_value(0, j) = static_cast<Real>(-advantage[j]);
+      }
+      const Matrix& logits = actor.Forward(x.leftCols(t));
+      for (int j = 0; j < t; ++j) {
+        for (int i = 0; i < num_actions; ++i) z[i] = logits(i, j);
+        PolicyLoss(z, num_actions, actions[j], advantage[j], options_.entropy_beta, dz);
+        for (int i = 0; i < num_actions; ++i) d_logits(i, j) = static_cast<Real>(dz[i]);
+      }
+      actor.Backward(d_logits.leftCols(t));
+      critic.Backward(d_value.leftCols(t));
+      nn::ClipGradientNorm(actor.gradients(), options_.max_grad_norm);
+      nn::ClipGradientNorm(critic.gradients(), options_.max_grad_norm);
+      {
+        std::lock_guard<std::mutex> lock(params_mutex_);
+        actor_optimizer_->Step(actor_.parameters(), actor.gradients());
+        critic_optimizer_->Step(critic_.parameters(), critic.gradients());
+      }
+      env_steps_ += t;
+      ++updates_;
+    }
+    // The convergence rule's greedy rollout of the shared policy as this episode ends, recorded
+    // one worker at a time.
+    std::lock_guard<std::mutex> log_lock(log_mutex_);
+    if (stop_) return;  // another worker has ended training meanwhile
+    {
+      std::lock_guard<std::mutex> lock(params_mutex_);
+      actor.CopyParametersFrom(actor_);
+    }
+    double entropy = 0.0;
+    const Rollout& rollout = roller.Run(
+        [&](int state) { return GreedyAction(actor, features_, state, num_actions, &entropy); });
+    greedy_entropy_ = entropy / static_cast<double>(rollout.states.size());
+    log->Record(stats, rollout);
+    if (log->Done()) stop_ = true;
+  }
+}
+
+const Rollout& A3cAgent::GreedyRollout() {
+  const int num_actions = mdp_.num_actions();
+  double entropy = 0.0;
+  return roller_.Run(
+      [&](int state) { return GreedyAction(actor_, features_, state, num_actions, &entropy); });
+}
+
+void A3cAgent::LoadParameters(const std::vector<float>& actor_then_critic) {
+  const long na = actor_.parameters().size(), nc = critic_.parameters().size();
+  if (static_cast<long>(actor_then_critic.size()) != na + nc) {
+    throw std::invalid_argument("A3cAgent::LoadParameters: wrong number of parameters");
+  }
+  actor_.parameters() = Eigen::Map<const nn::VectorT<Real>>(actor_then_critic.data(), na);
+  critic_.parameters() = Eigen::Map<const nn::VectorT<Real>>(actor_then_critic.data() + na, nc);
+}
+
+std::vector<float> A3cAgent::Parameters() const {
+  std::vector<float> v(actor_.parameters().data(),
+                       actor_.parameters().data() + actor_.parameters().size());
+  v.insert(v.end(), critic_.parameters().data(),
+           critic_.parameters().data() + critic_.parameters().size());
+  return v;
+}
+
+std::string A3cAgent::NetworkShapes() const {
+  return actor_.shape().ToString() + "+" + critic_.shape().ToString();
+}
+
+}  // namespace planbench::learners

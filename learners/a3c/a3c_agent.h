@@ -1,0 +1,133 @@
+#pragma once
+/// Asynchronous advantage actor-critic on the lattice MDP (Mnih et al. 2016, "Asynchronous
+/// Methods for Deep Reinforcement Learning", Algorithm S3; the paper's Eq. 26): `workers`
+/// threads, each with its own episode and random stream, compute n-step returns, advantages and
+/// the gradients of the entropy-regularised policy loss and of the critic's loss on a local copy
+/// of the shared networks, and apply them to the shared parameters with shared Adam statistics.
+///
+///   R_t = r_t + gamma r_{t+1} + ... + gamma^{k-1} r_{t+k-1} + gamma^k V(s_{t+k})  (0 at a
+///   terminal) actor loss  -log pi(a_t | s_t) (R_t - V(s_t)) - beta H(pi(. | s_t))           (Eq.
+///   26) critic loss (R_t - V(s_t))^2 / 2
+///
+/// Two networks, not a shared trunk with two heads: the critic's targets span the collision
+/// penalty (-30) while the logits are O(1), so through a shared trunk the critic's gradients
+/// would dominate the features (Mnih et al. scale the value loss by 0.5 for this reason, which
+/// is one more constant to tune); two networks need none, each has its own learning rate, and
+/// the cost (a second forward pass of a ~5000-weight network) is small.
+///
+/// Concurrency: a short lock per update, not Hogwild. A worker copies the shared parameters
+/// into its local networks under `params_mutex_`, computes a whole n-step segment and its
+/// gradients without any lock, and takes the lock again for the Adam steps on the shared
+/// parameters. Every access to shared parameters and optimiser state is under that one mutex,
+/// so there is no data race (ThreadSanitizer reports none: scripts/test --sanitize thread);
+/// the lock is held for two vector copies or two Adam steps (a few microseconds against the
+/// tens of a segment), so the workers still run mostly in parallel. Hogwild's benign races would
+/// be undefined behaviour for plain floats in C++ and would hide real races from TSan.
+/// The gradients are still asynchronous in Mnih et al.'s sense: a worker's gradient was computed
+/// on parameters that other workers may have updated since its copy.
+
+#include <atomic>
+#include <cstdint>
+#include <memory>
+#include <mutex>
+#include <string>
+#include <vector>
+
+#include "geometry/problem.h"
+#include "learners/common/lattice_learning.h"
+#include "learners/common/lattice_options.h"
+#include "learners/dqn/lattice_features.h"
+#include "learners/env/lattice_mdp.h"
+#include "learners/nn/mlp.h"
+#include "learners/nn/optimizer.h"
+
+namespace planbench::learners {
+
+/// Every setting of the a3c agent itself (the MDP's, with gamma, are LatticeMdpOptions; the
+/// episode cap EpisodeOptions). The defaults are the documented setting of learners/README.md.
+struct A3cOptions {
+  std::vector<int> hidden = {64, 64};  ///< tanh hidden layers of the actor and of the critic
+  double learning_rate = 1e-3;         ///< the actor's Adam rate
+  double critic_learning_rate = 3e-3;  ///< the critic's Adam rate
+  int n_steps = 5;                     ///< t_max of Mnih et al.: moves per update
+  double entropy_beta = 0.1;           ///< beta of Eq. 26
+  int workers = 2;                     ///< threads (this machine has 2 cores)
+  double max_grad_norm = 10.0;         ///< each network's gradient-norm clip (0 = none)
+  /// Count-based exploration bonus (Bellemare et al. 2016's A3C+; Strehl & Littman 2008): the
+  /// reward a worker learns from is r + exploration_bonus / sqrt(N(s')), N(s') the visits of
+  /// the next state by all workers so far (this one included). 0 = off: plain A3C, whose
+  /// sampling alone never found P1's goal (learners/README.md). The recorded returns are the
+  /// MDP's rewards without it.
+  double exploration_bonus = 2.0;
+  FeatureOptions features;  ///< dqn's state features
+  /// Returns "" when valid, else the bad field and why.
+  std::string Validate() const;
+};
+
+/// The n-step returns of a segment of `n` rewards: R_{n-1} = r_{n-1} + gamma `bootstrap`,
+/// R_t = r_t + gamma R_{t+1}; `bootstrap` is V(s_n), 0 when the segment ended at a terminal.
+void NStepReturns(const double* rewards, int n, double bootstrap, double gamma, double* returns);
+
+/// The policy loss of one step, -log pi(a | s) `advantage` - `beta` H(pi), pi = softmax(logits)
+/// (the advantage is a constant: no gradient flows into the critic through it). Writes
+/// dLoss/dlogits into `d_logits` (num_actions values) and returns the loss.
+double PolicyLoss(const double* logits, int num_actions, int action, double advantage, double beta,
+                  double* d_logits);
+
+/// The agent: the shared actor and critic, their shared Adam statistics, and the workers.
+class A3cAgent {
+ public:
+  using Real = LatticeFeatures::Real;
+  using Matrix = nn::MatrixT<Real>;
+  using Network = nn::Mlp<Real>;
+
+  /// gamma is the MDP's. Throws std::invalid_argument on invalid options (callers validate).
+  A3cAgent(const geometry::Problem& problem, const LatticeMdp& mdp, const EpisodeOptions& episodes,
+           A3cOptions options, uint64_t seed);
+
+  /// Runs options.workers threads until `log` is done (the convergence rule, the episode
+  /// budget or the time limit); each finished episode is recorded in `log` with the greedy
+  /// rollout of the shared policy at that moment, one worker at a time, in the order they end.
+  /// An episode cut short by the stop is not recorded. Rethrows a worker's exception.
+  void Train(TrainingLog* log);
+  /// The greedy (argmax, lowest index among ties) rollout of the shared actor. Not during Train.
+  const Rollout& GreedyRollout();
+
+  /// Loads trained parameters (actor's then critic's, the networks' flat layouts).
+  void LoadParameters(const std::vector<float>& actor_then_critic);
+  /// The actor's then the critic's parameters, as a network file stores them.
+  std::vector<float> Parameters() const;
+  /// "19-64-64-4+19-64-64-1": the actor's and the critic's shapes.
+  std::string NetworkShapes() const;
+
+  const Network& actor() const { return actor_; }
+  const Network& critic() const { return critic_; }
+  const LatticeFeatures& features() const { return features_; }
+  long max_episode_steps() const { return max_steps_; }
+  long env_steps() const { return env_steps_.load(); }
+  long updates() const { return updates_.load(); }
+  /// The mean entropy of the shared policy along the last recorded greedy rollout.
+  double greedy_entropy() const { return greedy_entropy_; }
+
+ private:
+  void RunWorker(int index, TrainingLog* log);
+
+  const LatticeMdp& mdp_;
+  LatticeFeatures features_;
+  A3cOptions options_;
+  long max_steps_;
+  uint64_t seed_;
+  std::mutex params_mutex_;  ///< guards actor_, critic_ and the optimisers during Train
+  Network actor_, critic_;
+  std::unique_ptr<nn::Optimizer<Real>> actor_optimizer_, critic_optimizer_;
+  std::mutex log_mutex_;  ///< one worker at a time records in the log (and greedy_entropy_)
+  std::atomic<bool> stop_{false};
+  std::atomic<long> env_steps_{0}, updates_{0};
+  /// N(s), shared by the workers: relaxed atomic increments, so a count may lag another worker's
+  /// visit by a few moves (which only shifts a bonus), but there is no data race.
+  std::unique_ptr<std::atomic<uint32_t>[]> visits_;
+  double greedy_entropy_ = 0.0;
+  GreedyRoller roller_;
+};
+
+}  // namespace planbench::learners

@@ -1,0 +1,285 @@
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <cstdio>
+#include <random>
+#include <string>
+#include <vector>
+
+#include "geometry/errors.h"
+#include "geometry/world.h"
+#include "learners/a3c/a3c_agent.h"
+#include "learners/a3c/a3c_method.h"
+#include "learners/nn/mlp.h"
+#include "learners/registry.h"
+#include "maps/scene.h"
+#include "support/exact_geometry.h"
+#include "test_world.h"
+
+namespace planbench::learners {
+namespace {
+
+struct Loaded {
+  maps::Scene scene;
+  geometry::Problem problem;
+};
+
+Loaded Load(const std::string& scene) {
+  Loaded l;
+  l.scene = maps::LoadScene(std::string(PLANBENCH_SHARED_DIR) + "/scenes/" + scene + ".yaml");
+  l.problem = l.scene.MakeProblem(l.scene.BuildWorld());
+  return l;
+}
+
+std::unique_ptr<geometry::Method> MakeA3c(
+    const std::vector<std::pair<std::string, std::string>>& set = {}) {
+  for (const auto& info : LearnerMethods()) {
+    if (info.name != "a3c") continue;
+    auto m = info.make();
+    for (const auto& [k, v] : set) EXPECT_EQ(m->params().Set(k, v), "") << k << "=" << v;
+    return m;
+  }
+  ADD_FAILURE() << "a3c is not registered";
+  return nullptr;
+}
+
+geometry::Budget Budget(double seconds, long episodes = 5000) {
+  geometry::Budget b;
+  b.time_limit_s = seconds;
+  b.max_episodes = episodes;
+  return b;
+}
+
+// R_2 = 0.5 + 0.9 * 4 = 4.1, R_1 = -2 + 0.9 * 4.1 = 1.69, R_0 = 1 + 0.9 * 1.69 = 2.521; at a
+// terminal the bootstrap is 0.
+TEST(A3cReturns, TheNStepReturnsDiscountTheRewardsAndTheBootstrappedValue) {
+  const double rewards[] = {1.0, -2.0, 0.5};
+  double returns[3];
+  NStepReturns(rewards, 3, 4.0, 0.9, returns);
+  EXPECT_NEAR(returns[2], 4.1, 1e-12);
+  EXPECT_NEAR(returns[1], 1.69, 1e-12);
+  EXPECT_NEAR(returns[0], 2.521, 1e-12);
+  NStepReturns(rewards, 3, 0.0, 0.9, returns);
+  EXPECT_NEAR(returns[2], 0.5, 1e-12);
+  EXPECT_NEAR(returns[1], -1.55, 1e-12);
+  EXPECT_NEAR(returns[0], 1.0 - 0.9 * 1.55, 1e-12);
+}
+
+// A hand-set two-action problem: a 2-3-2 actor (double), a segment of three states with their
+// actions and advantages. The gradient of the summed entropy-regularised policy loss,
+// PolicyLoss's dL/dlogits backpropagated through the network, matches central differences of
+// the loss in every parameter; so does dL/dlogits itself against differences in the logits.
+TEST(A3cPolicyLoss, TheEntropyRegularisedGradientMatchesCentralDifferences) {
+  const double beta = 0.3;
+  const double logits[] = {0.7, -0.4};
+  double d[2];
+  for (int action : {0, 1}) {
+    PolicyLoss(logits, 2, action, 1.7, beta, d);
+    for (int j = 0; j < 2; ++j) {
+      double plus[] = {logits[0], logits[1]}, minus[] = {logits[0], logits[1]}, g[2];
+      plus[j] += 1e-6;
+      minus[j] -= 1e-6;
+      const double numeric =
+          (PolicyLoss(plus, 2, action, 1.7, beta, g) - PolicyLoss(minus, 2, action, 1.7, beta, g)) /
+          2e-6;
+      EXPECT_NEAR(d[j], numeric, 1e-8) << "action " << action << " logit " << j;
+    }
+  }
+  // The loss itself: p = softmax(0.7, -0.4), -log p_0 A - beta H.
+  const double p0 = 1.0 / (1.0 + std::exp(-1.1)), p1 = 1.0 - p0;
+  const double h = -(p0 * std::log(p0) + p1 * std::log(p1));
+  EXPECT_NEAR(PolicyLoss(logits, 2, 0, 1.7, beta, d), -std::log(p0) * 1.7 - beta * h, 1e-12);
+
+  nn::Mlp<double> actor({2, {3}, 2});
+  std::mt19937_64 rng(5);
+  actor.Initialize(rng);
+  nn::MatrixT<double> x(2, 3);
+  x << 0.5, -1.0, 0.2, 0.3, 0.8, -0.6;
+  const int actions[] = {0, 1, 1};
+  const double advantages[] = {1.5, -0.8, 0.4};
+  auto loss = [&] {
+    const auto& z = actor.Predict(x);
+    double sum = 0.0, g[2];
+    for (int j = 0; j < 3; ++j) {
+      const double zj[] = {z(0, j), z(1, j)};
+      sum += PolicyLoss(zj, 2, actions[j], advantages[j], beta, g);
+    }
+    return sum;
+  };
+  const auto& z = actor.Forward(x);
+  nn::MatrixT<double> dz(2, 3);
+  for (int j = 0; j < 3; ++j) {
+    const double zj[] = {z(0, j), z(1, j)};
+    double g[2];
+    PolicyLoss(zj, 2, actions[j], advantages[j], beta, g);
+    dz(0, j) = g[0];
+    dz(1, j) = g[1];
+  }
+  actor.Backward(dz);
+  const nn::VectorT<double> analytic = actor.gradients();
+  for (Eigen::Index i = 0; i < actor.parameters().size(); ++i) {
+    const double keep = actor.parameters()(i);
+    actor.parameters()(i) = keep + 1e-6;
+    const double up = loss();
+    actor.parameters()(i) = keep - 1e-6;
+    const double down = loss();
+    actor.parameters()(i) = keep;
+    EXPECT_NEAR(analytic(i), (up - down) / 2e-6, 1e-7) << "parameter " << i;
+  }
+}
+
+TEST(A3c, IsRegisteredWithTheLatticeLearnersParameterNames) {
+  auto m = MakeA3c();
+  ASSERT_NE(m, nullptr);
+  EXPECT_EQ(m->name(), "a3c");
+  EXPECT_TRUE(m->capabilities().learns);
+  for (const char* p : {"actions", "step", "headings", "potential_field", "collision_penalty",
+                        "discount", "convergence_window", "max_episode_steps", "hidden",
+                        "learning_rate", "critic_learning_rate", "n_steps", "entropy_beta",
+                        "workers", "exploration_bonus", "save", "policy"}) {
+    EXPECT_TRUE(m->params().Has(p)) << p;
+  }
+  // The DQN family's conditions (M4, gamma 0.95, penalty 30, cap 200) and two workers.
+  const auto v = m->params().Values();
+  EXPECT_EQ(v.at("actions"), "4");
+  EXPECT_EQ(v.at("step"), "3");
+  EXPECT_EQ(v.at("headings"), "8");
+  EXPECT_EQ(v.at("discount"), "0.95");
+  EXPECT_EQ(v.at("workers"), "2");
+  EXPECT_EQ(m->Validate(), "");
+}
+
+TEST(A3c, WhatA3cCannotUseIsRefusedByValidateNamingTheParameter) {
+  struct Case {
+    std::vector<std::pair<std::string, std::string>> set;
+    std::string says;
+  };
+  const std::vector<Case> cases = {
+      {{{"exploration", "boltzmann"}}, "exploration"},
+      {{{"epsilon_start", "0.1"}}, "epsilon_start"},
+      {{{"potential_field", "on"}}, "potential_field"},
+      {{{"save", "a.txt"}, {"policy", "b.txt"}}, "save and policy"},
+  };
+  for (const auto& c : cases) {
+    auto m = MakeA3c(c.set);
+    const std::string bad = m->Validate();
+    EXPECT_NE(bad.find(c.says), std::string::npos) << bad;
+  }
+  EXPECT_EQ(MakeA3c({{"potential_field", "reward"}})->Validate(), "");
+  auto m = MakeA3c();
+  EXPECT_NE(m->params().Set("workers", "0"), "");
+  EXPECT_NE(m->params().Set("n_steps", "0"), "");
+  EXPECT_NE(m->params().Set("entropy_beta", "-1"), "");
+}
+
+void ExpectValidPath(const Loaded& l, const geometry::Path& path) {
+  ASSERT_GE(path.size(), 2u);
+  EXPECT_EQ(path.front().x, l.problem.start.x);
+  EXPECT_EQ(path.front().y, l.problem.start.y);
+  EXPECT_LE(std::hypot(path.back().x - l.problem.goal.x, path.back().y - l.problem.goal.y),
+            l.problem.goal_tolerance + 1e-9);
+  for (size_t i = 0; i + 1 < path.size(); ++i) {
+    EXPECT_TRUE(testing::ExactSegmentFree(path[i].position(), path[i + 1].position(),
+                                          l.scene.robot.radius, l.scene.bounds, l.scene.obstacles))
+        << "segment " << i;
+  }
+}
+
+// The fast case of the default tests: P1, one worker (deterministic), seed 2, within 4000
+// episodes; by the shared rule, a collision-free path to the goal.
+TEST(A3cOutcome, OneWorkerConvergesOnP1WithACollisionFreePath) {
+  const Loaded l = Load("P1");
+  const auto r = MakeA3c({{"workers", "1"}})->Solve(l.problem, Budget(120, 4000), 2);
+  ASSERT_EQ(r.status, geometry::Status::kExact) << r.note;
+  ExpectValidPath(l, r.path);
+  ASSERT_TRUE(r.convergence_episodes.has_value());
+  EXPECT_EQ(static_cast<long>(r.learning_curve.size()), *r.convergence_episodes + 19);
+  EXPECT_LE(*r.convergence_time_s, r.planning_time_s);
+  EXPECT_NE(r.note.find("converged at episode"), std::string::npos) << r.note;
+  EXPECT_GT(r.extra.at("updates"), 0.0);
+  EXPECT_EQ(r.extra.at("greedy_moves"), static_cast<double>(r.path.size() - 1));
+}
+
+// workers=1 and a fixed seed: two runs give the same record, timings aside.
+TEST(A3c, OneWorkerAndTheSameSeedGiveTheSameRun) {
+  const Loaded l = Load("P1");
+  auto run = [&](uint64_t seed) {
+    return MakeA3c({{"workers", "1"}})->Solve(l.problem, Budget(60, 150), seed);
+  };
+  const auto a = run(7), b = run(7), c = run(8);
+  ASSERT_EQ(a.learning_curve.size(), 150u);
+  ASSERT_EQ(a.learning_curve.size(), b.learning_curve.size());
+  for (size_t i = 0; i < a.learning_curve.size(); ++i) {
+    EXPECT_EQ(a.learning_curve[i].return_, b.learning_curve[i].return_) << "episode " << i;
+    EXPECT_EQ(a.learning_curve[i].steps, b.learning_curve[i].steps) << "episode " << i;
+  }
+  EXPECT_EQ(a.cumulative_reward, b.cumulative_reward);
+  EXPECT_EQ(a.extra.at("env_steps"), b.extra.at("env_steps"));
+  EXPECT_EQ(a.status, b.status);
+  bool differs = false;
+  for (size_t i = 0; !differs && i < a.learning_curve.size(); ++i) {
+    differs = a.learning_curve[i].return_ != c.learning_curve[i].return_;
+  }
+  EXPECT_TRUE(differs) << "another seed gave the same run";
+}
+
+// Two workers: every recorded episode of either is in the curve once, in time order, and the
+// total is the budget's; the environment steps of the curve are those the workers counted
+// (less the episodes cut short by the stop, which are not recorded).
+TEST(A3c, TwoWorkersRecordEveryEpisodeOnceInTimeOrder) {
+  const Loaded l = Load("P1");
+  const auto r = MakeA3c({{"workers", "2"}})->Solve(l.problem, Budget(60, 300), 3);
+  EXPECT_EQ(r.status, geometry::Status::kTimeout);
+  ASSERT_EQ(r.learning_curve.size(), 300u);
+  EXPECT_EQ(r.extra.at("episodes"), 300.0);
+  double steps = 0.0;
+  for (size_t i = 0; i < r.learning_curve.size(); ++i) {
+    EXPECT_EQ(r.learning_curve[i].episode, static_cast<long>(i) + 1);
+    if (i > 0) {
+      EXPECT_GE(r.learning_curve[i].time_s, r.learning_curve[i - 1].time_s);
+    }
+    steps += r.learning_curve[i].steps;
+  }
+  EXPECT_EQ(r.extra.at("total_steps"), steps);
+  EXPECT_LE(steps, r.extra.at("env_steps"));
+  EXPECT_EQ(r.extra.at("workers"), 2.0);
+}
+
+// Saved, then replayed without training: the same greedy path. A file of another shape is
+// refused naming both shapes.
+TEST(A3c, ASavedActorReplaysItsPathAndAnotherShapeIsRefused) {
+  const auto problem = testing::SmallProblem();
+  const std::string path = ::testing::TempDir() + "/a3c_policy.txt";
+  const std::vector<std::pair<std::string, std::string>> set = {
+      {"step", "1"}, {"headings", "1"}, {"hidden", "16,16"}, {"workers", "1"}};
+  auto with = [&](const std::string& key, const std::string& value) {
+    auto s = set;
+    s.emplace_back(key, value);
+    return s;
+  };
+  const auto a = MakeA3c(with("save", path))->Solve(problem, Budget(60, 3000), 3);
+  ASSERT_EQ(a.status, geometry::Status::kExact) << a.note;
+  const auto b = MakeA3c(with("policy", path))->Solve(problem, Budget(60), 4);
+  ASSERT_EQ(b.status, geometry::Status::kExact) << b.note;
+  EXPECT_TRUE(b.learning_curve.empty());
+  EXPECT_NE(b.note.find("policy loaded"), std::string::npos) << b.note;
+  EXPECT_EQ(a.cumulative_reward, b.cumulative_reward);
+  ASSERT_EQ(a.path.size(), b.path.size());
+  for (size_t i = 0; i < a.path.size(); ++i) {
+    EXPECT_EQ(a.path[i].x, b.path[i].x);
+    EXPECT_EQ(a.path[i].y, b.path[i].y);
+  }
+  auto wrong = MakeA3c({{"step", "1"}, {"headings", "8"}, {"hidden", "16,16"}, {"policy", path}});
+  try {
+    wrong->Solve(problem, Budget(60), 1);
+    ADD_FAILURE() << "a network of another shape was accepted";
+  } catch (const geometry::ConfigError& e) {
+    const std::string what = e.what();
+    EXPECT_NE(what.find("headings=1"), std::string::npos) << what;
+    EXPECT_NE(what.find("headings=8"), std::string::npos) << what;
+  }
+  std::remove(path.c_str());
+}
+
+}  // namespace
+}  // namespace planbench::learners
