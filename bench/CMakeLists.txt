@@ -15,6 +15,8 @@ target_sources(planbench-micro PRIVATE micro/learners_bench.cc)
 target_link_libraries(planbench-micro PRIVATE planbench::learners)
 # The networks' micro-benchmarks (forward + backward pass, one DQN training step).
 target_sources(planbench-micro PRIVATE micro/nn_bench.cc)
+# a3c's workers: environment steps and updates a second with 1 and 2 threads.
+target_sources(planbench-micro PRIVATE micro/a3c_bench.cc)
 # `cmake --install build --prefix DIR`: DIR/bin/planbench knows P1-P3 (compiled in) and finds
 # DIR/share/planbench/figures.py.
 install(TARGETS planbench planbench-micro RUNTIME DESTINATION bin)

@@ -149,8 +149,11 @@ void A3cAgent::RunWorker(int index, TrainingLog* log) {
         return;
       }
       {
-        std::lock_guard<std::mutex> lock(params_mutex_);
+        std::lock_guard<std::mutex> lock(actor_mutex_);
         actor.CopyParametersFrom(actor_);
+      }
+      {
+        std::lock_guard<std::mutex> lock(critic_mutex_);
         critic.CopyParametersFrom(critic_);
       }
       // A segment of up to n moves, sampled from the local copy of the policy.
@@ -203,24 +206,29 @@ void A3cAgent::RunWorker(int index, TrainingLog* log) {
       nn::ClipGradientNorm(actor.gradients(), options_.max_grad_norm);
       nn::ClipGradientNorm(critic.gradients(), options_.max_grad_norm);
       {
-        std::lock_guard<std::mutex> lock(params_mutex_);
+        std::lock_guard<std::mutex> lock(actor_mutex_);
         actor_optimizer_->Step(actor_.parameters(), actor.gradients());
+      }
+      {
+        std::lock_guard<std::mutex> lock(critic_mutex_);
         critic_optimizer_->Step(critic_.parameters(), critic.gradients());
       }
       env_steps_ += t;
       ++updates_;
     }
-    // The convergence rule's greedy rollout of the shared policy as this episode ends, recorded
-    // one worker at a time.
-    std::lock_guard<std::mutex> log_lock(log_mutex_);
-    if (stop_) return;  // another worker has ended training meanwhile
+    // The convergence rule's greedy rollout of the shared policy as this episode ends: rolled out
+    // on this worker's copy (in parallel with the other workers), then recorded under the log's
+    // lock. Two workers' records may be in the other order than their copies, by the time one
+    // rollout takes: that only decides which of two nearly simultaneous episodes counts first.
     {
-      std::lock_guard<std::mutex> lock(params_mutex_);
+      std::lock_guard<std::mutex> lock(actor_mutex_);
       actor.CopyParametersFrom(actor_);
     }
     double entropy = 0.0;
     const Rollout& rollout = roller.Run(
         [&](int state) { return GreedyAction(actor, features_, state, num_actions, &entropy); });
+    std::lock_guard<std::mutex> log_lock(log_mutex_);
+    if (stop_) return;  // another worker has ended training meanwhile
     greedy_entropy_ = entropy / static_cast<double>(rollout.states.size());
     log->Record(stats, rollout);
     if (log->Done()) stop_ = true;

@@ -16,11 +16,11 @@
 /// the cost (a second forward pass of a ~5000-weight network) is small.
 ///
 /// Concurrency: a short lock per update, not Hogwild. A worker copies the shared parameters
-/// into its local networks under `params_mutex_`, computes a whole n-step segment and its
-/// gradients without any lock, and takes the lock again for the Adam steps on the shared
-/// parameters. Every access to shared parameters and optimiser state is under that one mutex,
+/// into its local networks under each network's mutex, computes a whole n-step segment and its
+/// gradients without any lock, and takes the locks again for the Adam steps on the shared
+/// parameters. Every access to a shared network and its optimiser state is under its mutex,
 /// so there is no data race (ThreadSanitizer reports none: scripts/test --sanitize thread);
-/// the lock is held for two vector copies or two Adam steps (a few microseconds against the
+/// a lock is held for one vector copy or one Adam step (a few microseconds against the
 /// tens of a segment), so the workers still run mostly in parallel. Hogwild's benign races would
 /// be undefined behaviour for plain floats in C++ and would hide real races from TSan.
 /// The gradients are still asynchronous in Mnih et al.'s sense: a worker's gradient was computed
@@ -117,7 +117,9 @@ class A3cAgent {
   A3cOptions options_;
   long max_steps_;
   uint64_t seed_;
-  std::mutex params_mutex_;  ///< guards actor_, critic_ and the optimisers during Train
+  /// Guard each network with its optimiser during Train (two, so that one worker's actor
+  /// update and the other's critic update do not wait for each other).
+  std::mutex actor_mutex_, critic_mutex_;
   Network actor_, critic_;
   std::unique_ptr<nn::Optimizer<Real>> actor_optimizer_, critic_optimizer_;
   std::mutex log_mutex_;  ///< one worker at a time records in the log (and greedy_entropy_)
