@@ -6,6 +6,7 @@
 // should do at least 1.6 times the work of 1.
 #include <benchmark/benchmark.h>
 
+#include <ctime>
 #include <memory>
 
 #include "geometry/world.h"
@@ -29,6 +30,7 @@ void BM_A3cTrain(benchmark::State& state) {
   budget.max_episodes = 200;
   double steps = 0, updates = 0;
   uint64_t seed = 1;
+  const std::clock_t cpu0 = std::clock();
   for (auto _ : state) {
     // A fresh agent each iteration, so that 1 and 2 workers time the same phase of training
     // (episodes lengthen as the policy learns to avoid the walls).
@@ -43,6 +45,10 @@ void BM_A3cTrain(benchmark::State& state) {
   }
   state.counters["env_steps_per_s"] = benchmark::Counter(steps, benchmark::Counter::kIsRate);
   state.counters["updates_per_s"] = benchmark::Counter(updates, benchmark::Counter::kIsRate);
+  // The process's CPU seconds a wall second (set-up included): near 2 with 2 workers when both
+  // get a core; near 1 on a machine whose other jobs leave this one core's worth.
+  state.counters["cpu_per_s"] = benchmark::Counter(
+      static_cast<double>(std::clock() - cpu0) / CLOCKS_PER_SEC, benchmark::Counter::kIsRate);
 }
 BENCHMARK(BM_A3cTrain)
     ->ArgName("workers")

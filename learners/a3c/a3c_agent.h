@@ -50,7 +50,7 @@ struct A3cOptions {
   double learning_rate = 1e-3;         ///< the actor's Adam rate
   double critic_learning_rate = 3e-3;  ///< the critic's Adam rate
   int n_steps = 5;                     ///< t_max of Mnih et al.: moves per update
-  double entropy_beta = 0.1;           ///< beta of Eq. 26
+  double entropy_beta = 0.2;           ///< beta of Eq. 26
   int workers = 2;                     ///< threads (this machine has 2 cores)
   double max_grad_norm = 10.0;         ///< each network's gradient-norm clip (0 = none)
   /// Count-based exploration bonus (Bellemare et al. 2016's A3C+; Strehl & Littman 2008): the
