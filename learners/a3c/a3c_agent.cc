@@ -136,7 +136,7 @@ void A3cAgent::RunWorker(int index, TrainingLog* log) {
   const double gamma = mdp_.options().discount;
   Matrix x(features_.size(), n), d_logits(num_actions, n), d_value(1, n);
   std::vector<int> actions(n);
-  std::vector<double> rewards(n), returns(n);
+  std::vector<double> rewards(n), returns(n), advantage(n);
   double z[kMaxActions], p[kMaxActions], dz[kMaxActions];
 
   while (!stop_) {
@@ -190,7 +190,6 @@ void A3cAgent::RunWorker(int index, TrainingLog* log) {
       NStepReturns(rewards.data(), t, bootstrap, gamma, returns.data());
       // The gradients of the segment's summed losses, on the local copies.
       const Matrix& v = critic.Forward(x.leftCols(t));
-      std::vector<double> advantage(t);
       for (int j = 0; j < t; ++j) {
         advantage[j] = returns[j] - v(0, j);
         d_value(0, j) = static_cast<Real>(-advantage[j]);
