@@ -229,7 +229,9 @@ void A3cAgent::RunWorker(int index, TrainingLog* log) {
     std::lock_guard<std::mutex> log_lock(log_mutex_);
     if (stop_) return;  // another worker has ended training meanwhile
     greedy_entropy_ = entropy / static_cast<double>(rollout.states.size());
-    log->Record(stats, rollout);
+    // The time is taken under the lock, so that the curve is in time order: it includes this
+    // worker's rollout (the other worker trains meanwhile).
+    log->Record(stats, log->Elapsed(), rollout);
     if (log->Done()) stop_ = true;
   }
 }

@@ -57,13 +57,12 @@ bool TrainingLog::Done() const {
   return converged_ || episode_ >= budget_.max_episodes || OutOfTime();
 }
 
-bool TrainingLog::Record(const EpisodeStats& stats, const Rollout& rollout) {
+bool TrainingLog::Record(const EpisodeStats& stats, double t, const Rollout& rollout) {
   if (converged_) return true;
   ++episode_;
   total_steps_ += stats.steps;
   collisions_ += stats.collided;
   goals_ += stats.reached_goal;
-  const double t = SecondsSince(t_train_);
   curve_.push_back({episode_, t, stats.return_, stats.steps, stats.reached_goal});
   signature_.assign(rollout.states.begin(), rollout.states.end());
   converged_ = monitor_.Observe(episode_, t, rollout.reached_goal, signature_);
@@ -99,7 +98,8 @@ bool TrainUntilConverged(LatticeLearner& learner, const LatticeMdp& mdp,
   TrainingLog log(mdp, convergence, budget, t0);
   while (!log.Done()) {
     const EpisodeStats stats = learner.TrainEpisode(log.episodes());
-    log.Record(stats, learner.GreedyRollout());
+    const double t = log.Elapsed();
+    log.Record(stats, t, learner.GreedyRollout());
   }
   log.Finish(learner.exploration_value(), result);
   return log.converged();

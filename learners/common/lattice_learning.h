@@ -138,9 +138,12 @@ class TrainingLog {
   bool Done() const;
   /// Whether the time limit has passed (thread-safe: it reads only the clock).
   bool OutOfTime() const { return SecondsSince(t0_) >= budget_.time_limit_s; }
-  /// Records a finished training episode (numbered in the order of the calls, from 1) and the
-  /// greedy rollout after it; returns whether the rule holds.
-  bool Record(const EpisodeStats& stats, const Rollout& rollout);
+  /// Training time so far (thread-safe: it reads only the clock).
+  double Elapsed() const { return SecondsSince(t_train_); }
+  /// Records a finished training episode (numbered in the order of the calls, from 1) that
+  /// ended `time_s` into training (Elapsed() then; the greedy rollout is not training time), and
+  /// the greedy rollout after it; returns whether the rule holds.
+  bool Record(const EpisodeStats& stats, double time_s, const Rollout& rollout);
   bool converged() const { return converged_; }
   /// Episodes recorded so far.
   long episodes() const { return episode_; }
