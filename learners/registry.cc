@@ -1,5 +1,6 @@
 #include "learners/registry.h"
 
+#include "learners/a3c/a3c_method.h"
 #include "learners/ddpg/ddpg_method.h"
 #include "learners/dqn/dqn_method.h"
 #include "learners/tabular/q_learning.h"
@@ -8,7 +9,7 @@ namespace planbench::learners {
 
 std::vector<geometry::MethodInfo> LearnerMethods() {
   std::vector<geometry::MethodInfo> methods = {QLearningInfo(), DqnInfo(), DdqnInfo(), PdqnInfo(),
-                                                DdpgInfo()};
+                                                A3cInfo(),     DdpgInfo()};
   // The deep learners train for seconds on P1 (dqn 4.2 s, ddqn 2.6 s, pdqn 0.7 s on a 2-core
   // machine at load 12; ddpg 5-35 s): `plan` gives them room so that its default does
   // not read as failure.

@@ -47,6 +47,7 @@ const std::map<std::string, Misconfiguration>& Misconfigurations() {
       {"ddqn", {{{"optimism_margin", "1"}, {"optimism_visits", "0"}}, "optimism_visits"}},
       {"pdqn", {{{"hidden", "64,,3"}}, "hidden"}},
       {"ddpg", {{{"batch_size", "64"}, {"buffer_size", "32"}}, "buffer_size"}},
+      {"a3c", {{{"exploration", "boltzmann"}}, "exploration"}},
   };
   return kBad;
 }

@@ -67,6 +67,8 @@ TEST(MethodDeterminism, EveryMethodGivesTheSameRecordTwiceWithTheSameSeed) {
         settings.push_back("stop_on_first_solution=on");
       }
       if (probe->params().Has("pretrain_epochs")) settings.push_back("pretrain_epochs=20");
+      // a3c is deterministic by design with one worker only (two interleave by the scheduler).
+      if (probe->params().Has("workers")) settings.push_back("workers=1");
       if (probe->capabilities().learns) budget.max_episodes = 15;
     }
     std::string error;
