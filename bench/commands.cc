@@ -52,7 +52,12 @@ CLI::Validator PositiveSeconds() {
         const double v = std::strtod(text.c_str(), &end);
         const bool ok =
             !text.empty() && end == text.c_str() + text.size() && std::isfinite(v) && v > 0.0;
-        return ok ? "" : "must be a number of seconds > 0, not '" + text + "'";
+        if (!ok) return "must be a number of seconds > 0, not '" + text + "'";
+        return v <= geometry::kMaxTimeLimitS
+                   ? ""
+                   : "must be at most 1e6 seconds (about 11.6 days; the clock cannot represent "
+                     "much longer deadlines), not '" +
+                         text + "'";
       },
       "SECONDS>0");
 }

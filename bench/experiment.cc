@@ -17,6 +17,7 @@
 #include "bench/registry.h"
 #include "geometry/errors.h"
 #include "maps/generator.h"
+#include "maps/input.h"
 
 namespace planbench::bench {
 namespace {
@@ -97,7 +98,8 @@ class Reader {
     return v;
   }
 
-  long long Integer(const YAML::Node& node, const std::string& what, long long min) const {
+  long long Integer(const YAML::Node& node, const std::string& what, long long min,
+                    long long max = LLONG_MAX) const {
     if (!node.IsScalar()) Fail(node, what + " must be an integer");
     const std::string& s = node.Scalar();
     char* end = nullptr;
@@ -107,6 +109,7 @@ class Reader {
       Fail(node, what + " must be an integer, not '" + s + "'");
     }
     if (v < min) Fail(node, what + " must be >= " + std::to_string(min) + ", not " + s);
+    if (v > max) Fail(node, what + " must be at most " + std::to_string(max) + ", not " + s);
     return v;
   }
 
@@ -185,9 +188,11 @@ SceneEntry ReadGenerated(const Reader& r, const YAML::Node& node) {
   if (g["width"]) o.width = r.Positive(g["width"], "generate.width");
   if (g["height"]) o.height = r.Positive(g["height"], "generate.height");
   if (g["num_boxes"])
-    o.num_boxes = static_cast<int>(r.Integer(g["num_boxes"], "generate.num_boxes", 0));
+    o.num_boxes = static_cast<int>(
+        r.Integer(g["num_boxes"], "generate.num_boxes", 0, maps::kMaxGeneratedObstacles));
   if (g["num_circles"])
-    o.num_circles = static_cast<int>(r.Integer(g["num_circles"], "generate.num_circles", 0));
+    o.num_circles = static_cast<int>(
+        r.Integer(g["num_circles"], "generate.num_circles", 0, maps::kMaxGeneratedObstacles));
   if (g["min_size"]) o.min_size = r.Positive(g["min_size"], "generate.min_size");
   if (g["max_size"]) o.max_size = r.Positive(g["max_size"], "generate.max_size");
   if (g["start"]) o.start = ReadPoint(r, g["start"], "generate.start");
@@ -197,7 +202,8 @@ SceneEntry ReadGenerated(const Reader& r, const YAML::Node& node) {
   if (g["lattice_spacing"])
     o.lattice_spacing = r.Positive(g["lattice_spacing"], "generate.lattice_spacing");
   if (g["max_attempts"])
-    o.max_attempts = static_cast<int>(r.Integer(g["max_attempts"], "generate.max_attempts", 1));
+    o.max_attempts = static_cast<int>(
+        r.Integer(g["max_attempts"], "generate.max_attempts", 1, maps::kMaxGeneratedAttempts));
   if (g["robot"]) {
     const YAML::Node robot = g["robot"];
     r.ExpectMap(robot, "generate.robot", {}, {"radius", "wheel_base", "max_wheel_speed"});
@@ -354,26 +360,20 @@ class Builder {
     if (std::find(stack.begin(), stack.end(), canonical) != stack.end()) {
       includer->Fail(*include_node, "include cycle: " + path + " includes itself");
     }
-    std::ifstream in(path, std::ios::binary);
-    if (!in) {
-      if (includer) includer->Fail(*include_node, "cannot open included file " + path);
-      throw ConfigError(path, 0, "cannot open file");
+    std::string text;
+    try {
+      text = maps::ReadInputFile(path, "experiment file");
+    } catch (const ConfigError& e) {
+      if (includer) {
+        includer->Fail(*include_node, "cannot open included file " + path + " (" + e.what() + ")");
+      }
+      throw;
     }
-    std::stringstream buffer;
-    buffer << in.rdbuf();
-    const std::string text = buffer.str();
     if (text.find_first_not_of(" \t\r\n") == std::string::npos) {
       throw ConfigError(path, 0,
                         std::string("empty file (expected a ") + kFormat + " YAML mapping)");
     }
-    YAML::Node root;
-    try {
-      root = YAML::Load(text);
-    } catch (const YAML::ParserException& e) {
-      throw ConfigError(path, e.mark.line + 1, "malformed YAML: " + e.msg);
-    } catch (const YAML::Exception& e) {
-      throw ConfigError(path, 0, std::string("malformed YAML: ") + e.what());
-    }
+    const YAML::Node root = maps::LoadYamlDocument(text, path);
     const Reader r(path);
     if (!root.IsMap())
       r.Fail(root, std::string("an experiment must be a YAML mapping with format: ") + kFormat);

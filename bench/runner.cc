@@ -307,8 +307,12 @@ std::string RunnerOptions::Validate() const {
   if (out_dir.empty()) return "--out must name a directory";
   if (jobs < 1 || jobs > 256) return "--jobs must be in [1, 256]";
   if (!(grace_s >= 0.0) || !std::isfinite(grace_s)) return "grace_s must be >= 0";
-  if (!(grace_fraction >= 0.0) || !std::isfinite(grace_fraction))
-    return "grace_fraction must be >= 0";
+  if (grace_s > geometry::kMaxTimeLimitS) {
+    return "--grace must be at most 1e6 s (about 11.6 days; the clock cannot represent much "
+           "longer deadlines)";
+  }
+  if (!(grace_fraction >= 0.0) || !std::isfinite(grace_fraction) || grace_fraction > 100.0)
+    return "grace_fraction must be in [0, 100]";
   return "";
 }
 

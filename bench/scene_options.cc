@@ -51,6 +51,19 @@ void SceneArgs::AddTo(CLI::App* app) {
 }
 
 maps::Scene SceneArgs::Load() const {
+  // 0 is "not given"; anything else must be a size the scene format would accept.
+  for (const auto& [flag, value] : {std::pair<const char*, double>{"robot-radius", robot_radius},
+                                    {"wheel-base", wheel_base},
+                                    {"max-wheel-speed", max_wheel_speed},
+                                    {"tolerance", tolerance},
+                                    {"spacing", spacing}}) {
+    if (value != 0.0 && !(value > 0.0 && value <= maps::kMaxSceneCoordinate)) {
+      std::ostringstream v;
+      v << value;
+      throw geometry::ConfigError(std::string("--") + flag, 0,
+                                  "must be > 0 and at most 1e6, not " + v.str());
+    }
+  }
   maps::LoadOptions o;
   if (robot_radius > 0.0 || wheel_base > 0.0 || max_wheel_speed > 0.0) {
     geometry::Robot r;

@@ -10,8 +10,13 @@ bool Problem::InGoal(const Pose2& p) const {
 
 std::string Budget::Validate() const {
   if (!(time_limit_s > 0.0) || !std::isfinite(time_limit_s)) return "time_limit_s must be > 0";
+  if (time_limit_s > kMaxTimeLimitS) {
+    return "time_limit_s must be at most 1e6 s (about 11.6 days; the clock cannot represent "
+           "much longer deadlines)";
+  }
   if (max_episodes <= 0) return "max_episodes must be > 0";
   if (!(memory_limit_mb > 0.0)) return "memory_limit_mb must be > 0";
+  if (memory_limit_mb > kMaxMemoryLimitMb) return "memory_limit_mb must be at most 1e6 (1 TB)";
   return "";
 }
 

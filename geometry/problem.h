@@ -28,6 +28,13 @@ struct Problem {
   bool InGoal(const Pose2& p) const;
 };
 
+/// The longest time limit (and runner grace) accepted, in seconds: about 11.6 days. Beyond some
+/// 292 years a deadline overflows the clock's nanoseconds and every run is an instant timeout;
+/// this bound leaves the sums of limit, grace and start time far from that.
+constexpr double kMaxTimeLimitS = 1e6;
+/// The largest memory limit accepted, in MB (1 TB): the runner's byte count must fit rlim_t.
+constexpr double kMaxMemoryLimitMb = 1e6;
+
 /// Resources a method may spend on one query.
 struct Budget {
   double time_limit_s = 1.0;      ///< wall time for the whole query (learners: training + rollout)

@@ -16,7 +16,7 @@ add_custom_command(OUTPUT ${PLANBENCH_EMBEDDED_SCENES}
   DEPENDS ${PLANBENCH_SCENE_FILES} ${PLANBENCH_INCLUDE_ROOT}/cmake/embed_scenes.cmake
   COMMENT "Embedding the built-in scenes P1-P3" VERBATIM)
 
-add_library(planbench_maps generator.cc grid.cc lattice.cc movingai.cc ros_map.cc scene.cc
+add_library(planbench_maps generator.cc grid.cc input.cc lattice.cc movingai.cc ros_map.cc scene.cc
   ${PLANBENCH_EMBEDDED_SCENES})
 add_library(planbench::maps ALIAS planbench_maps)
 target_link_libraries(planbench_maps PUBLIC planbench::geometry PRIVATE yaml-cpp)

@@ -1,5 +1,6 @@
 #include "maps/generator.h"
 
+#include <cmath>
 #include <deque>
 #include <random>
 
@@ -13,6 +14,23 @@ std::string RandomSceneOptions::Validate() const {
   if (!(width > 0.0) || !(height > 0.0)) return "width and height must be > 0";
   if (!(lattice_spacing > 0.0)) return "lattice_spacing must be > 0";
   if (num_boxes < 0 || num_circles < 0) return "num_boxes and num_circles must be >= 0";
+  if (num_boxes > kMaxGeneratedObstacles || num_circles > kMaxGeneratedObstacles) {
+    return "num_boxes and num_circles must be at most " + std::to_string(kMaxGeneratedObstacles);
+  }
+  if (width > kMaxSceneCoordinate || height > kMaxSceneCoordinate ||
+      max_size > kMaxSceneCoordinate) {
+    return "width, height and max_size must be at most 1e6";
+  }
+  if (max_attempts > kMaxGeneratedAttempts) {
+    return "max_attempts must be at most " + std::to_string(kMaxGeneratedAttempts);
+  }
+  if (lattice_spacing > 0.0 &&
+      std::ceil(width / lattice_spacing) * std::ceil(height / lattice_spacing) >
+          static_cast<double>(kMaxGeneratedLatticePoints)) {
+    return "width / lattice_spacing x height / lattice_spacing must be at most " +
+           std::to_string(kMaxGeneratedLatticePoints) +
+           " lattice points (256 x 256; every draw builds the lattice)";
+  }
   if (!(min_size > 0.0) || !(max_size >= min_size)) return "need 0 < min_size <= max_size";
   if (!(goal_tolerance > 0.0)) return "goal_tolerance must be > 0";
   if (max_attempts <= 0) return "max_attempts must be > 0";

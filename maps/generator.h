@@ -9,6 +9,13 @@
 namespace planbench::maps {
 
 /// What a random scene holds; every field has a default and Validate() names a bad one.
+/// The most obstacles of each kind a generated scene may ask for.
+constexpr int kMaxGeneratedObstacles = 10000;
+/// The most draws a generated scene may ask for.
+constexpr int kMaxGeneratedAttempts = 1000;
+/// The largest lattice of a generated scene (every draw builds it): 256 x 256 points.
+constexpr long kMaxGeneratedLatticePoints = 1L << 16;
+
 struct RandomSceneOptions {
   double width = 200.0, height = 200.0;
   geometry::Robot robot{5.0, 8.0, 10.0};

@@ -1,10 +1,12 @@
 #include "maps/movingai.h"
 
+#include <algorithm>
 #include <fstream>
 #include <sstream>
 
 #include "geometry/errors.h"
 #include "geometry/world.h"
+#include "maps/input.h"
 
 namespace planbench::maps {
 namespace {
@@ -16,17 +18,25 @@ int ParseHeaderInt(std::istream& in, const std::string& key, const std::string& 
     throw ConfigError(path, line, "truncated header: missing '" + key + "'");
   if (!text.empty() && text.back() == '\r') text.pop_back();
   std::istringstream ss(text);
-  std::string word;
+  std::string word, rest;
   long value = 0;
-  if (!(ss >> word >> value) || word != key || value <= 0 || value > 100000) {
+  if (!(ss >> word >> value) || word != key || value <= 0 || (ss >> rest)) {
     throw ConfigError(path, line, "expected '" + key + " N' with N > 0, got '" + text + "'");
+  }
+  if (value > 65536) {
+    throw ConfigError(path, line,
+                      key + " " + std::to_string(value) +
+                          " is larger than the largest map side "
+                          "read, 65536 (and at most " +
+                          std::to_string(kMaxMapCells) + " cells)");
   }
   return static_cast<int>(value);
 }
 }  // namespace
 
 GridMap LoadMovingAiMap(const std::string& path) {
-  std::ifstream in(path);
+  const std::string text = ReadInputFile(path, "MovingAI map");
+  std::istringstream in(text);
   if (!in) throw ConfigError(path, 0, "cannot open map file");
   std::string line;
   if (!std::getline(in, line)) throw ConfigError(path, 1, "empty file (expected 'type octile')");
@@ -39,7 +49,19 @@ GridMap LoadMovingAiMap(const std::string& path) {
   if (!std::getline(in, line) || (line != "map" && line != "map\r")) {
     throw ConfigError(path, 4, "expected 'map'");
   }
-  grid.blocked.resize(static_cast<size_t>(grid.width) * grid.height);
+  // Sizes are checked against the limit and the file before anything is allocated.
+  const long cells = static_cast<long>(grid.width) * grid.height;
+  if (cells > kMaxMapCells) {
+    throw ConfigError(path, 3,
+                      "a " + std::to_string(grid.width) + " x " + std::to_string(grid.height) +
+                          " map has " + std::to_string(cells) +
+                          " cells; the largest map read has " + std::to_string(kMaxMapCells) +
+                          " (4096 x 4096)");
+  }
+  // Rows are allocated as they are read: a header that declares more than the file holds
+  // allocates nothing before its truncated row is found.
+  const auto body = static_cast<long>(text.size()) - static_cast<long>(in.tellg());
+  grid.blocked.reserve(static_cast<size_t>(std::max(0L, std::min(cells, body))));
   for (int row = 0; row < grid.height; ++row) {
     const int file_line = 5 + row;
     if (!std::getline(in, line)) {
@@ -73,15 +95,24 @@ GridMap LoadMovingAiMap(const std::string& path) {
               path, file_line,
               std::string("unknown map character '") + c + "' at column " + std::to_string(x));
       }
-      grid.blocked[static_cast<size_t>(row) * grid.width + x] = blocked;
+      grid.blocked.push_back(blocked);
     }
+  }
+  int extra = 5 + grid.height;
+  while (std::getline(in, line)) {
+    if (line.find_first_not_of(" \t\r") != std::string::npos) {
+      throw ConfigError(
+          path, extra,
+          "more rows than the " + std::to_string(grid.height) + " the header declares");
+    }
+    ++extra;
   }
   return grid;
 }
 
 std::vector<MovingAiProblem> LoadMovingAiScenarios(const std::string& path) {
-  std::ifstream in(path);
-  if (!in) throw ConfigError(path, 0, "cannot open scenario file");
+  const std::string text = ReadInputFile(path, "MovingAI scenario file");
+  std::istringstream in(text);
   std::string line;
   if (!std::getline(in, line) || line.rfind("version", 0) != 0) {
     throw ConfigError(path, 1, "expected 'version 1'");
@@ -99,6 +130,7 @@ std::vector<MovingAiProblem> LoadMovingAiScenarios(const std::string& path) {
       throw ConfigError(path, number,
                         "expected 9 fields: bucket map width height sx sy gx gy optimal_length");
     }
+    p.line = number;
     problems.push_back(p);
   }
   return problems;
@@ -130,6 +162,16 @@ Scene LoadMovingAiScene(const std::string& path, const LoadOptions& options) {
                             " out of range (" + std::to_string(problems.size()) + " problems)");
     }
     const auto& p = problems[options.scenario_index];
+    // The problem must be of this map: its cells inside it (the .scen's own sizes too).
+    if (p.map_width != grid.width || p.map_height != grid.height) {
+      throw ConfigError(scen, p.line,
+                        "the problem is for a " + std::to_string(p.map_width) + " x " +
+                            std::to_string(p.map_height) + " map, " + path + " is " +
+                            std::to_string(grid.width) + " x " + std::to_string(grid.height));
+    }
+    if (!grid.InBounds(p.start_x, p.start_y) || !grid.InBounds(p.goal_x, p.goal_y)) {
+      throw ConfigError(scen, p.line, "the start or goal cell lies outside the map");
+    }
     const auto a = MovingAiCellCentre(p.start_x, p.start_y, grid.height);
     const auto g = MovingAiCellCentre(p.goal_x, p.goal_y, grid.height);
     s.start = {a.x, a.y, 0.0};
@@ -137,6 +179,8 @@ Scene LoadMovingAiScene(const std::string& path, const LoadOptions& options) {
     s.name += "#" + std::to_string(options.scenario_index);
     s.has_query = true;
   }
+  const std::string too_big = LatticeSizeProblem(s);
+  if (!too_big.empty()) throw ConfigError(path, 0, too_big);
   if (s.has_query) ValidateQuery(s, *s.BuildWorld());
   return s;
 }

@@ -16,6 +16,7 @@ struct MovingAiProblem {
   int map_width = 0, map_height = 0;
   int start_x = 0, start_y = 0, goal_x = 0, goal_y = 0;
   double optimal_length = 0.0;
+  int line = 0;  ///< its line in the .scen file, for messages
 };
 
 /// Reads a `.map`: `.` and `G` are passable; `@ O T S W` are blocked. Throws ConfigError.

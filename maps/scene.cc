@@ -1,15 +1,15 @@
 #include "maps/scene.h"
 
-#include <sys/stat.h>
 #include <yaml-cpp/yaml.h>
 
 #include <cmath>
-#include <fstream>
 #include <set>
 #include <sstream>
 
 #include "geometry/errors.h"
 #include "geometry/world.h"
+#include "maps/input.h"
+#include "maps/lattice.h"
 #include "maps/movingai.h"
 #include "maps/ros_map.h"
 
@@ -18,9 +18,41 @@ namespace {
 
 using geometry::ConfigError;
 
-int LineOf(const YAML::Node& node, int fallback) {
-  const int line = node.Mark().line;
-  return line >= 0 ? line + 1 : fallback;
+int LineOf(const YAML::Node& node, int fallback) { return YamlLine(node, fallback); }
+
+std::string Str(double v) {
+  std::ostringstream ss;
+  ss << v;
+  return ss.str();
+}
+
+// What is wrong with the scene's start or goal ("" when both are fine); `which` gets "start" or
+// "goal", so that a scene file can point at that key's line.
+std::string QueryProblem(const Scene& s, const geometry::World& world, std::string* which) {
+  auto check = [&](const std::string& what, geometry::Vec2 p) -> std::string {
+    std::ostringstream msg;
+    const auto& b = s.bounds;
+    if (!std::isfinite(p.x) || !std::isfinite(p.y) || std::abs(p.x) > kMaxSceneCoordinate ||
+        std::abs(p.y) > kMaxSceneCoordinate) {
+      msg << what << " (" << p.x << ", " << p.y << ") must be finite and within +-"
+          << kMaxSceneCoordinate;
+    } else if (p.x < b.x_min || p.x > b.x_max || p.y < b.y_min || p.y > b.y_max) {
+      msg << what << " (" << p.x << ", " << p.y << ") is out of bounds [" << b.x_min << ", "
+          << b.x_max << "] x [" << b.y_min << ", " << b.y_max << "]";
+    } else if (!world.IsValid(p)) {
+      msg << what << " (" << p.x << ", " << p.y << ") is not a valid pose: the robot disc (radius "
+          << s.robot.radius << ") leaves the bounds or touches an obstacle";
+    }
+    return msg.str();
+  };
+  *which = "start";
+  if (!std::isfinite(s.start.theta) || std::abs(s.start.theta) > kMaxTheta) {
+    return "start theta " + Str(s.start.theta) + " must be within +-" + Str(kMaxTheta) + " rad";
+  }
+  std::string bad = check("start", s.start.position());
+  if (!bad.empty()) return bad;
+  *which = "goal";
+  return check("goal", s.goal);
 }
 
 /// Walks a YAML tree and raises errors at the right line.
@@ -58,6 +90,10 @@ class Reader {
       Fail(node, fallback, what + " must be a number, not '" + node.Scalar() + "'");
     }
     if (!std::isfinite(value)) Fail(node, fallback, what + " must be finite, not " + node.Scalar());
+    if (std::abs(value) > kMaxSceneCoordinate) {
+      Fail(node, fallback,
+           what + " must be within +-" + Str(kMaxSceneCoordinate) + ", not " + node.Scalar());
+    }
     return value;
   }
 
@@ -154,14 +190,7 @@ Scene ParseScene(const std::string& text, const std::string& file) {
   if (text.find('\0') != std::string::npos) {
     throw ConfigError(file, 0, "binary data (expected a planbench-scene/1 YAML mapping)");
   }
-  YAML::Node root;
-  try {
-    root = YAML::Load(text);
-  } catch (const YAML::ParserException& e) {
-    throw ConfigError(file, e.mark.line + 1, "malformed YAML: " + e.msg);
-  } catch (const YAML::Exception& e) {
-    throw ConfigError(file, 0, std::string("malformed YAML: ") + e.what());
-  }
+  const YAML::Node root = LoadYamlDocument(text, file);
   Reader r(file);
   if (!root.IsMap())
     r.Fail(root, 1, "a scene must be a YAML mapping with format: planbench-scene/1");
@@ -192,6 +221,11 @@ Scene ParseScene(const std::string& text, const std::string& file) {
   r.ExpectMap(start, "start", {"x", "y"}, {"theta"}, 1);
   s.start = {r.Number(start["x"], "start.x", 1), r.Number(start["y"], "start.y", 1),
              start["theta"] ? r.Number(start["theta"], "start.theta", 1) : 0.0};
+  if (std::abs(s.start.theta) > kMaxTheta) {
+    r.Fail(
+        start["theta"], 1,
+        "start.theta must be within +-" + Str(kMaxTheta) + " rad, not " + start["theta"].Scalar());
+  }
 
   const YAML::Node lattice = root["lattice"];
   if (lattice) {
@@ -200,6 +234,8 @@ Scene ParseScene(const std::string& text, const std::string& file) {
     if (s.lattice_spacing > std::min(s.bounds.width(), s.bounds.height())) {
       r.Fail(lattice["spacing"], 1, "lattice.spacing must not exceed the bounds");
     }
+    const std::string too_big = LatticeSizeProblem(s);
+    if (!too_big.empty()) r.Fail(lattice["spacing"], 1, too_big);
   } else {
     s.lattice_spacing = s.robot.radius;  // the paper's 5 px lattice for its 5 px robot radius
   }
@@ -217,54 +253,53 @@ Scene ParseScene(const std::string& text, const std::string& file) {
       s.obstacles.push_back(ParseObstacle(r, obstacles[i], i, LineOf(obstacles, 1)));
     }
   }
-  // Start and goal are checked against the world they live in.
-  const auto world = s.BuildWorld();
-  try {
-    ValidateQuery(s, *world);
-  } catch (const ConfigError& e) {
-    const std::string what = e.what();
-    const std::string key = what.find("goal") != std::string::npos ? "goal" : "start";
-    throw ConfigError(file, LineOf(root[key], 1), what.substr(file.size() + 2));
+  // The default lattice (spacing = radius) is bounded too; the key's line is the robot's.
+  if (!lattice) {
+    const std::string too_big = LatticeSizeProblem(s);
+    if (!too_big.empty())
+      r.Fail(robot["radius"], 1, too_big + " (the default spacing is robot.radius)");
   }
+  // Start and goal are checked against the world they live in, and reported at their key's
+  // line (from the parser's marks: the message's words say nothing about where).
+  const auto world = s.BuildWorld();
+  std::string which;
+  const std::string bad = QueryProblem(s, *world, &which);
+  if (!bad.empty()) r.Fail(root[which], 1, bad);
   return s;
 }
 
+std::string LatticeSizeProblem(const geometry::SceneSpec& s) {
+  const double spacing = s.lattice_spacing;
+  if (!std::isfinite(spacing) || !(spacing > 0.0)) return "the lattice spacing must be > 0";
+  // In doubles: the point count of a fine lattice overflows any integer type.
+  const double nx = std::ceil((s.bounds.x_max - s.lattice_origin.x) / spacing - 1e-9);
+  const double ny = std::ceil((s.bounds.y_max - s.lattice_origin.y) / spacing - 1e-9);
+  if (!(nx * ny <= static_cast<double>(kMaxLatticePoints))) {
+    std::ostringstream msg;
+    msg << "a lattice spacing of " << spacing << " over bounds " << s.bounds.width() << " x "
+        << s.bounds.height() << " gives " << nx << " x " << ny
+        << " lattice points; the largest lattice the suite builds has " << kMaxLatticePoints
+        << " points (1024 x 1024): use a larger spacing";
+    return msg.str();
+  }
+  return "";
+}
+
 void ValidateQuery(const Scene& s, const geometry::World& world) {
-  auto check = [&](const std::string& what, geometry::Vec2 p) {
-    const auto& b = s.bounds;
-    if (p.x < b.x_min || p.x > b.x_max || p.y < b.y_min || p.y > b.y_max) {
-      std::ostringstream msg;
-      msg << what << " (" << p.x << ", " << p.y << ") is out of bounds [" << b.x_min << ", "
-          << b.x_max << "] x [" << b.y_min << ", " << b.y_max << "]";
-      throw ConfigError(s.source, 0, msg.str());
-    }
-    if (!world.IsValid(p)) {
-      std::ostringstream msg;
-      msg << what << " (" << p.x << ", " << p.y << ") is not a valid pose: the robot disc (radius "
-          << s.robot.radius << ") leaves the bounds or touches an obstacle";
-      throw ConfigError(s.source, 0, msg.str());
-    }
-  };
-  check("start", s.start.position());
-  check("goal", s.goal);
+  std::string which;
+  const std::string bad = QueryProblem(s, world, &which);
+  if (!bad.empty()) throw ConfigError(s.source, 0, bad);
 }
 
 Scene LoadScene(const std::string& given_path, const LoadOptions& options) {
   const std::string path = ResolveScenePath(given_path);
   if (IsBuiltinScene(path)) return ParseScene(EmbeddedScenes().at(path), path);
-  struct stat st;
-  if (::stat(path.c_str(), &st) == 0 && S_ISDIR(st.st_mode))
-    throw ConfigError(path, 0, "is a directory, not a scene file");
-  std::ifstream in(path, std::ios::binary);
-  if (!in) throw ConfigError(path, 0, "cannot open file");
-  std::stringstream buffer;
-  buffer << in.rdbuf();
-  const std::string text = buffer.str();
   auto ends_with = [&](const std::string& suffix) {
     return path.size() >= suffix.size() &&
            path.compare(path.size() - suffix.size(), suffix.size(), suffix) == 0;
   };
   if (ends_with(".map")) return LoadMovingAiScene(path, options);
+  const std::string text = ReadInputFile(path, "scene file");
   // A ROS map_server file is YAML with an `image:` key and no `format:` key.
   if (text.find('\0') == std::string::npos) {
     try {

@@ -28,6 +28,15 @@ struct Scene : geometry::SceneSpec {
   geometry::Problem MakeProblem(std::shared_ptr<const geometry::World> world) const;
 };
 
+/// The largest coordinate or size a scene may give (world units): beyond it the collision
+/// checks' squares lose all precision (and 1e300 overflows them).
+constexpr double kMaxSceneCoordinate = 1e6;
+/// The largest start heading accepted, in radians (any angle is within it).
+constexpr double kMaxTheta = 1000.0;
+/// The largest lattice (points) a scene may ask for: 1024 x 1024. The grid methods and learners
+/// hold a few tables of this size; the lattice of P1 has 40 x 40.
+constexpr long kMaxLatticePoints = 1L << 20;
+
 /// Options for loading maps that carry no robot or query (ROS maps, MovingAI maps).
 struct LoadOptions {
   std::optional<geometry::Robot> robot;
@@ -50,6 +59,9 @@ Scene ParseScene(const std::string& text, const std::string& file);
 /// Checks the scene's rules that need geometry (start and goal valid poses, inside the bounds).
 /// Throws geometry::ConfigError naming the problem.
 void ValidateQuery(const Scene& scene, const geometry::World& world);
+
+/// What is wrong with the scene's lattice size (more than kMaxLatticePoints points), or "".
+std::string LatticeSizeProblem(const geometry::SceneSpec& scene);
 
 /// Names of the built-in scenes: the paper's P1, P2, P3, compiled in from shared/scenes.
 std::vector<std::string> BuiltinSceneNames();

@@ -1,5 +1,7 @@
 #include "learners/common/policy_file.h"
 
+#include <sys/stat.h>
+
 #include <algorithm>
 #include <cmath>
 #include <fstream>
@@ -7,6 +9,8 @@
 #include <sstream>
 
 #include "geometry/errors.h"
+#include "maps/input.h"
+#include "maps/scene.h"
 
 namespace planbench::learners {
 namespace {
@@ -24,6 +28,27 @@ bool Has(const std::vector<std::string>& names, const std::string& name) {
   return std::find(names.begin(), names.end(), name) != names.end();
 }
 
+// The most numbers a policy file may announce (a Q-table of a 1024 x 1024 lattice with 8
+// headings and 16 actions): the count is checked before anything is allocated.
+constexpr long kMaxPolicyNumbers = 1L << 27;
+// The most headings or actions of a policy's shape, and the longest step.
+constexpr int kMaxShapeField = 64;
+constexpr int kMaxStep = 1024;
+
+// Whether the rest of `ss` is blank.
+bool AtEnd(std::istringstream& ss) {
+  std::string rest;
+  return !(ss >> rest);
+}
+
+// An integer setting of the header ("setting actions 8"), if it is there and is one.
+bool IntSetting(const PolicyHeader& h, const std::string& key, long* value) {
+  const auto it = h.settings.find(key);
+  if (it == h.settings.end()) return false;
+  std::istringstream ss(it->second);
+  return static_cast<bool>(ss >> *value) && AtEnd(ss);
+}
+
 }  // namespace
 
 std::string PolicyShape::ToString() const {
@@ -35,6 +60,9 @@ std::string PolicyShape::ToString() const {
 
 PolicyHeader OpenPolicyFile(const std::string& path, const PolicyFormat& format,
                             std::ifstream* file, int* line) {
+  // A device or a FIFO is refused before it is opened (opening a FIFO would block).
+  struct stat st;
+  if (::stat(path.c_str(), &st) == 0) maps::CheckInputFile(path, format.noun + " file");
   file->open(path);
   if (!*file) throw geometry::ConfigError(path, 0, "cannot open the " + format.noun + " file");
   std::istream& in = *file;
@@ -48,26 +76,57 @@ PolicyHeader OpenPolicyFile(const std::string& path, const PolicyFormat& format,
   }
   bool have_shape = false;
   const std::string count_line = "'" + format.count_key + " N'";
+  std::map<std::string, int> seen;  // each key (and each setting) once, with its line
   while (h.count_line == 0) {
     NextLine(in, path, count_line, &text, line);
     std::istringstream ss(text);
     std::string key;
     ss >> key;
+    std::string id = key;
+    if (key == "setting") {
+      std::istringstream peek(text);
+      std::string word, name;
+      peek >> word >> name;
+      id = "setting " + name;
+    }
+    if (!key.empty()) {
+      const auto [it, fresh] = seen.emplace(id, *line);
+      if (!fresh) {
+        throw geometry::ConfigError(path, *line,
+                                    "duplicated key '" + id + "' (lines " +
+                                        std::to_string(it->second) + " and " +
+                                        std::to_string(*line) + ")");
+      }
+    }
+    // At most one word: a value with spaces is a damaged line (an empty one is the writer's
+    // for an unnamed method or scene).
+    auto one_word = [&](std::string* value) {
+      ss >> *value;
+      if (!AtEnd(ss)) throw geometry::ConfigError(path, *line, key + " expects one word");
+    };
     if (key == "method") {
-      ss >> h.method;
+      one_word(&h.method);
     } else if (key == "scene") {
-      ss >> h.scene;
+      one_word(&h.scene);
       if (h.scene == "-") h.scene.clear();
     } else if (key == "shape") {
       auto& s = h.shape;
-      if (!(ss >> s.nx >> s.ny >> s.headings >> s.actions >> s.step) || s.nx <= 0 || s.ny <= 0 ||
-          s.headings <= 0 || s.actions <= 0 || s.step <= 0) {
+      if (!(ss >> s.nx >> s.ny >> s.headings >> s.actions >> s.step) || !AtEnd(ss) || s.nx <= 0 ||
+          s.ny <= 0 || s.headings <= 0 || s.actions <= 0 || s.step <= 0) {
         throw geometry::ConfigError(
             path, *line, "shape expects five positive integers: NX NY HEADINGS ACTIONS STEP");
       }
+      if (static_cast<long>(s.nx) * s.ny > maps::kMaxLatticePoints || s.headings > kMaxShapeField ||
+          s.actions > kMaxShapeField || s.step > kMaxStep) {
+        throw geometry::ConfigError(
+            path, *line,
+            "shape " + s.ToString() + " is beyond the largest the suite builds (NX x NY <= " +
+                std::to_string(maps::kMaxLatticePoints) + ", headings and actions <= " +
+                std::to_string(kMaxShapeField) + ", step <= " + std::to_string(kMaxStep) + ")");
+      }
       have_shape = true;
     } else if (Has(format.keys, key)) {
-      ss >> h.keys[key];
+      one_word(&h.keys[key]);
     } else if (key == "setting") {
       std::string k, v;
       ss >> k;
@@ -82,12 +141,30 @@ PolicyHeader OpenPolicyFile(const std::string& path, const PolicyFormat& format,
       if (!before.empty()) {
         throw geometry::ConfigError(path, *line, "'" + format.count_key + "' before " + before);
       }
-      if (!(ss >> h.count) || h.count <= 0) {
+      if (!(ss >> h.count) || !AtEnd(ss) || h.count <= 0) {
         throw geometry::ConfigError(path, *line, format.count_key + " expects a positive count");
+      }
+      if (h.count > kMaxPolicyNumbers) {
+        throw geometry::ConfigError(path, *line,
+                                    format.count_key + " " + std::to_string(h.count) +
+                                        " is more than the largest policy read (" +
+                                        std::to_string(kMaxPolicyNumbers) + " numbers)");
       }
       h.count_line = *line;
     } else {
       throw geometry::ConfigError(path, *line, "unknown key '" + key + "'");
+    }
+  }
+  // The settings it was trained with must agree with its shape: a file whose header says
+  // `setting actions 8` over a 4-action shape has been edited or damaged.
+  for (const auto& [key, value] : {std::pair<const char*, int>{"actions", h.shape.actions},
+                                   {"headings", h.shape.headings},
+                                   {"step", h.shape.step}}) {
+    long setting = 0;
+    if (IntSetting(h, key, &setting) && setting != value) {
+      throw geometry::ConfigError(path, seen["setting " + std::string(key)],
+                                  std::string("setting ") + key + " " + std::to_string(setting) +
+                                      " contradicts the shape (" + h.shape.ToString() + ")");
     }
   }
   return h;
@@ -103,7 +180,9 @@ template <class T>
 std::vector<T> ReadPolicyNumbers(std::istream& in, const std::string& path,
                                  const PolicyHeader& header, int per_line, int* line) {
   std::vector<T> numbers;
-  numbers.reserve(static_cast<size_t>(header.count));
+  // The count is bounded (kMaxPolicyNumbers), but a file may announce more than it holds: the
+  // vector grows with what is read, so a false count allocates nothing.
+  numbers.reserve(static_cast<size_t>(std::min(header.count, 1L << 16)));
   std::string text;
   while (static_cast<long>(numbers.size()) < header.count) {
     NextLine(in, path, "more numbers", &text, line);
@@ -115,16 +194,32 @@ std::vector<T> ReadPolicyNumbers(std::istream& in, const std::string& path,
       numbers.push_back(v);
       ++in_line;
     }
-    if (!ss.eof() || (per_line > 0 && in_line != per_line)) {
+    if (!ss.eof()) {
       throw geometry::ConfigError(path, *line,
-                                  per_line > 0
-                                      ? "expected " + std::to_string(per_line) + " numbers a line"
-                                      : std::string("malformed line of numbers"));
+                                  "number " + std::to_string(in_line + 1) +
+                                      " of the line is malformed or out of range (not a finite " +
+                                      (sizeof(T) == 4 ? "float" : "double") + ")");
+    }
+    if (per_line > 0 && in_line != per_line) {
+      throw geometry::ConfigError(path, *line,
+                                  "expected " + std::to_string(per_line) +
+                                      " numbers a line, found " + std::to_string(in_line));
     }
     if (static_cast<long>(numbers.size()) > header.count) {
       throw geometry::ConfigError(
           path, *line,
           "more numbers than the " + std::to_string(header.count) + " the header announces");
+    }
+  }
+  // Nothing may follow: a table with a row too many would otherwise be read with its rows
+  // shifted against the shape.
+  while (std::getline(in, text)) {
+    ++*line;
+    if (text.find_first_not_of(" \t\r") != std::string::npos) {
+      throw geometry::ConfigError(path, *line,
+                                  "more numbers than the " + std::to_string(header.count) +
+                                      " the header announces (shape " + header.shape.ToString() +
+                                      ")");
     }
   }
   return numbers;
@@ -161,11 +256,21 @@ void WritePolicyFile(const std::string& path, const PolicyFormat& format,
   if (!out) throw geometry::ConfigError(path, 0, "cannot write the " + format.noun + " file");
 }
 
+void CheckPolicyMethod(const std::string& path, const PolicyHeader& header,
+                       const std::string& method) {
+  if (method.empty() || header.method == method) return;
+  throw geometry::ConfigError(path, 0,
+                              "the policy was saved by method '" + header.method + "' (shape " +
+                                  header.shape.ToString() + "); " + method +
+                                  " loads only its own policies");
+}
+
 std::string CheckPolicyParameter(const std::string& path,
-                                 PolicyHeader (*read)(const std::string& path)) {
+                                 PolicyHeader (*read)(const std::string& path),
+                                 const std::string& method) {
   if (path.empty()) return "";
   try {
-    read(path);
+    CheckPolicyMethod(path, read(path), method);
   } catch (const geometry::ConfigError& e) {
     return std::string("policy: ") + e.what();
   }

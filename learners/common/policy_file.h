@@ -85,10 +85,17 @@ template <class T>
 void WritePolicyFile(const std::string& path, const PolicyFormat& format,
                      const PolicyHeader& header, const std::vector<T>& numbers, int per_line);
 
+/// Refuses (geometry::ConfigError) a policy saved by another method than `method` ("" accepts
+/// any): a DQN network read by q-learning would be numbers without meaning.
+void CheckPolicyMethod(const std::string& path, const PolicyHeader& header,
+                       const std::string& method);
+
 /// What Validate() says of a `policy=FILE` parameter: "" when `path` is empty (no policy) or
-/// `read` reads its header; otherwise "policy: " and why, with the file and the line.
+/// `read` reads its header and it was saved by `method`; otherwise "policy: " and why, with the
+/// file and the line.
 std::string CheckPolicyParameter(const std::string& path,
-                                 PolicyHeader (*read)(const std::string& path));
+                                 PolicyHeader (*read)(const std::string& path),
+                                 const std::string& method);
 
 /// "setting KEY VALUE" fields of a header from a method's parameters (ParamSet::Values), less
 /// the ones that only say where files go (save, policy).

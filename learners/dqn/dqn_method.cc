@@ -161,7 +161,7 @@ std::string DqnMethod::Validate() const {
     return "save and policy together: a loaded network is not trained, so there is nothing new "
            "to save";
   }
-  return CheckPolicyParameter(options_.policy, ReadQNetworkHeader);
+  return CheckPolicyParameter(options_.policy, ReadQNetworkHeader, name());
 }
 
 geometry::MethodResult DqnMethod::Solve(const geometry::Problem& problem,

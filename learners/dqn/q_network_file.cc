@@ -1,6 +1,8 @@
 #include "learners/dqn/q_network_file.h"
 
+#include <algorithm>
 #include <fstream>
+#include <vector>
 
 #include "geometry/errors.h"
 
@@ -15,10 +17,52 @@ const PolicyFormat& QNetworkFormat() {
   return kFormat;
 }
 
+// The network's parameter count from its layers ("19-64-64-4": weights and biases of each
+// layer), or -1 when the text is not such a list of widths in [1, 4096] (2 to 16 of them).
+long NetworkParameters(const std::string& network) {
+  std::vector<long> widths;
+  size_t at = 0;
+  while (at <= network.size()) {
+    const size_t dash = std::min(network.find('-', at), network.size());
+    const std::string w = network.substr(at, dash - at);
+    if (w.empty() || w.size() > 4 || w.find_first_not_of("0123456789") != std::string::npos)
+      return -1;
+    widths.push_back(std::stol(w));
+    if (widths.back() < 1 || widths.back() > 4096) return -1;
+    at = dash + 1;
+  }
+  if (widths.size() < 2 || widths.size() > 16) return -1;
+  long n = 0;
+  for (size_t i = 0; i + 1 < widths.size(); ++i) n += (widths[i] + 1) * widths[i + 1];
+  return n;
+}
+
+// The header, its count checked against its layers.
+PolicyHeader CheckedHeader(const std::string& path, PolicyHeader h) {
+  const std::string& network = h.keys["network"];
+  const long n = NetworkParameters(network);
+  if (n < 0) {
+    throw geometry::ConfigError(
+        path, h.count_line,
+        "network '" + network + "' must be 2 to 16 layer widths in [1, 4096] joined by '-'");
+  }
+  if (h.count != n) {
+    throw geometry::ConfigError(path, h.count_line,
+                                "parameters " + std::to_string(h.count) + " but network " +
+                                    network + " has " + std::to_string(n));
+  }
+  return h;
+}
+
 }  // namespace
 
 PolicyHeader ReadQNetworkHeader(const std::string& path) {
-  return ReadPolicyHeader(path, QNetworkFormat());
+  // The whole file, so that Validate() refuses damaged numbers before any run.
+  std::ifstream in;
+  int line = 0;
+  const PolicyHeader h = CheckedHeader(path, OpenPolicyFile(path, QNetworkFormat(), &in, &line));
+  ReadPolicyNumbers<float>(in, path, h, 0, &line);
+  return h;
 }
 
 void SaveQNetwork(const std::string& path, const QNetworkFile& file) {
@@ -34,7 +78,7 @@ void SaveQNetwork(const std::string& path, const QNetworkFile& file) {
 QNetworkFile LoadQNetwork(const std::string& path) {
   std::ifstream in;
   int line = 0;
-  PolicyHeader h = OpenPolicyFile(path, QNetworkFormat(), &in, &line);
+  PolicyHeader h = CheckedHeader(path, OpenPolicyFile(path, QNetworkFormat(), &in, &line));
   QNetworkFile f;
   f.method = h.method;
   f.scene = h.scene;
@@ -48,6 +92,10 @@ QNetworkFile LoadQNetwork(const std::string& path) {
 
 QNetworkFile LoadQNetwork(const std::string& path, const QNetworkFile& expected) {
   QNetworkFile f = LoadQNetwork(path);
+  PolicyHeader h;
+  h.method = f.method;
+  h.shape = f.shape;
+  CheckPolicyMethod(path, h, expected.method);
   auto refuse = [&](const std::string& what, const std::string& has, const std::string& needs) {
     throw geometry::ConfigError(path, 0,
                                 "the network has " + what + " " + has + " but this run needs " +

@@ -25,7 +25,8 @@
 namespace planbench::learners {
 
 /// The header of the network file at `path` (what DqnMethod::Validate checks of `policy`);
-/// throws geometry::ConfigError(path, line, ...) on a missing file or a malformed header.
+/// reads the numbers too, and throws geometry::ConfigError(path, line, ...) on a missing file or
+/// a malformed header or body.
 PolicyHeader ReadQNetworkHeader(const std::string& path);
 
 /// A saved network with what it was trained on.

@@ -103,7 +103,7 @@ std::string QLearningMethod::Validate() const {
   std::string bad = options_.lattice.Validate();
   if (bad.empty()) bad = options_.learner.Validate();
   if (!bad.empty()) return bad;
-  return CheckPolicyParameter(options_.policy, ReadQTableHeader);
+  return CheckPolicyParameter(options_.policy, ReadQTableHeader, name());
 }
 
 geometry::MethodResult QLearningMethod::Solve(const geometry::Problem& problem,
@@ -123,7 +123,7 @@ geometry::MethodResult QLearningMethod::Solve(const geometry::Problem& problem,
   bool converged = false;
   const std::string& policy = options_.policy;
   if (!policy.empty()) {
-    QTableFile file = LoadQTable(policy, shape);
+    QTableFile file = LoadQTable(policy, shape, name());
     agent.q() = std::move(file.values);
     NoteLoadedPolicy(policy, file.scene, problem, &result);
   } else {

@@ -3,6 +3,7 @@
 #include <fstream>
 
 #include "geometry/errors.h"
+#include "learners/common/policy_file.h"
 
 namespace planbench::learners {
 namespace {
@@ -24,7 +25,13 @@ const PolicyHeader& CheckedCount(const std::string& path, const PolicyHeader& h)
 }  // namespace
 
 PolicyHeader ReadQTableHeader(const std::string& path) {
-  return CheckedCount(path, ReadPolicyHeader(path, QTableFormat()));
+  // The whole file, not the header alone: a damaged number or a row too many is then refused by
+  // Validate(), before any run, rather than by Solve().
+  std::ifstream in;
+  int line = 0;
+  const PolicyHeader h = CheckedCount(path, OpenPolicyFile(path, QTableFormat(), &in, &line));
+  ReadPolicyNumbers<double>(in, path, h, h.shape.actions, &line);
+  return h;
 }
 
 void SaveQTable(const std::string& path, const QTableFile& table) {
@@ -49,8 +56,13 @@ QTableFile LoadQTable(const std::string& path) {
   return t;
 }
 
-QTableFile LoadQTable(const std::string& path, const PolicyShape& expected) {
+QTableFile LoadQTable(const std::string& path, const PolicyShape& expected,
+                      const std::string& method) {
   QTableFile t = LoadQTable(path);
+  PolicyHeader h;
+  h.method = t.method;
+  h.shape = t.shape;
+  CheckPolicyMethod(path, h, method);
   if (t.shape != expected) {
     throw geometry::ConfigError(path, 0,
                                 "the Q-table has shape " + t.shape.ToString() +

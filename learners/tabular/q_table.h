@@ -21,7 +21,8 @@
 namespace planbench::learners {
 
 /// The header of the table at `path` (what QLearningMethod::Validate checks of `policy`);
-/// throws geometry::ConfigError(path, line, ...) on a missing file or a malformed header.
+/// reads the numbers too, and throws geometry::ConfigError(path, line, ...) on a missing file or
+/// a malformed header or body.
 PolicyHeader ReadQTableHeader(const std::string& path);
 
 /// A saved Q-table with its shape and the settings that produced it.
@@ -39,8 +40,9 @@ void SaveQTable(const std::string& path, const QTableFile& table);
 /// Reads a table; throws geometry::ConfigError(path, line, ...) on a missing or malformed file.
 QTableFile LoadQTable(const std::string& path);
 
-/// Reads a table and checks that its shape is `expected`; a wrong shape throws
-/// geometry::ConfigError naming both shapes.
-QTableFile LoadQTable(const std::string& path, const PolicyShape& expected);
+/// Reads a table and checks that its shape is `expected` and that `method` saved it ("" for any
+/// method); a wrong shape or method throws geometry::ConfigError naming both.
+QTableFile LoadQTable(const std::string& path, const PolicyShape& expected,
+                      const std::string& method = "");
 
 }  // namespace planbench::learners

@@ -68,7 +68,7 @@ INSTANTIATE_TEST_SUITE_P(
                  ":9: obstacle 1 box [x_min, y_min, x_max, y_max] needs 4 numbers, has 3"},
         BadInput{"box_inverted.yaml", "zero or negative size"},
         BadInput{"unknown_key.yaml", ":10: unknown key 'colour' in the scene"},
-        BadInput{"truncated.yaml", ":6: goal must be a mapping"},
+        BadInput{"truncated.yaml", ":6: key 'goal' has no ':' (a truncated file?)"},
         BadInput{"unclosed_flow.yaml", "malformed YAML"},
         BadInput{"concave_polygon.yaml", "polygon must be convex"},
         BadInput{"circle_zero.yaml", "circle radius must be > 0"},

@@ -62,7 +62,7 @@ TEST(QNetworkFile, MalformedFilesAreRefusedWithTheLine) {
   const std::string path = ::testing::TempDir() + "/qnet_bad.txt";
   {
     std::ofstream out(path);
-    out << "planbench-qnet/1\nshape 1 1 1 4 1\nnetwork 1-4\nparameters 3\n0 1\n";
+    out << "planbench-qnet/1\nshape 1 1 1 4 1\nnetwork 1-4\nparameters 8\n0 1\n";
   }
   try {
     LoadQNetwork(path);
