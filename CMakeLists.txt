@@ -24,6 +24,24 @@ if(PLANBENCH_NATIVE)
   add_compile_options(-march=native -mno-avx512f)
 endif()
 
+# Sanitizers (scripts/test --sanitize LIST builds in its own folder): a comma list for
+# -fsanitize=, e.g. address,undefined or thread. Any report fails the test that caused it.
+set(PLANBENCH_SANITIZE "" CACHE STRING "comma list of sanitizers for -fsanitize=")
+if(PLANBENCH_SANITIZE)
+  add_compile_options(-fsanitize=${PLANBENCH_SANITIZE} -fno-sanitize-recover=all
+                      -fno-omit-frame-pointer)
+  add_link_options(-fsanitize=${PLANBENCH_SANITIZE})
+endif()
+
+# libFuzzer targets (scripts/fuzz TARGET SECONDS, clang only, its own build folder): every
+# library is instrumented for the fuzzer and for ASan and UBSan; only tests/fuzz is added.
+option(PLANBENCH_FUZZ "build the libFuzzer targets of tests/fuzz (clang)" OFF)
+if(PLANBENCH_FUZZ)
+  add_compile_options(-fsanitize=fuzzer-no-link,address,undefined -fno-sanitize-recover=undefined
+                      -fno-omit-frame-pointer)
+  add_link_options(-fsanitize=address,undefined)
+endif()
+
 find_package(Eigen3 REQUIRED NO_MODULE)
 find_package(fcl REQUIRED)
 find_package(yaml-cpp REQUIRED)
@@ -46,6 +64,10 @@ foreach(folder planners learners results)
   endif()
 endforeach()
 add_subdirectory(bench)
+
+if(PLANBENCH_FUZZ)
+  add_subdirectory(tests/fuzz)
+endif()
 
 include(CTest)
 if(BUILD_TESTING)
