@@ -1,0 +1,74 @@
+// maps/input: the checks every loader shares (one YAML document, no duplicated keys, no key
+// without its colon, regular files of bounded size).
+#include "maps/input.h"
+
+#include <gtest/gtest.h>
+#include <yaml-cpp/yaml.h>
+
+#include <chrono>
+#include <fstream>
+#include <string>
+
+#include "geometry/errors.h"
+
+namespace planbench::maps {
+namespace {
+
+int RefusedAt(const std::string& text) {
+  try {
+    LoadYamlDocument(text, "t.yaml");
+  } catch (const geometry::ConfigError& e) {
+    return e.line();
+  }
+  return -1;
+}
+
+TEST(Input, ADuplicatedKeyAnywhereInTheTreeIsRefusedAtItsSecondLine) {
+  EXPECT_EQ(RefusedAt("a: 1\nb:\n  - {x: 1}\n  - {y: 2,\n     y: 3}\n"), 5);
+  EXPECT_EQ(RefusedAt("a:\n  b: 1\n  c: 2\n  b: 3\n"), 4);
+  EXPECT_EQ(RefusedAt("a: 1\nb: {x: 1}\nc: [1, 2]\n"), -1);
+}
+
+TEST(Input, AKeyWithoutItsColonIsRefusedButAnEmptyValueIsNot) {
+  EXPECT_EQ(RefusedAt("a: 1\nb"), 2);
+  EXPECT_EQ(RefusedAt("a: {x, y: 1}\n"), 1);
+  EXPECT_EQ(RefusedAt("a: 1\nb:\n\"c\":\nd: ~\n"), -1);
+}
+
+TEST(Input, ASecondDocumentIsRefusedAtItsLine) {
+  EXPECT_EQ(RefusedAt("a: 1\n---\nb: 2\n"), 3);
+  EXPECT_EQ(RefusedAt("---\na: 1\n"), -1);
+}
+
+TEST(Input, AliasesAreCheckedOnceNotExpanded) {
+  // Nine levels of ten aliases: a billion nodes if expanded; checked in a moment.
+  std::string text = "a0: &a0 [1, 2]\n";
+  for (int i = 1; i < 10; ++i) {
+    text += "a" + std::to_string(i) + ": &a" + std::to_string(i) + " [";
+    for (int k = 0; k < 10; ++k) text += (k ? ", *a" : "*a") + std::to_string(i - 1);
+    text += "]\n";
+  }
+  const auto t0 = std::chrono::steady_clock::now();
+  EXPECT_EQ(RefusedAt(text), -1);
+  EXPECT_LT(std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count(), 5.0);
+}
+
+TEST(Input, OnlyRegularFilesOfBoundedSizeAreRead) {
+  EXPECT_THROW(ReadInputFile("/dev/zero", "scene file"), geometry::ConfigError);
+  EXPECT_THROW(ReadInputFile("/", "scene file"), geometry::ConfigError);
+  EXPECT_THROW(ReadInputFile("/no/such/file", "scene file"), geometry::ConfigError);
+  const std::string path = ::testing::TempDir() + "/input_test.txt";
+  std::ofstream(path) << "0123456789";
+  EXPECT_EQ(ReadInputFile(path, "scene file"), "0123456789");
+  try {
+    ReadInputFile(path, "scene file", 5);
+    FAIL() << "a file over the limit was read";
+  } catch (const geometry::ConfigError& e) {
+    EXPECT_NE(std::string(e.what()).find("is 10 bytes; the largest scene file read is 5 bytes"),
+              std::string::npos)
+        << e.what();
+  }
+}
+
+}  // namespace
+}  // namespace planbench::maps
