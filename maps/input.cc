@@ -3,6 +3,7 @@
 #include <sys/stat.h>
 #include <yaml-cpp/yaml.h>
 
+#include <algorithm>
 #include <fstream>
 #include <map>
 #include <set>
@@ -82,6 +83,54 @@ class TreeCheck {
   size_t visited_ = 0;
 };
 
+// yaml-cpp 0.7 never returns from a ',' at the start of a line outside any [ ] or { } (a
+// document ", x" loops forever; found by tests/fuzz): such a line is refused before it parses.
+// Quotes and comments are skipped; a quote opens only where a scalar can start.
+int StrayFlowEntryLine(const std::string& text) {
+  int line = 1, depth = 0;
+  bool line_start = true;
+  char quote = 0, prev = '\n';
+  for (size_t i = 0; i < text.size(); ++i) {
+    const char c = text[i];
+    if (c == '\n') {
+      ++line;
+      line_start = true;
+      prev = c;
+      if (quote == 0) continue;
+    }
+    if (quote != 0) {
+      if (c == '\\' && quote == '"') {
+        ++i;
+      } else if (c == quote) {
+        quote = 0;
+      }
+      prev = c;
+      continue;
+    }
+    if (c == ' ' || c == '\t' || c == '\r') {
+      prev = c;
+      continue;
+    }
+    if (line_start && c == ',' && depth == 0) return line;
+    line_start = false;
+    if (c == '#' && (prev == ' ' || prev == '\t' || prev == '\n')) {
+      while (i + 1 < text.size() && text[i + 1] != '\n') ++i;
+      continue;
+    }
+    const bool scalar_start = prev == ' ' || prev == '\t' || prev == '\n' || prev == '[' ||
+                              prev == '{' || prev == ',' || prev == ':';
+    if ((c == '"' || c == '\'') && scalar_start) {
+      quote = c;
+    } else if (c == '[' || c == '{') {
+      ++depth;
+    } else if ((c == ']' || c == '}') && depth > 0) {
+      --depth;
+    }
+    prev = c;
+  }
+  return 0;
+}
+
 }  // namespace
 
 int YamlLine(const YAML::Node& node, int fallback) {
@@ -107,19 +156,26 @@ std::string ReadInputFile(const std::string& path, const std::string& what, size
   CheckInputFile(path, what, max_bytes);
   std::ifstream in(path, std::ios::binary);
   if (!in) throw ConfigError(path, 0, "cannot open the " + what);
-  // At most max_bytes even if the file grows while it is read.
-  std::string text(max_bytes + 1, '\0');
+  // The size stat gave, plus one byte to see a file that grew while it is read (never the
+  // limit itself: a 64 MiB buffer per small file cost more than the parsing).
+  in.seekg(0, std::ios::end);
+  const auto size = static_cast<size_t>(std::max<std::streamoff>(0, in.tellg()));
+  in.seekg(0);
+  std::string text(std::min(size, max_bytes) + 1, '\0');
   in.read(&text[0], static_cast<std::streamsize>(text.size()));
   text.resize(static_cast<size_t>(in.gcount()));
-  if (text.size() > max_bytes) {
-    throw ConfigError(
-        path, 0,
-        "grew past the largest " + what + " read (" + std::to_string(max_bytes) + " bytes)");
+  if (text.size() > max_bytes || text.size() > size) {
+    throw ConfigError(path, 0,
+                      "changed while it was read (or grew past the largest " + what + " read, " +
+                          std::to_string(max_bytes) + " bytes)");
   }
   return text;
 }
 
 YAML::Node LoadYamlDocument(const std::string& text, const std::string& file) {
+  if (const int line = StrayFlowEntryLine(text)) {
+    throw ConfigError(file, line, "malformed YAML: a ',' outside any [ ] or { }");
+  }
   std::vector<YAML::Node> docs;
   try {
     docs = YAML::LoadAll(text);

@@ -301,14 +301,17 @@ Scene LoadScene(const std::string& given_path, const LoadOptions& options) {
   if (ends_with(".map")) return LoadMovingAiScene(path, options);
   const std::string text = ReadInputFile(path, "scene file");
   // A ROS map_server file is YAML with an `image:` key and no `format:` key.
+  bool is_ros = false;
   if (text.find('\0') == std::string::npos) {
     try {
-      const YAML::Node root = YAML::Load(text);
-      if (root.IsMap() && root["image"] && !root["format"]) return LoadRosScene(path, options);
-    } catch (const YAML::Exception&) {
+      // Through the shared checks: yaml-cpp alone can loop forever on some malformed text.
+      const YAML::Node root = LoadYamlDocument(text, path);
+      is_ros = root.IsMap() && root["image"] && !root["format"];
+    } catch (const ConfigError&) {
       // fall through: ParseScene reports the syntax error with its line
     }
   }
+  if (is_ros) return LoadRosScene(path, options);
   return ParseScene(text, path);
 }
 

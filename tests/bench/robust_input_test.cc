@@ -118,6 +118,15 @@ TEST_F(RobustInput, ATruncatedKeyAndASecondDocumentAreRefused) {
   ExpectRefused("run " + x + " --out " + dir_ + "/out", {"two.yaml:7: a second YAML document"});
 }
 
+TEST_F(RobustInput, AStrayCommaThatHungYamlCppIsRefused) {
+  // Found by tests/fuzz/experiment_fuzz.cc: yaml-cpp 0.7 loops forever on a line-leading ','.
+  ExpectRefused("check " + Write("comma.yaml", ", x"), {"comma.yaml:1: malformed YAML: a ','"});
+  const std::string x = Write("comma_x.yaml",
+                              "format: planbench-experiment/1\nname: x\nseeds: 1\n"
+                              ", potential_field: \"reward+init\"}}\n  - {method: astar}\n");
+  ExpectRefused("run " + x + " --out " + dir_ + "/out", {"comma_x.yaml:4: malformed YAML"});
+}
+
 TEST_F(RobustInput, ABadStartIsReportedAtTheStartsLineWhateverThePath) {
   // The path holds "goal": the line must come from the parser's marks, not the message's words.
   RunCommand("mkdir -p " + dir_ + "/goal");

@@ -35,6 +35,15 @@ TEST(Input, AKeyWithoutItsColonIsRefusedButAnEmptyValueIsNot) {
   EXPECT_EQ(RefusedAt("a: 1\nb:\n\"c\":\nd: ~\n"), -1);
 }
 
+TEST(Input, AStrayCommaIsRefusedBeforeYamlCppLoopsOnIt) {
+  // yaml-cpp 0.7 never returns from these (found by tests/fuzz/experiment_fuzz.cc).
+  EXPECT_EQ(RefusedAt(", x"), 1);
+  EXPECT_EQ(RefusedAt("# a comment\n, potential_field: \"reward+init\"}}\n  - {a: 1}\n"), 2);
+  EXPECT_EQ(RefusedAt("- {a: 1}\n, b}}\n"), 2);
+  // Commas inside collections, quotes and comments are fine.
+  EXPECT_EQ(RefusedAt("a: [1\n  , 2]\nb: \"x\n, y\"\nc: it's, fine # , no\n"), -1);
+}
+
 TEST(Input, ASecondDocumentIsRefusedAtItsLine) {
   EXPECT_EQ(RefusedAt("a: 1\n---\nb: 2\n"), 3);
   EXPECT_EQ(RefusedAt("---\na: 1\n"), -1);
