@@ -70,7 +70,7 @@ std::string A3cMethod::Validate() const {
     return "save and policy together: a loaded network is not trained, so there is nothing new "
            "to save";
   }
-  return CheckPolicyParameter(options_.policy, ReadQNetworkHeader);
+  return CheckPolicyParameter(options_.policy, ReadQNetworkHeader, name());
 }
 
 geometry::MethodResult A3cMethod::Solve(const geometry::Problem& problem,
