@@ -21,6 +21,9 @@ struct Capabilities {
   bool anytime = false;     ///< improves its solution while time remains
   bool kinematic = false;   ///< its paths are feasible for the differential-drive model
   bool learns = false;      ///< trains before it plans (episodes, convergence)
+  /// Learns on some problems (Method::Train) and then solves others unchanged (an experiment's
+  /// `train_scenes:` / `test_scenes:`).
+  bool transfers = false;
 };
 
 /// One sample of an anytime method's best cost over time.
@@ -57,6 +60,18 @@ struct MethodResult {
   std::string note;                           ///< anything the record should say (fallbacks)
 };
 
+/// What Method::Train returns: the training run's account (its record is written like a run's).
+struct TrainingResult {
+  /// kExact: trained (its own rule held) and saved; kTimeout: the budget ran out, what was
+  /// learned by then is saved; any other status: nothing saved, `note` says why.
+  Status status = Status::kCrash;
+  double train_s = 0.0;          ///< wall time of the training
+  std::optional<long> episodes;  ///< training episodes over all problems
+  std::vector<EpisodeSample> learning_curve;
+  std::map<std::string, double> extra;  ///< method-specific numbers
+  std::string note;
+};
+
 /// A planning method. Its configuration lives in one Options struct (a member), whose fields
 /// the constructor declares with params().Declare(...), so that a benchmark can log and set
 /// them; nothing else holds a copy of a setting or a second default. Non-copyable: the
@@ -80,6 +95,14 @@ class Method {
   virtual std::string Validate() const { return ""; }
   /// Plans (and, for learners, trains) within the budget; the seed fixes every random stream.
   virtual MethodResult Solve(const Problem& problem, const Budget& budget, uint64_t seed) = 0;
+  /// Learns on `problems` (the train scenes' queries) within `budget` and writes what it
+  /// learned to `save_path`, a file that the parameter named by policy_parameter() reads back
+  /// so that Solve runs it unchanged on other problems. Only for capabilities().transfers; the
+  /// default throws geometry::ConfigError (the method does not train across scenes).
+  virtual TrainingResult Train(const std::vector<const Problem*>& problems, const Budget& budget,
+                               uint64_t seed, const std::string& save_path);
+  /// The parameter that loads what Train saved ("policy" for ddpg, "controller" for hrl-ddpg).
+  virtual std::string policy_parameter() const { return "policy"; }
 
   ParamSet& params() { return params_; }
   const ParamSet& params() const { return params_; }
