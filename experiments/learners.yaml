@@ -15,8 +15,7 @@ methods:
   - {method: a3c}
   - {method: ddqn}
   - {method: hrl-ddpg}
-  # The continuous learner (wheel speeds, exact arcs); it needs more than 5 s: ~5 s of CPU a run
-  # on P1 (5-35 s wall on the shared 2-core machine), so 30 s. P2 and P3: experiments/ddpg.yaml
-  # (an included file takes this file's 30 seeds, and 90 ddpg runs would take the main job past
-  # 30 minutes).
+  # The continuous learner (wheel speeds, exact arcs); it needs more than 5 s: 4-6 s of CPU a run
+  # on P1 when the machine is quiet, so 30 s. P2 and P3: experiments/ddpg.yaml, which the main
+  # job includes (the same label, so the P1 runs are shared).
   - {method: ddpg, budget: {time_limit_s: 30}}
