@@ -48,7 +48,12 @@ json MakeRecord(const RunSpec& spec, const geometry::MethodResult& result,
   r["path_length"] = has_path ? json(geometry::PathLength(path)) : json();
   r["path_length_lattice"] =
       has_path ? json(geometry::PathLength(path) / problem.lattice_spacing) : json();
-  r["path_steps"] = has_path ? json(geometry::PathSteps(path)) : json();
+  // A method whose path is not its decisions (hrl-ddpg: a driven trajectory, decided by options)
+  // says how many steps it decided in extra.path_steps.
+  const auto decided = result.extra.find("path_steps");
+  r["path_steps"] = !has_path                       ? json()
+                    : decided != result.extra.end() ? json(static_cast<long>(decided->second))
+                                                    : json(geometry::PathSteps(path));
   r["total_corner_rad"] = has_path ? json(geometry::TotalCorner(path)) : json();
   r["min_clearance"] = has_path ? Finite(geometry::MinClearance(*problem.world, path)) : json();
   r["cumulative_reward"] = Optional(result.cumulative_reward);
