@@ -18,3 +18,6 @@ target_sources(planbench_learners PRIVATE env/distance_field.cc env/drive_env.cc
 find_package(Threads REQUIRED)
 target_sources(planbench_learners PRIVATE a3c/a3c_agent.cc a3c/a3c_method.cc)
 target_link_libraries(planbench_learners PUBLIC Threads::Threads)
+# hrl-ddpg: the SMDP high level, its waypoint controllers, its table file (hrl/).
+target_sources(planbench_learners PRIVATE hrl/high_level.cc hrl/hrl_method.cc hrl/option_table.cc
+  hrl/scripted_controller.cc)

@@ -48,6 +48,7 @@ const std::map<std::string, Misconfiguration>& Misconfigurations() {
       {"pdqn", {{{"hidden", "64,,3"}}, "hidden"}},
       {"ddpg", {{{"batch_size", "64"}, {"buffer_size", "32"}}, "buffer_size"}},
       {"a3c", {{{"exploration", "boltzmann"}}, "exploration"}},
+      {"hrl-ddpg", {{{"low_level", "scripted"}, {"controller", "train"}}, "controller"}},
   };
   return kBad;
 }

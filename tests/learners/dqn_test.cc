@@ -54,7 +54,8 @@ TEST(DqnFamily, IsRegisteredBesideQLearningWithTheSharedParameterNames) {
     names.push_back(info.name);
     EXPECT_FALSE(info.summary.empty()) << info.name;
   }
-  EXPECT_EQ(names, (std::vector<std::string>{"q-learning", "dqn", "ddqn", "pdqn", "a3c", "ddpg"}));
+  EXPECT_EQ(names, (std::vector<std::string>{"q-learning", "dqn", "ddqn", "pdqn", "a3c", "ddpg",
+                                             "hrl-ddpg"}));
   for (const char* name : {"dqn", "ddqn", "pdqn"}) {
     auto m = Make(name);
     EXPECT_EQ(m->name(), name);

@@ -1,0 +1,197 @@
+#include "learners/hrl/hrl_method.h"
+
+#include <optional>
+#include <vector>
+
+#include "geometry/errors.h"
+#include "learners/common/lattice_learning.h"
+#include "learners/hrl/option_table.h"
+#include "learners/hrl/scripted_controller.h"
+
+namespace planbench::learners {
+
+HrlDdpgMethodOptions HrlDdpgDefaults() {
+  HrlDdpgMethodOptions o;
+  LatticeMdpOptions& mdp = o.lattice.mdp;
+  mdp.actions = 4;
+  mdp.step = 3;
+  mdp.headings = 8;
+  o.lattice.episodes.max_episode_steps = 200;
+  return o;
+}
+
+HrlDdpgMethod::HrlDdpgMethod() : options_(HrlDdpgDefaults()) {
+  auto& p = params();
+  options_.lattice.Declare(p);
+  HighLevelOptions& h = options_.high;
+  p.Declare("learning_rate", &h.learning_rate, "alpha of the high level's SMDP backup, in (0, 1]",
+            AboveAtMost(0.0, 1.0));
+  p.Declare("replay_sweeps", &h.replay_sweeps,
+            "backward replays of each episode's option transitions at its end (0 = none)",
+            IntWithin(0, 100));
+  p.Declare("waypoint_tolerance", &h.waypoint_tolerance,
+            "world units: an option has arrived when the robot's centre is this near its "
+            "waypoint (the ddpg controller's training tolerance)",
+            Above(0.0));
+  p.Declare("option_max_steps", &h.option_max_steps,
+            "control steps before an option times out (the episode then fails)",
+            geometry::LongWithin(1, 100000));
+  p.DeclareChoice<LowLevel>("low_level", &options_.low_level,
+                            "what executes the options: ddpg (the goal-conditioned controller) | "
+                            "scripted (turn in place, then drive straight: the ablation)",
+                            {{"ddpg", LowLevel::kDdpg}, {"scripted", LowLevel::kScripted}});
+  p.Declare("controller", &options_.controller,
+            "low_level=ddpg: builtin (embedded at build time) | train (train one first, in the "
+            "run's time) | a controller FILE");
+  p.Declare("scripted_dt", &options_.scripted_dt, "low_level=scripted: seconds of one control step",
+            Within(1e-3, 10.0));
+  p.Declare("save", &options_.save,
+            "save the high level's trained Q-table to this file (planbench plan --save)");
+  p.Declare("policy", &options_.policy,
+            "load the high level's Q-table from this file instead of training (--policy): "
+            "for the scene and goal it was saved on");
+}
+
+geometry::Capabilities HrlDdpgMethod::capabilities() const {
+  geometry::Capabilities c;
+  c.kinematic = true;
+  c.learns = true;
+  return c;
+}
+
+std::string HrlDdpgMethod::Validate() const {
+  std::string bad = options_.lattice.Validate();
+  if (bad.empty()) bad = options_.high.Validate();
+  if (!bad.empty()) return bad;
+  if (options_.controller.empty()) return "controller must be builtin, train or a FILE";
+  if (options_.low_level == LowLevel::kScripted && options_.controller != "builtin") {
+    return "controller applies to low_level=ddpg only (low_level=scripted has nothing to load "
+           "or train)";
+  }
+  if (options_.low_level == LowLevel::kDdpg) {
+    return "low_level=ddpg: the goal-conditioned ddpg controller is not wired into this build "
+           "yet (branch ctl); use low_level=scripted";
+  }
+  return CheckPolicyParameter(options_.policy, ReadOptionTableHeader, name());
+}
+
+std::unique_ptr<WaypointController> HrlDdpgMethod::MakeController(uint64_t /*seed*/,
+                                                                  Clock::time_point /*deadline*/,
+                                                                  double* train_s,
+                                                                  std::string* /*note*/) const {
+  *train_s = 0.0;
+  return std::make_unique<ScriptedWaypointController>(options_.scripted_dt);
+}
+
+geometry::MethodResult HrlDdpgMethod::Solve(const geometry::Problem& problem,
+                                            const geometry::Budget& budget, uint64_t seed) {
+  const auto t0 = Clock::now();
+  const auto deadline = DeadlineAfter(t0, budget.time_limit_s);
+  geometry::MethodResult result;
+  const LatticeLearnerOptions& lattice_options = options_.lattice;
+  if (RefuseSetupOverBudget(problem, lattice_options.mdp, budget, t0, &result)) return result;
+  const LatticeMdp mdp(problem, lattice_options.mdp);
+  if (OutOfTime("while the lattice MDP was built", budget, t0, &result)) return result;
+  if (RefuseUnlearnable(problem, mdp, t0, &result)) return result;
+  const maps::Lattice& lattice = mdp.lattice();
+  const PolicyShape shape{lattice.nx(), lattice.ny(), mdp.headings(), mdp.num_actions(),
+                          lattice.step()};
+  // The table is checked before a controller is trained for it.
+  std::optional<OptionTableFile> loaded;
+  if (!options_.policy.empty()) {
+    loaded = LoadOptionTable(options_.policy, problem, shape, name());
+  }
+  double controller_train_s = 0.0;
+  std::string controller_note;
+  const std::unique_ptr<WaypointController> controller =
+      MakeController(seed, deadline, &controller_train_s, &controller_note);
+  auto& extra = result.extra;
+  extra["controller_train_s"] = controller_train_s;
+  if (!controller) {
+    result.status = geometry::Status::kTimeout;
+    AppendNote(controller_note, &result);
+    result.planning_time_s = SecondsSince(t0);
+    return result;
+  }
+  HighLevelLearner agent(problem, mdp, lattice_options.episodes, options_.high, *controller, seed,
+                         deadline);
+  extra["setup_s"] = SecondsSince(t0);
+  extra["max_episode_steps"] = static_cast<double>(agent.max_episode_steps());
+
+  bool converged = false;
+  if (loaded) {
+    agent.q() = std::move(loaded->values);
+    NoteLoadedPolicy(options_.policy, loaded->scene, problem, &result);
+    extra["episodes"] = 0.0;
+  } else if (OutOfTime("while the controller was trained", budget, t0, &result)) {
+    return result;
+  } else {
+    // The episode loop of TrainUntilConverged, with the driven length of each greedy rollout
+    // kept for the learning curve (TrainingLog's would be the waypoints' polyline).
+    TrainingLog log(mdp, lattice_options.convergence, budget, t0);
+    std::vector<std::optional<double>> driven_lengths;
+    while (!log.Done()) {
+      const EpisodeStats stats = agent.TrainEpisode(log.episodes());
+      if (log.OutOfTime()) break;  // an episode cut by the deadline is not recorded
+      const double t = log.Elapsed();
+      const Rollout& rollout = agent.GreedyRollout();
+      driven_lengths.push_back(
+          rollout.reached_goal ? std::optional<double>(agent.last_rollout().length) : std::nullopt);
+      log.Record(stats, t, rollout);
+    }
+    log.Finish(agent.exploration_value(), &result);
+    converged = log.converged();
+    if (result.learning_curve.size() == driven_lengths.size()) {
+      for (size_t i = 0; i < driven_lengths.size(); ++i) {
+        result.learning_curve[i].greedy_length = driven_lengths[i];
+      }
+    }
+  }
+  extra["options"] = static_cast<double>(agent.options());
+  extra["option_collisions"] = static_cast<double>(agent.option_collisions());
+  extra["option_timeouts"] = static_cast<double>(agent.option_timeouts());
+  extra["train_control_steps"] = static_cast<double>(agent.control_steps());
+
+  // The returned path: the greedy rollout driven once more, with its trajectory.
+  const DrivenRollout& final = agent.Drive(/*trace=*/true);
+  const Rollout& rollout = final.rollout;
+  result.cumulative_reward = rollout.return_;
+  extra["path_steps"] = static_cast<double>(rollout.states.size() - 1);
+  extra["greedy_moves"] = static_cast<double>(rollout.states.size() - 1);
+  extra["control_steps"] = static_cast<double>(final.control_steps);
+  if (rollout.reached_goal) result.path = final.path;
+  AppendNote(controller->Describe(), &result);
+  AppendNote(controller_note, &result);
+
+  if (!options_.save.empty()) {
+    OptionTableFile file;
+    file.method = name();
+    file.scene = problem.scene_name;
+    file.shape = shape;
+    file.goal = GoalKey(problem);
+    file.settings = PolicySettings(params().Values());
+    file.values = agent.q();
+    SaveOptionTable(options_.save, file);
+  }
+  if (loaded) {
+    FinishLoadedResult(rollout, t0, &result);
+  } else {
+    FinishTrainedResult(converged, rollout, t0, &result);
+  }
+  if (final.timed_out) AppendNote("the greedy rollout's last option timed out", &result);
+  return result;
+}
+
+namespace {
+std::unique_ptr<geometry::Method> MakeHrlDdpg() { return std::make_unique<HrlDdpgMethod>(); }
+}  // namespace
+
+geometry::MethodInfo HrlDdpgInfo() {
+  return {"hrl-ddpg",
+          "hierarchical RL: SMDP Q-learning of the next lattice waypoint (options under the "
+          "M-conditions actions/step/headings/potential_field), driven by a waypoint "
+          "controller (low_level=ddpg | scripted); returns the driven trajectory",
+          MakeHrlDdpg};
+}
+
+}  // namespace planbench::learners

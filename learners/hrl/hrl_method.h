@@ -1,0 +1,74 @@
+#pragma once
+/// The `hrl-ddpg` method (issue 11; the paper's "DDPG based on neural networks and hierarchical
+/// reinforcement learning", Yu, Su & Liao 2020): a high level that learns by SMDP Q-learning
+/// which lattice neighbour to drive to next (high_level.h), and a low level that drives there
+/// with wheel speeds (WaypointController: the goal-conditioned ddpg controller, or the scripted
+/// turn-then-drive one). Returns the driven trajectory of the greedy rollout.
+
+#include <cstdint>
+#include <memory>
+#include <string>
+
+#include "geometry/method.h"
+#include "learners/common/lattice_options.h"
+#include "learners/hrl/high_level.h"
+#include "learners/hrl/waypoint_controller.h"
+
+namespace planbench::learners {
+
+/// Which low level executes the options.
+enum class LowLevel {
+  kDdpg,      ///< the goal-conditioned ddpg controller (learners/ddpg/hop_controller.h)
+  kScripted,  ///< turn in place, then drive straight (scripted_controller.h): the ablation
+};
+
+/// The whole configuration of `hrl-ddpg`: the one place its parameters and defaults live.
+struct HrlDdpgMethodOptions {
+  /// The lattice learners' shared parameters: the M-conditions, rewards, potential field,
+  /// exploration, episode cap, convergence window (HrlDdpgDefaults sets dqn's M4).
+  LatticeLearnerOptions lattice;
+  HighLevelOptions high;  ///< the SMDP backup, replay, option tolerance and time-out
+  LowLevel low_level = LowLevel::kScripted;
+  /// low_level=ddpg: builtin (embedded in the binary) | train (train one first, counted in the
+  /// run's time) | a controller FILE.
+  std::string controller = "builtin";
+  double scripted_dt = 0.5;  ///< low_level=scripted: seconds of a control step
+  std::string save;          ///< write the high level's trained Q-table here
+  std::string policy;        ///< load the high level's Q-table from here instead of training
+};
+
+/// hrl-ddpg's defaults, in one place: dqn's M-conditions (M4: actions 4, step 3, headings 8,
+/// no potential field); q-learning's tuned rewards, discount and exploration (the high level
+/// is a table); episodes cut at 200 options, because every option is driven.
+HrlDdpgMethodOptions HrlDdpgDefaults();
+
+/// hrl-ddpg as a planbench Method.
+class HrlDdpgMethod : public geometry::Method {
+ public:
+  HrlDdpgMethod();
+  std::string name() const override { return "hrl-ddpg"; }
+  geometry::Capabilities capabilities() const override;
+  /// The lattice options' and the high level's checks; `controller` other than builtin with
+  /// the scripted low level; an unreadable `policy` table.
+  std::string Validate() const override;
+  /// Expects a valid configuration. Throws geometry::ConfigError when the `policy` table was
+  /// saved for another scene, goal or shape.
+  geometry::MethodResult Solve(const geometry::Problem& problem, const geometry::Budget& budget,
+                               uint64_t seed) override;
+  /// What Train would save is a controller (`controller=FILE`).
+  std::string policy_parameter() const override { return "controller"; }
+
+  const HrlDdpgMethodOptions& options() const { return options_; }
+
+ private:
+  /// The low level of a run, and the seconds spent training it (0 unless controller=train).
+  std::unique_ptr<WaypointController> MakeController(uint64_t seed, Clock::time_point deadline,
+                                                     double* train_s, std::string* note) const;
+
+  HrlDdpgMethodOptions options_;
+};
+
+/// Registry entry of `hrl-ddpg`.
+geometry::MethodInfo HrlDdpgInfo();
+
+}  // namespace planbench::learners

@@ -1,0 +1,89 @@
+#include "learners/hrl/option_table.h"
+
+#include <fstream>
+
+#include "geometry/errors.h"
+#include "geometry/params.h"
+
+namespace planbench::learners {
+namespace {
+
+const PolicyFormat& OptionTableFormat() {
+  static const PolicyFormat kFormat{
+      "planbench-hrl-qtable/1", "high-level Q-table", "values", {"goal"}, {"goal"}};
+  return kFormat;
+}
+
+PolicyHeader Open(const std::string& path, std::ifstream* in, int* line) {
+  const PolicyHeader h = OpenPolicyFile(path, OptionTableFormat(), in, line);
+  if (h.count != h.shape.size()) {
+    throw geometry::ConfigError(path, h.count_line,
+                                "values expects the table size " + std::to_string(h.shape.size()) +
+                                    " (" + h.shape.ToString() + ")");
+  }
+  return h;
+}
+
+}  // namespace
+
+std::string GoalKey(const geometry::Problem& problem) {
+  return geometry::FormatNumber(problem.goal.x) + "," + geometry::FormatNumber(problem.goal.y) +
+         "," + geometry::FormatNumber(problem.goal_tolerance);
+}
+
+PolicyHeader ReadOptionTableHeader(const std::string& path) {
+  // The whole file: a damaged number is then refused before any run, not by Solve.
+  std::ifstream in;
+  int line = 0;
+  const PolicyHeader h = Open(path, &in, &line);
+  ReadPolicyNumbers<double>(in, path, h, h.shape.actions, &line);
+  return h;
+}
+
+void SaveOptionTable(const std::string& path, const OptionTableFile& table) {
+  PolicyHeader h;
+  h.method = table.method;
+  h.scene = table.scene;
+  h.shape = table.shape;
+  h.keys["goal"] = table.goal;
+  h.settings = table.settings;
+  WritePolicyFile(path, OptionTableFormat(), h, table.values, table.shape.actions);
+}
+
+OptionTableFile LoadOptionTable(const std::string& path, const geometry::Problem& problem,
+                                const PolicyShape& expected, const std::string& method) {
+  std::ifstream in;
+  int line = 0;
+  const PolicyHeader h = Open(path, &in, &line);
+  CheckPolicyMethod(path, h, method);
+  if (h.scene != problem.scene_name) {
+    throw geometry::ConfigError(path, 0,
+                                "the high-level Q-table was learned on scene '" + h.scene +
+                                    "' but this run is on scene '" + problem.scene_name +
+                                    "' (a high-level table is reused only for its own scene and "
+                                    "goal; the controller is what transfers)");
+  }
+  const std::string goal = GoalKey(problem);
+  if (h.keys.at("goal") != goal) {
+    throw geometry::ConfigError(path, 0,
+                                "the high-level Q-table leads to goal " + h.keys.at("goal") +
+                                    " but this run's goal is " + goal);
+  }
+  if (h.shape != expected) {
+    throw geometry::ConfigError(path, 0,
+                                "the high-level Q-table has shape " + h.shape.ToString() +
+                                    " but this run needs " + expected.ToString() +
+                                    " (load it with the actions, step and headings it was "
+                                    "trained with)");
+  }
+  OptionTableFile t;
+  t.method = h.method;
+  t.scene = h.scene;
+  t.shape = h.shape;
+  t.goal = h.keys.at("goal");
+  t.settings = h.settings;
+  t.values = ReadPolicyNumbers<double>(in, path, h, h.shape.actions, &line);
+  return t;
+}
+
+}  // namespace planbench::learners
