@@ -16,6 +16,12 @@ HrlDdpgMethodOptions HrlDdpgDefaults() {
   mdp.actions = 4;
   mdp.step = 3;
   mdp.headings = 8;
+  // gamma per unit of tau (one straight full-speed lattice move). A hop that turns first lasts
+  // longer: with step 1 and dt 0.5 s a quarter turn costs 2 control steps where the move is 1,
+  // so a turning hop is tau = 3. 0.997 a unit is about q-learning's 0.99 a move over such hops;
+  // with 0.99 a unit (0.97 a turning hop) M1 never reached P1's goal in 5000 episodes (seed 1):
+  // too short a horizon to fill P1's local minima, as gamma 0.9 is for q-learning.
+  mdp.discount = 0.997;
   o.lattice.episodes.max_episode_steps = 200;
   return o;
 }

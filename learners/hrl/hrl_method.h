@@ -38,8 +38,10 @@ struct HrlDdpgMethodOptions {
 };
 
 /// hrl-ddpg's defaults, in one place: dqn's M-conditions (M4: actions 4, step 3, headings 8,
-/// no potential field); q-learning's tuned rewards, discount and exploration (the high level
-/// is a table); episodes cut at 200 options, because every option is driven.
+/// no potential field); q-learning's tuned rewards and exploration (the high level is a table);
+/// gamma 0.997 per unit of an option's duration (about q-learning's 0.99 per move over the
+/// hops that turn first, learners/README.md); episodes cut at 200 options, because every
+/// option is driven.
 HrlDdpgMethodOptions HrlDdpgDefaults();
 
 /// hrl-ddpg as a planbench Method.
