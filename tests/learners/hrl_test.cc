@@ -14,6 +14,7 @@
 #include "learners/registry.h"
 #include "maps/scene.h"
 #include "support/exact_geometry.h"
+#include "support/run_command.h"
 #include "test_world.h"
 
 namespace planbench::learners {
@@ -216,6 +217,31 @@ TEST(HrlDdpgPolicy, ASavedHighLevelTablePlansWithoutTrainingAndIsRefusedElsewher
     EXPECT_NE(what.find("step=1"), std::string::npos) << what;
   }
   std::remove(file.c_str());
+}
+
+// Through the command line: the record's path_steps are the options (not the trajectory's
+// points), and a table saved on P1 is refused on P2 with exit 2, naming both scenes.
+TEST(HrlDdpgCli, RecordsItsOptionsAsPathStepsAndRefusesATableOfAnotherSceneWithExitTwo) {
+  const std::string bin = PLANBENCH_BINARY;
+  const std::string table = ::testing::TempDir() + "/hrl_cli_table.txt";
+  const std::string json = ::testing::TempDir() + "/hrl_cli.json";
+  const auto saved = testing::RunCommand(bin +
+                                         " plan P1 --method hrl-ddpg --set low_level=scripted "
+                                         "--seed 1 --save " +
+                                         table + " --json " + json);
+  ASSERT_EQ(saved.exit_code, 0) << saved.output;
+  std::ifstream in(json);
+  const std::string record((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
+  EXPECT_NE(record.find("\"path_steps\":23"), std::string::npos) << record.substr(0, 400);
+  const auto refused = testing::RunCommand(bin +
+                                           " plan P2 --method hrl-ddpg --set "
+                                           "low_level=scripted --policy " +
+                                           table);
+  EXPECT_EQ(refused.exit_code, 2) << refused.output;
+  EXPECT_NE(refused.output.find("'P1'"), std::string::npos) << refused.output;
+  EXPECT_NE(refused.output.find("'P2'"), std::string::npos) << refused.output;
+  std::remove(table.c_str());
+  std::remove(json.c_str());
 }
 
 }  // namespace
