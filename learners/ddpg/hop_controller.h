@@ -1,0 +1,170 @@
+#pragma once
+/// The low level of `hrl-ddpg` (issue 11): one goal-conditioned ddpg actor that drives the
+/// differential-drive robot from any pose to a nearby waypoint (a hop of one or a few lattice
+/// spacings) with continuous wheel speeds, through the exact arcs of geometry/diff_drive.h.
+///
+/// It is trained once, on random short hops in the free space of generated scenes
+/// (TrainHopController, `planbench train-controller`), saved as a `planbench-hop-controller/1`
+/// file and reused unchanged on every scene: its observation holds nothing of the scene but
+/// the range rays (the waypoint's distance over a fixed hop scale, not over the scene's
+/// diagonal; Euclidean bearing and heading error, no distance field). The file committed at
+/// experiments/controllers/hrl-ddpg.controller is embedded in the binary at build time
+/// (BuiltinHopController).
+
+#include <cstdint>
+#include <memory>
+#include <string>
+#include <vector>
+
+#include "geometry/pose.h"
+#include "geometry/problem.h"
+#include "learners/common/lattice_learning.h"
+#include "learners/ddpg/ddpg_agent.h"
+#include "learners/hrl/waypoint_controller.h"
+#include "learners/nn/mlp.h"
+#include "maps/generator.h"
+
+namespace planbench::learners {
+
+/// The first line of a hop controller file.
+inline constexpr const char* kHopControllerFormat = "planbench-hop-controller/1";
+
+/// Everything that defines a controller's training, with its defaults (learners/README.md,
+/// "The hop controller", says why).
+struct HopTrainingOptions {
+  /// The agent (DdpgAgent, TD3 refinements as they are) and its environment. Training sets
+  /// env.distance to euclidean and env.distance_scale to hop_scale (the observation that
+  /// transfers); env.max_episode_steps is replaced by each hop's own limit (HopMaxSteps).
+  DdpgOptions ddpg;
+  /// The generated scenes the hops are drawn in (maps::GenerateRandomScene): the robot, the
+  /// lattice spacing and the obstacles' counts and sizes.
+  maps::RandomSceneOptions scenes;
+  /// Seeds of the training scenes (recorded in the file).
+  std::vector<uint64_t> train_scene_seeds{1, 2, 3, 4, 5, 6, 7, 8};
+  /// Seeds of the held-out scenes whose fixed hops decide when training stops (never trained
+  /// on).
+  std::vector<uint64_t> held_out_scene_seeds{101, 102, 103, 104};
+  /// Hop lengths in lattice spacings: the waypoint lies at one of these times one of the 8
+  /// compass directions from the start's lattice point, the offsets the high level chooses
+  /// under step 1 and step 3 (so one controller serves M1-M6).
+  std::vector<int> hop_spacings{1, 3};
+  /// World units that normalise the waypoint's distance in the observation: the longest
+  /// axis-aligned hop (3 spacings of 5), a property of the hops, not of any scene.
+  double hop_scale = 15.0;
+  /// Arrival: the robot's centre within this many world units of the waypoint.
+  double tolerance = 1.25;
+  /// A hop's step limit is max_steps_factor times the steps a straight full-speed drive of its
+  /// length needs, plus max_steps_slack (turning in place first).
+  double max_steps_factor = 3.0;
+  long max_steps_slack = 6;
+  /// Fixed held-out hops (over held_out_scene_seeds) evaluated every eval_interval episodes.
+  int held_out_hops = 200;
+  long eval_interval = 500;
+  /// Training stops (kExact) once the held-out success rate reaches this.
+  double success_threshold = 0.95;
+  /// The most training episodes (hops); the deadline is the other limit.
+  long max_episodes = 1000000;
+
+  /// Returns "" when valid, else the bad field and why.
+  std::string Validate() const;
+  /// The environment options a controller trained with these options drives with.
+  DriveEnvOptions EnvOptions() const;
+};
+
+/// One hop: a start pose and a waypoint, with its step limit.
+struct HopTask {
+  geometry::Pose2 from;
+  geometry::Vec2 waypoint;
+  long max_steps = 0;
+};
+
+/// The step limit of a hop of `length` world units (HopTrainingOptions::max_steps_factor).
+long HopMaxSteps(const HopTrainingOptions& options, const geometry::Robot& robot, double length);
+
+/// `count` random hops in `problem`'s free space, reproducible from `seed`: a valid start
+/// pose on a random lattice point (any heading), a waypoint at a lattice offset of
+/// options.hop_spacings in one of the 8 compass directions, valid and joined to the start by
+/// a collision-free straight segment (World::IsSegmentValid). Fewer when the scene has too
+/// little free space (after 100 draws per hop).
+std::vector<HopTask> SampleHops(const geometry::Problem& problem, const HopTrainingOptions& options,
+                                int count, uint64_t seed);
+
+/// What a controller file holds (the header's keys, then the actor's float parameters).
+struct HopControllerFile {
+  std::string observation;  ///< DriveEnvOptions::ObservationLayout() of the controller's env
+  std::string actor;        ///< MlpShape::ToString(), e.g. 23-64-64-2
+  double dt = 0.5;
+  int rays = 16;
+  double ray_range = 50.0;
+  double hop_scale = 15.0;
+  double tolerance = 1.25;  ///< the arrival tolerance it was trained and evaluated with
+  std::vector<uint64_t> train_scene_seeds, held_out_scene_seeds;
+  double train_s = 0.0;
+  long episodes = 0;
+  double held_out_success = 0.0;  ///< of the last held-out evaluation
+  int held_out_hops = 0;
+  std::vector<float> actor_parameters;
+};
+
+/// The goal-conditioned ddpg controller: a noise-free actor. Holds no episode state (each
+/// Drive keeps its environment on the stack), so Drive may run on several threads at once.
+class DdpgWaypointController : public WaypointController {
+ public:
+  /// Builds the actor from `file` (its parameters' count must match its actor shape);
+  /// `source` names where it came from, for Describe().
+  DdpgWaypointController(HopControllerFile file, std::string source);
+
+  /// Observe (DriveEnv with the waypoint as goal, Euclidean distance over hop_scale), act
+  /// with the actor, step through the exact arc; a colliding arc is not driven (kCollision).
+  HopResult Drive(const geometry::Problem& problem, const geometry::Pose2& from,
+                  const geometry::Vec2& waypoint, double tolerance, long max_steps,
+                  geometry::Path* trace) const override;
+  double dt() const override { return file_.dt; }
+  std::string Describe() const override;
+
+  const HopControllerFile& file() const { return file_; }
+  /// The environment options Drive uses.
+  const DriveEnvOptions& env_options() const { return env_; }
+  /// Writes the controller to `path`; throws geometry::SystemError when it cannot.
+  void Save(const std::string& path) const;
+
+ private:
+  HopControllerFile file_;
+  std::string source_;
+  DriveEnvOptions env_;
+  nn::Mlp<float> actor_;
+};
+
+/// Reads a controller file and checks its observation layout and actor shape against the
+/// default options' (HopTrainingOptions{}): a file of another shape or layout is refused with
+/// geometry::ConfigError (FILE:LINE) naming both.
+std::unique_ptr<DdpgWaypointController> LoadHopController(const std::string& file);
+
+/// The controller embedded in the binary at build time from
+/// experiments/controllers/hrl-ddpg.controller (the `controller=builtin` of hrl-ddpg).
+std::unique_ptr<DdpgWaypointController> BuiltinHopController();
+
+/// What a training run did.
+struct HopTrainingResult {
+  /// kExact: the held-out success rate reached the threshold; kTimeout: the deadline or
+  /// max_episodes came first (the controller of the last evaluation is kept anyway).
+  geometry::Status status = geometry::Status::kCrash;
+  double train_s = 0.0;
+  long episodes = 0;
+  long env_steps = 0;
+  int evaluations = 0;
+  double held_out_success = 0.0;
+  int held_out_hops = 0;
+  std::string note;
+  /// The trained controller (also written to save_path when one was given).
+  std::unique_ptr<DdpgWaypointController> controller;
+};
+
+/// Trains a controller with ddpg on random hops of the training scenes until the held-out
+/// success rate reaches options.success_threshold, `deadline` or options.max_episodes; every
+/// random stream from `seed`. Writes the controller to `save_path` unless it is empty. Throws
+/// geometry::ConfigError on invalid options (Validate) or scenes that cannot be generated.
+HopTrainingResult TrainHopController(const HopTrainingOptions& options, uint64_t seed,
+                                     Clock::time_point deadline, const std::string& save_path);
+
+}  // namespace planbench::learners
