@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <stdexcept>
 
 namespace planbench::learners {
 
@@ -67,7 +68,7 @@ nn::OptimizerOptions AdamWith(double lr) {
 }  // namespace
 
 DdpgAgent::DdpgAgent(DriveEnv& env, const DdpgOptions& options, uint64_t seed)
-    : env_(env),
+    : env_(&env),
       options_(options),
       obs_(env.observation_size()),
       rng_(seed),
@@ -101,6 +102,13 @@ DdpgAgent::DdpgAgent(DriveEnv& env, const DdpgOptions& options, uint64_t seed)
   buf_term_.resize(cap);
   obs_now_.resize(obs_);
   obs_next_.resize(obs_);
+}
+
+void DdpgAgent::set_env(DriveEnv& env) {
+  if (env.observation_size() != obs_) {
+    throw std::invalid_argument("DdpgAgent::set_env: an environment of another observation size");
+  }
+  env_ = &env;
 }
 
 double DdpgAgent::Gaussian() {
@@ -192,8 +200,8 @@ DriveEpisode DdpgAgent::TrainEpisode(long episode, std::chrono::steady_clock::ti
   DriveEpisode stats;
   (void)episode;
   ou_[0] = ou_[1] = 0.0;
-  env_.Reset();
-  env_.Observe(obs_now_.data());
+  env_->Reset();
+  env_->Observe(obs_now_.data());
   while (true) {
     double action[2];
     if (env_steps_ < options_.warmup_steps) {
@@ -214,11 +222,11 @@ DriveEpisode DdpgAgent::TrainEpisode(long episode, std::chrono::steady_clock::ti
         action[k] = std::clamp(action[k] + e, -1.0, 1.0);
       }
     }
-    const DriveStep step = env_.Step(action);
+    const DriveStep step = env_->Step(action);
     ++env_steps_;
     ++stats.steps;
     stats.return_ += step.reward;
-    env_.Observe(obs_next_.data());
+    env_->Observe(obs_next_.data());
     Store(obs_now_.data(), action, step.reward, obs_next_.data(), step.terminal());
     if (env_steps_ >= options_.warmup_steps && size_ >= options_.batch_size) {
       update_credit_ += options_.updates_per_step;
@@ -240,13 +248,13 @@ DriveEpisode DdpgAgent::TrainEpisode(long episode, std::chrono::steady_clock::ti
 
 DriveRollout DdpgAgent::Rollout() {
   DriveRollout r;
-  env_.Reset();
-  r.path.push_back(env_.pose());
+  env_->Reset();
+  r.path.push_back(env_->pose());
   while (true) {
-    env_.Observe(obs_now_.data());
+    env_->Observe(obs_now_.data());
     double action[2];
     ActForEvaluation(obs_now_.data(), action);
-    const DriveStep step = env_.Step(action, &r.path);
+    const DriveStep step = env_->Step(action, &r.path);
     ++r.steps;
     r.return_ += step.reward;
     if (step.done()) {
@@ -255,7 +263,7 @@ DriveRollout DdpgAgent::Rollout() {
       break;
     }
   }
-  r.end = env_.pose();
+  r.end = env_->pose();
   for (size_t i = 1; i < r.path.size(); ++i)
     r.length += geometry::Distance(r.path[i - 1], r.path[i]);
   return r;

@@ -100,6 +100,12 @@ class DdpgAgent {
   /// Networks sized for `env`'s observation; every random stream from `seed`.
   DdpgAgent(DriveEnv& env, const DdpgOptions& options, uint64_t seed);
 
+  /// Trains and rolls out on `env` from now on (another scene, another hop): the networks and
+  /// the replay ring are kept, so one agent learns across environments. Its observation size
+  /// must be this agent's; throws std::invalid_argument otherwise.
+  void set_env(DriveEnv& env);
+  DriveEnv& env() { return *env_; }
+
   /// Runs training episode `episode` (0-based) from the start:
   /// noisy actions, stores transitions, updates. Stops early once `deadline` has passed.
   DriveEpisode TrainEpisode(long episode, std::chrono::steady_clock::time_point deadline);
@@ -140,7 +146,7 @@ class DdpgAgent {
   double Gaussian();
   void ActWith(nn::Mlp<float>& actor, const float* obs, double action[2]);
 
-  DriveEnv& env_;
+  DriveEnv* env_;
   DdpgOptions options_;
   int obs_;
   Rng rng_;

@@ -22,12 +22,18 @@ const char* ToString(DistanceKind kind) {
 DistanceField::DistanceField(const geometry::Problem& problem, DistanceKind kind,
                              double wall_margin)
     : kind_(kind), goal_(problem.goal), origin_(problem.lattice_origin) {
+  if (kind_ == DistanceKind::kEuclidean) {
+    // No lattice to build (its validity checks cost more than a hop controller's whole Drive).
+    const auto& b = problem.world->bounds();
+    spacing_ = problem.lattice_spacing;
+    unreachable_ = 4.0 * std::hypot(b.width(), b.height());
+    return;
+  }
   const maps::Lattice lattice(problem, maps::LatticeOptions{1});
   spacing_ = lattice.spacing();
   nx_ = lattice.nx();
   ny_ = lattice.ny();
   unreachable_ = 4.0 * std::hypot(nx_ * spacing_, ny_ * spacing_);
-  if (kind_ == DistanceKind::kEuclidean) return;
   // Dijkstra from every goal cell (seeded with its distance to the goal point) over the
   // 8-connected swept moves of step 1; moves are symmetric, so distances from the goal are
   // distances to it.

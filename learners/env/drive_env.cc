@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <stdexcept>
 
 #include "geometry/world.h"
 
@@ -24,6 +25,10 @@ void DriveEnvOptions::Declare(geometry::ParamSet& p) {
                   "what the progress reward measures: geodesic (Dijkstra on the scene's lattice, "
                   "interpolated) | euclidean",
                   {{"geodesic", DistanceKind::kGeodesic}, {"euclidean", DistanceKind::kEuclidean}});
+  p.Declare("distance_scale", &distance_scale,
+            "world units that normalise the observation's distance (0 = the scene's bounds "
+            "diagonal, the same on scenes of one size; a fixed scale transfers across sizes)",
+            AtLeast(0.0));
   p.Declare("wall_margin", &wall_margin,
             "geodesic distance: a lattice move into a point of robot clearance c < margin costs "
             "up to twice its length, 1 + (1 - c / margin), so descent keeps off walls (0 = off)",
@@ -66,6 +71,9 @@ std::string DriveEnvOptions::Validate() const {
   if (max_episode_steps < 1) return "max_episode_steps must be >= 1";
   if (rays < 0) return "rays must be >= 0";
   if (!(ray_range > 0 && std::isfinite(ray_range))) return "ray_range must be > 0";
+  if (!(distance_scale >= 0 && std::isfinite(distance_scale))) {
+    return "distance_scale must be >= 0";
+  }
   if (!(discount >= 0 && discount < 1)) return "discount must be in [0, 1)";
   if (!(turn_cost >= 0)) return "turn_cost must be >= 0";
   if (!(reverse_cost >= 0)) return "reverse_cost must be >= 0";
@@ -84,7 +92,8 @@ DriveEnv::DriveEnv(const geometry::Problem& problem, DriveEnvOptions options)
       model_(problem.robot.wheel_base),
       distance_(problem, options.distance, options.wall_margin) {
   const auto& b = problem.world->bounds();
-  diagonal_ = std::hypot(b.width(), b.height());
+  diagonal_ =
+      options_.distance_scale > 0 ? options_.distance_scale : std::hypot(b.width(), b.height());
   if (options_.field_use != DriveFieldUse::kOff) {
     field_ = std::make_unique<PotentialField>(problem, options_.field);
   }
@@ -93,13 +102,34 @@ DriveEnv::DriveEnv(const geometry::Problem& problem, DriveEnvOptions options)
   }
   angles_.resize(options_.rays);
   ranges_.resize(options_.rays);
+  start_ = problem.start;
+  goal_ = problem.goal;
+  tolerance_ = problem.goal_tolerance;
+  max_steps_ = options_.max_episode_steps;
   Reset();
 }
 
 void DriveEnv::Reset() {
-  pose_ = problem_.start;
+  pose_ = start_;
   last_ = {};
   steps_ = 0;
+}
+
+void DriveEnv::SetEpisode(const Pose2& start, const Vec2& goal, double tolerance, long max_steps) {
+  if (options_.distance != DistanceKind::kEuclidean &&
+      (goal.x != problem_.goal.x || goal.y != problem_.goal.y)) {
+    throw std::invalid_argument("DriveEnv::SetEpisode: another goal needs distance=euclidean");
+  }
+  start_ = start;
+  goal_ = goal;
+  tolerance_ = tolerance;
+  max_steps_ = max_steps;
+  Reset();
+}
+
+double DriveEnv::DistanceAt(const Vec2& p) const {
+  return options_.distance == DistanceKind::kEuclidean ? geometry::Distance(p, goal_)
+                                                       : distance_.At(p);
 }
 
 double DriveEnv::Potential(const Vec2& p) const { return field_ ? field_->U(p) : 0.0; }
@@ -120,17 +150,16 @@ DriveStep DriveEnv::Step(const double action[2], geometry::Path* trace) {
   // first of 16 sample times inside, refined by bisection to the entry time.
   bool goal = false;
   const double arc_length = std::abs(geometry::DiffDriveModel::LinearSpeed(u)) * t;
-  const double tol = problem_.goal_tolerance;
-  if (geometry::Distance(pose_.position(), problem_.goal) <= tol + arc_length) {
+  if (geometry::Distance(pose_.position(), goal_) <= tolerance_ + arc_length) {
     constexpr int kSamples = 16;
     double prev = 0.0;
     for (int k = 1; k <= kSamples && !goal; ++k) {
       const double tk = t * k / kSamples;
-      if (problem_.InGoal(model_.Propagate(pose_, u, tk))) {
+      if (InGoal(model_.Propagate(pose_, u, tk))) {
         double lo = prev, hi = tk;
         for (int i = 0; i < 40; ++i) {
           const double mid = 0.5 * (lo + hi);
-          (problem_.InGoal(model_.Propagate(pose_, u, mid)) ? hi : lo) = mid;
+          (InGoal(model_.Propagate(pose_, u, mid)) ? hi : lo) = mid;
         }
         t = hi;
         goal = true;
@@ -149,14 +178,15 @@ DriveStep DriveEnv::Step(const double action[2], geometry::Path* trace) {
     return step;
   }
   const Pose2 next = model_.Propagate(pose_, u, t);
+  step.length = std::abs(geometry::DiffDriveModel::LinearSpeed(u)) * t;
+  step.turning = std::abs(model_.AngularSpeed(u) * t);
   if (trace != nullptr) {
-    const double length = std::abs(geometry::DiffDriveModel::LinearSpeed(u)) * t;
-    const int pieces = std::max(1, static_cast<int>(std::ceil(length / kTraceSpacing)));
+    const int pieces = std::max(1, static_cast<int>(std::ceil(step.length / kTraceSpacing)));
     for (int k = 1; k < pieces; ++k) trace->push_back(model_.Propagate(pose_, u, t * k / pieces));
     trace->push_back(next);
   }
   step.reward += options_.progress_gain *
-                 (distance_.At(pose_.position()) - distance_.At(next.position())) /
+                 (DistanceAt(pose_.position()) - DistanceAt(next.position())) /
                  problem_.lattice_spacing;
   if (field_) {
     const bool reward = options_.field_use == DriveFieldUse::kReward ||
@@ -171,14 +201,14 @@ DriveStep DriveEnv::Step(const double action[2], geometry::Path* trace) {
       step.reward += options_.discount * phi_next - phi;
     }
   }
-  step.reward -= options_.turn_cost * std::abs(model_.AngularSpeed(u) * t);
+  step.reward -= options_.turn_cost * step.turning;
   const double v = geometry::DiffDriveModel::LinearSpeed(u);
   if (v < 0.0) step.reward += options_.reverse_cost * v * t / problem_.lattice_spacing;
   pose_ = next;
   if (goal) {
     step.reward += options_.goal_reward;
     step.outcome = DriveOutcome::kGoal;
-  } else if (steps_ >= options_.max_episode_steps) {
+  } else if (steps_ >= max_steps_) {
     step.outcome = DriveOutcome::kTimeLimit;
   }
   return step;
@@ -186,11 +216,15 @@ DriveStep DriveEnv::Step(const double action[2], geometry::Path* trace) {
 
 void DriveEnv::Observe(float* out) const {
   const Vec2 p = pose_.position();
-  const double dx = problem_.goal.x - p.x, dy = problem_.goal.y - p.y;
+  const double dx = goal_.x - p.x, dy = goal_.y - p.y;
   const double bearing = std::atan2(dy, dx) - pose_.theta;
-  const double error = distance_.DescentDirection(p) - pose_.theta;
+  // Euclidean: D falls fastest straight at the goal (the bearing; no field to differentiate).
+  const double descent = options_.distance == DistanceKind::kEuclidean
+                             ? std::atan2(dy, dx)
+                             : distance_.DescentDirection(p);
+  const double error = descent - pose_.theta;
   const double vmax = problem_.robot.max_wheel_speed;
-  out[0] = static_cast<float>(distance_.At(p) / diagonal_);
+  out[0] = static_cast<float>(DistanceAt(p) / diagonal_);
   out[1] = static_cast<float>(std::sin(bearing));
   out[2] = static_cast<float>(std::cos(bearing));
   out[3] = static_cast<float>(std::sin(error));
@@ -206,7 +240,11 @@ void DriveEnv::Observe(float* out) const {
 }
 
 std::string DriveEnvOptions::ObservationLayout() const {
-  return std::string("distance:") + ToString(distance) +
+  // A fixed scale is part of the layout ("distance:euclidean/15"): a network trained on one
+  // scale reads distances of another wrongly.
+  const std::string scale =
+      distance_scale > 0 ? "/" + geometry::FormatNumber(distance_scale) : std::string();
+  return std::string("distance:") + ToString(distance) + scale +
          ",bearing:2,heading_error:2,wheels:2,rays:" + std::to_string(rays) + "@" +
          geometry::FormatNumber(ray_range);
 }

@@ -37,6 +37,11 @@ struct DriveEnvOptions {
   int rays = 16;                 ///< range readings, evenly spaced around the heading
   double ray_range = 50.0;       ///< world units from the robot's centre
   DistanceKind distance = DistanceKind::kGeodesic;  ///< what the progress term measures
+  /// World units that normalise the distance in the observation; 0 = the scene's bounds
+  /// diagonal. The diagonal is the same on every scene of one size (generated scenes of the
+  /// default options: all 200 x 200), so a policy transfers among them unchanged; a fixed scale
+  /// transfers across sizes too (the hop controller uses its hop scale).
+  double distance_scale = 0.0;
   /// Geodesic: moves near walls cost more (DistanceField), world units; 0 = shortest distances.
   double wall_margin = 5.0;
   double progress_gain = 1.0;       ///< reward per lattice spacing of decrease of D
@@ -71,6 +76,8 @@ enum class DriveOutcome { kMoving, kGoal, kCollision, kTimeLimit };
 struct DriveStep {
   double reward = 0.0;
   DriveOutcome outcome = DriveOutcome::kMoving;
+  double length = 0.0;   ///< world units driven (0 on a collision: the arc is not driven)
+  double turning = 0.0;  ///< radians the heading turned, in absolute value
   bool done() const { return outcome != DriveOutcome::kMoving; }
   /// Whether a learner must not bootstrap past it (goal or collision; the time limit is not).
   bool terminal() const {
@@ -86,8 +93,15 @@ class DriveEnv {
 
   DriveEnv(const geometry::Problem& problem, DriveEnvOptions options);
 
-  /// Starts an episode at the problem's start, wheels at rest.
+  /// Starts an episode at the episode's start (the problem's, unless SetEpisode chose
+  /// another), wheels at rest.
   void Reset();
+  /// Makes later episodes start at `start` and end within `tolerance` of `goal` after at most
+  /// `max_steps` steps (the hops of the hop controller), and resets. A goal other than the
+  /// problem's needs distance=euclidean (the geodesic field is the problem goal's): throws
+  /// std::invalid_argument otherwise.
+  void SetEpisode(const geometry::Pose2& start, const geometry::Vec2& goal, double tolerance,
+                  long max_steps);
   /// Applies the action, each component in [-1, 1] of max_wheel_speed (clamped), for dt. When
   /// `trace` is given, appends the poses along the driven arc, at most kTraceSpacing apart, the
   /// step's end pose last (nothing on a collision: the arc is not driven).
@@ -95,7 +109,8 @@ class DriveEnv {
 
   /// Observation size: 7 + rays.
   int observation_size() const { return 7 + options_.rays; }
-  /// The observation of the current state: D / bounds diagonal; sin, cos of the goal's bearing
+  /// The observation of the current state: D / bounds diagonal (or / distance_scale); sin, cos
+  /// of the goal's bearing
   /// in the robot frame; sin, cos of the heading error (descent direction of D minus heading);
   /// the last wheel speeds over max_wheel_speed; each ray's range over ray_range.
   void Observe(float* out) const;
@@ -111,17 +126,28 @@ class DriveEnv {
   const geometry::DiffDriveModel& model() const { return model_; }
   /// Whether the start's lattice point reaches the goal on the geodesic field.
   bool GoalReachable() const { return distance_.Reaches(problem_.start.position()); }
+  /// The episode's goal point and start (the problem's unless SetEpisode chose others).
+  const geometry::Vec2& goal() const { return goal_; }
+  const geometry::Pose2& start() const { return start_; }
+  /// D at p: the distance field's, or the Euclidean distance to the episode's goal.
+  double DistanceAt(const geometry::Vec2& p) const;
 
  private:
   double Potential(const geometry::Vec2& p) const;
+  bool InGoal(const geometry::Pose2& p) const {
+    return geometry::Distance(p.position(), goal_) <= tolerance_;
+  }
 
   const geometry::Problem& problem_;
   DriveEnvOptions options_;
   geometry::DiffDriveModel model_;
   DistanceField distance_;
   std::unique_ptr<PotentialField> field_;
-  double diagonal_;
-  geometry::Pose2 pose_;
+  double diagonal_;  ///< the observation's distance scale
+  geometry::Pose2 start_, pose_;
+  geometry::Vec2 goal_;
+  double tolerance_ = 0.0;
+  long max_steps_ = 0;
   geometry::WheelSpeeds last_;
   long steps_ = 0;
   std::vector<double> ray_offsets_;

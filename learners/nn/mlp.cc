@@ -139,6 +139,13 @@ const typename Mlp<Scalar>::Matrix& Mlp<Scalar>::Predict(const Eigen::Ref<const 
 }
 
 template <typename Scalar>
+typename Mlp<Scalar>::Matrix Mlp<Scalar>::Evaluate(const Eigen::Ref<const Matrix>& x) const {
+  std::vector<Matrix> acts(sizes_.size());
+  Run(x, &acts);
+  return std::move(acts.back());
+}
+
+template <typename Scalar>
 void Mlp<Scalar>::Backward(const Eigen::Ref<const Matrix>& d_output, Matrix* d_input) {
   if (d_output.rows() != shape_.outputs || d_output.cols() != acts_.back().cols()) {
     throw std::invalid_argument("network output gradient of the wrong shape");

@@ -63,6 +63,9 @@ class Mlp {
   void Backward(const Eigen::Ref<const Matrix>& d_output, Matrix* d_input = nullptr);
   /// The output for a batch, without touching Forward's activations.
   const Matrix& Predict(const Eigen::Ref<const Matrix>& x);
+  /// The output for a batch with scratch of its own: const, so several threads may evaluate
+  /// one network at once (a controller shared by parallel callers).
+  Matrix Evaluate(const Eigen::Ref<const Matrix>& x) const;
 
   /// The parameters, in the layout described above.
   Vector& parameters() { return params_; }

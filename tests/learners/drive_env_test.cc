@@ -199,6 +199,48 @@ TEST(DistanceField, TheGeodesicGoesAroundWallsAndNeverUndercutsTheEuclidean) {
   EXPECT_GE(margin.At(below), geodesic.At(below));
 }
 
+TEST(DriveEnv, SetEpisodeStartsAtItsPoseAndEndsWithinItsToleranceOfItsGoal) {
+  const auto problem = testing::SmallProblem();
+  DriveEnvOptions options;
+  options.distance = DistanceKind::kEuclidean;
+  options.distance_scale = 15.0;
+  DriveEnv env(problem, options);
+  env.SetEpisode({10, 40, 0.0}, {20, 40}, 1.0, 3);
+  EXPECT_DOUBLE_EQ(env.pose().x, 10.0);
+  float obs[23];
+  env.Observe(obs);
+  EXPECT_FLOAT_EQ(obs[0], 10.0f / 15.0f);  // the fixed scale, not the bounds diagonal
+  EXPECT_NEAR(obs[2], 1.0f, 1e-6);         // the waypoint straight ahead
+  const double straight[2] = {1.0, 1.0};
+  EXPECT_EQ(env.Step(straight).outcome, DriveOutcome::kMoving);
+  const DriveStep second = env.Step(straight);
+  EXPECT_EQ(second.outcome, DriveOutcome::kGoal);  // cut where it enters the tolerance
+  EXPECT_NEAR(env.pose().x, 19.0, 1e-6);
+  EXPECT_NEAR(second.length, 4.0, 1e-6);
+  // The collision rule's return goes to the episode's start, not the problem's.
+  env.Reset();
+  EXPECT_DOUBLE_EQ(env.pose().y, 40.0);
+  // Its own step limit.
+  const double still[2] = {0.0, 0.0};
+  env.Step(still);
+  env.Step(still);
+  EXPECT_EQ(env.Step(still).outcome, DriveOutcome::kTimeLimit);
+}
+
+TEST(DriveEnv, AnotherGoalNeedsEuclideanDistanceAndAFixedScaleIsInTheLayout) {
+  const auto problem = testing::SmallProblem();
+  DriveEnv geodesic(problem, {});
+  EXPECT_THROW(geodesic.SetEpisode(problem.start, {20, 40}, 1.0, 10), std::invalid_argument);
+  geodesic.SetEpisode({10, 5, 0.0}, problem.goal, 1.0, 10);  // the problem's goal is fine
+  DriveEnvOptions scaled;
+  scaled.distance = DistanceKind::kEuclidean;
+  EXPECT_EQ(scaled.ObservationLayout(),
+            "distance:euclidean,bearing:2,heading_error:2,wheels:2,rays:16@50");
+  scaled.distance_scale = 15;
+  EXPECT_EQ(scaled.ObservationLayout(),
+            "distance:euclidean/15,bearing:2,heading_error:2,wheels:2,rays:16@50");
+}
+
 TEST(DriveEnvOptions, ValidateNamesTheBadField) {
   DriveEnvOptions o;
   EXPECT_EQ(o.Validate(), "");
@@ -207,6 +249,9 @@ TEST(DriveEnvOptions, ValidateNamesTheBadField) {
   o = {};
   o.discount = 1.0;
   EXPECT_NE(o.Validate().find("discount"), std::string::npos);
+  o = {};
+  o.distance_scale = -1.0;
+  EXPECT_NE(o.Validate().find("distance_scale"), std::string::npos);
 }
 
 }  // namespace
