@@ -243,6 +243,7 @@ void RegisterCommands(CLI::App* app) {
   AddMergeCommand(app);
   AddSlurmCommand(app);
   AddCompareCommand(app);
+  AddTrainControllerCommand(app);
 }
 
 int ExitCode() { return g_exit_code; }

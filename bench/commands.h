@@ -30,6 +30,10 @@ void AddSlurmCommand(CLI::App* app);
 /// (bench/compare_command.cc).
 void AddCompareCommand(CLI::App* app);
 
+/// `planbench train-controller --out FILE [--seed N] [--time-limit S]`: hrl-ddpg's hop
+/// controller (bench/train_controller_command.cc).
+void AddTrainControllerCommand(CLI::App* app);
+
 /// A hash of a resolved experiment (DIR/experiment.json without the file's path): 16 hex digits,
 /// equal for the shards of one experiment on any machine.
 std::string ExperimentHash(const nlohmann::json& experiment);

@@ -13,7 +13,20 @@ target_sources(planbench_learners PRIVATE
   dqn/replay_buffer.cc)
 # The continuous differential-drive environment and DDPG / TD3 (env/drive_env, ddpg/).
 target_sources(planbench_learners PRIVATE env/distance_field.cc env/drive_env.cc
-  ddpg/ddpg_agent.cc ddpg/ddpg_file.cc ddpg/ddpg_method.cc)
+  ddpg/ddpg_agent.cc ddpg/ddpg_file.cc ddpg/ddpg_method.cc ddpg/hop_controller.cc)
+# hrl-ddpg's hop controller, embedded at build time (BuiltinHopController), as the scenes are.
+set(PLANBENCH_HOP_CONTROLLER ${PLANBENCH_INCLUDE_ROOT}/experiments/controllers/hrl-ddpg.controller)
+set(PLANBENCH_EMBEDDED_CONTROLLER ${CMAKE_CURRENT_BINARY_DIR}/embedded_hop_controller.cc)
+set(PLANBENCH_CONTROLLER_DEPENDS ${PLANBENCH_INCLUDE_ROOT}/cmake/embed_controller.cmake)
+if(EXISTS ${PLANBENCH_HOP_CONTROLLER})
+  list(APPEND PLANBENCH_CONTROLLER_DEPENDS ${PLANBENCH_HOP_CONTROLLER})
+endif()
+add_custom_command(OUTPUT ${PLANBENCH_EMBEDDED_CONTROLLER}
+  COMMAND ${CMAKE_COMMAND} -DOUTPUT=${PLANBENCH_EMBEDDED_CONTROLLER}
+    -DCONTROLLER=${PLANBENCH_HOP_CONTROLLER} -P ${PLANBENCH_INCLUDE_ROOT}/cmake/embed_controller.cmake
+  DEPENDS ${PLANBENCH_CONTROLLER_DEPENDS}
+  COMMENT "Embedding hrl-ddpg's hop controller" VERBATIM)
+target_sources(planbench_learners PRIVATE ${PLANBENCH_EMBEDDED_CONTROLLER})
 # a3c: the asynchronous actor-critic on real threads.
 find_package(Threads REQUIRED)
 target_sources(planbench_learners PRIVATE a3c/a3c_agent.cc a3c/a3c_method.cc)

@@ -29,13 +29,17 @@ namespace planbench::learners {
 /// The first line of a hop controller file.
 inline constexpr const char* kHopControllerFormat = "planbench-hop-controller/1";
 
+/// The agent's settings for hops where they differ from ddpg's (learners/README.md, "The hop
+/// controller"): a smaller jitter cost (every hop starts from rest) and a shorter warm-up.
+DdpgOptions HopAgentDefaults();
+
 /// Everything that defines a controller's training, with its defaults (learners/README.md,
 /// "The hop controller", says why).
 struct HopTrainingOptions {
   /// The agent (DdpgAgent, TD3 refinements as they are) and its environment. Training sets
   /// env.distance to euclidean and env.distance_scale to hop_scale (the observation that
   /// transfers); env.max_episode_steps is replaced by each hop's own limit (HopMaxSteps).
-  DdpgOptions ddpg;
+  DdpgOptions ddpg = HopAgentDefaults();
   /// The generated scenes the hops are drawn in (maps::GenerateRandomScene): the robot, the
   /// lattice spacing and the obstacles' counts and sizes.
   maps::RandomSceneOptions scenes;
@@ -147,13 +151,13 @@ std::unique_ptr<DdpgWaypointController> BuiltinHopController();
 /// What a training run did.
 struct HopTrainingResult {
   /// kExact: the held-out success rate reached the threshold; kTimeout: the deadline or
-  /// max_episodes came first (the controller of the last evaluation is kept anyway).
+  /// max_episodes came first (the controller of the best held-out evaluation is kept).
   geometry::Status status = geometry::Status::kCrash;
   double train_s = 0.0;
   long episodes = 0;
   long env_steps = 0;
   int evaluations = 0;
-  double held_out_success = 0.0;
+  double held_out_success = 0.0;  ///< of the controller kept
   int held_out_hops = 0;
   std::string note;
   /// The trained controller (also written to save_path when one was given).

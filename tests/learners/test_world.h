@@ -4,10 +4,12 @@
 // [20, 30] x [20, 30] (points i, j in 4..6 invalid), start (1, 1), goal (1, 9).
 
 #include <memory>
+#include <string>
 #include <vector>
 
 #include "geometry/problem.h"
 #include "geometry/world.h"
+#include "maps/scene.h"
 
 namespace planbench::testing {
 
@@ -23,6 +25,19 @@ inline geometry::Problem SmallProblem(double start_theta = 0.0,
   p.lattice_spacing = 5.0;
   p.scene_name = "small";
   return p;
+}
+
+/// A scene of shared/scenes (P1, P2, P3) with its problem (which holds the scene's world).
+struct SharedScene {
+  maps::Scene scene;
+  geometry::Problem problem;
+};
+
+inline SharedScene LoadSharedScene(const std::string& name) {
+  SharedScene l;
+  l.scene = maps::LoadScene(std::string(PLANBENCH_SHARED_DIR) + "/scenes/" + name + ".yaml");
+  l.problem = l.scene.MakeProblem(l.scene.BuildWorld());
+  return l;
 }
 
 }  // namespace planbench::testing
