@@ -97,7 +97,21 @@ geometry::Capabilities DdpgMethod::capabilities() const {
   geometry::Capabilities c;
   c.kinematic = true;
   c.learns = true;
+  c.transfers = true;
   return c;
+}
+
+void DdpgMethod::SavePolicy(const DdpgAgent& agent, DdpgFile file, const std::string& path) const {
+  file.settings = params().Values();
+  file.settings.erase("save");
+  file.settings.erase("policy");
+  auto flat = [](const DdpgAgent::Vector& v) {
+    return std::vector<float>(v.data(), v.data() + v.size());
+  };
+  file.actor_parameters = flat(agent.evaluation_actor().parameters());
+  file.critic1_parameters = flat(agent.critic(0).parameters());
+  if (options_.twin_critics) file.critic2_parameters = flat(agent.critic(1).parameters());
+  SaveDdpgFile(path, file);
 }
 
 DdpgFile DdpgMethod::ExpectedFile(const std::string& scene) const {
@@ -236,18 +250,7 @@ geometry::MethodResult DdpgMethod::Solve(const geometry::Problem& problem,
   // of the final actor.
   if (!converged || !have_last) last = agent.Rollout();
   attach(last);
-  if (!options_.save.empty()) {
-    file.settings = params().Values();
-    file.settings.erase("save");
-    file.settings.erase("policy");
-    auto flat = [](const DdpgAgent::Vector& v) {
-      return std::vector<float>(v.data(), v.data() + v.size());
-    };
-    file.actor_parameters = flat(agent.evaluation_actor().parameters());
-    file.critic1_parameters = flat(agent.critic(0).parameters());
-    if (options_.twin_critics) file.critic2_parameters = flat(agent.critic(1).parameters());
-    SaveDdpgFile(options_.save, file);
-  }
+  if (!options_.save.empty()) SavePolicy(agent, file, options_.save);
   result.status = converged ? geometry::Status::kExact : geometry::Status::kTimeout;
   if (!converged && !last.reached_goal) {
     AppendNote(std::string("the noise-free rollout ") +
@@ -255,6 +258,85 @@ geometry::MethodResult DdpgMethod::Solve(const geometry::Problem& problem,
                &result);
   }
   result.planning_time_s = SecondsSince(t0);
+  return result;
+}
+
+geometry::TrainingResult DdpgMethod::Train(const std::vector<const geometry::Problem*>& problems,
+                                           const geometry::Budget& budget, uint64_t seed,
+                                           const std::string& save_path) {
+  const auto t0 = Clock::now();
+  const auto deadline = DeadlineAfter(t0, budget.time_limit_s);
+  geometry::TrainingResult result;
+  auto refuse = [&](geometry::Status status, const std::string& why) {
+    result.status = status;
+    result.note = why + "; nothing saved";
+    result.train_s = SecondsSince(t0);
+    return result;
+  };
+  if (problems.empty()) return refuse(geometry::Status::kInfeasible, "no problems to train on");
+  if (!options_.policy.empty()) {
+    return refuse(geometry::Status::kInfeasible,
+                  "policy= drives a saved actor; training across scenes starts from scratch");
+  }
+  // One environment per problem; the agent moves between them (DdpgAgent::set_env), keeping
+  // its networks and its replay ring, so its experience mixes the scenes.
+  std::vector<std::unique_ptr<DriveEnv>> envs;
+  std::string scenes;
+  for (const geometry::Problem* p : problems) {
+    const std::string name = p->scene_name.empty() ? "?" : p->scene_name;
+    if (!p->world->IsValid(p->start)) {
+      return refuse(geometry::Status::kInvalidStart, "the start of " + name + " is not valid");
+    }
+    envs.push_back(std::make_unique<DriveEnv>(*p, options_.env));
+    if (options_.env.distance == DistanceKind::kGeodesic && !envs.back()->GoalReachable()) {
+      return refuse(geometry::Status::kInfeasible,
+                    "no lattice path from the start to the goal in " + name);
+    }
+    scenes += (scenes.empty() ? "" : "+") + name;
+  }
+  DdpgAgent agent(*envs.front(), options_, seed);
+  std::vector<TrajectoryConvergenceMonitor> monitors(
+      problems.size(), TrajectoryConvergenceMonitor(options_.convergence));
+  const long n = static_cast<long>(envs.size());
+  long episode = 0, goals = 0, collisions = 0;
+  bool converged = false;
+  while (episode < budget.max_episodes && Clock::now() < deadline && !converged) {
+    agent.set_env(*envs[episode % n]);
+    const DriveEpisode stats = agent.TrainEpisode(episode, deadline);
+    ++episode;
+    goals += stats.reached_goal;
+    collisions += stats.collided;
+    const double t = SecondsSince(t0);
+    result.learning_curve.push_back({episode, t, stats.return_, static_cast<int>(stats.steps),
+                                     stats.reached_goal, std::nullopt});
+    if (episode % options_.convergence.eval_interval != 0) continue;
+    converged = true;
+    for (long k = 0; k < n; ++k) {
+      agent.set_env(*envs[k]);
+      const DriveRollout r = agent.Rollout();
+      converged = monitors[k].Observe(episode, t, r.reached_goal, r.length) && converged;
+    }
+  }
+  // The final actor on each problem: how many of them it solves.
+  long solved = 0;
+  for (long k = 0; k < n; ++k) {
+    agent.set_env(*envs[k]);
+    solved += agent.Rollout().reached_goal;
+  }
+  result.episodes = episode;
+  result.extra["problems"] = static_cast<double>(n);
+  result.extra["problems_solved"] = static_cast<double>(solved);
+  result.extra["goal_episodes"] = static_cast<double>(goals);
+  result.extra["collision_episodes"] = static_cast<double>(collisions);
+  result.extra["env_steps"] = static_cast<double>(agent.env_steps());
+  result.extra["gradient_steps"] = static_cast<double>(agent.gradient_steps());
+  result.status = converged ? geometry::Status::kExact : geometry::Status::kTimeout;
+  result.note = "trained on " + std::to_string(n) + " problems (" + scenes + "): " +
+                (converged ? "the convergence rule held on every one"
+                           : "the budget ran out before the rule held on every one") +
+                "; the final actor reaches the goal on " + std::to_string(solved) + " of them";
+  if (!save_path.empty()) SavePolicy(agent, ExpectedFile("train:" + scenes), save_path);
+  result.train_s = SecondsSince(t0);
   return result;
 }
 

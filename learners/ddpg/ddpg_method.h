@@ -27,11 +27,21 @@ class DdpgMethod : public geometry::Method {
   geometry::MethodResult Solve(const geometry::Problem& problem, const geometry::Budget& budget,
                                uint64_t seed) override;
 
+  /// Learns on several problems with one agent (episode e trains on problem e mod n, so each
+  /// gets an equal share), every eval_interval episodes a noise-free rollout on each; kExact
+  /// once the convergence rule holds on every problem, else kTimeout at the budget. Writes
+  /// the policy file to `save_path`, which `policy=FILE` drives unchanged on other scenes.
+  geometry::TrainingResult Train(const std::vector<const geometry::Problem*>& problems,
+                                 const geometry::Budget& budget, uint64_t seed,
+                                 const std::string& save_path) override;
+
   const DdpgOptions& options() const { return options_; }
 
  private:
   /// The header a policy file must have for this configuration.
   DdpgFile ExpectedFile(const std::string& scene) const;
+  /// Writes `agent`'s evaluation actor and critics with this run's settings to `path`.
+  void SavePolicy(const DdpgAgent& agent, DdpgFile file, const std::string& path) const;
 
   DdpgOptions options_;
 };

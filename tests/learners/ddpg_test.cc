@@ -4,12 +4,14 @@
 #include <fstream>
 #include <random>
 
+#include "ddpg_transfer.h"
 #include "geometry/errors.h"
 #include "geometry/world.h"
 #include "learners/ddpg/ddpg_agent.h"
 #include "learners/ddpg/ddpg_file.h"
 #include "learners/ddpg/ddpg_method.h"
 #include "learners/registry.h"
+#include "maps/generator.h"
 #include "maps/scene.h"
 #include "support/exact_geometry.h"
 #include "test_world.h"
@@ -157,6 +159,50 @@ TEST(DdpgMethod, LearnsToDriveAroundABoxAndItsTrajectoryIsExactlyCollisionFree) 
             "");
   ASSERT_TRUE(r.convergence_episodes.has_value());
   EXPECT_FALSE(r.learning_curve.empty());
+}
+
+TEST(DdpgMethod, TransfersAndRefusesToTrainWithoutProblems) {
+  auto m = MakeDdpg({});
+  EXPECT_TRUE(m->capabilities().transfers);
+  EXPECT_EQ(m->policy_parameter(), "policy");
+  const auto r = m->Train({}, SmallBudget(10), 1, "");
+  EXPECT_EQ(r.status, geometry::Status::kInfeasible);
+  EXPECT_NE(r.note.find("nothing saved"), std::string::npos);
+}
+
+// Train on two generated scenes for a fixed budget of episodes (fast: the outcome on the
+// held-out scene is not asserted here, ddpg_slow_test.cc measures it), then drive the saved
+// policy unchanged on a third it never saw: it runs, and its trajectory is exactly free.
+TEST(DdpgMethod, TrainsOnSeveralScenesAndItsPolicyRunsUnchangedOnAHeldOutScene) {
+  const testing::Generated a(1), b(2), held_out(4);
+  const std::string file = ::testing::TempDir() + "ddpg_multi.txt";
+  auto trainer = MakeDdpg({});
+  geometry::Budget budget;
+  budget.time_limit_s = 600;
+  budget.max_episodes = 200;
+  const auto trained = trainer->Train({&a.problem, &b.problem}, budget, 1, file);
+  ASSERT_TRUE(trained.status == geometry::Status::kExact ||
+              trained.status == geometry::Status::kTimeout)
+      << trained.note;
+  ASSERT_TRUE(trained.episodes.has_value());
+  EXPECT_LE(*trained.episodes, 200);
+  EXPECT_EQ(static_cast<long>(trained.learning_curve.size()), *trained.episodes);
+  EXPECT_EQ(trained.extra.at("problems"), 2.0);
+  EXPECT_NE(trained.note.find("random-1+random-2"), std::string::npos) << trained.note;
+
+  auto player = MakeDdpg({"policy=" + file});
+  ASSERT_EQ(player->Validate(), "");
+  const auto r = player->Solve(held_out.problem, SmallBudget(1), 5);
+  EXPECT_TRUE(r.learning_curve.empty());
+  EXPECT_TRUE(r.status == geometry::Status::kExact || r.status == geometry::Status::kApproximate);
+  EXPECT_NE(r.note.find("trained on scene 'train:random-1+random-2'"), std::string::npos) << r.note;
+  const DriveRollout rollout = testing::RolloutOfPolicy(file, held_out.problem);
+  EXPECT_EQ(rollout.reached_goal, r.status == geometry::Status::kExact);
+  EXPECT_EQ(testing::ExactTrajectoryCheck(rollout.path, held_out.problem.robot.radius,
+                                          held_out.problem.world->bounds(),
+                                          held_out.problem.world->obstacles()),
+            "");
+  std::remove(file.c_str());
 }
 
 }  // namespace
