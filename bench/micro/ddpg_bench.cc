@@ -1,13 +1,15 @@
 // Micro-benchmarks of the continuous learner: one step of the differential-drive environment
 // on P1 (the exact arc, its swept check against the FCL world, and the observation with 16
 // rays), and one full DDPG / TD3 update (two hidden layers of 64, batch 64), the number
-// scripts/torch_ddpg_update.py times with PyTorch for comparison.
+// scripts/torch_ddpg_update.py times with PyTorch for comparison; and one Drive of hrl-ddpg's
+// hop controller (the built-in one) over a 3-spacing hop on P1.
 #include <benchmark/benchmark.h>
 
 #include <random>
 
 #include "geometry/world.h"
 #include "learners/ddpg/ddpg_agent.h"
+#include "learners/ddpg/hop_controller.h"
 #include "learners/env/drive_env.h"
 #include "maps/scene.h"
 
@@ -80,5 +82,31 @@ void BM_DdpgUpdate(benchmark::State& state) {
   state.SetItemsProcessed(state.iterations());
 }
 BENCHMARK(BM_DdpgUpdate)->Arg(0)->Arg(1);
+
+// One Drive of a 3-spacing hop (15 or 21 world units) on P1 with the built-in controller:
+// observation with 16 rays, the actor's forward pass and the swept arc check per control step,
+// the stack environment of the call included. 256 fixed hops in P1's free space, cycled.
+void BM_HopController(benchmark::State& state) {
+  const auto problem = P1();
+  const auto controller = planbench::learners::BuiltinHopController();
+  planbench::learners::HopTrainingOptions options;
+  options.hop_spacings = {3};
+  const auto hops = planbench::learners::SampleHops(problem, options, 256, 1);
+  size_t k = 0;
+  long steps = 0, arrived = 0;
+  for (auto _ : state) {
+    const auto& h = hops[k++ % hops.size()];
+    const auto r =
+        controller->Drive(problem, h.from, h.waypoint, options.tolerance, h.max_steps, nullptr);
+    steps += r.steps;
+    arrived += r.outcome == planbench::learners::HopOutcome::kArrived;
+  }
+  state.SetItemsProcessed(state.iterations());
+  state.counters["steps_per_hop"] =
+      static_cast<double>(steps) / static_cast<double>(state.iterations());
+  state.counters["arrived"] =
+      static_cast<double>(arrived) / static_cast<double>(state.iterations());
+}
+BENCHMARK(BM_HopController);
 
 }  // namespace
