@@ -5,6 +5,7 @@
 
 #include "geometry/errors.h"
 #include "learners/common/lattice_learning.h"
+#include "learners/ddpg/hop_controller.h"
 #include "learners/hrl/option_table.h"
 #include "learners/hrl/scripted_controller.h"
 
@@ -12,6 +13,7 @@ namespace planbench::learners {
 
 HrlDdpgMethodOptions HrlDdpgDefaults() {
   HrlDdpgMethodOptions o;
+  o.low_level = LowLevel::kDdpg;
   LatticeMdpOptions& mdp = o.lattice.mdp;
   mdp.actions = 4;
   mdp.step = 3;
@@ -74,19 +76,45 @@ std::string HrlDdpgMethod::Validate() const {
     return "controller applies to low_level=ddpg only (low_level=scripted has nothing to load "
            "or train)";
   }
-  if (options_.low_level == LowLevel::kDdpg) {
-    return "low_level=ddpg: the goal-conditioned ddpg controller is not wired into this build "
-           "yet (branch ctl); use low_level=scripted";
+  if (options_.low_level == LowLevel::kDdpg && options_.controller != "builtin" &&
+      options_.controller != "train") {
+    // A controller FILE: read (and kept for the runs) now, so that a bad one is refused before
+    // any run, naming the file and line.
+    try {
+      loaded_controller_ = LoadHopController(options_.controller);
+    } catch (const geometry::ConfigError& e) {
+      return std::string("controller: ") + e.what();
+    }
   }
   return CheckPolicyParameter(options_.policy, ReadOptionTableHeader, name());
 }
 
-std::unique_ptr<WaypointController> HrlDdpgMethod::MakeController(uint64_t /*seed*/,
-                                                                  Clock::time_point /*deadline*/,
-                                                                  double* train_s,
-                                                                  std::string* /*note*/) const {
+std::shared_ptr<const WaypointController> HrlDdpgMethod::MakeController(uint64_t seed,
+                                                                        Clock::time_point deadline,
+                                                                        double* train_s,
+                                                                        std::string* note) const {
   *train_s = 0.0;
-  return std::make_unique<ScriptedWaypointController>(options_.scripted_dt);
+  if (options_.low_level == LowLevel::kScripted) {
+    return std::make_shared<ScriptedWaypointController>(options_.scripted_dt);
+  }
+  if (options_.controller == "train") {
+    // A query without a controller trains one first, and its time is the query's.
+    const auto t = Clock::now();
+    HopTrainingResult trained = TrainHopController(HopTrainingOptions{}, seed, deadline, "");
+    *train_s = SecondsSince(t);
+    *note = std::string("controller trained in this run (") + geometry::ToString(trained.status) +
+            ", " + std::to_string(trained.episodes) + " hops, held-out success " +
+            geometry::FormatNumber(trained.held_out_success) + ")";
+    if (!trained.note.empty()) *note += ": " + trained.note;
+    return std::shared_ptr<const WaypointController>(std::move(trained.controller));
+  }
+  if (options_.controller == "builtin") {
+    // Parsed once per method: a controller holds no episode state (WaypointController).
+    if (!loaded_controller_) loaded_controller_ = BuiltinHopController();
+    return loaded_controller_;
+  }
+  if (!loaded_controller_) loaded_controller_ = LoadHopController(options_.controller);
+  return loaded_controller_;
 }
 
 geometry::MethodResult HrlDdpgMethod::Solve(const geometry::Problem& problem,
@@ -109,7 +137,7 @@ geometry::MethodResult HrlDdpgMethod::Solve(const geometry::Problem& problem,
   }
   double controller_train_s = 0.0;
   std::string controller_note;
-  const std::unique_ptr<WaypointController> controller =
+  const std::shared_ptr<const WaypointController> controller =
       MakeController(seed, deadline, &controller_train_s, &controller_note);
   auto& extra = result.extra;
   extra["controller_train_s"] = controller_train_s;

@@ -28,7 +28,7 @@ struct HrlDdpgMethodOptions {
   /// exploration, episode cap, convergence window (HrlDdpgDefaults sets dqn's M4).
   LatticeLearnerOptions lattice;
   HighLevelOptions high;  ///< the SMDP backup, replay, option tolerance and time-out
-  LowLevel low_level = LowLevel::kScripted;
+  LowLevel low_level = LowLevel::kDdpg;
   /// low_level=ddpg: builtin (embedded in the binary) | train (train one first, counted in the
   /// run's time) | a controller FILE.
   std::string controller = "builtin";
@@ -63,11 +63,17 @@ class HrlDdpgMethod : public geometry::Method {
   const HrlDdpgMethodOptions& options() const { return options_; }
 
  private:
-  /// The low level of a run, and the seconds spent training it (0 unless controller=train).
-  std::unique_ptr<WaypointController> MakeController(uint64_t seed, Clock::time_point deadline,
-                                                     double* train_s, std::string* note) const;
+  /// The low level of a run, and the seconds spent training it (0 unless controller=train);
+  /// none when training it failed (`note` says why).
+  std::shared_ptr<const WaypointController> MakeController(uint64_t seed,
+                                                           Clock::time_point deadline,
+                                                           double* train_s,
+                                                           std::string* note) const;
 
   HrlDdpgMethodOptions options_;
+  /// The builtin or FILE controller, read once (by Validate or the first run) and shared by the
+  /// runs: Drive is const and keeps no state.
+  mutable std::shared_ptr<const WaypointController> loaded_controller_;
 };
 
 /// Registry entry of `hrl-ddpg`.

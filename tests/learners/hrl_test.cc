@@ -139,6 +139,9 @@ TEST(HrlDdpgMethod, IsRegisteredKinematicAndDeclaresTheLatticeAndLowLevelParamet
   EXPECT_EQ(values.at("step"), "3");
   EXPECT_EQ(values.at("headings"), "8");
   EXPECT_EQ(values.at("potential_field"), "off");
+  EXPECT_EQ(values.at("low_level"), "ddpg");
+  EXPECT_EQ(values.at("controller"), "builtin");
+  EXPECT_EQ(m->Validate(), "");
   EXPECT_EQ(m->policy_parameter(), "controller");
 }
 
@@ -153,11 +156,35 @@ TEST(HrlDdpgMethod, RefusesACombinationThatCannotRunNamingTheParameter) {
       MakeHrl({{"low_level", "scripted"}, {"policy", ::testing::TempDir() + "/no_such_hrl.txt"}})
           ->Validate();
   EXPECT_NE(missing.find("policy"), std::string::npos) << missing;
+  // A controller FILE is read by Validate: a missing one is refused before any run.
+  const std::string no_controller =
+      MakeHrl({{"controller", ::testing::TempDir() + "/no_such.controller"}})->Validate();
+  EXPECT_NE(no_controller.find("controller: "), std::string::npos) << no_controller;
+  EXPECT_NE(no_controller.find("no_such.controller"), std::string::npos) << no_controller;
+}
+
+// The default low level, the built-in ddpg controller, end to end: an open room with one box
+// (the start and goal off the walls), seed 1, an episode budget; every option driven by the
+// actor, the trajectory exactly collision-free.
+TEST(HrlDdpgOutcome, TheBuiltinDdpgControllerDrivesTheHighLevelsWaypointsToTheGoal) {
+  const auto scene =
+      maps::LoadScene(std::string(PLANBENCH_TEST_RESOURCES) + "/scenes/open_room.yaml");
+  const auto problem = scene.MakeProblem(scene.BuildWorld());
+  auto m = MakeHrl();
+  const auto r = m->Solve(problem, Episodes(2000), 1);
+  ASSERT_EQ(r.status, geometry::Status::kExact) << r.note;
+  EXPECT_NE(r.note.find("ddpg hop controller"), std::string::npos) << r.note;
+  ASSERT_FALSE(r.path.empty());
+  EXPECT_TRUE(problem.InGoal(r.path.back()));
+  EXPECT_EQ(
+      testing::ExactTrajectoryCheck(r.path, scene.robot.radius, scene.bounds, scene.obstacles), "");
+  EXPECT_GT(r.extra.at("control_steps"), r.extra.at("path_steps"));
+  EXPECT_EQ(r.extra.at("controller_train_s"), 0.0);
 }
 
 // The fast case of the default tests: P1 with the scripted low level, seed 1, an episode
 // budget; the driven trajectory passes the FCL-independent exact arc check.
-TEST(HrlDdpgOutcome, ReachesTheGoalOnP1WithAnExactlyCollisionFreeDrivenTrajectory) {
+TEST(HrlDdpgOutcome, ReachesTheGoalOnP1WithTheScriptedLowLevelOnAnExactlyCollisionFreeTrajectory) {
   const Loaded l = Load("P1");
   auto m = MakeHrl({{"low_level", "scripted"}});
   const auto r = m->Solve(l.problem, Episodes(3000), 1);
