@@ -1,5 +1,6 @@
 // Slow (ctest label `slow`): hrl-ddpg on the paper's scenes P1-P3 for fixed seeds, with the
-// scripted low level (the ablation that needs no trained controller). Every run converges
+// scripted low level (the built-in ddpg controller cannot leave their starts, which touch two
+// walls: learners/README.md), and controller=train in an open room. Every run converges
 // within its episode budget (not seconds: the outcome depends on the seed alone, not on the
 // machine's load) and returns a driven trajectory that the FCL-independent exact check
 // accepts, arcs included.
@@ -47,6 +48,37 @@ TEST(HrlDdpgSlow, ConvergesOnP2) { ExpectConvergesOn("P2", kScripted, {1, 2, 3})
 TEST(HrlDdpgSlow, ConvergesOnP3) { ExpectConvergesOn("P3", kScripted, {1, 2, 3}); }
 TEST(HrlDdpgSlow, ConvergesUnderM6OnP1ToP3) {
   for (const char* scene : {"P1", "P2", "P3"}) ExpectConvergesOn(scene, kScriptedM6, {1, 2});
+}
+
+// controller=train: a query without a controller trains one first (TrainHopController, until
+// its held-out threshold) and counts that time in its planning time. An open 100 x 100 room
+// with one box, start and goal off the walls.
+TEST(HrlDdpgSlow, ControllerTrainTrainsOneInTheRunAndCountsItsTime) {
+  geometry::Problem problem;
+  problem.world = std::make_shared<geometry::World>(
+      geometry::Bounds{0, 0, 100, 100}, 5.0,
+      std::vector<geometry::Obstacle>{geometry::Box{35, 35, 65, 65}});
+  problem.robot = {5.0, 8.0, 10.0};
+  problem.start = {15, 15, 0};
+  problem.goal = {85, 85};
+  problem.goal_tolerance = 2.5;
+  problem.lattice_spacing = 5.0;
+  problem.scene_name = "open-room";
+  HrlDdpgMethod method;
+  ASSERT_EQ(method.params().Set("controller", "train"), "");
+  ASSERT_EQ(method.Validate(), "");
+  geometry::Budget budget;
+  budget.time_limit_s = 600;
+  budget.max_episodes = 2000;
+  const auto r = method.Solve(problem, budget, 1);
+  EXPECT_EQ(r.status, geometry::Status::kExact) << r.note;
+  EXPECT_NE(r.note.find("controller trained in this run"), std::string::npos) << r.note;
+  EXPECT_GT(r.extra.at("controller_train_s"), 0.0);
+  EXPECT_GE(r.planning_time_s, r.extra.at("controller_train_s"));
+  ASSERT_FALSE(r.path.empty());
+  EXPECT_EQ(testing::ExactTrajectoryCheck(r.path, problem.robot.radius, problem.world->bounds(),
+                                          problem.world->obstacles()),
+            "");
 }
 
 }  // namespace
