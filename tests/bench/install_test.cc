@@ -1,6 +1,7 @@
 // `cmake --install`: the installed binary knows the built-in scenes and its figure script from
 // any folder, without the checkout or shared/ (issue 8).
 #include <gtest/gtest.h>
+#include <unistd.h>
 
 #include <cstdlib>
 #include <string>
@@ -13,8 +14,10 @@ namespace {
 using testing::RunCommand;
 
 TEST(Install, TheInstalledBinaryPlansP1FromAnotherFolder) {
-  const std::string prefix = ::testing::TempDir() + "planbench-install-test";
-  const std::string elsewhere = ::testing::TempDir() + "planbench-elsewhere";
+  // The process id in the names: checkouts side by side may run this test at the same time.
+  const std::string tag = std::to_string(getpid());
+  const std::string prefix = ::testing::TempDir() + "planbench-install-test-" + tag;
+  const std::string elsewhere = ::testing::TempDir() + "planbench-elsewhere-" + tag;
   ASSERT_EQ(
       RunCommand("rm -rf " + prefix + " " + elsewhere + " && mkdir -p " + elsewhere).exit_code, 0);
   const auto install =
