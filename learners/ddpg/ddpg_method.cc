@@ -158,6 +158,30 @@ geometry::MethodResult DdpgMethod::Solve(const geometry::Problem& problem,
     result.planning_time_s = SecondsSince(t0);
     return result;
   }
+  if (options_.env.distance == DistanceKind::kGeodesic) {
+    // The geodesic field is Dijkstra over maps::Lattice's step-1 8-connected moves, built in one
+    // piece without a deadline: on a 256 x 256 MovingAI map that alone takes seconds. Forecast
+    // it as the lattice learners forecast their tables (issue 13; the forecast counts the
+    // clearance query that wall_margin makes) and refuse what cannot fit.
+    LatticeMdpOptions field_lattice;
+    field_lattice.actions = 8;
+    field_lattice.step = 1;
+    const SetupForecast forecast = ForecastLatticeMdpSetup(problem, field_lattice);
+    result.extra["setup_forecast_s"] = forecast.seconds;
+    const double left = budget.time_limit_s - SecondsSince(t0);
+    if (forecast.seconds >= left) {
+      result.status = geometry::Status::kTimeout;
+      result.extra["lattice_cells"] = static_cast<double>(forecast.cells);
+      AppendNote(
+          "the geodesic distance field (" + std::to_string(forecast.cells) +
+              " lattice cells) would take about " + geometry::FormatNumber(forecast.seconds) +
+              " s to build, more than the budget's " + geometry::FormatNumber(std::max(0.0, left)) +
+              " s left: not built (distance=euclidean needs none)",
+          &result);
+      result.planning_time_s = SecondsSince(t0);
+      return result;
+    }
+  }
   DriveEnv env(problem, options_.env);
   if (options_.env.distance == DistanceKind::kGeodesic && !env.GoalReachable()) {
     result.status = geometry::Status::kInfeasible;
