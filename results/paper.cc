@@ -3,6 +3,10 @@
 // are marked and computed in the comments from the percentages the paper states.
 #include "results/paper.h"
 
+#include <algorithm>
+#include <deque>
+#include <string>
+
 namespace planbench::results::paper {
 
 const std::vector<Table1Row>& Table1() {
@@ -28,13 +32,15 @@ const std::vector<Table2Row>& Table2() {
 
 const std::vector<Learner>& Learners() {
   // The paper's "DDPG" in Figures 8-9 is its winner, "DDPG based on neural networks and
-  // hierarchical RL": our hrl-ddpg.
+  // hierarchical RL": our hrl-ddpg. Our flat ddpg (wheel speeds from the start to the goal, no
+  // high level) is not in the paper; it stands beside hrl-ddpg to show what the high level adds.
   static const std::vector<Learner> learners = {
       {"Q-learning", "q-learning"},
       {"DQN", "dqn"},
       {"PDQN", "pdqn"},
       {"A3C", "a3c"},
       {"DDQN", "ddqn"},
+      {"not in the paper: flat DDPG", "ddpg"},
       {"DDPG (HRL)", "hrl-ddpg"},
   };
   return learners;
@@ -118,6 +124,33 @@ const std::vector<Claim>& DirectionalClaims() {
         {"dqn", "ddqn", "path_steps", -1, (1.0 - 0.2025) / (1.0 - 0.0869) - 1.0},
         {"q-learning", "dqn", "path_steps", -1, std::nullopt}}},
   };
+  return claims;
+}
+
+const std::vector<Claim>& HrlTable1Claims() {
+  // Built once from DirectionalClaims(), so that the two sets cannot drift apart; the deque
+  // keeps the prefixed names where the claims' const char* point.
+  static std::deque<std::string> names;
+  static const std::vector<Claim> claims = [] {
+    auto is_row = [](const char* label) {
+      return std::any_of(Table1().begin(), Table1().end(),
+                         [&](const Table1Row& r) { return std::string(label) == r.label; });
+    };
+    auto keep = [](const std::string& s) { return names.emplace_back(s).c_str(); };
+    std::vector<Claim> out;
+    for (const Claim& c : DirectionalClaims()) {
+      if (!std::all_of(c.tests.begin(), c.tests.end(),
+                       [&](const Test& t) { return is_row(t.base) && is_row(t.other); }))
+        continue;
+      Claim h{keep(std::string(c.id) + " (hrl-ddpg)"), c.text, c.tests};
+      for (Test& t : h.tests) {
+        t.base = keep(kHrlPrefix + std::string(t.base));
+        t.other = keep(kHrlPrefix + std::string(t.other));
+      }
+      out.push_back(h);
+    }
+    return out;
+  }();
   return claims;
 }
 

@@ -38,6 +38,10 @@ struct Table2Row {
 const std::vector<Table2Row>& Table2();
 /// The label whose runs Table 2 compares on each scene.
 inline constexpr const char* kTable2Label = "M6";
+/// The paper's tables are of its DDPG-HRL agent: our hrl-ddpg runs their rows under the
+/// labels "hrl-" + the row's label (hrl-M1..hrl-M6, experiments/table1-hrl.yaml, table2-hrl.yaml),
+/// beside q-learning's M1..M6.
+inline constexpr const char* kHrlPrefix = "hrl-";
 
 /// The paper's learners (Figures 8-9) and the labels our experiments give them.
 struct Learner {
@@ -76,5 +80,9 @@ struct Claim {
 const std::vector<Claim>& FigureComparisons();
 /// The six directional claims of PAPER.md; 1-5 on the Table 1 labels, 6 on the learners.
 const std::vector<Claim>& DirectionalClaims();
+/// Claims 1-5 once more on hrl-ddpg's Table 1 (the agent the paper makes them for): the tests
+/// of DirectionalClaims() on Table 1 labels with kHrlPrefix before each label, the id
+/// "N (hrl-ddpg)".
+const std::vector<Claim>& HrlTable1Claims();
 
 }  // namespace planbench::results::paper

@@ -465,6 +465,12 @@ std::string Table1Scene(const ExperimentInfo& info) {
   return SceneOfLabels(info, labels);
 }
 
+std::string HrlTable1Scene(const ExperimentInfo& info) {
+  std::set<std::string> labels;
+  for (const auto& row : paper::Table1()) labels.insert(paper::kHrlPrefix + std::string(row.label));
+  return SceneOfLabels(info, labels);
+}
+
 std::string LearnerScene(const ExperimentInfo& info) {
   std::set<std::string> labels;
   for (const auto& l : paper::Learners()) labels.insert(l.label);
@@ -707,101 +713,211 @@ class ReportWriter {
     }
   }
 
-  /// Tables 1 and 2 of the paper beside ours (table1.csv, table2.csv).
-  void PaperTables() {
-    const std::string scene = Table1Scene(info_);
-    Csv csv1(dir_ + "/table1.csv", {"row", "scene", "metric", "paper", "ours_mean", "ours_ci_low",
-                                    "ours_ci_high", "values", "runs"});
-    Csv csv2(dir_ + "/table2.csv", {"scene", "label", "metric", "paper", "ours_mean", "ours_ci_low",
-                                    "ours_ci_high", "values", "runs"});
-    const std::vector<std::pair<const char*, const char*>> cols = {
+  /// One agent's rows in the paper's tables: the labels `prefix` + the paper's row label
+  /// (q-learning: M1..M6; hrl-ddpg: hrl-M1..hrl-M6), under the column title `title`.
+  struct Agent {
+    std::string prefix, title;
+  };
+
+  /// The columns of Tables 1 and 2: a record key and its title.
+  static const std::vector<std::pair<const char*, const char*>>& PaperColumns() {
+    static const std::vector<std::pair<const char*, const char*>> cols = {
         {"convergence_time_s", "convergence time, s"},
         {"convergence_episodes", "rounds"},
         {"path_length_lattice", "path length, lattice units"},
         {"total_corner_rad", "total corner, rad"}};
-    if (scene.empty()) {
-      md_ << "## Tables 1 and 2 of the paper\n\nNot in this experiment: they need the q-learning "
-             "configurations labelled M1..M6 (experiments/table1.yaml, table2.yaml).\n\n";
-    } else {
-      md_ << "## Table 1: the paper beside ours, scene " << scene << "\n\n";
-      md_ << "Paper: Yu, Su & Liao (2020), Table 1, each row the mean of 30 runs. Ours: mean "
-             "[95% CI] of our runs with the row's label; path length in lattice units. The "
-             "paper's lengths below 38 cannot be reached from (1, 1) to (1, 39) (PAPER.md), so "
-             "compare the trends between rows, not the absolute values.\n\n";
-      std::vector<std::string> header = {"row", "paper: states, actions, step, potential field",
-                                         "ours", "solved"};
-      for (const auto& [key, title] : cols) {
-        header.push_back(std::string(title) + ": paper");
-        header.push_back("ours");
+    return cols;
+  }
+
+  /// `first`, then per column of the paper's tables: the paper's value, `agent`'s, `beside`'s.
+  static std::vector<std::string> PaperHeader(std::vector<std::string> first, const Agent& agent,
+                                              const std::vector<Agent>& beside) {
+    for (const auto& [key, title] : PaperColumns()) {
+      first.push_back(std::string(title) + ": paper");
+      first.push_back(agent.title);
+      for (const auto& b : beside) first.push_back(b.title);
+    }
+    return first;
+  }
+
+  /// Appends per column the paper's value, the cell of `g` (`agent`'s runs; "not run" unless
+  /// `ran`) and of each agent of `beside` (its label: its prefix + `suffix`, on `scene`; "not
+  /// run" without runs there); one CSV row per column: `csv_first`, then `g`'s numbers.
+  void PaperCells(const double (&paper_values)[4], const Group& g, bool ran,
+                  const std::string& scene, const std::string& suffix,
+                  const std::vector<Agent>& beside, const std::vector<std::string>& csv_first,
+                  std::vector<std::string>& row, Csv& csv) {
+    for (size_t i = 0; i < PaperColumns().size(); ++i) {
+      const char* key = PaperColumns()[i].first;
+      const Summary s = Summarize(Values(g, key), options_.stats);
+      row.push_back(Fmt(paper_values[i]));
+      row.push_back(ran ? Cell(s) : "not run");
+      for (const auto& b : beside) {
+        row.push_back(
+            Cell(Summarize(Values(index_.Find(scene, b.prefix + suffix), key), options_.stats)));
       }
-      std::vector<std::vector<std::string>> rows;
-      for (const auto& p : paper::Table1()) {
-        const ConfigInfo* c = info_.Config(p.label);
-        const Group& g = index_.Find(scene, p.label);
-        std::vector<std::string> row = {p.label,
-                                        std::string(p.states) + ", " + std::to_string(p.actions) +
-                                            ", " + std::to_string(p.step) + ", " +
-                                            (p.potential_field ? "yes" : "no"),
-                                        c ? Settings(*c) : Absence(info_, p.label),
-                                        c ? SolvedCell(info_, g, scene, p.label) : "-"};
+      std::vector<std::string> line = csv_first;
+      line.insert(line.end(), {key, Num(paper_values[i]), Num(s.mean), Num(s.ci.low),
+                               Num(s.ci.high), std::to_string(s.values), std::to_string(s.runs)});
+      csv.Row(line);
+    }
+  }
+
+  /// Table 1 on `scene`: per paper row, `agent`'s configuration, solved count and each column
+  /// beside the paper's value, then the same cell of every agent of `beside` (a label without
+  /// runs there: "not run"). One CSV row per paper row and column, for `agent` only.
+  void PaperTable1(const std::string& scene, const Agent& agent, const std::vector<Agent>& beside,
+                   Csv& csv) {
+    const auto header =
+        PaperHeader({"row", "paper: states, actions, step, potential field", agent.title, "solved"},
+                    agent, beside);
+    std::vector<std::vector<std::string>> rows;
+    for (const auto& p : paper::Table1()) {
+      const std::string label = agent.prefix + p.label;
+      const ConfigInfo* c = info_.Config(label);
+      const Group& g = index_.Find(scene, label);
+      std::vector<std::string> row = {
+          label,
+          std::string(p.states) + ", " + std::to_string(p.actions) + ", " + std::to_string(p.step) +
+              ", " + (p.potential_field ? "yes" : "no"),
+          c ? Settings(*c) : Absence(info_, label), c ? SolvedCell(info_, g, scene, label) : "-"};
+      const double paper_values[] = {p.convergence_time_s, p.rounds, p.path_length, p.total_corner};
+      PaperCells(paper_values, g, c != nullptr, scene, p.label, beside, {p.label, scene}, row, csv);
+      rows.push_back(row);
+    }
+    md_ << Table(header, rows);
+  }
+
+  /// Table 2: the paper's M6 on each of its scenes, `agent`'s M6 and its M6-... variants beside
+  /// it, then the same cell of every agent of `beside` (its label with the same suffix).
+  void PaperTable2(const Agent& agent, const std::vector<Agent>& beside, Csv& csv) {
+    // The paper's row is M6; variants an experiment adds under "M6-..." labels (M6 with
+    // another step, say) stand beside it, against the same paper values.
+    const std::string base = agent.prefix + paper::kTable2Label;
+    std::vector<std::string> labels = {base};
+    for (const auto& c : info_.configs) {
+      if (c.label.rfind(base + "-", 0) == 0) labels.push_back(c.label);
+    }
+    if (labels.size() > 1) {
+      md_ << "Rows labelled " << base << "-... are variants of " << base
+          << " in this experiment, beside the paper's " << paper::kTable2Label << ".\n\n";
+    }
+    const auto header =
+        PaperHeader({"scene", "label", "goal: paper", "ours", "solved"}, agent, beside);
+    std::vector<std::vector<std::string>> rows;
+    for (const auto& p : paper::Table2()) {
+      for (const auto& label : labels) {
+        const geometry::SceneSpec* s = info_.Scene(p.scene);
+        const Group& g = index_.Find(p.scene, label);
+        const bool ran = s && Planned(info_, p.scene, label) > 0;
+        if (!ran && label != base) continue;
+        std::vector<std::string> row = {
+            p.scene, label, "(" + std::to_string(p.goal_i) + ", " + std::to_string(p.goal_j) + ")",
+            s ? LatticePoint(*s) : "scene not in this experiment",
+            ran ? SolvedCell(info_, g, p.scene, label) : "not run"};
         const double paper_values[] = {p.convergence_time_s, p.rounds, p.path_length,
                                        p.total_corner};
-        for (size_t i = 0; i < cols.size(); ++i) {
-          const Summary s = Summarize(Values(g, cols[i].first), options_.stats);
-          row.push_back(Fmt(paper_values[i]));
-          row.push_back(c ? Cell(s) : "not run");
-          csv1.Row({p.label, scene, cols[i].first, Num(paper_values[i]), Num(s.mean), Num(s.ci.low),
-                    Num(s.ci.high), std::to_string(s.values), std::to_string(s.runs)});
-        }
+        PaperCells(paper_values, g, ran, p.scene, label.substr(agent.prefix.size()), beside,
+                   {p.scene, label}, row, csv);
         rows.push_back(row);
       }
-      md_ << Table(header, rows);
-
-      // The paper's row is M6; variants an experiment adds under "M6-..." labels (M6 with
-      // another step, say) stand beside it, against the same paper values.
-      std::vector<std::string> labels = {paper::kTable2Label};
-      for (const auto& c : info_.configs) {
-        if (c.label.rfind(std::string(paper::kTable2Label) + "-", 0) == 0)
-          labels.push_back(c.label);
-      }
-      md_ << "## Table 2: the paper beside ours, " << paper::kTable2Label << " on three scenes\n\n";
-      if (labels.size() > 1) {
-        md_ << "Rows labelled " << paper::kTable2Label << "-... are variants of "
-            << paper::kTable2Label << " in this experiment, beside the paper's "
-            << paper::kTable2Label << ".\n\n";
-      }
-      header = {"scene", "label", "goal: paper", "ours", "solved"};
-      for (const auto& [key, title] : cols) {
-        header.push_back(std::string(title) + ": paper");
-        header.push_back("ours");
-      }
-      rows.clear();
-      for (const auto& p : paper::Table2()) {
-        for (const auto& label : labels) {
-          const geometry::SceneSpec* s = info_.Scene(p.scene);
-          const Group& g = index_.Find(p.scene, label);
-          const bool ran = s && Planned(info_, p.scene, label) > 0;
-          if (!ran && label != paper::kTable2Label) continue;
-          std::vector<std::string> row = {
-              p.scene, label,
-              "(" + std::to_string(p.goal_i) + ", " + std::to_string(p.goal_j) + ")",
-              s ? LatticePoint(*s) : "scene not in this experiment",
-              ran ? SolvedCell(info_, g, p.scene, label) : "not run"};
-          const double paper_values[] = {p.convergence_time_s, p.rounds, p.path_length,
-                                         p.total_corner};
-          for (size_t i = 0; i < cols.size(); ++i) {
-            const Summary sum = Summarize(Values(g, cols[i].first), options_.stats);
-            row.push_back(Fmt(paper_values[i]));
-            row.push_back(ran ? Cell(sum) : "not run");
-            csv2.Row({p.scene, label, cols[i].first, Num(paper_values[i]), Num(sum.mean),
-                      Num(sum.ci.low), Num(sum.ci.high), std::to_string(sum.values),
-                      std::to_string(sum.runs)});
-          }
-          rows.push_back(row);
-        }
-      }
-      md_ << Table(header, rows);
     }
+    md_ << Table(header, rows);
+  }
+
+  /// Tables 1 and 2 of the paper beside ours: q-learning's (table1.csv, table2.csv), then
+  /// hrl-ddpg's beside q-learning's (table1_hrl.csv, table2_hrl.csv).
+  void PaperTables() {
+    const std::string scene = Table1Scene(info_), hrl_scene = HrlTable1Scene(info_);
+    const std::vector<std::string> header1 = {"row",          "scene",     "metric",
+                                              "paper",        "ours_mean", "ours_ci_low",
+                                              "ours_ci_high", "values",    "runs"};
+    const std::vector<std::string> header2 = {"scene",        "label",     "metric",
+                                              "paper",        "ours_mean", "ours_ci_low",
+                                              "ours_ci_high", "values",    "runs"};
+    Csv csv1(dir_ + "/table1.csv", header1), csv2(dir_ + "/table2.csv", header2);
+    Csv hrl1(dir_ + "/table1_hrl.csv", header1), hrl2(dir_ + "/table2_hrl.csv", header2);
+    if (scene.empty() && hrl_scene.empty()) {
+      md_ << "## Tables 1 and 2 of the paper\n\nNot in this experiment: they need the q-learning "
+             "configurations labelled M1..M6 (experiments/table1.yaml, table2.yaml). The same "
+             "tables with hrl-ddpg, the paper's own agent, need its configurations labelled "
+             "hrl-M1..hrl-M6 (experiments/table1-hrl.yaml, table2-hrl.yaml).\n\n";
+      return;
+    }
+    const Agent q{"", "ours"};
+    if (!scene.empty()) {
+      md_ << "## Table 1: the paper beside ours, scene " << scene << "\n\n";
+      md_ << "Paper: Yu, Su & Liao (2020), Table 1, each row the mean of 30 runs of its DDPG-HRL "
+             "agent. Ours: mean [95% CI] of our q-learning runs with the row's label, under the "
+             "row's conditions (hrl-ddpg's rows are in the table \"Table 1 with hrl-ddpg\" "
+             "below); path length in lattice units. The paper's lengths below 38 cannot be "
+             "reached from (1, 1) to (1, 39) (PAPER.md), so compare the trends between rows, not "
+             "the absolute values.\n\n";
+      PaperTable1(scene, q, {}, csv1);
+      md_ << "## Table 2: the paper beside ours, " << paper::kTable2Label << " on three scenes\n\n";
+      PaperTable2(q, {}, csv2);
+    } else {
+      md_ << "## Tables 1 and 2 with q-learning\n\nNot run: this experiment has no q-learning "
+             "configurations labelled M1..M6 (experiments/table1.yaml, table2.yaml); the "
+             "q-learning columns of the hrl-ddpg tables below say \"not run\".\n\n";
+    }
+    const Agent hrl{paper::kHrlPrefix, "hrl-ddpg"};
+    const std::vector<Agent> beside = {{"", "q-learning"}};
+    const std::string hrl_on = hrl_scene.empty() ? scene : hrl_scene;
+    md_ << "## Table 1 with hrl-ddpg, the paper's agent: the paper beside ours, scene " << hrl_on
+        << "\n\n";
+    md_ << "The paper's Tables 1 and 2 are of its DDPG-HRL agent (\"DDPG based on neural networks "
+           "and hierarchical RL\"), which is our hrl-ddpg: a high level that chooses lattice "
+           "waypoints (options) under the row's conditions, and a ddpg controller that drives the "
+           "robot to each. Its rows are labelled hrl-M1..hrl-M6 (experiments/table1-hrl.yaml), "
+           "each beside the paper's value and beside our q-learning row under the same conditions "
+           "(M1..M6, the table above); mean [95% CI]. Its rounds and convergence time are the high "
+           "level's (the common convergence rule on its waypoint sequence); its path length is "
+           "that of the driven trajectory, in lattice units.\n\n";
+    if (hrl_scene.empty()) {
+      md_ << "hrl-ddpg's rows did not run in this experiment (`planbench run "
+             "experiments/table1-hrl.yaml` runs them): its columns say \"not run\".\n\n";
+    }
+    PaperTable1(hrl_on, hrl, beside, hrl1);
+    md_ << "## Table 2 with hrl-ddpg: the paper beside ours, " << paper::kHrlPrefix
+        << paper::kTable2Label << " on three scenes\n\n";
+    md_ << "hrl-ddpg's " << paper::kHrlPrefix << paper::kTable2Label
+        << " (experiments/table2-hrl.yaml) beside the paper's " << paper::kTable2Label
+        << " and our q-learning's " << paper::kTable2Label << ".\n\n";
+    PaperTable2(hrl, beside, hrl2);
+  }
+
+  /// What path steps and convergence mean for each family of the learner table, with the
+  /// medians of the extra keys that say the rest (control steps, the controller's training).
+  void LearnerNotes(const std::string& scene) {
+    auto median_extra = [&](const std::string& label, const std::string& key) {
+      std::vector<double> v;
+      for (const Run* r : index_.Find(scene, label)) {
+        const auto it = r->extra.find(key);
+        if (it != r->extra.end()) v.push_back(it->second);
+      }
+      return v.empty() ? std::string()
+                       : " (here: median " + Fmt(Median(v)) + " over " + std::to_string(v.size()) +
+                             " runs)";
+    };
+    md_ << "What the columns count differs by family. `path_steps`: for the lattice learners "
+           "(q-learning, dqn, ddqn, pdqn, a3c) the lattice moves of the greedy path; for "
+           "hrl-ddpg the high level's decisions (options, one waypoint each) of the returned "
+           "rollout, its control steps in `extra.control_steps`"
+        << median_extra("hrl-ddpg", "control_steps")
+        << "; for ddpg the points of its driven trajectory (at most 1 world unit apart), its "
+           "control steps in `extra.rollout_steps`"
+        << median_extra("ddpg", "rollout_steps")
+        << ". hrl-ddpg's convergence (time and episodes) is its high level's, the common rule on "
+           "the waypoint sequence; when a trained controller was loaded (the default, "
+           "`controller=builtin`, or a file) it excludes the controller's training, which "
+           "happened before the run (`extra.controller_train_s` is then 0), while "
+           "`controller=train` trains one in the run and its planning time counts that training "
+           "(`extra.controller_train_s`"
+        << median_extra("hrl-ddpg", "controller_train_s")
+        << "). ddpg is our flat continuous learner (wheel speeds from start to goal, no high "
+           "level): it is not the paper's DDPG-HRL, which is hrl-ddpg, and the paper's values "
+           "are not set beside it.\n\n";
   }
 
   /// Figures 8-9: the learners compared, and the paper's statements on them (learners.csv).
@@ -871,6 +987,7 @@ class ReportWriter {
       md_ << "Paper values read from the text on Figures 8-9; ~ marks a value derived from a "
              "stated "
              "percentage. PDQN is stated to be the fastest without a value.\n\n";
+      LearnerNotes(scene);
       if (!absent.empty()) {
         md_ << "Missing from this comparison: ";
         for (size_t i = 0; i < absent.size(); ++i) md_ << (i ? "; " : "") << absent[i];
@@ -1001,12 +1118,24 @@ class ReportWriter {
            "is missing or too few runs exist for any outcome to reach p < "
         << Fmt(options_.alpha)
         << ". A claim takes the worst verdict of its tests. Cliff's delta is P(other > base) - "
-           "P(other < base).\n\n";
-    const std::string t1 = Table1Scene(info_), learners = LearnerScene(info_);
+           "P(other < base). The paper makes claims 1-5 for its DDPG-HRL agent: each is tested "
+           "on our q-learning's Table 1 (M1..M6) and, as \"Claim N (hrl-ddpg)\", on hrl-ddpg's "
+           "(hrl-M1..hrl-M6); claim 6 on the learner comparison.\n\n";
+    const std::string t1 = Table1Scene(info_), learners = LearnerScene(info_),
+                      hrl_t1 = HrlTable1Scene(info_);
+    // Each claim, then its hrl-ddpg twin (claims 1-5), so that the two verdicts read together.
+    std::vector<std::pair<const paper::Claim*, std::string>> order;
+    for (const auto& claim : paper::DirectionalClaims()) {
+      order.push_back({&claim, ComparesLearners(claim) ? learners : t1});
+      for (const auto& h : paper::HrlTable1Claims()) {
+        if (std::string(h.id) == std::string(claim.id) + " (hrl-ddpg)")
+          order.push_back({&h, hrl_t1});
+      }
+    }
     std::vector<std::vector<std::string>> rows;
     std::vector<std::string> verdicts;
-    for (const auto& claim : paper::DirectionalClaims()) {
-      const std::string scene = ComparesLearners(claim) ? learners : t1;
+    for (const auto& [claim_ptr, scene] : order) {
+      const paper::Claim& claim = *claim_ptr;
       std::vector<TestResult> results;
       for (const auto& pt : claim.tests) {
         results.push_back(EvaluateTest(pt.base, pt.other, pt.metric, pt.expected_sign, scene, runs_,
@@ -1067,8 +1196,8 @@ class ReportWriter {
     md_ << "## Files\n\n";
     md_ << "- `records.jsonl`: one run record a line (CONTRACTS.md)\n";
     md_ << "- `summary.csv` (every metric: runs, values, missing, mean, sd, median, CI), "
-           "`statuses.csv`, `table1.csv`, `table2.csv`, `learners.csv`, `families.csv`, "
-           "`claims.csv`\n";
+           "`statuses.csv`, `table1.csv`, `table2.csv`, `table1_hrl.csv`, `table2_hrl.csv`, "
+           "`learners.csv`, `families.csv`, `claims.csv`\n";
     md_ << "- `ompl/*.log`: OMPL benchmark logs, one a scene\n";
     for (const auto& n : options_.notes) md_ << "- " << n << "\n";
     if (!options_.figures.empty()) {

@@ -62,13 +62,16 @@ TestResult EvaluateTest(const std::string& base, const std::string& other,
 std::vector<Run> SelectRuns(const ExperimentInfo& info, const std::vector<Run>& records);
 
 /// Writes DIR/report.md and DIR/summary.csv, statuses.csv, table1.csv, table2.csv,
-/// learners.csv, families.csv, claims.csv. Throws std::runtime_error when a file cannot be written.
+/// table1_hrl.csv, table2_hrl.csv, learners.csv, families.csv, claims.csv. Throws
+/// std::runtime_error when a file cannot be written.
 void WriteReport(const std::string& dir, const ExperimentInfo& info, const std::vector<Run>& runs,
                  const ReportOptions& options);
 
 /// The scene the Table 1 rows (M1..M6) ran on: P1 when they ran there, else the first scene
 /// with an M row; "" when no M row ran.
 std::string Table1Scene(const ExperimentInfo& info);
+/// The scene of hrl-ddpg's Table 1 rows (hrl-M1..hrl-M6), chosen as Table1Scene chooses.
+std::string HrlTable1Scene(const ExperimentInfo& info);
 /// The scene of the learner comparison: P1 when a paper learner ran there, else the first one
 /// with a paper learner; "" when none ran.
 std::string LearnerScene(const ExperimentInfo& info);

@@ -9,6 +9,7 @@
 
 #include <cstdlib>
 #include <fstream>
+#include <map>
 #include <nlohmann/json.hpp>
 #include <random>
 #include <string>
@@ -55,34 +56,20 @@ struct Means {
   double time, conv_time, episodes, length, corner, reward;
 };
 
-inline Fixture MakeFixture(int seeds) {
-  Fixture f;
-  f.info.name = "fixture";
-  f.info.file = "fixture.yaml";
-  f.info.scenes = {PaperScene("P1"), PaperScene("P2"), PaperScene("P3")};
-  const std::vector<std::pair<std::string, Means>> learners = {
-      // Directions as the paper's claims 1-3 and 5; M5 equals M1 in convergence time (claim 4
-      // must not hold).
-      {"M1", {2.0, 1.9, 680, 190, 21.7, -40}},         {"M2", {2.8, 2.7, 630, 165, 10.2, -38}},
-      {"M3", {0.9, 0.85, 275, 170, 5.7, -30}},         {"M4", {1.5, 1.4, 340, 165, 4.6, -31}},
-      {"M5", {2.0, 1.9, 560, 190, 21.8, -39}},         {"M6", {0.2, 0.17, 155, 160, 4.5, -20}},
-      {"q-learning", {3.0, 2.5, 700, 195, 20.0, -45}}, {"ddqn", {1.5, 1.2, 300, 170, 8.0, -25}}};
-  for (const auto& [label, m] : learners) {
-    f.info.configs.push_back(Config(label, "q-learning", "learner"));
-    f.info.configs.back().method = label == "ddqn" ? "ddqn" : "q-learning";
-  }
-  f.info.configs.push_back(Config("rrt-star", "rrt-star", "sampling", true));
-  f.info.configs.push_back(Config("astar", "astar", "grid"));
-  f.info.missing = {{"hrl-ddpg", "hrl-ddpg", "paper.yaml:30"}, {"dqn", "dqn", "paper.yaml:27"}};
+/// Adds synthetic records to a fixture, each metric drawn around its mean with 5% noise.
+class RecordMaker {
+ public:
+  RecordMaker(Fixture& f, uint64_t seed) : f_(f), rng_(seed) {}
 
-  const geometry::Path path = {{5, 5, 0},    {130, 15, 0}, {130, 75, 0}, {70, 80, 0},
-                               {75, 125, 0}, {80, 185, 0}, {5, 195, 0}};
-  std::mt19937_64 rng(7);
-  auto noisy = [&](double mean) {
-    return std::normal_distribution<double>(mean, 0.05 * std::abs(mean))(rng);
-  };
-  auto add = [&](const std::string& label, const std::string& method, const std::string& scene,
-                 int seed, const Means& m, bool learner, bool anytime, bool solved) {
+  /// One run's record; `extra` goes into the record's extra (a learner's control steps, ...).
+  void Add(const std::string& label, const std::string& method, const std::string& scene, int seed,
+           const Means& m, bool learner, bool anytime, bool solved,
+           const std::map<std::string, double>& extra = {}) {
+    const geometry::Path path = {{5, 5, 0},    {130, 15, 0}, {130, 75, 0}, {70, 80, 0},
+                                 {75, 125, 0}, {80, 185, 0}, {5, 195, 0}};
+    auto noisy = [&](double mean) {
+      return std::normal_distribution<double>(mean, 0.05 * std::abs(mean))(rng_);
+    };
     nlohmann::json r;
     r["method"] = method;
     r["label"] = label;
@@ -129,23 +116,84 @@ inline Fixture MakeFixture(int seeds) {
       r["progress"] = {{0.1, 260.0}, {0.5, 230.0}, {0.9, 215.0}};
       r["extra"] = {{"graph states", 1200}, {"order", 3}};
     }
+    for (const auto& [key, value] : extra) r["extra"][key] = value;
     if (!solved) r["note"] = "synthetic timeout";
-    f.records.push_back(r);
-    f.info.runs.push_back({label, scene, static_cast<uint64_t>(seed)});
-    f.runs.push_back(RunFromJson(r));
-  };
+    f_.records.push_back(r);
+    f_.info.runs.push_back({label, scene, static_cast<uint64_t>(seed)});
+    f_.runs.push_back(RunFromJson(r));
+  }
+
+ private:
+  Fixture& f_;
+  std::mt19937_64 rng_;
+};
+
+inline Fixture MakeFixture(int seeds) {
+  Fixture f;
+  f.info.name = "fixture";
+  f.info.file = "fixture.yaml";
+  f.info.scenes = {PaperScene("P1"), PaperScene("P2"), PaperScene("P3")};
+  const std::vector<std::pair<std::string, Means>> learners = {
+      // Directions as the paper's claims 1-3 and 5; M5 equals M1 in convergence time (claim 4
+      // must not hold).
+      {"M1", {2.0, 1.9, 680, 190, 21.7, -40}},         {"M2", {2.8, 2.7, 630, 165, 10.2, -38}},
+      {"M3", {0.9, 0.85, 275, 170, 5.7, -30}},         {"M4", {1.5, 1.4, 340, 165, 4.6, -31}},
+      {"M5", {2.0, 1.9, 560, 190, 21.8, -39}},         {"M6", {0.2, 0.17, 155, 160, 4.5, -20}},
+      {"q-learning", {3.0, 2.5, 700, 195, 20.0, -45}}, {"ddqn", {1.5, 1.2, 300, 170, 8.0, -25}}};
+  for (const auto& [label, m] : learners) {
+    f.info.configs.push_back(Config(label, "q-learning", "learner"));
+    f.info.configs.back().method = label == "ddqn" ? "ddqn" : "q-learning";
+  }
+  f.info.configs.push_back(Config("rrt-star", "rrt-star", "sampling", true));
+  f.info.configs.push_back(Config("astar", "astar", "grid"));
+  f.info.missing = {{"hrl-ddpg", "hrl-ddpg", "paper.yaml:30"}, {"dqn", "dqn", "paper.yaml:27"}};
+
+  RecordMaker maker(f, 7);
   for (int seed = 1; seed <= seeds; ++seed) {
     for (const auto& [label, m] : learners) {
       // One M1 run does not solve: its path metrics must be counted as missing.
       const bool solved = !(label == "M1" && seed == 2);
-      add(label, label == "ddqn" ? "ddqn" : "q-learning", "P1", seed, m, true, false, solved);
+      maker.Add(label, label == "ddqn" ? "ddqn" : "q-learning", "P1", seed, m, true, false, solved);
     }
-    add("rrt-star", "rrt-star", "P1", seed, {1.0, 0, 0, 180, 3.0, 0}, false, true, true);
-    add("astar", "astar", "P1", seed, {0.01, 0, 0, 200, 2.4, 0}, false, false, true);
+    maker.Add("rrt-star", "rrt-star", "P1", seed, {1.0, 0, 0, 180, 3.0, 0}, false, true, true);
+    maker.Add("astar", "astar", "P1", seed, {0.01, 0, 0, 200, 2.4, 0}, false, false, true);
     for (const char* scene : {"P2", "P3"})
-      add("M6", "q-learning", scene, seed, learners[5].second, true, false, true);
+      maker.Add("M6", "q-learning", scene, seed, learners[5].second, true, false, true);
   }
   return f;
+}
+
+/// Adds hrl-ddpg's Table 1 rows hrl-M1..hrl-M6 on P1 (hrl-M6 on P2 and P3 too), whose means
+/// follow the directions of claims 1-5, and the learners dqn, ddpg and hrl-ddpg on P1, in the
+/// order of claim 6 (hrl-ddpg < ddqn < dqn < q-learning in convergence time and path steps).
+/// dqn and hrl-ddpg are then no longer missing from the build.
+inline void AddHrlRuns(Fixture& f, int seeds) {
+  const std::vector<std::pair<std::string, Means>> rows = {
+      {"hrl-M1", {3.0, 1.5, 300, 200, 20.0, -30}}, {"hrl-M2", {3.2, 1.6, 290, 175, 9.0, -29}},
+      {"hrl-M3", {1.5, 0.7, 120, 178, 6.0, -25}},  {"hrl-M4", {1.6, 0.75, 130, 176, 4.5, -24}},
+      {"hrl-M5", {2.0, 0.8, 260, 200, 20.5, -28}}, {"hrl-M6", {0.5, 0.15, 80, 170, 4.3, -18}}};
+  for (const auto& [label, m] : rows)
+    f.info.configs.push_back(Config(label, "hrl-ddpg", "learner"));
+  const std::vector<std::pair<std::string, Means>> learners = {
+      {"dqn", {2.0, 1.8, 400, 182, 10.0, -30}},
+      {"ddpg", {6.0, 4.0, 900, 230, 9.0, -50}},
+      {"hrl-ddpg", {1.0, 0.5, 150, 120, 4.0, -15}}};
+  for (const auto& [label, m] : learners) f.info.configs.push_back(Config(label, label, "learner"));
+  f.info.missing.clear();
+  RecordMaker maker(f, 11);
+  for (int seed = 1; seed <= seeds; ++seed) {
+    // A loaded controller: its training happened before the run.
+    const std::map<std::string, double> hrl_extra = {
+        {"control_steps", 400.0 + seed}, {"controller_train_s", 0.0}, {"options", 14}};
+    for (const auto& [label, m] : rows)
+      maker.Add(label, "hrl-ddpg", "P1", seed, m, true, false, true, hrl_extra);
+    for (const char* scene : {"P2", "P3"})
+      maker.Add("hrl-M6", "hrl-ddpg", scene, seed, rows[5].second, true, false, true, hrl_extra);
+    maker.Add("dqn", "dqn", "P1", seed, learners[0].second, true, false, true);
+    maker.Add("ddpg", "ddpg", "P1", seed, learners[1].second, true, false, true,
+              {{"rollout_steps", 300.0 + seed}});
+    maker.Add("hrl-ddpg", "hrl-ddpg", "P1", seed, learners[2].second, true, false, true, hrl_extra);
+  }
 }
 
 /// A fresh directory under /tmp, removed with its contents at the end.

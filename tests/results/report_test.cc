@@ -7,6 +7,7 @@
 namespace planbench::results {
 namespace {
 
+using testing::AddHrlRuns;
 using testing::MakeFixture;
 using testing::ReadText;
 using testing::TempDir;
@@ -125,6 +126,8 @@ TEST(Report, SaysWhenTheTablesAreNotInTheExperiment) {
   EXPECT_NE(
       md.find("Not in this experiment: they need the q-learning configurations labelled M1..M6"),
       std::string::npos);
+  EXPECT_EQ(md.find("## Table 1 with hrl-ddpg"), std::string::npos);
+  EXPECT_NE(md.find("need its configurations labelled hrl-M1..hrl-M6"), std::string::npos);
   EXPECT_NE(Line(md, "- **Claim 1**").find("not testable"), std::string::npos);
 }
 
@@ -186,6 +189,117 @@ TEST(Report, SelectsTheFirstRecordOfEachPlannedRun) {
   stranger.label = "not-planned";
   records.push_back(stranger);
   EXPECT_EQ(SelectRuns(f.info, records).size(), f.runs.size());
+}
+
+/// The report of the fixture with hrl-ddpg's runs added (AddHrlRuns), as report.md's text.
+std::string HrlReport(int seeds, const std::string& csv = "", std::string* csv_text = nullptr) {
+  auto f = MakeFixture(seeds);
+  AddHrlRuns(f, seeds);
+  TempDir dir;
+  WriteReport(dir.path(), f.info, f.runs, ReportOptions{});
+  if (csv_text) *csv_text = ReadText(dir.path() + "/" + csv);
+  return ReadText(dir.path() + "/report.md");
+}
+
+TEST(Report, PutsHrlDdpgsTable1BesideThePapersAndQLearnings) {
+  std::string csv;
+  const std::string md = HrlReport(10, "table1_hrl.csv", &csv);
+  const auto at = md.find(
+      "## Table 1 with hrl-ddpg, the paper's agent: the paper beside ours, "
+      "scene P1");
+  ASSERT_NE(at, std::string::npos);
+  const std::string section = md.substr(at, md.find("## Table 2 with hrl-ddpg") - at);
+  EXPECT_NE(section.find("are of its DDPG-HRL agent"), std::string::npos);
+  // The hrl-M1 row: the paper's conditions and value, hrl-ddpg's cell with its interval (every
+  // run converged), then q-learning's M1 cell, where one of ten runs had no path.
+  const std::string row = Line(section, "| hrl-M1 |");
+  EXPECT_NE(row.find("| 40x40, 4, 1, no | hrl-ddpg | 10/10 | 1.925 | 1.5"), std::string::npos)
+      << row;
+  EXPECT_NE(row.find("(9/10)"), std::string::npos) << row;
+  EXPECT_EQ(row.find("not run"), std::string::npos) << row;
+  // Same columns as q-learning's table, each followed by q-learning's.
+  EXPECT_NE(section.find("| convergence time, s: paper | hrl-ddpg | q-learning | rounds: paper |"),
+            std::string::npos);
+  EXPECT_NE(csv.find("M1,P1,convergence_time_s,1.9254,1.5"), std::string::npos) << csv;
+  // Table 2: hrl-M6 on the three scenes beside q-learning's M6.
+  for (const char* scene : {"P1", "P2", "P3"}) {
+    const std::string t2 = Line(md.substr(md.find("## Table 2 with hrl-ddpg")),
+                                std::string("| ") + scene + " | hrl-M6 |");
+    EXPECT_NE(t2.find("| 10/10 |"), std::string::npos) << t2;
+    EXPECT_EQ(t2.find("not run"), std::string::npos) << t2;
+  }
+}
+
+TEST(Report, MarksHrlDdpgsTablesNotRunWhenItsLabelsAreMissing) {
+  const auto f = MakeFixture(5);
+  TempDir dir;
+  WriteReport(dir.path(), f.info, f.runs, ReportOptions{});
+  const std::string md = ReadText(dir.path() + "/report.md");
+  const auto at = md.find("## Table 1 with hrl-ddpg");
+  ASSERT_NE(at, std::string::npos);
+  const std::string t1 = md.substr(at);
+  EXPECT_NE(t1.find("hrl-ddpg's rows did not run in this experiment"), std::string::npos);
+  for (const char* row : {"| hrl-M1 |", "| hrl-M6 |"}) {
+    const std::string line = Line(t1, row);
+    EXPECT_NE(line.find("| not in this experiment | - | "), std::string::npos) << line;
+    EXPECT_NE(line.find("not run"), std::string::npos) << line;
+  }
+  // q-learning's cells stand beside hrl-ddpg's "not run".
+  EXPECT_NE(Line(t1, "| hrl-M2 |").find("| 2.714 | not run | 2.7"), std::string::npos)
+      << Line(t1, "| hrl-M2 |");
+  const std::string t2 = Line(md.substr(md.find("## Table 2 with hrl-ddpg")), "| P3 | hrl-M6 |");
+  EXPECT_NE(t2.find("| not run | 0.1724 | not run |"), std::string::npos) << t2;
+}
+
+TEST(Report, TestsClaimsOneToFiveOnHrlDdpgsTable1) {
+  const std::string md = HrlReport(10);
+  for (const char* id : {"1", "2", "3", "4", "5"}) {
+    const std::string line = Line(md, std::string("- **Claim ") + id + " (hrl-ddpg)**");
+    EXPECT_NE(line.find("**holds**"), std::string::npos) << line;
+    EXPECT_NE(line.find("(scene P1)"), std::string::npos) << line;
+  }
+  // The same machinery as q-learning's: a timing by its ratio of medians with its interval.
+  const std::string c4 = Line(md, "- **Claim 4 (hrl-ddpg)**");
+  EXPECT_NE(c4.find("hrl-M5 vs hrl-M1 convergence time 0.5"), std::string::npos) << c4;
+  EXPECT_NE(c4.find("(ratio of medians)"), std::string::npos) << c4;
+  const std::string c1 = Line(md, "- **Claim 1 (hrl-ddpg)**");
+  EXPECT_NE(c1.find("hrl-M2 vs hrl-M1 total corner -5"), std::string::npos) << c1;
+  EXPECT_NE(c1.find("(change of means)"), std::string::npos) << c1;
+  // q-learning's verdict on claim 4 is still its own (M5 as slow as M1 in the fixture).
+  EXPECT_NE(Line(md, "- **Claim 4**").find("**opposite direction"), std::string::npos);
+  // Too few runs: not testable, never "does not hold".
+  const std::string few = Line(HrlReport(3), "- **Claim 2 (hrl-ddpg)**");
+  EXPECT_NE(few.find("**not testable**: too few runs (3 and 3)"), std::string::npos) << few;
+}
+
+TEST(Report, GivesClaimSixAVerdictWhenHrlDdpgRanInTheLearnerComparison) {
+  const std::string c6 = Line(HrlReport(10), "- **Claim 6**");
+  EXPECT_NE(c6.find("**holds**"), std::string::npos) << c6;
+  EXPECT_NE(c6.find("hrl-ddpg vs ddqn convergence time"), std::string::npos) << c6;
+  EXPECT_NE(c6.find("hrl-ddpg vs ddqn path steps"), std::string::npos) << c6;
+}
+
+TEST(Report, ListsDdpgAndHrlDdpgInTheLearnerComparisonWithWhatTheirStepsCount) {
+  std::string csv;
+  const std::string md = HrlReport(5, "learners.csv", &csv);
+  const std::string section = md.substr(md.find("## Figures 8-9"));
+  const std::string ddpg = Line(section, "| not in the paper: flat DDPG | ddpg |");
+  EXPECT_NE(ddpg.find("| 5/5 |"), std::string::npos) << ddpg;
+  const std::string hrl = Line(section, "| DDPG (HRL) | hrl-ddpg |");
+  EXPECT_NE(hrl.find("| 5/5 | 40.7 |"), std::string::npos) << hrl;
+  EXPECT_EQ(hrl.find("not run"), std::string::npos) << hrl;
+  // The note under the table, with the medians of the extra keys of the runs.
+  EXPECT_NE(section.find("for hrl-ddpg the high level's decisions (options, one waypoint each) "
+                         "of the returned rollout, its control steps in `extra.control_steps` "
+                         "(here: median 403 over 5 runs)"),
+            std::string::npos);
+  EXPECT_NE(section.find("its control steps in `extra.rollout_steps` (here: median 303 over 5 "
+                         "runs)"),
+            std::string::npos);
+  EXPECT_NE(section.find("it excludes the controller's training"), std::string::npos);
+  EXPECT_NE(section.find("it is not the paper's DDPG-HRL"), std::string::npos);
+  EXPECT_NE(csv.find("not in the paper: flat DDPG,ddpg,P1,path_steps,"), std::string::npos);
+  EXPECT_NE(csv.find("DDPG (HRL),hrl-ddpg,P1,path_steps,63,0,"), std::string::npos);
 }
 
 }  // namespace
