@@ -11,8 +11,10 @@ DIR/records.jsonl (one run record a line) and the report's CSV tables, and write
                       with a path by then, and the fraction that have one (log time axis)
   metrics_SCENE.png   success rate and per-metric box plots of every configuration (the paper's
                       Figures 8 and 9; log axes where values span decades)
-  table1.png          Table 1's columns, ours (mean, 95% CI) beside the paper's values
-  learners.png        the Figures 8-9 learners, ours beside the paper's values
+  table1.png          Table 1's columns: our q-learning and hrl-ddpg (mean, 95% CI) beside the
+                      paper's values (of its DDPG-HRL agent); "not run" where one did not run
+  learners.png        the Figures 8-9 learners, ddpg and hrl-ddpg among them, ours beside the
+                      paper's values
   budget_SCENE.png    equal-budget curves: success rate and median best path length against
                       time, every configuration on one log axis (from budget_curves.csv)
 Every figure is drawn from the records; nothing is drawn for data that is not there.
@@ -323,41 +325,71 @@ def number(text):
         return float("nan")
 
 
-def ours_beside_paper(rows, key_field, keys, metrics, title, out, name):
-    """Bars of our means with CI whiskers; the paper's values as black diamonds; a key that did
-    not run is marked "not run" in each panel, never left blank. Time panels are logarithmic."""
-    present = [k for k in keys if any(r[key_field] == k and number(r["ours_mean"]) == number(r["ours_mean"])
-                                      for r in rows)]
+SERIES_COLOURS = ["tab:blue", "tab:orange", "tab:green"]
+
+
+def ours_beside_paper(series, key_field, keys, metrics, title, out, name):
+    """Per key a group of bars, one per series (name, CSV rows), of our means with CI whiskers;
+    the paper's value as a black diamond over the group; a key that a series did not run is
+    marked "not run" at its bar's place, never left blank. Time panels are logarithmic."""
+    present = [k for _, rows in series for k in keys
+               if any(r[key_field] == k and math.isfinite(number(r["ours_mean"])) for r in rows)]
     if not present:
         return None
-    fig, axes = plt.subplots(1, len(metrics), figsize=(3.6 * len(metrics), 3.8), squeeze=False,
-                             constrained_layout=True)
+    width = 0.8 / len(series)
+    # Panels wide enough for every bar; two rows of them when one row would pass 16 inches.
+    panel = max(3.6, 0.3 * len(keys) * len(series) + 1.6)
+    cols = len(metrics) if panel * len(metrics) <= 16 else math.ceil(len(metrics) / 2)
+    rows_n = math.ceil(len(metrics) / cols)
+    fig, axes = plt.subplots(rows_n, cols, figsize=(panel * cols, 3.4 * rows_n + 0.9),
+                             squeeze=False)
+    for ax in axes.flat[len(metrics):]:
+        ax.axis("off")
     for ax, (metric, label) in zip(axes.flat, metrics):
         values = []
         for i, k in enumerate(keys):
-            row = next((r for r in rows if r[key_field] == k and r["metric"] == metric), None)
-            m, lo, hi, paper = ((number(row[c]) for c in ("ours_mean", "ours_ci_low", "ours_ci_high", "paper"))
+            paper = float("nan")
+            for j, (_, rows) in enumerate(series):
+                x = i + (j - (len(series) - 1) / 2) * width
+                row = next((r for r in rows if r[key_field] == k and r["metric"] == metric), None)
+                m, lo, hi, p = ((number(row[c]) for c in ("ours_mean", "ours_ci_low", "ours_ci_high", "paper"))
                                 if row else [float("nan")] * 4)
-            if math.isfinite(m):
-                err = [[m - lo if math.isfinite(lo) else 0], [hi - m if math.isfinite(hi) else 0]]
-                ax.bar(i, m, color="tab:blue", alpha=0.7, yerr=err, capsize=3)
-                values.append(m)
-            else:
-                ax.text(i, 0.5, "not run" if row is None or row.get("values") in ("0", None) and
-                        row.get("runs") in ("0", None) else "no value",
-                        transform=ax.get_xaxis_transform(), rotation=90, ha="center", va="center",
-                        fontsize=7, color="0.4")
+                if not math.isfinite(paper):
+                    paper = p
+                if math.isfinite(m):
+                    err = [[m - lo if math.isfinite(lo) else 0], [hi - m if math.isfinite(hi) else 0]]
+                    ax.bar(x, m, width=width * 0.95, color=SERIES_COLOURS[j % len(SERIES_COLOURS)],
+                           alpha=0.7, yerr=err, capsize=2)
+                    values.append(m)
+                else:
+                    ran = row is not None and row.get("runs") not in ("0", None)
+                    ax.text(x, 0.5, "no value" if ran else "not run", transform=ax.get_xaxis_transform(),
+                            rotation=90, ha="center", va="center", fontsize=7, color="0.4")
             if math.isfinite(paper):
                 ax.plot(i, paper, marker="D", color="black", ms=5, ls="none")
                 values.append(paper)
         if metric.endswith("_s") and values and min(values) > 0:
             ax.set_yscale("log")
+            # Label the minor ticks too when the axis spans under two decades, where the
+            # default would leave a single labelled tick.
+            from matplotlib.ticker import LogFormatterSciNotation
+            ax.yaxis.set_minor_formatter(LogFormatterSciNotation(labelOnlyBase=False,
+                                                                 minor_thresholds=(2, 0.5)))
+            ax.tick_params(axis="y", which="minor", labelsize=6)
             label += " (log scale)"
         ax.set_xticks(range(len(keys)))
         ax.set_xticklabels(keys, rotation=45, ha="right", fontsize=8)
         ax.set_xlim(-0.6, len(keys) - 0.4)
         ax.set_title(label, fontsize=9)
-    fig.suptitle(title + " (bars: ours, mean and 95% CI; diamonds: the paper)")
+    from matplotlib.lines import Line2D
+    from matplotlib.patches import Patch
+    handles = [Patch(fc=SERIES_COLOURS[j % len(SERIES_COLOURS)], alpha=0.7, label="ours: " + n)
+               for j, (n, _) in enumerate(series)]
+    handles.append(Line2D([], [], marker="D", color="black", ls="none", ms=5, label="the paper"))
+    fig.legend(handles=handles, loc="lower center", ncol=len(handles), fontsize=8, frameon=False)
+    fig.suptitle(title + " (bars: ours, mean and 95% CI; diamonds: the paper)", fontsize=10)
+    height = 3.4 * rows_n + 0.9
+    fig.tight_layout(rect=(0, 0.45 / height, 1, 1 - 0.35 / height))
     fig.savefig(os.path.join(out, name), dpi=110)
     plt.close(fig)
     return name
@@ -442,21 +474,27 @@ def main():
             name = draw(info, records, scene, out)
             if name:
                 made.append(name)
+    # Table 1 is of the paper's DDPG-HRL agent: our hrl-ddpg (hrl-M1..hrl-M6) beside our
+    # q-learning (M1..M6) under the same conditions.
     table1 = read_csv(os.path.join(out_dir, "table1.csv"))
-    name = ours_beside_paper(table1, "row", ["M1", "M2", "M3", "M4", "M5", "M6"],
+    table1_hrl = read_csv(os.path.join(out_dir, "table1_hrl.csv"))
+    name = ours_beside_paper([("q-learning (M1..M6)", table1), ("hrl-ddpg (hrl-M1..hrl-M6)", table1_hrl)],
+                             "row", ["M1", "M2", "M3", "M4", "M5", "M6"],
                              [("convergence_time_s", "convergence time (s)"),
                               ("convergence_episodes", "rounds"),
                               ("path_length_lattice", "path length (lattice units)"),
                               ("total_corner_rad", "total corner (rad)")],
-                             "Table 1", out, "table1.png")
+                             "Table 1 (the paper's values are of its DDPG-HRL agent)", out, "table1.png")
     if name:
         made.append(name)
     learners = read_csv(os.path.join(out_dir, "learners.csv"))
-    name = ours_beside_paper(learners, "label", ["q-learning", "dqn", "pdqn", "a3c", "ddqn", "hrl-ddpg"],
+    name = ours_beside_paper([("learner", learners)], "label",
+                             ["q-learning", "dqn", "pdqn", "a3c", "ddqn", "ddpg", "hrl-ddpg"],
                              [("planning_time_s", "planning time (s)"), ("path_steps", "path steps"),
                               ("convergence_time_s", "convergence time (s)"),
                               ("cumulative_reward", "cumulative reward")],
-                             "Figures 8-9: learners", out, "learners.png")
+                             "Figures 8-9: learners (path steps: lattice moves; hrl-ddpg: options; "
+                             "ddpg: trajectory points)", out, "learners.png")
     if name:
         made.append(name)
     made += budget_figures(out_dir, out)

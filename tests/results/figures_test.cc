@@ -42,6 +42,31 @@ TEST(Figures, DrawsPathsLearningCurvesMetricsAndTheTables) {
   EXPECT_EQ(out.files.size(), 3u * 3u + 1u + 2u + 3u);
 }
 
+TEST(Figures, DrawsTable1AndTheLearnersWithHrlDdpgAndDdpg) {
+  if (std::system("/usr/bin/python3 -c 'import matplotlib' >/dev/null 2>&1") != 0) {
+    GTEST_SKIP() << "/usr/bin/python3 with matplotlib (Debian python3-matplotlib) is not installed";
+  }
+  auto f = MakeFixture(3);
+  testing::AddHrlRuns(f, 3);
+  TempDir dir;
+  std::ofstream(dir.path() + "/experiment.json") << ToJson(f.info).dump();
+  {
+    std::ofstream records(dir.path() + "/records.jsonl");
+    for (const auto& r : f.records) records << r.dump() << "\n";
+  }
+  WriteReport(dir.path(), f.info, f.runs, ReportOptions{});
+  // The figures read hrl-ddpg's rows from table1_hrl.csv and ddpg's from learners.csv.
+  EXPECT_NE(testing::ReadText(dir.path() + "/table1_hrl.csv").find("M6,P1,total_corner_rad,"),
+            std::string::npos);
+  EXPECT_NE(testing::ReadText(dir.path() + "/learners.csv").find(",ddpg,P1,path_steps,"),
+            std::string::npos);
+  const ToolOutcome out = DrawFigures(dir.path());
+  ASSERT_TRUE(out.ok) << out.message << "\n" << testing::ReadText(dir.path() + "/tools.log");
+  for (const char* name : {"table1.png", "learners.png"}) {
+    EXPECT_TRUE(Exists(dir.path() + "/figures/" + name)) << name;
+  }
+}
+
 TEST(Figures, ExperimentInfoRoundTripsThroughJson) {
   const auto f = MakeFixture(2);
   const ExperimentInfo back = ExperimentInfoFromJson(ToJson(f.info));
