@@ -875,8 +875,13 @@ class ReportWriter {
            "level's (the common convergence rule on its waypoint sequence); its path length is "
            "that of the driven trajectory, in lattice units.\n\n";
     if (hrl_scene.empty()) {
-      md_ << "hrl-ddpg's rows did not run in this experiment (`planbench run "
-             "experiments/table1-hrl.yaml` runs them): its columns say \"not run\".\n\n";
+      const bool skipped =
+          std::any_of(info_.missing.begin(), info_.missing.end(),
+                      [](const MissingConfig& m) { return m.method == "hrl-ddpg"; });
+      md_ << "hrl-ddpg's rows did not run in this experiment ("
+          << (skipped ? "asked for, but hrl-ddpg is not in this build"
+                      : "`planbench run experiments/table1-hrl.yaml` runs them")
+          << "): its columns say \"not run\".\n\n";
     }
     PaperTable1(hrl_on, hrl, beside, hrl1);
     md_ << "## Table 2 with hrl-ddpg: the paper beside ours, " << paper::kHrlPrefix

@@ -238,7 +238,10 @@ TEST(Report, MarksHrlDdpgsTablesNotRunWhenItsLabelsAreMissing) {
   const auto at = md.find("## Table 1 with hrl-ddpg");
   ASSERT_NE(at, std::string::npos);
   const std::string t1 = md.substr(at);
-  EXPECT_NE(t1.find("hrl-ddpg's rows did not run in this experiment"), std::string::npos);
+  // The fixture asked for hrl-ddpg, which its build lacks.
+  EXPECT_NE(t1.find("hrl-ddpg's rows did not run in this experiment (asked for, but hrl-ddpg is "
+                    "not in this build)"),
+            std::string::npos);
   for (const char* row : {"| hrl-M1 |", "| hrl-M6 |"}) {
     const std::string line = Line(t1, row);
     EXPECT_NE(line.find("| not in this experiment | - | "), std::string::npos) << line;
