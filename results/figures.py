@@ -328,10 +328,14 @@ def number(text):
 SERIES_COLOURS = ["tab:blue", "tab:orange", "tab:green"]
 
 
-def ours_beside_paper(series, key_field, keys, metrics, title, out, name):
+def ours_beside_paper(series, key_field, keys, metrics, title, out, name, other_units=None):
     """Per key a group of bars, one per series (name, CSV rows), of our means with CI whiskers;
     the paper's value as a black diamond over the group; a key that a series did not run is
-    marked "not run" at its bar's place, never left blank. Time panels are logarithmic."""
+    marked "not run" at its bar's place, never left blank. Time panels are logarithmic.
+    other_units: {(metric, key): unit} for values in another unit than the panel's (ddpg's path
+    steps are trajectory points): written as a number with its unit, not drawn as a bar that
+    would dwarf the others'."""
+    other_units = other_units or {}
     present = [k for _, rows in series for k in keys
                if any(r[key_field] == k and math.isfinite(number(r["ours_mean"])) for r in rows)]
     if not present:
@@ -356,7 +360,11 @@ def ours_beside_paper(series, key_field, keys, metrics, title, out, name):
                                 if row else [float("nan")] * 4)
                 if not math.isfinite(paper):
                     paper = p
-                if math.isfinite(m):
+                if math.isfinite(m) and (metric, k) in other_units:
+                    ax.text(x, 0.5, "%.4g %s" % (m, other_units[(metric, k)]),
+                            transform=ax.get_xaxis_transform(), rotation=90, ha="center",
+                            va="center", fontsize=7, color="0.2")
+                elif math.isfinite(m):
                     err = [[m - lo if math.isfinite(lo) else 0], [hi - m if math.isfinite(hi) else 0]]
                     ax.bar(x, m, width=width * 0.95, color=SERIES_COLOURS[j % len(SERIES_COLOURS)],
                            alpha=0.7, yerr=err, capsize=2)
@@ -383,7 +391,8 @@ def ours_beside_paper(series, key_field, keys, metrics, title, out, name):
         ax.set_title(label, fontsize=9)
     from matplotlib.lines import Line2D
     from matplotlib.patches import Patch
-    handles = [Patch(fc=SERIES_COLOURS[j % len(SERIES_COLOURS)], alpha=0.7, label="ours: " + n)
+    handles = [Patch(fc=SERIES_COLOURS[j % len(SERIES_COLOURS)], alpha=0.7,
+                     label=n if n == "ours" else "ours: " + n)
                for j, (n, _) in enumerate(series)]
     handles.append(Line2D([], [], marker="D", color="black", ls="none", ms=5, label="the paper"))
     fig.legend(handles=handles, loc="lower center", ncol=len(handles), fontsize=8, frameon=False)
@@ -488,13 +497,14 @@ def main():
     if name:
         made.append(name)
     learners = read_csv(os.path.join(out_dir, "learners.csv"))
-    name = ours_beside_paper([("learner", learners)], "label",
+    name = ours_beside_paper([("ours", learners)], "label",
                              ["q-learning", "dqn", "pdqn", "a3c", "ddqn", "ddpg", "hrl-ddpg"],
                              [("planning_time_s", "planning time (s)"), ("path_steps", "path steps"),
                               ("convergence_time_s", "convergence time (s)"),
                               ("cumulative_reward", "cumulative reward")],
                              "Figures 8-9: learners (path steps: lattice moves; hrl-ddpg: options; "
-                             "ddpg: trajectory points)", out, "learners.png")
+                             "ddpg: trajectory points)", out, "learners.png",
+                             {("path_steps", "ddpg"): "trajectory points"})
     if name:
         made.append(name)
     made += budget_figures(out_dir, out)

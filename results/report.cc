@@ -868,12 +868,26 @@ class ReportWriter {
         << "\n\n";
     md_ << "The paper's Tables 1 and 2 are of its DDPG-HRL agent (\"DDPG based on neural networks "
            "and hierarchical RL\"), which is our hrl-ddpg: a high level that chooses lattice "
-           "waypoints (options) under the row's conditions, and a ddpg controller that drives the "
-           "robot to each. Its rows are labelled hrl-M1..hrl-M6 (experiments/table1-hrl.yaml), "
+           "waypoints (options) under the row's conditions, and a low level that drives the "
+           "robot to each (`low_level=ddpg`, the paper's reading: a goal-conditioned ddpg "
+           "controller). Its rows are labelled hrl-M1..hrl-M6 (experiments/table1-hrl.yaml), "
            "each beside the paper's value and beside our q-learning row under the same conditions "
            "(M1..M6, the table above); mean [95% CI]. Its rounds and convergence time are the high "
            "level's (the common convergence rule on its waypoint sequence); its path length is "
            "that of the driven trajectory, in lattice units.\n\n";
+    // The scripted low level is an ablation: a reader must not take its rows for the paper's.
+    std::set<std::string> scripted;
+    for (const auto& p : paper::Table1()) {
+      const std::string label = paper::kHrlPrefix + std::string(p.label);
+      if (ScriptedLowLevel(label)) scripted.insert(label);
+    }
+    if (!scripted.empty()) {
+      md_ << "**Low level `scripted`** in ";
+      for (auto it = scripted.begin(); it != scripted.end(); ++it)
+        md_ << (it == scripted.begin() ? "" : ", ") << *it;
+      md_ << ": a geometric turn-then-drive controller on exact arcs, the ablation baseline, "
+             "not the paper's DDPG low level; these rows measure the high level alone.\n\n";
+    }
     if (hrl_scene.empty()) {
       const bool skipped =
           std::any_of(info_.missing.begin(), info_.missing.end(),
@@ -890,6 +904,14 @@ class ReportWriter {
         << " (experiments/table2-hrl.yaml) beside the paper's " << paper::kTable2Label
         << " and our q-learning's " << paper::kTable2Label << ".\n\n";
     PaperTable2(hrl, beside, hrl2);
+  }
+
+  /// Whether the configuration `label` is hrl-ddpg with its scripted low level (the ablation).
+  bool ScriptedLowLevel(const std::string& label) const {
+    const ConfigInfo* c = info_.Config(label);
+    if (!c) return false;
+    const auto it = c->params.find("low_level");
+    return it != c->params.end() && it->second == "scripted";
   }
 
   /// What path steps and convergence mean for each family of the learner table, with the
@@ -917,10 +939,16 @@ class ReportWriter {
            "the waypoint sequence; when a trained controller was loaded (the default, "
            "`controller=builtin`, or a file) it excludes the controller's training, which "
            "happened before the run (`extra.controller_train_s` is then 0), while "
-           "`controller=train` trains one in the run and its planning time counts that training "
-           "(`extra.controller_train_s`"
+           "`controller=train` trains one in the run and its planning time counts that "
+           "training, in `extra.controller_train_s`"
         << median_extra("hrl-ddpg", "controller_train_s")
-        << "). ddpg is our flat continuous learner (wheel speeds from start to goal, no high "
+        << " (`low_level=scripted` has no controller to train)."
+        << (ScriptedLowLevel("hrl-ddpg")
+                ? " Here hrl-ddpg ran with `low_level=scripted`, the turn-then-drive ablation, not "
+                  "the paper's DDPG low level."
+                : "")
+        << " ddpg is our flat continuous "
+           "learner (wheel speeds from start to goal, no high "
            "level): it is not the paper's DDPG-HRL, which is hrl-ddpg, and the paper's values "
            "are not set beside it.\n\n";
   }

@@ -230,6 +230,24 @@ TEST(Report, PutsHrlDdpgsTable1BesideThePapersAndQLearnings) {
   }
 }
 
+TEST(Report, SaysWhichHrlDdpgRowsRanWithTheScriptedLowLevel) {
+  auto f = MakeFixture(5);
+  AddHrlRuns(f, 5);
+  for (auto& c : f.info.configs) {
+    if (c.label == "hrl-M1" || c.label == "hrl-M6" || c.label == "hrl-ddpg")
+      c.params["low_level"] = "scripted";
+    if (c.label == "hrl-M2") c.params["low_level"] = "ddpg";
+  }
+  TempDir dir;
+  WriteReport(dir.path(), f.info, f.runs, ReportOptions{});
+  const std::string md = ReadText(dir.path() + "/report.md");
+  EXPECT_NE(md.find("**Low level `scripted`** in hrl-M1, hrl-M6: a geometric turn-then-drive "
+                    "controller on exact arcs, the ablation baseline, not the paper's DDPG low "
+                    "level"),
+            std::string::npos);
+  EXPECT_NE(md.find("Here hrl-ddpg ran with `low_level=scripted`"), std::string::npos);
+}
+
 TEST(Report, MarksHrlDdpgsTablesNotRunWhenItsLabelsAreMissing) {
   const auto f = MakeFixture(5);
   TempDir dir;
