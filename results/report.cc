@@ -939,8 +939,8 @@ class ReportWriter {
            "the waypoint sequence; when a trained controller was loaded (the default, "
            "`controller=builtin`, or a file) it excludes the controller's training, which "
            "happened before the run (`extra.controller_train_s` is then 0), while "
-           "`controller=train` trains one in the run and its planning time counts that "
-           "training, in `extra.controller_train_s`"
+           "`controller=train` trains one in the run, and its planning and convergence times "
+           "(both counted from the query) include that training, `extra.controller_train_s`"
         << median_extra("hrl-ddpg", "controller_train_s")
         << " (`low_level=scripted` has no controller to train)."
         << (ScriptedLowLevel("hrl-ddpg")
