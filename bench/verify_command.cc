@@ -175,6 +175,9 @@ struct Verifier {
           if (r.label == row.label) want.insert("table1");
         }
         if (r.label == results::paper::kTable2Label) want.insert("table2");
+        // hrl-ddpg's rows (hrl-M1..hrl-M6) have their own Table 1 beside q-learning's.
+        if (r.label.rfind(results::paper::kHrlPrefix + std::string("M"), 0) == 0)
+          want.insert("table1-hrl");
       }
       if (want.count("table1"))
         headings.push_back({"## Table 1: ", "Table 1 of the paper beside ours"});
@@ -187,9 +190,14 @@ struct Verifier {
       }
       if (want.count("table1") && !Contains(report, "| M1 |"))
         Fail(report_path, "Table 1 has no row M1");
+      if (want.count("table1-hrl") && !Contains(report, "## Table 1 with hrl-ddpg"))
+        Fail(
+            report_path,
+            "no Table 1 with hrl-ddpg (heading '## Table 1 with hrl-ddpg'), though hrl-M rows ran");
     }
-    for (const char* csv : {"summary.csv", "statuses.csv", "table1.csv", "table2.csv",
-                            "learners.csv", "families.csv", "claims.csv"}) {
+    for (const char* csv :
+         {"summary.csv", "statuses.csv", "table1.csv", "table2.csv", "table1_hrl.csv",
+          "table2_hrl.csv", "learners.csv", "families.csv", "claims.csv"}) {
       if (!std::ifstream(dir + "/" + csv)) Fail(dir + "/" + csv, "missing");
     }
     for (const auto& s : info.scenes) {

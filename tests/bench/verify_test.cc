@@ -92,6 +92,23 @@ TEST(Verify, PassesOnAGoodRunAndNamesEveryBrokenInvariant) {
       << "violations name their line: " << bad.out;
 }
 
+TEST(Verify, RequiresHrlDdpgsTable1WhenItsRowsRan) {
+  TempDir dir;
+  WriteText(dir.File("x.yaml"),
+            std::string("format: planbench-experiment/1\nname: hrl\nseeds: 1\n") + "scenes: [" +
+                kEmptyScene + "]\nmethods:\n  - {method: test-straight, label: hrl-M1}\n");
+  const std::string out = dir.File("out");
+  ASSERT_EQ(Planbench({"run", dir.File("x.yaml"), "--out", out}).status, 0);
+  const auto good = Planbench({"verify", out});
+  EXPECT_EQ(good.status, 0) << good.out << good.err;
+  std::string report = ReadText(out + "/report.md");
+  report.replace(report.find("## Table 1 with hrl-ddpg"), 24, "## Table one with hrl");
+  WriteText(out + "/report.md", report);
+  const auto bad = Planbench({"verify", out});
+  EXPECT_EQ(bad.status, 1);
+  EXPECT_TRUE(Says(bad, "no Table 1 with hrl-ddpg")) << bad.out;
+}
+
 TEST(Verify, ChecksAStarLengthsAgainstTheLatticeOptimum) {
   TempDir dir;
   WriteText(dir.File("x.yaml"),
