@@ -29,7 +29,7 @@ void AddTrainControllerCommand(CLI::App* app) {
   auto* cmd = app->add_subcommand(
       "train-controller",
       "train hrl-ddpg's low level, the goal-conditioned ddpg hop controller, on random hops of "
-      "1 and 3 lattice spacings in generated scenes, until held-out hops succeed >= 95 % or the "
+      "1 and 3 lattice spacings in generated scenes, until held-out hops succeed >= 99 % or the "
       "time limit; write it to --out (experiments/controllers/hrl-ddpg.controller is built "
       "in). Exit 0 threshold reached, 1 saved without reaching it, 2 bad input");
   cmd->add_option("--out", args->out, "the controller file to write")->required();
@@ -37,7 +37,7 @@ void AddTrainControllerCommand(CLI::App* app) {
   cmd->add_option("--time-limit", args->time_limit_s, "seconds of training at most (120)");
   cmd->add_option("--max-episodes", args->max_episodes, "training hops at most (default: none)");
   cmd->add_option("--success-threshold", args->success_threshold,
-                  "held-out success rate that ends training (0.95)");
+                  "held-out success rate that ends training (0.99)");
   cmd->callback([args] {
     try {
       if (!(args->time_limit_s > 0 && args->time_limit_s <= geometry::kMaxTimeLimitS)) {

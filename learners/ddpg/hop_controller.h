@@ -62,10 +62,10 @@ struct HopTrainingOptions {
   double max_steps_factor = 3.0;
   long max_steps_slack = 6;
   /// Fixed held-out hops (over held_out_scene_seeds) evaluated every eval_interval episodes.
-  int held_out_hops = 200;
+  int held_out_hops = 500;
   long eval_interval = 500;
   /// Training stops (kExact) once the held-out success rate reaches this.
-  double success_threshold = 0.95;
+  double success_threshold = 0.99;
   /// The most training episodes (hops); the deadline is the other limit.
   long max_episodes = 1000000;
 

@@ -246,9 +246,9 @@ TEST(BuiltinHopController, DrivesHeldOutHopsOnP1AndEveryTraceIsExactlyCollisionF
                                             p1.scene.obstacles),
               "");
   }
-  // The file's held-out rate (on generated scenes) is >= 95 %; P1, a maze the controller never
-  // saw, with more hops along walls, is held to 90 %.
-  EXPECT_GE(arrived, 270) << "collided " << collided;
+  // The file's held-out rate (on generated scenes) is >= 99 %; P1, a maze the controller never
+  // saw, is held to 95 % (the committed controller: 297 of 300).
+  EXPECT_GE(arrived, 285) << "collided " << collided;
   std::printf("[ builtin  ] P1: %d of %zu hops arrived, %d collided\n", arrived, hops.size(),
               collided);
 }
