@@ -58,9 +58,10 @@ void AddTrainControllerCommand(CLI::App* app) {
       for (const uint64_t s : options.held_out_scene_seeds) {
         std::printf(" %llu", static_cast<unsigned long long>(s));
       }
-      std::printf(")\nstatus %s\nwrote %s\n",
-                  r.status == geometry::Status::kExact ? "threshold reached" : "time limit",
-                  args->out.c_str());
+      std::printf(
+          ")\nstatus %s\nwrote %s\n",
+          r.status == geometry::Status::kExact ? "threshold reached" : "threshold not reached",
+          args->out.c_str());
       SetExitCode(r.status == geometry::Status::kExact ? 0 : 1);
     } catch (...) {
       SetExitCode(ReportException("train-controller"));
