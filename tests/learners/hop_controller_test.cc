@@ -222,35 +222,52 @@ TEST(DdpgWaypointController, SeveralThreadsSharingOneControllerDriveTheSameHops)
   }
 }
 
+struct HopCounts {
+  int hops = 0, arrived = 0, collided = 0;
+};
+
 // The committed controller (experiments/controllers/hrl-ddpg.controller, embedded at build
-// time) on a scene it never saw: 300 fixed hops of 1 and 3 spacings in P1's free space.
-TEST(BuiltinHopController, DrivesHeldOutHopsOnP1AndEveryTraceIsExactlyCollisionFree) {
+// time) on a scene it never saw: 300 fixed hops of 1 and 3 spacings in its free space, every
+// trace checked exactly, arcs included.
+HopCounts DriveBuiltinOn(const std::string& scene) {
   const auto controller = BuiltinHopController();
-  EXPECT_NE(controller->Describe().find("builtin"), std::string::npos);
-  const Loaded p1 = Load("P1");
+  const Loaded l = Load(scene);
   const HopTrainingOptions options;
-  const auto hops = SampleHops(p1.problem, options, 300, 2026);
-  ASSERT_EQ(hops.size(), 300u);
-  int arrived = 0, collided = 0;
+  const auto hops = SampleHops(l.problem, options, 300, 2026);
+  EXPECT_EQ(hops.size(), 300u);
+  HopCounts c;
   for (const HopTask& h : hops) {
     geometry::Path trace{h.from};
     const HopResult r =
-        controller->Drive(p1.problem, h.from, h.waypoint, options.tolerance, h.max_steps, &trace);
-    arrived += r.outcome == HopOutcome::kArrived;
-    collided += r.outcome == HopOutcome::kCollision;
+        controller->Drive(l.problem, h.from, h.waypoint, options.tolerance, h.max_steps, &trace);
+    ++c.hops;
+    c.arrived += r.outcome == HopOutcome::kArrived;
+    c.collided += r.outcome == HopOutcome::kCollision;
     if (r.outcome == HopOutcome::kArrived) {
       EXPECT_LE(geometry::Distance(r.end.position(), h.waypoint), options.tolerance + 1e-9);
     }
     EXPECT_EQ(trace.size() > 1, r.steps > 0);
-    EXPECT_EQ(testing::ExactTrajectoryCheck(trace, p1.scene.robot.radius, p1.scene.bounds,
-                                            p1.scene.obstacles),
-              "");
+    EXPECT_EQ(testing::ExactTrajectoryCheck(trace, l.scene.robot.radius, l.scene.bounds,
+                                            l.scene.obstacles),
+              "")
+        << scene;
   }
+  std::printf("[ builtin  ] %s: %d of %d hops arrived, %d collided\n", scene.c_str(), c.arrived,
+              c.hops, c.collided);
+  return c;
+}
+
+TEST(BuiltinHopController, DrivesHeldOutHopsOnP1AndEveryTraceIsExactlyCollisionFree) {
+  EXPECT_NE(BuiltinHopController()->Describe().find("builtin"), std::string::npos);
   // The file's held-out rate (on generated scenes) is >= 99 %; P1, a maze the controller never
   // saw, is held to 95 % (the committed controller: 297 of 300).
-  EXPECT_GE(arrived, 285) << "collided " << collided;
-  std::printf("[ builtin  ] P1: %d of %zu hops arrived, %d collided\n", arrived, hops.size(),
-              collided);
+  EXPECT_GE(DriveBuiltinOn("P1").arrived, 285);
+}
+
+TEST(BuiltinHopController, DrivesHeldOutHopsOnP2AndP3) {
+  // The committed controller: 299 of 300 on P2, 296 of 300 on P3.
+  EXPECT_GE(DriveBuiltinOn("P2").arrived, 285);
+  EXPECT_GE(DriveBuiltinOn("P3").arrived, 285);
 }
 
 }  // namespace
