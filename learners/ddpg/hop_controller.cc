@@ -232,6 +232,13 @@ DdpgOptions HopAgentDefaults() {
   return o;
 }
 
+maps::RandomSceneOptions HopTrainingScenes() {
+  maps::RandomSceneOptions o;
+  o.num_boxes = 14;
+  o.num_circles = 8;
+  return o;
+}
+
 std::string HopTrainingOptions::Validate() const {
   if (const std::string bad = ddpg.Validate(); !bad.empty()) return bad;
   if (ddpg.env.field_use != DriveFieldUse::kOff) {

@@ -33,6 +33,11 @@ inline constexpr const char* kHopControllerFormat = "planbench-hop-controller/1"
 /// controller"): a smaller jitter cost (every hop starts from rest) and a shorter warm-up.
 DdpgOptions HopAgentDefaults();
 
+/// The generated scenes hops are drawn in: maps::GenerateRandomScene's defaults (200 x 200, the
+/// paper's robot, spacing 5, obstacles of 10-50) with 14 boxes and 8 circles instead of 6 and 3,
+/// so that more hops pass close to obstacles, where a sloppy arc collides.
+maps::RandomSceneOptions HopTrainingScenes();
+
 /// Everything that defines a controller's training, with its defaults (learners/README.md,
 /// "The hop controller", says why).
 struct HopTrainingOptions {
@@ -42,7 +47,7 @@ struct HopTrainingOptions {
   DdpgOptions ddpg = HopAgentDefaults();
   /// The generated scenes the hops are drawn in (maps::GenerateRandomScene): the robot, the
   /// lattice spacing and the obstacles' counts and sizes.
-  maps::RandomSceneOptions scenes;
+  maps::RandomSceneOptions scenes = HopTrainingScenes();
   /// Seeds of the training scenes (recorded in the file).
   std::vector<uint64_t> train_scene_seeds{1, 2, 3, 4, 5, 6, 7, 8};
   /// Seeds of the held-out scenes whose fixed hops decide when training stops (never trained

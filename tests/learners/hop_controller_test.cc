@@ -260,12 +260,12 @@ HopCounts DriveBuiltinOn(const std::string& scene) {
 TEST(BuiltinHopController, DrivesHeldOutHopsOnP1AndEveryTraceIsExactlyCollisionFree) {
   EXPECT_NE(BuiltinHopController()->Describe().find("builtin"), std::string::npos);
   // The file's held-out rate (on generated scenes) is >= 99 %; P1, a maze the controller never
-  // saw, is held to 95 % (the committed controller: 297 of 300).
+  // saw, is held to 95 % (the committed controller: 298 of 300).
   EXPECT_GE(DriveBuiltinOn("P1").arrived, 285);
 }
 
 TEST(BuiltinHopController, DrivesHeldOutHopsOnP2AndP3) {
-  // The committed controller: 299 of 300 on P2, 296 of 300 on P3.
+  // The committed controller: 300 of 300 on P2, 299 of 300 on P3.
   EXPECT_GE(DriveBuiltinOn("P2").arrived, 285);
   EXPECT_GE(DriveBuiltinOn("P3").arrived, 285);
 }
