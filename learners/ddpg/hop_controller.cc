@@ -386,16 +386,21 @@ std::unique_ptr<DdpgWaypointController> LoadHopController(const std::string& fil
 }
 
 std::unique_ptr<DdpgWaypointController> BuiltinHopController() {
-  const std::string text = EmbeddedHopController();
-  const std::string name = "builtin:experiments/controllers/hrl-ddpg.controller";
-  if (text.empty()) {
-    throw geometry::ConfigError(name, 0,
-                                "no hop controller was embedded at build time: make one with "
-                                "`planbench train-controller --out "
-                                "experiments/controllers/hrl-ddpg.controller` and rebuild");
-  }
-  std::istringstream in(text);
-  return std::make_unique<DdpgWaypointController>(ParseController(in, name), name);
+  static const std::string name = "builtin:experiments/controllers/hrl-ddpg.controller";
+  // Parsed once (a few milliseconds of text to floats), however many runs ask for it; a
+  // function-local static is initialised once even when threads race for it.
+  static const HopControllerFile file = [] {
+    const std::string text = EmbeddedHopController();
+    if (text.empty()) {
+      throw geometry::ConfigError(name, 0,
+                                  "no hop controller was embedded at build time: make one with "
+                                  "`planbench train-controller --out "
+                                  "experiments/controllers/hrl-ddpg.controller` and rebuild");
+    }
+    std::istringstream in(text);
+    return ParseController(in, name);
+  }();
+  return std::make_unique<DdpgWaypointController>(file, name);
 }
 
 HopTrainingResult TrainHopController(const HopTrainingOptions& options, uint64_t seed,
