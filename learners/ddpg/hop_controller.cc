@@ -37,7 +37,13 @@ class HopSampler {
       : problem_(problem), options_(options) {
     const maps::Lattice lattice(problem, maps::LatticeOptions{1});
     for (int c = 0; c < lattice.num_cells(); ++c) {
-      if (lattice.IsState(c)) points_.push_back(lattice.Point(c));
+      if (!lattice.IsState(c)) continue;
+      points_.push_back(lattice.Point(c));
+      // The disc touches the bounds there (valid by the contract): the paper's starts are such
+      // points, and any arc that curves toward the wall collides at once.
+      if (problem.world->Clearance(lattice.Point(c)) <= 1e-9) {
+        wall_points_.push_back(lattice.Point(c));
+      }
     }
   }
 
@@ -47,13 +53,22 @@ class HopSampler {
     const geometry::World& world = *problem_.world;
     const double spacing = problem_.lattice_spacing;
     for (int attempt = 0; attempt < 100; ++attempt) {
-      const Vec2 p = points_[UniformInt(rng, static_cast<int>(points_.size()))];
-      // The high level's hops start where the last one arrived: anywhere within the
-      // tolerance of a lattice point, with any heading.
-      const double r = options_.tolerance * std::sqrt(Uniform01(rng));
-      const double a = 2.0 * geometry::kPi * Uniform01(rng);
-      const Pose2 from{p.x + r * std::cos(a), p.y + r * std::sin(a),
-                       geometry::kPi * (2.0 * Uniform01(rng) - 1.0)};
+      // Most hops start where the last one arrived: anywhere within the tolerance of a lattice
+      // point, with any heading. A fifth start exactly on a lattice point whose disc touches
+      // the bounds, another fifth exactly on any lattice point, both with one of the 8 compass
+      // headings: the first hop of an episode starts at the scene's start, and the paper's
+      // starts are such poses, heading along a wall.
+      const double kind = Uniform01(rng);
+      const bool on_wall = kind < 0.4 && !wall_points_.empty();
+      const std::vector<Vec2>& pool = on_wall ? wall_points_ : points_;
+      const Vec2 p = pool[UniformInt(rng, static_cast<int>(pool.size()))];
+      Pose2 from{p.x, p.y, geometry::kPi / 4 * (UniformInt(rng, 8) - 3)};
+      if (kind >= 0.5) {
+        const double r = options_.tolerance * std::sqrt(Uniform01(rng));
+        const double a = 2.0 * geometry::kPi * Uniform01(rng);
+        from = {p.x + r * std::cos(a), p.y + r * std::sin(a),
+                geometry::kPi * (2.0 * Uniform01(rng) - 1.0)};
+      }
       const int k =
           options_.hop_spacings[UniformInt(rng, static_cast<int>(options_.hop_spacings.size()))];
       const int* d = kCompass[UniformInt(rng, 8)];
@@ -71,7 +86,7 @@ class HopSampler {
  private:
   const geometry::Problem& problem_;
   const HopTrainingOptions& options_;
-  std::vector<Vec2> points_;
+  std::vector<Vec2> points_, wall_points_;
 };
 
 // A generated scene with its world and problem, at a stable address (DriveEnv refers to it).

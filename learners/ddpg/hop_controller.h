@@ -90,11 +90,13 @@ struct HopTask {
 /// The step limit of a hop of `length` world units (HopTrainingOptions::max_steps_factor).
 long HopMaxSteps(const HopTrainingOptions& options, const geometry::Robot& robot, double length);
 
-/// `count` random hops in `problem`'s free space, reproducible from `seed`: a valid start
-/// pose on a random lattice point (any heading), a waypoint at a lattice offset of
-/// options.hop_spacings in one of the 8 compass directions, valid and joined to the start by
-/// a collision-free straight segment (World::IsSegmentValid). Fewer when the scene has too
-/// little free space (after 100 draws per hop).
+/// `count` random hops in `problem`'s free space, reproducible from `seed`: a valid start near
+/// a random lattice point (half within options.tolerance of it with any heading; 40 % exactly
+/// on a point whose disc touches the bounds and 10 % exactly on any point, with a compass
+/// heading), a waypoint at a lattice offset of options.hop_spacings in one of the 8 compass
+/// directions from that point, valid and joined to the start by a collision-free straight
+/// segment (World::IsMotionValid). Fewer when the scene has too little free space (after 100
+/// draws per hop).
 std::vector<HopTask> SampleHops(const geometry::Problem& problem, const HopTrainingOptions& options,
                                 int count, uint64_t seed);
 

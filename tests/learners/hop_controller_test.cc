@@ -7,6 +7,7 @@
 #include <fstream>
 #include <sstream>
 #include <thread>
+#include <utility>
 
 #include "geometry/errors.h"
 #include "geometry/world.h"
@@ -260,14 +261,54 @@ HopCounts DriveBuiltinOn(const std::string& scene) {
 TEST(BuiltinHopController, DrivesHeldOutHopsOnP1AndEveryTraceIsExactlyCollisionFree) {
   EXPECT_NE(BuiltinHopController()->Describe().find("builtin"), std::string::npos);
   // The file's held-out rate (on generated scenes) is >= 99 %; P1, a maze the controller never
-  // saw, is held to 95 % (the committed controller: 298 of 300).
+  // saw, is held to 95 % (the committed controller: 300 of 300).
   EXPECT_GE(DriveBuiltinOn("P1").arrived, 285);
 }
 
 TEST(BuiltinHopController, DrivesHeldOutHopsOnP2AndP3) {
-  // The committed controller: 300 of 300 on P2, 299 of 300 on P3.
+  // The committed controller: 300 of 300 on each.
   EXPECT_GE(DriveBuiltinOn("P2").arrived, 285);
   EXPECT_GE(DriveBuiltinOn("P3").arrived, 285);
+}
+
+// The first option of an hrl-ddpg episode starts at the scene's start: on P1-P3 a pose whose
+// disc touches two walls, heading along one of them, where any arc that curves toward a wall
+// collides. From each, every lattice option of 1 and 3 spacings whose straight segment is free
+// (18 in all). Controllers trained without wall-touching starts arrived at none of them: their
+// small clockwise drift collides with a wall on the right at once.
+TEST(BuiltinHopController, LeavesTheWallTouchingStartsOfP1ToP3) {
+  const auto controller = BuiltinHopController();
+  const HopTrainingOptions options;
+  int options_total = 0, arrived = 0;
+  for (const char* name : {"P1", "P2", "P3"}) {
+    const Loaded l = Load(name);
+    const Pose2 start = l.problem.start;
+    for (const int k : {1, 3}) {
+      for (const auto& d :
+           {std::pair{1, 0}, {1, 1}, {0, 1}, {-1, 1}, {-1, 0}, {-1, -1}, {0, -1}, {1, -1}}) {
+        const Pose2 to{start.x + k * l.problem.lattice_spacing * d.first,
+                       start.y + k * l.problem.lattice_spacing * d.second, start.theta};
+        if (!l.problem.world->IsValid(to) || !l.problem.world->IsMotionValid(start, to)) continue;
+        geometry::Path trace{start};
+        const double length = geometry::Distance(start.position(), to.position());
+        const HopResult r =
+            controller->Drive(l.problem, start, to.position(), options.tolerance,
+                              HopMaxSteps(options, l.problem.robot, length), &trace);
+        ++options_total;
+        arrived += r.outcome == HopOutcome::kArrived;
+        EXPECT_EQ(testing::ExactTrajectoryCheck(trace, l.scene.robot.radius, l.scene.bounds,
+                                                l.scene.obstacles),
+                  "");
+        std::printf("[ start    ] %s %+d,%+d x%d steps %ld end %.3f,%.3f: %s\n", name, d.first,
+                    d.second, k, r.steps, r.end.x, r.end.y,
+                    r.outcome == HopOutcome::kArrived     ? "arrived"
+                    : r.outcome == HopOutcome::kCollision ? "collided"
+                                                          : "timed out");
+      }
+    }
+  }
+  std::printf("[ start    ] %d of %d options arrived\n", arrived, options_total);
+  EXPECT_EQ(arrived, options_total);
 }
 
 }  // namespace
