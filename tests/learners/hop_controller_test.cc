@@ -11,6 +11,7 @@
 
 #include "geometry/errors.h"
 #include "geometry/world.h"
+#include "learners/registry.h"
 #include "maps/scene.h"
 #include "support/exact_geometry.h"
 #include "test_world.h"
@@ -309,6 +310,35 @@ TEST(BuiltinHopController, LeavesTheWallTouchingStartsOfP1ToP3) {
   }
   std::printf("[ start    ] %d of %d options arrived\n", arrived, options_total);
   EXPECT_EQ(arrived, options_total);
+}
+
+// With this controller as its low level (hrl-ddpg's defaults: controller=builtin), hrl-ddpg
+// leaves the wall-touching starts and reaches the goal on P1-P3, seeds 1-2, within an episode
+// budget (so the outcome does not depend on the load); every trajectory exactly free.
+TEST(BuiltinHopController, CarriesHrlDdpgToTheGoalOnP1ToP3) {
+  for (const char* name : {"P1", "P2", "P3"}) {
+    const Loaded l = Load(name);
+    for (const uint64_t seed : {1, 2}) {
+      std::unique_ptr<geometry::Method> m;
+      for (const auto& info : LearnerMethods()) {
+        if (info.name == "hrl-ddpg") m = info.make();
+      }
+      ASSERT_NE(m, nullptr);
+      ASSERT_EQ(m->Validate(), "");
+      geometry::Budget budget;
+      budget.time_limit_s = 600;
+      budget.max_episodes = 3000;
+      const auto r = m->Solve(l.problem, budget, seed);
+      ASSERT_EQ(r.status, geometry::Status::kExact) << name << " seed " << seed << ": " << r.note;
+      EXPECT_NE(r.note.find("ddpg hop controller"), std::string::npos) << r.note;
+      ASSERT_FALSE(r.path.empty());
+      EXPECT_TRUE(l.problem.InGoal(r.path.back()));
+      EXPECT_EQ(testing::ExactTrajectoryCheck(r.path, l.scene.robot.radius, l.scene.bounds,
+                                              l.scene.obstacles),
+                "")
+          << name << " seed " << seed;
+    }
+  }
 }
 
 }  // namespace
