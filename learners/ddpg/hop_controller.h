@@ -33,6 +33,11 @@ inline constexpr const char* kHopControllerFormat = "planbench-hop-controller/1"
 /// controller"): a smaller jitter cost (every hop starts from rest) and a shorter warm-up.
 DdpgOptions HopAgentDefaults();
 
+/// The generated scenes hops are drawn in: maps::GenerateRandomScene's defaults (200 x 200, the
+/// paper's robot, spacing 5, obstacles of 10-50) with 14 boxes and 8 circles instead of 6 and 3,
+/// so that more hops pass close to obstacles, where a sloppy arc collides.
+maps::RandomSceneOptions HopTrainingScenes();
+
 /// Everything that defines a controller's training, with its defaults (learners/README.md,
 /// "The hop controller", says why).
 struct HopTrainingOptions {
@@ -42,7 +47,7 @@ struct HopTrainingOptions {
   DdpgOptions ddpg = HopAgentDefaults();
   /// The generated scenes the hops are drawn in (maps::GenerateRandomScene): the robot, the
   /// lattice spacing and the obstacles' counts and sizes.
-  maps::RandomSceneOptions scenes;
+  maps::RandomSceneOptions scenes = HopTrainingScenes();
   /// Seeds of the training scenes (recorded in the file).
   std::vector<uint64_t> train_scene_seeds{1, 2, 3, 4, 5, 6, 7, 8};
   /// Seeds of the held-out scenes whose fixed hops decide when training stops (never trained
@@ -62,10 +67,10 @@ struct HopTrainingOptions {
   double max_steps_factor = 3.0;
   long max_steps_slack = 6;
   /// Fixed held-out hops (over held_out_scene_seeds) evaluated every eval_interval episodes.
-  int held_out_hops = 200;
+  int held_out_hops = 500;
   long eval_interval = 500;
   /// Training stops (kExact) once the held-out success rate reaches this.
-  double success_threshold = 0.95;
+  double success_threshold = 0.99;
   /// The most training episodes (hops); the deadline is the other limit.
   long max_episodes = 1000000;
 
@@ -85,11 +90,13 @@ struct HopTask {
 /// The step limit of a hop of `length` world units (HopTrainingOptions::max_steps_factor).
 long HopMaxSteps(const HopTrainingOptions& options, const geometry::Robot& robot, double length);
 
-/// `count` random hops in `problem`'s free space, reproducible from `seed`: a valid start
-/// pose on a random lattice point (any heading), a waypoint at a lattice offset of
-/// options.hop_spacings in one of the 8 compass directions, valid and joined to the start by
-/// a collision-free straight segment (World::IsSegmentValid). Fewer when the scene has too
-/// little free space (after 100 draws per hop).
+/// `count` random hops in `problem`'s free space, reproducible from `seed`: a valid start near
+/// a random lattice point (half within options.tolerance of it with any heading; 40 % exactly
+/// on a point whose disc touches the bounds and 10 % exactly on any point, with a compass
+/// heading), a waypoint at a lattice offset of options.hop_spacings in one of the 8 compass
+/// directions from that point, valid and joined to the start by a collision-free straight
+/// segment (World::IsMotionValid). Fewer when the scene has too little free space (after 100
+/// draws per hop).
 std::vector<HopTask> SampleHops(const geometry::Problem& problem, const HopTrainingOptions& options,
                                 int count, uint64_t seed);
 

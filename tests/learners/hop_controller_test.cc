@@ -7,9 +7,11 @@
 #include <fstream>
 #include <sstream>
 #include <thread>
+#include <utility>
 
 #include "geometry/errors.h"
 #include "geometry/world.h"
+#include "learners/registry.h"
 #include "maps/scene.h"
 #include "support/exact_geometry.h"
 #include "test_world.h"
@@ -222,35 +224,121 @@ TEST(DdpgWaypointController, SeveralThreadsSharingOneControllerDriveTheSameHops)
   }
 }
 
+struct HopCounts {
+  int hops = 0, arrived = 0, collided = 0;
+};
+
 // The committed controller (experiments/controllers/hrl-ddpg.controller, embedded at build
-// time) on a scene it never saw: 300 fixed hops of 1 and 3 spacings in P1's free space.
-TEST(BuiltinHopController, DrivesHeldOutHopsOnP1AndEveryTraceIsExactlyCollisionFree) {
+// time) on a scene it never saw: 300 fixed hops of 1 and 3 spacings in its free space, every
+// trace checked exactly, arcs included.
+HopCounts DriveBuiltinOn(const std::string& scene) {
   const auto controller = BuiltinHopController();
-  EXPECT_NE(controller->Describe().find("builtin"), std::string::npos);
-  const Loaded p1 = Load("P1");
+  const Loaded l = Load(scene);
   const HopTrainingOptions options;
-  const auto hops = SampleHops(p1.problem, options, 300, 2026);
-  ASSERT_EQ(hops.size(), 300u);
-  int arrived = 0, collided = 0;
+  const auto hops = SampleHops(l.problem, options, 300, 2026);
+  EXPECT_EQ(hops.size(), 300u);
+  HopCounts c;
   for (const HopTask& h : hops) {
     geometry::Path trace{h.from};
     const HopResult r =
-        controller->Drive(p1.problem, h.from, h.waypoint, options.tolerance, h.max_steps, &trace);
-    arrived += r.outcome == HopOutcome::kArrived;
-    collided += r.outcome == HopOutcome::kCollision;
+        controller->Drive(l.problem, h.from, h.waypoint, options.tolerance, h.max_steps, &trace);
+    ++c.hops;
+    c.arrived += r.outcome == HopOutcome::kArrived;
+    c.collided += r.outcome == HopOutcome::kCollision;
     if (r.outcome == HopOutcome::kArrived) {
       EXPECT_LE(geometry::Distance(r.end.position(), h.waypoint), options.tolerance + 1e-9);
     }
     EXPECT_EQ(trace.size() > 1, r.steps > 0);
-    EXPECT_EQ(testing::ExactTrajectoryCheck(trace, p1.scene.robot.radius, p1.scene.bounds,
-                                            p1.scene.obstacles),
-              "");
+    EXPECT_EQ(testing::ExactTrajectoryCheck(trace, l.scene.robot.radius, l.scene.bounds,
+                                            l.scene.obstacles),
+              "")
+        << scene;
   }
-  // The file's held-out rate (on generated scenes) is >= 95 %; P1, a maze the controller never
-  // saw, with more hops along walls, is held to 90 %.
-  EXPECT_GE(arrived, 270) << "collided " << collided;
-  std::printf("[ builtin  ] P1: %d of %zu hops arrived, %d collided\n", arrived, hops.size(),
-              collided);
+  std::printf("[ builtin  ] %s: %d of %d hops arrived, %d collided\n", scene.c_str(), c.arrived,
+              c.hops, c.collided);
+  return c;
+}
+
+TEST(BuiltinHopController, DrivesHeldOutHopsOnP1AndEveryTraceIsExactlyCollisionFree) {
+  EXPECT_NE(BuiltinHopController()->Describe().find("builtin"), std::string::npos);
+  // The file's held-out rate (on generated scenes) is >= 99 %; P1, a maze the controller never
+  // saw, is held to 95 % (the committed controller: 300 of 300).
+  EXPECT_GE(DriveBuiltinOn("P1").arrived, 285);
+}
+
+TEST(BuiltinHopController, DrivesHeldOutHopsOnP2AndP3) {
+  // The committed controller: 300 of 300 on each.
+  EXPECT_GE(DriveBuiltinOn("P2").arrived, 285);
+  EXPECT_GE(DriveBuiltinOn("P3").arrived, 285);
+}
+
+// The first option of an hrl-ddpg episode starts at the scene's start: on P1-P3 a pose whose
+// disc touches two walls, heading along one of them, where any arc that curves toward a wall
+// collides. From each, every lattice option of 1 and 3 spacings whose straight segment is free
+// (18 in all). Controllers trained without wall-touching starts arrived at none of them: their
+// small clockwise drift collides with a wall on the right at once.
+TEST(BuiltinHopController, LeavesTheWallTouchingStartsOfP1ToP3) {
+  const auto controller = BuiltinHopController();
+  const HopTrainingOptions options;
+  int options_total = 0, arrived = 0;
+  for (const char* name : {"P1", "P2", "P3"}) {
+    const Loaded l = Load(name);
+    const Pose2 start = l.problem.start;
+    for (const int k : {1, 3}) {
+      for (const auto& d :
+           {std::pair{1, 0}, {1, 1}, {0, 1}, {-1, 1}, {-1, 0}, {-1, -1}, {0, -1}, {1, -1}}) {
+        const Pose2 to{start.x + k * l.problem.lattice_spacing * d.first,
+                       start.y + k * l.problem.lattice_spacing * d.second, start.theta};
+        if (!l.problem.world->IsValid(to) || !l.problem.world->IsMotionValid(start, to)) continue;
+        geometry::Path trace{start};
+        const double length = geometry::Distance(start.position(), to.position());
+        const HopResult r =
+            controller->Drive(l.problem, start, to.position(), options.tolerance,
+                              HopMaxSteps(options, l.problem.robot, length), &trace);
+        ++options_total;
+        arrived += r.outcome == HopOutcome::kArrived;
+        EXPECT_EQ(testing::ExactTrajectoryCheck(trace, l.scene.robot.radius, l.scene.bounds,
+                                                l.scene.obstacles),
+                  "");
+        std::printf("[ start    ] %s %+d,%+d x%d steps %ld end %.3f,%.3f: %s\n", name, d.first,
+                    d.second, k, r.steps, r.end.x, r.end.y,
+                    r.outcome == HopOutcome::kArrived     ? "arrived"
+                    : r.outcome == HopOutcome::kCollision ? "collided"
+                                                          : "timed out");
+      }
+    }
+  }
+  std::printf("[ start    ] %d of %d options arrived\n", arrived, options_total);
+  EXPECT_EQ(arrived, options_total);
+}
+
+// With this controller as its low level (hrl-ddpg's defaults: controller=builtin), hrl-ddpg
+// leaves the wall-touching starts and reaches the goal on P1-P3, seeds 1-2, within an episode
+// budget (so the outcome does not depend on the load); every trajectory exactly free.
+TEST(BuiltinHopController, CarriesHrlDdpgToTheGoalOnP1ToP3) {
+  for (const char* name : {"P1", "P2", "P3"}) {
+    const Loaded l = Load(name);
+    for (const uint64_t seed : {1, 2}) {
+      std::unique_ptr<geometry::Method> m;
+      for (const auto& info : LearnerMethods()) {
+        if (info.name == "hrl-ddpg") m = info.make();
+      }
+      ASSERT_NE(m, nullptr);
+      ASSERT_EQ(m->Validate(), "");
+      geometry::Budget budget;
+      budget.time_limit_s = 600;
+      budget.max_episodes = 3000;
+      const auto r = m->Solve(l.problem, budget, seed);
+      ASSERT_EQ(r.status, geometry::Status::kExact) << name << " seed " << seed << ": " << r.note;
+      EXPECT_NE(r.note.find("ddpg hop controller"), std::string::npos) << r.note;
+      ASSERT_FALSE(r.path.empty());
+      EXPECT_TRUE(l.problem.InGoal(r.path.back()));
+      EXPECT_EQ(testing::ExactTrajectoryCheck(r.path, l.scene.robot.radius, l.scene.bounds,
+                                              l.scene.obstacles),
+                "")
+          << name << " seed " << seed;
+    }
+  }
 }
 
 }  // namespace
