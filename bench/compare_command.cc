@@ -15,6 +15,7 @@
 #include <tuple>
 
 #include "bench/commands.h"
+#include "bench/record.h"
 #include "bench/runner.h"
 #include "geometry/errors.h"
 #include "results/run.h"
@@ -71,6 +72,7 @@ std::map<GroupKey, Group> ReadRuns(const std::string& dir, std::vector<std::stri
   int line = 0;
   for (const auto& r : ReadRecordFile(path, false, &warning)) {
     ++line;
+    if (IsTrainingRecord(r)) continue;  // a training answers no query: nothing to compare
     results::Run run;
     try {
       run = results::RunFromJson(r);

@@ -329,7 +329,7 @@ class Builder {
 
   /// Null for a skipped unknown method.
   std::optional<size_t> AddMethod(const Reader& r, const YAML::Node& node,
-                                  const geometry::Budget& file_budget) {
+                                  const geometry::Budget& file_budget, long train_set) {
     r.ExpectMap(node, "a method entry", {"method"}, {"label", "set", "smooth", "budget"});
     MethodEntry m;
     m.method = r.Text(node["method"], "method");
@@ -371,10 +371,29 @@ class Builder {
       return std::nullopt;
     }
     std::string error;
+    // The policy parameter is what each training saves: refused before the settings are
+    // validated, since validating it would try to load a file that the run has not made yet.
+    if (train_set >= 0) {
+      if (const auto plain = MakeMethod(m.method, {}, &error);
+          plain && plain->capabilities().transfers) {
+        const std::string policy = plain->policy_parameter();
+        for (const auto& kv : m.settings) {
+          if (kv.substr(0, kv.find('=')) == policy) {
+            r.Fail(node["set"], "set: " + policy + " is what each training of " + m.label +
+                                    " saves (train_scenes): leave it out, or run " + m.label +
+                                    " in a file without train_scenes");
+          }
+        }
+      }
+    }
     const auto method = MakeMethod(m.method, m.settings, &error);
     if (!method) r.Fail(node["set"] ? node["set"] : node, error);
     m.params = method->params().Values();
     m.capabilities = method->capabilities();
+    if (m.capabilities.transfers) {
+      m.policy_parameter = method->policy_parameter();
+      m.train_set = train_set;
+    }
 
     for (size_t i = 0; i < x_.methods.size(); ++i) {
       const MethodEntry& o = x_.methods[i];
@@ -386,7 +405,8 @@ class Builder {
       const bool same = o.method == m.method && settings(o.settings) == settings(m.settings) &&
                         o.smooth == m.smooth && o.budget.time_limit_s == m.budget.time_limit_s &&
                         o.budget.max_episodes == m.budget.max_episodes &&
-                        o.budget.memory_limit_mb == m.budget.memory_limit_mb;
+                        o.budget.memory_limit_mb == m.budget.memory_limit_mb &&
+                        o.train_set == m.train_set;
       if (!same) {
         r.Fail(node, "label '" + m.label + "' already names a different configuration (" + o.where +
                          "): give this one another label");
@@ -397,8 +417,53 @@ class Builder {
     return x_.methods.size() - 1;
   }
 
-  void AddRun(size_t method, size_t scene, uint64_t seed) {
-    if (seen_.insert({method, scene, seed}).second) x_.runs.push_back({method, scene, seed});
+  void AddRun(size_t method, size_t scene, uint64_t seed, long training) {
+    if (seen_.insert({method, scene, seed}).second)
+      x_.runs.push_back({method, scene, seed, training});
+  }
+
+  /// The training of (method, seed), added once.
+  long AddTraining(size_t method, uint64_t seed) {
+    for (size_t i = 0; i < x_.trainings.size(); ++i) {
+      if (x_.trainings[i].method == method && x_.trainings[i].seed == seed)
+        return static_cast<long>(i);
+    }
+    x_.trainings.push_back({method, seed});
+    return static_cast<long>(x_.trainings.size()) - 1;
+  }
+
+  /// Reads a file's `train_scenes:` as the set NAME-train; the same set reached through two
+  /// files is one set.
+  long AddTrainSet(const Reader& r, const YAML::Node& node, const std::string& file_name) {
+    if (!node.IsSequence() || node.size() == 0)
+      r.Fail(node, "train_scenes must be a non-empty list");
+    TrainSet set;
+    set.name = file_name + "-train";
+    set.where = r.Where(node);
+    std::set<std::string> names;
+    for (const auto& item : node) {
+      SceneEntry e = ReadScene(r, item);
+      if (!names.insert(e.scene.name).second)
+        r.Fail(item, "train scene '" + e.scene.name + "' is listed twice");
+      set.scenes.push_back(std::move(e));
+    }
+    const auto identity = [](const TrainSet& t) {
+      std::string id;
+      for (const auto& e : t.scenes) id += e.identity + "\n";
+      return id;
+    };
+    for (size_t i = 0; i < x_.train_sets.size(); ++i) {
+      if (x_.train_sets[i].name != set.name) continue;
+      if (identity(x_.train_sets[i]) != identity(set)) {
+        r.Fail(node, "the train set " + set.name +
+                         " (from the file's name) already names other "
+                         "train scenes (" +
+                         x_.train_sets[i].where + "): rename one file");
+      }
+      return static_cast<long>(i);
+    }
+    x_.train_sets.push_back(std::move(set));
+    return static_cast<long>(x_.train_sets.size()) - 1;
   }
 
   /// Reads one file (and what it includes); `seeds_override` comes from an including file.
@@ -426,8 +491,9 @@ class Builder {
     const Reader r(path);
     if (!root.IsMap())
       r.Fail(root, std::string("an experiment must be a YAML mapping with format: ") + kFormat);
-    r.ExpectMap(root, "the experiment", {"format", "name", "seeds"},
-                {"description", "budget", "scenes", "methods", "include"});
+    r.ExpectMap(
+        root, "the experiment", {"format", "name", "seeds"},
+        {"description", "budget", "scenes", "methods", "include", "train_scenes", "test_scenes"});
     if (!root["format"].IsScalar() || root["format"].Scalar() != kFormat) {
       r.Fail(root["format"], std::string("format must be ") + kFormat);
     }
@@ -445,15 +511,24 @@ class Builder {
     }
 
     const bool has_include = static_cast<bool>(root["include"]);
-    const bool has_scenes = static_cast<bool>(root["scenes"]);
+    if (root["scenes"] && root["test_scenes"]) {
+      r.Fail(root["test_scenes"],
+             "give scenes or test_scenes, not both (test_scenes are the scenes of the runs)");
+    }
+    if (root["train_scenes"] && !root["test_scenes"]) {
+      r.Fail(root["train_scenes"],
+             "train_scenes needs test_scenes: the scenes that the trained policies then solve");
+    }
+    const char* scenes_key = root["test_scenes"] ? "test_scenes" : "scenes";
+    const bool has_scenes = static_cast<bool>(root[scenes_key]);
     const bool has_methods = static_cast<bool>(root["methods"]);
     if (!has_include && (!has_scenes || !has_methods)) {
-      r.Fail(root, std::string("missing key '") + (has_scenes ? "methods" : "scenes") +
+      r.Fail(root, std::string("missing key '") + (has_scenes ? "methods" : scenes_key) +
                        "' in the experiment (or give include)");
     }
     if (has_scenes != has_methods) {
       r.Fail(root, std::string("scenes and methods go together: missing key '") +
-                       (has_scenes ? "methods" : "scenes") + "'");
+                       (has_scenes ? "methods" : scenes_key) + "'");
     }
 
     stack.push_back(canonical);
@@ -467,15 +542,24 @@ class Builder {
       }
     }
     if (has_scenes) {
-      const YAML::Node scenes = root["scenes"];
+      const long train_set = root["train_scenes"] ? AddTrainSet(r, root["train_scenes"], name) : -1;
+      const YAML::Node scenes = root[scenes_key];
       if (!scenes.IsSequence() || scenes.size() == 0)
-        r.Fail(scenes, "scenes must be a non-empty list");
+        r.Fail(scenes, std::string(scenes_key) + " must be a non-empty list");
       std::vector<size_t> scene_ids;
       std::set<std::string> names;
       for (const auto& item : scenes) {
         SceneEntry e = ReadScene(r, item);  // a name, a file, generate: or file: with a query
         if (!names.insert(e.scene.name).second)
           r.Fail(item, "scene '" + e.scene.name + "' is listed twice");
+        if (train_set >= 0) {
+          for (const auto& t : x_.train_sets[train_set].scenes) {
+            if (t.identity == e.identity) {
+              r.Fail(item, "test scene '" + e.scene.name + "' is also a train scene (" + t.where +
+                               "): a test scene must be held out");
+            }
+          }
+        }
         scene_ids.push_back(*AddScene(std::move(e), r, item));
       }
       const YAML::Node methods = root["methods"];
@@ -493,11 +577,16 @@ class Builder {
           r.Fail(item, "label '" + label +
                            "' is listed twice in this file: give each configuration its own label");
         }
-        if (const auto id = AddMethod(r, item, budget)) method_ids.push_back(*id);
+        if (const auto id = AddMethod(r, item, budget, train_set)) method_ids.push_back(*id);
+      }
+      for (size_t m : method_ids) {
+        if (x_.methods[m].train_set < 0) continue;
+        for (uint64_t seed : seeds) AddTraining(m, seed);
       }
       for (size_t s : scene_ids) {
         for (size_t m : method_ids) {
-          for (uint64_t seed : seeds) AddRun(m, s, seed);
+          for (uint64_t seed : seeds)
+            AddRun(m, s, seed, x_.methods[m].train_set >= 0 ? AddTraining(m, seed) : -1);
         }
       }
     }
@@ -509,6 +598,16 @@ class Builder {
       std::string what = unknown_.front().substr(unknown_.front().find(": ") + 2);
       for (size_t i = 1; i < unknown_.size(); ++i) what += "\n" + unknown_[i];
       throw ConfigError(unknown_file_, unknown_line_, what);
+    }
+    for (const auto& t : x_.train_sets) {
+      for (const auto& e : x_.scenes) {
+        if (e.scene.name == t.name) {
+          const auto colon = t.where.rfind(':');
+          throw ConfigError(t.where.substr(0, colon), std::stoi(t.where.substr(colon + 1)),
+                            "the train set's name " + t.name + " is also a scene's name (" +
+                                e.where + "): rename the scene");
+        }
+      }
     }
     if (x_.runs.empty()) {
       throw ConfigError(
@@ -535,6 +634,11 @@ Experiment LoadExperiment(const std::string& path, const ExperimentLoadOptions& 
   std::vector<std::string> stack;
   builder.ReadFile(path, std::nullopt, stack, nullptr, nullptr);
   return builder.Finish();
+}
+
+std::string PolicyPath(const std::string& out_dir, const MethodEntry& method, uint64_t seed) {
+  return out_dir + "/policies/" + method.label + "/seed-" + std::to_string(seed) + "." +
+         method.policy_parameter;
 }
 
 std::string MethodFamily(const std::string& method, const geometry::Capabilities& capabilities) {
@@ -567,7 +671,23 @@ results::ExperimentInfo MakeExperimentInfo(const Experiment& x) {
     c.params = m.params;
     c.smooth = m.smooth;
     c.budget = m.budget;
+    c.transfers = m.capabilities.transfers;
+    c.policy_parameter = m.policy_parameter;
+    if (m.train_set >= 0) c.train_set = x.train_sets[m.train_set].name;
     info.configs.push_back(std::move(c));
+  }
+  for (const auto& t : x.train_sets) {
+    results::TrainSetInfo ti;
+    ti.name = t.name;
+    for (const auto& e : t.scenes) {
+      ti.scenes.push_back(e.scene.name);
+      ti.sources.push_back(e.source);
+    }
+    info.train_sets.push_back(std::move(ti));
+  }
+  for (const auto& t : x.trainings) {
+    const MethodEntry& m = x.methods[t.method];
+    info.trainings.push_back({m.label, x.train_sets[m.train_set].name, t.seed});
   }
   info.missing = x.missing;
   for (const auto& r : x.runs) {

@@ -31,7 +31,20 @@
 ///                                    #   smooth (default false) and budget (overrides keys of
 ///                                    #   the file's budget) are optional
 /// include: [table1.yaml, table2.yaml]  # optional: other experiment files, relative to this one
+/// train_scenes: [{generate: {seed: 1}}, {generate: {seed: 2}}]
+///                                    # optional: scenes to train on, entries as in `scenes`;
+///                                    #   needs test_scenes
+/// test_scenes: [{generate: {seed: 1001}}]
+///                                    # the scenes the runs solve, entries as in `scenes` (give
+///                                    #   scenes or test_scenes, not both)
 /// ```
+/// With `train_scenes`, each configuration whose method transfers (Capabilities::transfers)
+/// first trains once per seed on the train scenes' problems (Method::Train, under its budget, in
+/// a child process like a run, recorded with `"kind": "training"` and scene NAME-train, NAME the
+/// file's name), saving to OUT/policies/LABEL/seed-N.EXT (EXT: its policy_parameter()); then
+/// each of its runs on a test scene loads that file through policy_parameter(). Such an entry
+/// may not set that parameter itself. Other methods run on the test scenes as usual. A test
+/// scene may not be one of the train scenes (held out), and a label trains on one set only.
 /// The runs of a file are every scene x method x seed, under that file's budgets; an included
 /// file adds its own runs. A file's `seeds` replace the seeds of everything it includes, so a
 /// small CI experiment can include the paper's tables with 3 seeds. A label names one
@@ -70,6 +83,24 @@ struct MethodEntry {
   bool smooth = false;
   geometry::Budget budget;
   std::string where;  ///< FILE:LINE of its first entry
+  /// The parameter that loads what Method::Train saved; "" when the method does not transfer.
+  std::string policy_parameter;
+  /// Index into Experiment::train_sets of the set this configuration trains on, or -1 (it runs
+  /// with its own settings).
+  long train_set = -1;
+};
+
+/// The scenes of a file's `train_scenes:`, trained on as one set.
+struct TrainSet {
+  std::string name;  ///< NAME-train: the `scene` of its training records
+  std::vector<SceneEntry> scenes;
+  std::string where;  ///< FILE:LINE of `train_scenes:`
+};
+
+/// One training to do before the runs that load what it saves.
+struct PlannedTraining {
+  size_t method = 0;  ///< index into Experiment::methods
+  uint64_t seed = 0;
 };
 
 /// One run to do: indices into Experiment::methods and Experiment::scenes.
@@ -77,6 +108,8 @@ struct PlannedRun {
   size_t method = 0;
   size_t scene = 0;
   uint64_t seed = 0;
+  /// Index into Experiment::trainings of the training whose policy this run loads, or -1.
+  long training = -1;
 };
 
 /// An experiment with every include resolved, scenes loaded and methods checked.
@@ -86,6 +119,8 @@ struct Experiment {
   std::vector<SceneEntry> scenes;
   std::vector<MethodEntry> methods;
   std::vector<PlannedRun> runs;                 ///< in file order: scene, then method, then seed
+  std::vector<TrainSet> train_sets;             ///< the files' `train_scenes:`
+  std::vector<PlannedTraining> trainings;       ///< in file order: method, then seed
   std::vector<results::MissingConfig> missing;  ///< unknown methods skipped (allow_missing)
 };
 
@@ -101,6 +136,10 @@ Experiment LoadExperiment(const std::string& path, const ExperimentLoadOptions& 
 
 /// "grid", "sampling", "learner" or "test": how the report groups a method.
 std::string MethodFamily(const std::string& method, const geometry::Capabilities& capabilities);
+
+/// Where a training saves its policy: OUT/policies/LABEL/seed-N.EXT, EXT the method's
+/// policy_parameter() ("policy", "controller").
+std::string PolicyPath(const std::string& out_dir, const MethodEntry& method, uint64_t seed);
 
 /// What the report needs to know about the experiment (written to DIR/experiment.json).
 results::ExperimentInfo MakeExperimentInfo(const Experiment& experiment);

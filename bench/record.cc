@@ -93,4 +93,45 @@ json MakeFailureRecord(const RunSpec& spec, geometry::Status status, double wall
   return r;
 }
 
+json MakeTrainingRecord(const RunSpec& spec, const geometry::TrainingResult& result,
+                        const std::vector<std::string>& train_scenes,
+                        const std::string& policy_file) {
+  json r = Base(spec);
+  r["kind"] = "training";
+  r["status"] = geometry::ToString(result.status);
+  r["solved"] = false;
+  r["train_s"] = result.train_s;
+  r["episodes"] = result.episodes ? json(*result.episodes) : json();
+  r["train_scenes"] = train_scenes;
+  r["policy_file"] = policy_file.empty() ? json() : json(policy_file);
+  json curve = json::array();
+  for (const auto& e : result.learning_curve) {
+    curve.push_back(
+        {e.episode, e.time_s, e.return_, e.steps, e.reached_goal, Optional(e.greedy_length)});
+  }
+  r["learning_curve"] = curve;
+  if (!result.extra.empty()) {
+    json extra;
+    for (const auto& [k, v] : result.extra) extra[k] = Finite(v);
+    r["extra"] = extra;
+  }
+  if (!result.note.empty()) r["note"] = result.note;
+  return r;
+}
+
+json MakeTrainingFailureRecord(const RunSpec& spec, geometry::Status status, double wall_s,
+                               const std::vector<std::string>& train_scenes,
+                               const std::string& note) {
+  geometry::TrainingResult result;
+  result.status = status;
+  result.train_s = wall_s;
+  result.note = note;
+  return MakeTrainingRecord(spec, result, train_scenes, "");
+}
+
+bool IsTrainingRecord(const json& record) {
+  const auto it = record.find("kind");
+  return it != record.end() && it->is_string() && it->get<std::string>() == "training";
+}
+
 }  // namespace planbench::bench

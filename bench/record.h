@@ -5,6 +5,7 @@
 #include <map>
 #include <nlohmann/json_fwd.hpp>
 #include <string>
+#include <vector>
 
 #include "geometry/method.h"
 #include "geometry/problem.h"
@@ -30,5 +31,22 @@ nlohmann::json MakeRecord(const RunSpec& spec, const geometry::MethodResult& res
 /// A record for a run that produced no result (crash, killed by a limit).
 nlohmann::json MakeFailureRecord(const RunSpec& spec, geometry::Status status, double wall_s,
                                  const std::string& note);
+
+/// The record of a training run (an experiment's `train_scenes:`): the run record's keys that
+/// identify it (`scene` is the train set's name), with `"kind": "training"`, `solved` false (it
+/// answers no query), `train_s`, `episodes`, `learning_curve`, `extra`, `train_scenes` (their
+/// names) and `policy_file` (null when nothing was saved). Readers of query records skip it.
+nlohmann::json MakeTrainingRecord(const RunSpec& spec, const geometry::TrainingResult& result,
+                                  const std::vector<std::string>& train_scenes,
+                                  const std::string& policy_file);
+
+/// A training record for a training that returned nothing (crash, killed by a limit).
+nlohmann::json MakeTrainingFailureRecord(const RunSpec& spec, geometry::Status status,
+                                         double wall_s,
+                                         const std::vector<std::string>& train_scenes,
+                                         const std::string& note);
+
+/// Whether a record is a training run's (`"kind": "training"`), not a query's.
+bool IsTrainingRecord(const nlohmann::json& record);
 
 }  // namespace planbench::bench

@@ -182,10 +182,11 @@ class Progress {
   std::vector<std::string> remaining_;
 };
 
-/// A run in flight.
+/// A run in flight: a query run (index into x.runs) or a training (index into x.trainings).
 struct Child {
   pid_t pid = -1;
   size_t run = 0;
+  bool training = false;
   int record_fd = -1, output_fd = -1;
   std::string record, output;
   Clock::time_point start, deadline;
@@ -194,16 +195,30 @@ struct Child {
 
 constexpr size_t kOutputKeep = 64 * 1024;  // bytes of a child's output kept for runs.log
 
-RunSpec SpecOf(const Experiment& x, const PlannedRun& run) {
+/// A run's identity; a run that loads a training's policy has the file in its parameters.
+RunSpec SpecOf(const Experiment& x, const PlannedRun& run, const std::string& out_dir) {
   const MethodEntry& m = x.methods[run.method];
-  return RunSpec{m.method, m.label, x.scenes[run.scene].scene.name, run.seed, m.budget, m.params};
+  RunSpec spec{m.method, m.label, x.scenes[run.scene].scene.name, run.seed, m.budget, m.params};
+  if (run.training >= 0) spec.params[m.policy_parameter] = PolicyPath(out_dir, m, run.seed);
+  return spec;
 }
 
-/// The child: builds the method, solves, sends the record and leaves without running any of
-/// the parent's exit handlers.
-[[noreturn]] void RunChild(const Experiment& x, const PlannedRun& run,
-                           const geometry::Problem& problem, int record_fd, int output_fd,
-                           pid_t parent) {
+/// A training's identity: its scene is the train set's name.
+RunSpec TrainingSpecOf(const Experiment& x, const PlannedTraining& t) {
+  const MethodEntry& m = x.methods[t.method];
+  return RunSpec{m.method, m.label, x.train_sets[m.train_set].name, t.seed, m.budget, m.params};
+}
+
+std::vector<std::string> TrainSceneNames(const Experiment& x, const PlannedTraining& t) {
+  std::vector<std::string> names;
+  for (const auto& e : x.train_sets[x.methods[t.method].train_set].scenes)
+    names.push_back(e.scene.name);
+  return names;
+}
+
+/// What a child does first: dies with the runner, sends its output to the runner, limits its
+/// memory to the budget.
+void ChildPrologue(const MethodEntry& m, int output_fd, pid_t parent) {
   ::prctl(PR_SET_PDEATHSIG, SIGKILL);  // a killed runner leaves no orphan behind
   if (::getppid() != parent) ::_exit(111);
   std::signal(SIGINT, SIG_DFL);
@@ -213,21 +228,83 @@ RunSpec SpecOf(const Experiment& x, const PlannedRun& run) {
   ::close(output_fd);
   const int null = ::open("/dev/null", O_RDONLY);
   if (null >= 0) ::dup2(null, STDIN_FILENO);
-  const MethodEntry& m = x.methods[run.method];
   struct rlimit core = {0, 0};
   ::setrlimit(RLIMIT_CORE, &core);
   const rlim_t bytes = static_cast<rlim_t>(m.budget.memory_limit_mb * 1024.0 * 1024.0);
   struct rlimit as = {bytes, bytes};
   ::setrlimit(RLIMIT_AS, &as);
+}
 
-  const RunSpec spec = SpecOf(x, run);
+/// Flushes what the child printed and sends its record, leaving without running any of the
+/// parent's exit handlers.
+[[noreturn]] void ChildExit(int record_fd, const std::string& text) {
+  std::cout.flush();
+  std::cerr.flush();
+  std::fflush(nullptr);
+  ::_exit(WriteAll(record_fd, text) ? 0 : 112);
+}
+
+/// The child of a training: builds the method, trains on the set's problems, saves the policy
+/// and sends the training record.
+[[noreturn]] void TrainChild(const Experiment& x, const PlannedTraining& t,
+                             const std::vector<geometry::Problem>& problems,
+                             const std::string& out_dir, int record_fd, int output_fd,
+                             pid_t parent) {
+  const MethodEntry& m = x.methods[t.method];
+  ChildPrologue(m, output_fd, parent);
+  const RunSpec spec = TrainingSpecOf(x, t);
+  const auto names = TrainSceneNames(x, t);
+  const std::string path = PolicyPath(out_dir, m, t.seed);
   const auto t0 = Clock::now();
+  const auto fail = [&](const std::string& note) {
+    return MakeTrainingFailureRecord(spec, geometry::Status::kCrash, Seconds(Clock::now() - t0),
+                                     names, note)
+        .dump();
+  };
   std::string text;
   try {
     std::string error;
     auto method = MakeMethod(m.method, m.settings, &error);
     if (!method) throw std::runtime_error(error);
-    text = SolveAndRecord(*method, problem, spec, m.smooth).dump();
+    std::vector<const geometry::Problem*> pointers;
+    for (const auto& p : problems) pointers.push_back(&p);
+    std::remove(path.c_str());  // a file left by an earlier, killed training is not this one's
+    const geometry::TrainingResult result = method->Train(pointers, m.budget, t.seed, path);
+    const bool saved = (result.status == geometry::Status::kExact ||
+                        result.status == geometry::Status::kTimeout) &&
+                       ::access(path.c_str(), R_OK) == 0;
+    text = MakeTrainingRecord(spec, result, names, saved ? path : "").dump();
+  } catch (const std::bad_alloc&) {
+    text = fail("out of memory: the training exceeded its memory limit of " +
+                std::to_string(static_cast<long>(m.budget.memory_limit_mb)) + " MB");
+  } catch (const std::exception& e) {
+    text = fail(std::string("the training threw: ") + e.what());
+  } catch (...) {
+    text = fail("the training threw an unknown exception");
+  }
+  ChildExit(record_fd, text);
+}
+
+/// The child of a query run: builds the method (with its training's policy when it has one),
+/// solves and sends the record.
+[[noreturn]] void RunChild(const Experiment& x, const PlannedRun& run,
+                           const geometry::Problem& problem, const std::string& out_dir,
+                           int record_fd, int output_fd, pid_t parent) {
+  const MethodEntry& m = x.methods[run.method];
+  ChildPrologue(m, output_fd, parent);
+  const RunSpec spec = SpecOf(x, run, out_dir);
+  const auto t0 = Clock::now();
+  std::string text;
+  try {
+    std::string error;
+    std::vector<std::string> settings = m.settings;
+    if (run.training >= 0)
+      settings.push_back(m.policy_parameter + "=" + spec.params.at(m.policy_parameter));
+    auto method = MakeMethod(m.method, settings, &error);
+    if (!method) throw std::runtime_error(error);
+    nlohmann::json record = SolveAndRecord(*method, problem, spec, m.smooth);
+    if (run.training >= 0) record["training_set"] = x.train_sets[m.train_set].name;
+    text = record.dump();
   } catch (const std::bad_alloc&) {
     text =
         MakeFailureRecord(spec, geometry::Status::kCrash, Seconds(Clock::now() - t0),
@@ -249,10 +326,7 @@ RunSpec SpecOf(const Experiment& x, const PlannedRun& run) {
                              "the method threw an unknown exception")
                .dump();
   }
-  std::cout.flush();
-  std::cerr.flush();
-  std::fflush(nullptr);
-  ::_exit(WriteAll(record_fd, text) ? 0 : 112);
+  ChildExit(record_fd, text);
 }
 
 std::string Tail(const std::string& s, size_t n) {
@@ -262,9 +336,16 @@ std::string Tail(const std::string& s, size_t n) {
 }
 
 /// The record of a finished child: its own, or a failure record saying what happened.
-json Conclude(const Experiment& x, const PlannedRun& run, const Child& c, int status,
-              const struct rusage& usage, double grace_s) {
-  const RunSpec spec = SpecOf(x, run);
+json Conclude(const Experiment& x, const Child& c, int status, const struct rusage& usage,
+              double grace_s, const std::string& out_dir) {
+  const RunSpec spec =
+      c.training ? TrainingSpecOf(x, x.trainings[c.run]) : SpecOf(x, x.runs[c.run], out_dir);
+  const auto MakeFailureRecord = [&](const RunSpec& spec, geometry::Status status, double wall,
+                                     const std::string& note) {
+    return c.training ? MakeTrainingFailureRecord(spec, status, wall,
+                                                  TrainSceneNames(x, x.trainings[c.run]), note)
+                      : bench::MakeFailureRecord(spec, status, wall, note);
+  };
   const double wall = Seconds(Clock::now() - c.start);
   const std::string said = Tail(c.output, 400);
   json record;
@@ -452,6 +533,7 @@ ReportSummary GenerateReport(const std::string& dir, const results::ExperimentIn
 
   results::ReportOptions options;
   options.wall_time_s = wall_s;
+  options.trainings = results::SelectTrainings(info, all);
   try {
     // Twice: the figures read the tables' CSV files, and the report shows the figures.
     results::WriteReport(dir, info, runs, options);
@@ -507,6 +589,18 @@ class Fd {
   int fd_;
 };
 
+/// "" when a training record says it saved a policy that is there to load; else why not.
+std::string TrainingOutcome(const json& record) {
+  const std::string status = record.value("status", "crash");
+  const auto file = record.find("policy_file");
+  if (file != record.end() && file->is_string()) {
+    if (::access(file->get<std::string>().c_str(), R_OK) == 0) return "";
+    return "its policy file " + file->get<std::string>() + " is missing";
+  }
+  const std::string note = record.value("note", "");
+  return "training " + status + (note.empty() ? "" : ": " + note);
+}
+
 [[noreturn]] void ThrowSystem(const std::string& what) {
   throw geometry::SystemError("planbench run: " + what + ": " + std::strerror(errno));
 }
@@ -517,11 +611,15 @@ class Fd {
 class RunPool {
  public:
   RunPool(const Experiment& x, const RunnerOptions& options,
-          const std::vector<geometry::Problem>& problems, int records_fd, int log_fd,
+          const std::vector<geometry::Problem>& problems,
+          const std::vector<std::vector<geometry::Problem>>& train_problems,
+          std::map<size_t, std::string>& trained, int records_fd, int log_fd,
           const std::string& records_path, Progress& progress, RunnerSummary& summary)
       : x_(x),
         options_(options),
         problems_(problems),
+        train_problems_(train_problems),
+        trained_(trained),
         records_fd_(records_fd),
         log_fd_(log_fd),
         records_path_(records_path),
@@ -531,12 +629,18 @@ class RunPool {
   RunPool(const RunPool&) = delete;
   RunPool& operator=(const RunPool&) = delete;
 
-  /// Runs `todo` (indices into x.runs), `options.jobs` at a time, until done or interrupted.
-  void RunAll(const std::vector<size_t>& todo) {
+  /// Runs `todo` (indices into x.runs, or into x.trainings), `options.jobs` at a time, until
+  /// done or interrupted.
+  void RunAll(const std::vector<size_t>& todo, bool training) {
     size_t next = 0;
     while ((next < todo.size() || !active_.empty()) && !g_interrupted) {
       while (active_.size() < static_cast<size_t>(options_.jobs) && next < todo.size()) {
-        Launch(todo[next++]);
+        const size_t index = todo[next++];
+        if (!training && !Untrained(index).empty()) {
+          RecordUntrained(index);
+          continue;
+        }
+        Launch(index, training);
       }
       WaitForEvents();
       CollectFinished();
@@ -549,10 +653,41 @@ class RunPool {
   }
 
  private:
-  /// Forks the child of run `index`, with its record and output pipes and its deadline.
-  void Launch(size_t index) {
+  /// Why run `index` cannot load its training's policy ("" when it can, or has no training).
+  std::string Untrained(size_t index) const {
+    const long t = x_.runs[index].training;
+    if (t < 0) return "";
+    const auto it = trained_.find(static_cast<size_t>(t));
+    return it == trained_.end() ? "its training has no record" : it->second;
+  }
+
+  /// Records a run whose training saved no policy, without running it: there is nothing to load.
+  void RecordUntrained(size_t index) {
+    const PlannedRun& run = x_.runs[index];
+    const MethodEntry& m = x_.methods[run.method];
+    json record = MakeFailureRecord(
+        SpecOf(x_, run, options_.out_dir), geometry::Status::kCrash, 0.0,
+        "not run: the training of " + m.label + " seed " + std::to_string(run.seed) + " on " +
+            x_.train_sets[m.train_set].name + " saved no policy (" + Untrained(index) + ")");
+    record["training_set"] = x_.train_sets[m.train_set].name;
+    Append(record);
+    ++summary_.ran;
+    ++summary_.failures;
+    progress_.Finished(m.label, x_.scenes[run.scene].scene.name, run.seed, "crash", false, 0.0);
+  }
+
+  void Append(const json& record) {
+    if (!WriteAll(records_fd_, record.dump() + "\n"))
+      ThrowSystem("cannot append a record to " + records_path_);
+    ::fdatasync(records_fd_);
+  }
+
+  /// Forks the child of run (or training) `index`, with its record and output pipes and its
+  /// deadline.
+  void Launch(size_t index, bool training) {
     Child c;
     c.run = index;
+    c.training = training;
     int rec[2], out[2];
     if (::pipe2(rec, O_CLOEXEC) != 0) ThrowSystem("pipe");
     if (::pipe2(out, O_CLOEXEC) != 0) {
@@ -576,15 +711,21 @@ class RunPool {
         ::close(other.record_fd);
         ::close(other.output_fd);
       }
+      if (training) {
+        const PlannedTraining& t = x_.trainings[index];
+        TrainChild(x_, t, train_problems_[x_.methods[t.method].train_set], options_.out_dir, rec[1],
+                   out[1], parent_);
+      }
       const PlannedRun& run = x_.runs[index];
-      RunChild(x_, run, problems_[run.scene], rec[1], out[1], parent_);
+      RunChild(x_, run, problems_[run.scene], options_.out_dir, rec[1], out[1], parent_);
     }
     ::close(rec[1]);
     ::close(out[1]);
     c.pid = pid;
     c.record_fd = rec[0];
     c.output_fd = out[0];
-    const double limit = x_.methods[x_.runs[index].method].budget.time_limit_s;
+    const double limit = x_.methods[training ? x_.trainings[index].method : x_.runs[index].method]
+                             .budget.time_limit_s;
     const double margin = limit * (1.0 + options_.grace_fraction) + options_.grace_s;
     c.deadline = c.start +
                  std::chrono::duration_cast<Clock::duration>(std::chrono::duration<double>(margin));
@@ -657,22 +798,24 @@ class RunPool {
 
   /// Appends the run's record (flushed to disk) and its output to runs.log.
   void Record(const Child& c, int status, const struct rusage& usage) {
-    const PlannedRun& run = x_.runs[c.run];
-    const MethodEntry& m = x_.methods[run.method];
-    const std::string& scene = x_.scenes[run.scene].scene.name;
+    const size_t method = c.training ? x_.trainings[c.run].method : x_.runs[c.run].method;
+    const uint64_t seed = c.training ? x_.trainings[c.run].seed : x_.runs[c.run].seed;
+    const MethodEntry& m = x_.methods[method];
+    const std::string& scene =
+        c.training ? x_.train_sets[m.train_set].name : x_.scenes[x_.runs[c.run].scene].scene.name;
     const double grace = options_.grace_s + options_.grace_fraction * m.budget.time_limit_s;
-    const json record = Conclude(x_, run, c, status, usage, grace);
-    if (!WriteAll(records_fd_, record.dump() + "\n"))
-      ThrowSystem("cannot append a record to " + records_path_);
-    ::fdatasync(records_fd_);
+    const json record = Conclude(x_, c, status, usage, grace, options_.out_dir);
+    Append(record);
+    if (c.training) trained_[c.run] = TrainingOutcome(record);
     if (log_fd_ >= 0 && !c.output.empty()) {
-      WriteAll(log_fd_, "== " + m.label + " on " + scene + " seed " + std::to_string(run.seed) +
-                            "\n" + c.output + (c.output.back() == '\n' ? "" : "\n"));
+      WriteAll(log_fd_, "== " + m.label + " on " + scene + " seed " + std::to_string(seed) +
+                            (c.training ? " (training)" : "") + "\n" + c.output +
+                            (c.output.back() == '\n' ? "" : "\n"));
     }
     const std::string status_name = record.value("status", "crash");
     ++summary_.ran;
     if (status_name == "crash" || status_name == "timeout") ++summary_.failures;
-    progress_.Finished(m.label, scene, run.seed, status_name, record.value("solved", false),
+    progress_.Finished(m.label, scene, seed, status_name, record.value("solved", false),
                        Seconds(Clock::now() - c.start));
   }
 
@@ -695,6 +838,8 @@ class RunPool {
   const Experiment& x_;
   const RunnerOptions& options_;
   const std::vector<geometry::Problem>& problems_;
+  const std::vector<std::vector<geometry::Problem>>& train_problems_;
+  std::map<size_t, std::string>& trained_;  ///< training index -> "" saved, or why not
   const int records_fd_, log_fd_;
   const std::string& records_path_;
   Progress& progress_;
@@ -725,9 +870,10 @@ void CheckShardFile(const RunnerOptions& options) {
 }
 
 /// The runs of the experiment (of its shard) that records.jsonl does not hold yet (all without
-/// `resume`).
+/// `resume`); `existing` receives the records that are there.
 std::vector<size_t> RunsToDo(const Experiment& x, const RunnerOptions& options,
-                             const std::string& records_path, RunnerSummary* summary) {
+                             const std::string& records_path, RunnerSummary* summary,
+                             std::vector<json>* existing_out) {
   struct stat st;
   if (!options.resume && ::stat(records_path.c_str(), &st) == 0 && st.st_size > 0) {
     throw ConfigError(records_path, 0,
@@ -738,7 +884,10 @@ std::vector<size_t> RunsToDo(const Experiment& x, const RunnerOptions& options,
   const auto existing = ReadRecordFile(records_path, options.resume, &warning);
   if (!warning.empty()) std::cerr << "planbench run: " << warning << "\n";
   std::set<std::tuple<std::string, std::string, uint64_t>> done;
-  for (const auto& r : existing) done.insert(KeyOf(r));
+  for (const auto& r : existing) {
+    if (!IsTrainingRecord(r)) done.insert(KeyOf(r));
+  }
+  *existing_out = existing;
   std::vector<size_t> todo;
   for (size_t i : ShardRuns(x, options.shard, options.shards)) {
     const auto& r = x.runs[i];
@@ -751,17 +900,70 @@ std::vector<size_t> RunsToDo(const Experiment& x, const RunnerOptions& options,
   return todo;
 }
 
+/// The trainings that `existing` does not hold; `trained` receives the outcome of those it does
+/// (resume never retrains a seed whose training is recorded). A recorded policy whose file is
+/// gone is refused rather than silently retrained.
+std::vector<size_t> TrainingsToDo(const Experiment& x, const std::vector<json>& existing,
+                                  const std::string& records_path,
+                                  std::map<size_t, std::string>* trained, RunnerSummary* summary) {
+  std::map<std::tuple<std::string, std::string, uint64_t>, std::pair<const json*, int>> recorded;
+  int line = 0;
+  for (const auto& r : existing) {
+    ++line;
+    if (IsTrainingRecord(r)) recorded.emplace(KeyOf(r), std::make_pair(&r, line));
+  }
+  std::vector<size_t> todo;
+  for (size_t i = 0; i < x.trainings.size(); ++i) {
+    const PlannedTraining& t = x.trainings[i];
+    const MethodEntry& m = x.methods[t.method];
+    const auto it = recorded.find({m.label, x.train_sets[m.train_set].name, t.seed});
+    if (it == recorded.end()) {
+      todo.push_back(i);
+      continue;
+    }
+    ++summary->skipped;
+    const json& r = *it->second.first;
+    const std::string outcome = TrainingOutcome(r);
+    if (r.contains("policy_file") && r["policy_file"].is_string() && !outcome.empty()) {
+      throw ConfigError(records_path, it->second.second,
+                        "the training of " + m.label + " seed " + std::to_string(t.seed) +
+                            " is recorded, but " + outcome.substr(4) +
+                            ": restore it, or delete that record to train again");
+    }
+    (*trained)[i] = outcome;
+  }
+  return todo;
+}
+
 }  // namespace
+
+void RefuseShardedTraining(const Experiment& x, int shards) {
+  if (shards <= 1 || x.trainings.empty()) return;
+  const std::string& where = x.train_sets.front().where;
+  const auto colon = where.rfind(':');
+  throw ConfigError(where.substr(0, colon), std::stoi(where.substr(colon + 1)),
+                    "train_scenes cannot be sharded (--shard, planbench slurm): a run on a test "
+                    "scene needs the policy its training saved in the same --out; run this "
+                    "experiment without shards");
+}
 
 RunnerSummary RunExperiment(const Experiment& x, const RunnerOptions& options) {
   const std::string bad = options.Validate();
   if (!bad.empty()) throw ConfigError("planbench run", 0, bad);
+  RefuseShardedTraining(x, options.shards);
   MakeDirectory(options.out_dir);
   const std::string records_path = options.out_dir + "/records.jsonl";
   RunnerSummary summary;
   CheckShardFile(options);
-  const std::vector<size_t> todo = RunsToDo(x, options, records_path, &summary);
-  summary.planned = static_cast<int>(todo.size()) + summary.skipped;
+  std::vector<json> existing;
+  const std::vector<size_t> todo = RunsToDo(x, options, records_path, &summary, &existing);
+  std::map<size_t, std::string> trained;
+  const std::vector<size_t> train_todo =
+      TrainingsToDo(x, existing, records_path, &trained, &summary);
+  existing.clear();
+  summary.planned = static_cast<int>(todo.size() + train_todo.size()) + summary.skipped;
+  for (size_t i : train_todo)
+    MakeDirectory(options.out_dir + "/policies/" + x.methods[x.trainings[i].method].label);
   if (options.shards > 1) {
     WriteFile(options.out_dir + "/shard.json",
               json{{"shard", options.shard}, {"shards", options.shards}}.dump() + "\n");
@@ -773,6 +975,12 @@ RunnerSummary RunExperiment(const Experiment& x, const RunnerOptions& options) {
   // One collision world per scene, built here and shared with every child by fork.
   std::vector<geometry::Problem> problems;
   for (const auto& s : x.scenes) problems.push_back(s.scene.MakeProblem(s.scene.BuildWorld()));
+  std::vector<std::vector<geometry::Problem>> train_problems;
+  for (const auto& set : x.train_sets) {
+    train_problems.emplace_back();
+    for (const auto& s : set.scenes)
+      train_problems.back().push_back(s.scene.MakeProblem(s.scene.BuildWorld()));
+  }
 
   const Fd records_fd(
       ::open(records_path.c_str(), O_WRONLY | O_CREAT | O_APPEND | O_CLOEXEC, 0644));
@@ -781,18 +989,22 @@ RunnerSummary RunExperiment(const Experiment& x, const RunnerOptions& options) {
   const Fd log_fd(::open((options.out_dir + "/runs.log").c_str(),
                          O_WRONLY | O_CREAT | O_APPEND | O_CLOEXEC, 0644));
 
-  Progress progress(options.progress, static_cast<int>(todo.size()), options.jobs);
+  Progress progress(options.progress, static_cast<int>(todo.size() + train_todo.size()),
+                    options.jobs);
   {
     std::vector<std::string> labels;
+    for (size_t i : train_todo) labels.push_back(x.methods[x.trainings[i].method].label);
     for (size_t i : todo) labels.push_back(x.methods[x.runs[i].method].label);
     progress.Start(labels);
   }
   const auto t0 = Clock::now();
   {
     const SignalGuard signals;
-    RunPool pool(x, options, problems, records_fd.get(), log_fd.get(), records_path, progress,
-                 summary);
-    pool.RunAll(todo);
+    RunPool pool(x, options, problems, train_problems, trained, records_fd.get(), log_fd.get(),
+                 records_path, progress, summary);
+    // Every training first: the runs on the test scenes load what they saved.
+    pool.RunAll(train_todo, /*training=*/true);
+    if (!g_interrupted) pool.RunAll(todo, /*training=*/false);
   }
   progress.End();
   summary.wall_s = Seconds(Clock::now() - t0);

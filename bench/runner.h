@@ -63,10 +63,14 @@ std::vector<size_t> ShardRuns(const Experiment& x, int shard, int shards);
 /// Parses "K/N" (0 <= K < N); throws geometry::ConfigError naming the text.
 std::pair<int, int> ParseShard(const std::string& text);
 
-/// Runs what is not yet recorded, then (options.report) writes the report. Throws
-/// geometry::ConfigError for bad options, an unusable DIR, or records already in DIR without
-/// `resume`; geometry::SystemError when fork, pipe, poll or a write fails (the children still
-/// running are killed and reaped, the signal handlers restored).
+/// Refuses (geometry::ConfigError at the experiment's `train_scenes:`) sharding an experiment
+/// that trains: the runs on its test scenes need the policies saved in the same directory.
+void RefuseShardedTraining(const Experiment& experiment, int shards);
+
+/// Runs what is not yet recorded (the trainings of `train_scenes:` first, then the runs), then
+/// (options.report) writes the report. Throws geometry::ConfigError for bad options, an unusable
+/// DIR, or records already in DIR without `resume`; geometry::SystemError when fork, pipe, poll or
+/// a write fails (the children still running are killed and reaped, the signal handlers restored).
 RunnerSummary RunExperiment(const Experiment& experiment, const RunnerOptions& options);
 
 /// What GenerateReport made.

@@ -95,6 +95,7 @@ void Slurm(const SlurmArgs& a) {
   ExperimentLoadOptions load;
   load.allow_missing_methods = a.allow_missing;
   const Experiment x = LoadExperiment(a.experiment, load);  // refuses a bad file here, not in a job
+  RefuseShardedTraining(x, a.shards);
   const std::string out = Absolute(a.out);
   const std::string exp = Absolute(a.experiment);
   const std::string binary = a.binary.empty() ? SelfPath() : Absolute(a.binary);

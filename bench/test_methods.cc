@@ -6,10 +6,12 @@
 #include <csignal>
 #include <cstdlib>
 #include <cstring>
+#include <fstream>
 #include <memory>
 #include <stdexcept>
 #include <thread>
 
+#include "geometry/errors.h"
 #include "geometry/world.h"
 
 namespace planbench::bench {
@@ -140,6 +142,120 @@ class Hog : public geometry::Method {
   }
 };
 
+/// Trains across scenes without a learner, so that the runner's train_scenes side is tested on
+/// its own: Train learns one number from the train problems, the mean start-goal distance, and
+/// saves it with the count of problems; Solve, with that file as `policy`, drives the straight
+/// line when it is free and reports what it loaded (extra: trained_problems, learned_mean_length).
+class Transfer : public geometry::Method {
+ public:
+  struct Options {
+    std::string policy;          ///< the file Train saved; "" trains nothing (the straight line)
+    double train_delay_s = 0.0;  ///< seconds Train sleeps (the tests' interrupt and time-outs)
+    int failed_seeds = 0;        ///< seeds below this fail their training (nothing saved)
+  };
+  Transfer() {
+    params().Declare("policy", &options_.policy, "the file Train saved (mean start-goal distance)");
+    params().Declare("train_delay_s", &options_.train_delay_s, "seconds Train sleeps first",
+                     geometry::Within(0.0, 60.0));
+    params().Declare("failed_seeds", &options_.failed_seeds,
+                     "seeds below this fail their training on purpose (nothing saved)",
+                     geometry::IntWithin(0, 1000000));
+  }
+  std::string name() const override { return "test-transfer"; }
+  geometry::Capabilities capabilities() const override {
+    geometry::Capabilities c;
+    c.learns = true;
+    c.transfers = true;
+    return c;
+  }
+  std::string Validate() const override {
+    if (options_.policy.empty()) return "";
+    try {
+      Load();
+    } catch (const geometry::ConfigError& e) {
+      return std::string("policy: ") + e.what();
+    }
+    return "";
+  }
+
+  geometry::TrainingResult Train(const std::vector<const geometry::Problem*>& problems,
+                                 const geometry::Budget& budget, uint64_t seed,
+                                 const std::string& save_path) override {
+    const auto t0 = Clock::now();
+    geometry::TrainingResult r;
+    if (options_.train_delay_s > 0)
+      std::this_thread::sleep_for(std::chrono::duration<double>(options_.train_delay_s));
+    if (seed < static_cast<uint64_t>(options_.failed_seeds)) {
+      r.status = geometry::Status::kInfeasible;
+      r.note = "training failed on purpose (failed_seeds)";
+      r.train_s = Since(t0);
+      return r;
+    }
+    double sum = 0.0;
+    for (const geometry::Problem* p : problems) {
+      sum += std::hypot(p->goal.x - p->start.x, p->goal.y - p->start.y);
+      r.learning_curve.push_back(
+          {static_cast<long>(r.learning_curve.size()) + 1, Since(t0), 0.0, 1, true, std::nullopt});
+    }
+    const double mean = problems.empty() ? 0.0 : sum / static_cast<double>(problems.size());
+    std::ofstream out(save_path);
+    out.precision(17);
+    out << "planbench-test-transfer/1\nproblems " << problems.size() << "\nmean_length " << mean
+        << "\n";
+    if (!out) {
+      r.note = "cannot write " + save_path;
+      return r;  // kCrash: nothing saved
+    }
+    r.status =
+        Since(t0) > budget.time_limit_s ? geometry::Status::kTimeout : geometry::Status::kExact;
+    r.episodes = static_cast<long>(problems.size());
+    r.extra["mean_length"] = mean;
+    r.train_s = Since(t0);
+    return r;
+  }
+
+  geometry::MethodResult Solve(const geometry::Problem& problem, const geometry::Budget&,
+                               uint64_t) override {
+    const auto t0 = Clock::now();
+    geometry::MethodResult r;
+    if (!options_.policy.empty()) {
+      const auto [problems, mean] = Load();
+      r.extra["trained_problems"] = static_cast<double>(problems);
+      r.extra["learned_mean_length"] = mean;
+    }
+    const geometry::Pose2 goal{problem.goal.x, problem.goal.y, problem.start.theta};
+    if (problem.world->IsMotionValid(problem.start, goal)) {
+      r.status = geometry::Status::kExact;
+      r.path = {problem.start, goal};
+      geometry::AssignSegmentHeadings(r.path);
+      r.path.front() = problem.start;
+    } else {
+      r.status = geometry::Status::kInfeasible;
+      r.note = "the straight line from start to goal collides";
+    }
+    r.planning_time_s = Since(t0);
+    return r;
+  }
+
+ private:
+  /// The saved (count of problems, mean distance); throws ConfigError naming the file.
+  std::pair<long, double> Load() const {
+    std::ifstream in(options_.policy);
+    if (!in) throw geometry::ConfigError(options_.policy, 0, "cannot open file");
+    std::string format, key1, key2;
+    long problems = -1;
+    double mean = 0.0;
+    in >> format >> key1 >> problems >> key2 >> mean;
+    if (!in || format != "planbench-test-transfer/1" || key1 != "problems" ||
+        key2 != "mean_length" || problems < 0) {
+      throw geometry::ConfigError(options_.policy, 1, "not a test-transfer policy file");
+    }
+    return {problems, mean};
+  }
+
+  Options options_;
+};
+
 template <typename T>
 std::unique_ptr<geometry::Method> Make() {
   return std::make_unique<T>();
@@ -159,6 +275,10 @@ std::vector<geometry::MethodInfo> TestMethods() {
       {"test-crash", "(test only) crashes: segfault, abort, throw or exit", &Make<Crash>},
       {"test-hang", "(test only) loops forever, ignoring its budget", &Make<Hang>},
       {"test-hog", "(test only) allocates memory until it fails", &Make<Hog>},
+      {"test-transfer",
+       "(test only) trains across scenes (learns the mean start-goal distance), then the "
+       "straight line",
+       &Make<Transfer>},
   };
 }
 

@@ -9,7 +9,7 @@
 
 namespace planbench::bench {
 
-/// test-straight, test-crash, test-hang, test-hog.
+/// test-straight, test-crash, test-hang, test-hog, test-transfer.
 std::vector<geometry::MethodInfo> TestMethods();
 
 /// Whether PLANBENCH_TEST_METHODS=1 is set.

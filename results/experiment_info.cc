@@ -105,6 +105,20 @@ json ToJson(const ExperimentInfo& info) {
                             {"params", c.params},
                             {"smooth", c.smooth},
                             {"budget", BudgetToJson(c.budget)}});
+    if (c.transfers) {
+      j["configs"].back()["transfers"] = true;
+      j["configs"].back()["policy_parameter"] = c.policy_parameter;
+      if (!c.train_set.empty()) j["configs"].back()["train_set"] = c.train_set;
+    }
+  }
+  // Only experiments with train_scenes have these keys, so earlier experiment.json files (and
+  // their merge hashes) stay as they were.
+  if (!info.train_sets.empty()) {
+    j["train_sets"] = json::array();
+    for (const auto& t : info.train_sets)
+      j["train_sets"].push_back({{"name", t.name}, {"scenes", t.scenes}, {"sources", t.sources}});
+    j["trainings"] = json::array();
+    for (const auto& r : info.trainings) j["trainings"].push_back({r.label, r.scene, r.seed});
   }
   j["missing"] = json::array();
   for (const auto& m : info.missing) {
@@ -150,12 +164,22 @@ ExperimentInfo ExperimentInfoFromJson(const json& j) {
       config.params = c.at("params").get<std::map<std::string, std::string>>();
       config.smooth = c.at("smooth");
       config.budget = BudgetFromJson(c.at("budget"));
+      config.transfers = c.value("transfers", false);
+      config.policy_parameter = c.value("policy_parameter", "");
+      config.train_set = c.value("train_set", "");
       info.configs.push_back(std::move(config));
     }
     for (const auto& m : j.at("missing")) {
       info.missing.push_back({m.at("label"), m.at("method"), m.at("where")});
     }
     for (const auto& r : j.at("runs")) info.runs.push_back({r.at(0), r.at(1), r.at(2)});
+    if (j.contains("train_sets")) {
+      for (const auto& t : j.at("train_sets")) {
+        info.train_sets.push_back({t.at("name"), t.at("scenes").get<std::vector<std::string>>(),
+                                   t.at("sources").get<std::vector<std::string>>()});
+      }
+      for (const auto& r : j.at("trainings")) info.trainings.push_back({r.at(0), r.at(1), r.at(2)});
+    }
     return info;
   } catch (const json::exception& e) {
     throw std::runtime_error(std::string("malformed experiment information: ") + e.what());

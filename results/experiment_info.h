@@ -29,6 +29,16 @@ struct ConfigInfo {
   std::map<std::string, std::string> params;    ///< every parameter the method runs with
   bool smooth = false;
   geometry::Budget budget;
+  bool transfers = false;        ///< Capabilities::transfers: trains on some scenes, solves others
+  std::string policy_parameter;  ///< what loads its trained policy ("" when it does not transfer)
+  std::string train_set;         ///< the TrainSetInfo it trained on; "" when it did not
+};
+
+/// A set of train scenes (an experiment file's `train_scenes:`).
+struct TrainSetInfo {
+  std::string name;                  ///< NAME-train: the `scene` of its training records
+  std::vector<std::string> scenes;   ///< the train scenes' names
+  std::vector<std::string> sources;  ///< and what the file said of each
 };
 
 /// A configuration the experiment asked for whose method is not in this build.
@@ -53,6 +63,8 @@ struct ExperimentInfo {
   std::vector<ConfigInfo> configs;
   std::vector<MissingConfig> missing;
   std::vector<RunKey> runs;  ///< every planned run
+  std::vector<TrainSetInfo> train_sets;
+  std::vector<RunKey> trainings;  ///< every planned training run (scene: its set's name)
 
   /// The configuration of a label, or null.
   const ConfigInfo* Config(const std::string& label) const;

@@ -441,7 +441,18 @@ std::vector<Run> SelectRuns(const ExperimentInfo& info, const std::vector<Run>& 
   std::vector<Run> out;
   for (const auto& r : records) {
     const auto key = std::make_tuple(r.label, r.scene, r.seed);
-    if (planned.count(key) && seen.insert(key).second) out.push_back(r);
+    if (r.kind.empty() && planned.count(key) && seen.insert(key).second) out.push_back(r);
+  }
+  return out;
+}
+
+std::vector<Run> SelectTrainings(const ExperimentInfo& info, const std::vector<Run>& records) {
+  std::set<std::tuple<std::string, std::string, uint64_t>> planned, seen;
+  for (const auto& r : info.trainings) planned.insert({r.label, r.scene, r.seed});
+  std::vector<Run> out;
+  for (const auto& r : records) {
+    const auto key = std::make_tuple(r.label, r.scene, r.seed);
+    if (r.kind == "training" && planned.count(key) && seen.insert(key).second) out.push_back(r);
   }
   return out;
 }
@@ -560,6 +571,8 @@ class ReportWriter {
     LearnerComparison();
     Families();
     EqualBudgets();
+    Generalisation();
+    AmortisedPlanning();
     Claims();
     Files();
     std::ofstream out(dir_ + "/report.md");
@@ -1061,6 +1074,282 @@ class ReportWriter {
 
   /// Sampling and learning on one time axis (results/budget_curves.h; budget_*.csv).
   void EqualBudgets() { md_ << WriteBudgetSection(dir_, info_, runs_, options_.figures); }
+
+  /// Whether a query run collided: its returned path collides, or the method says that its
+  /// rollout does (ddpg's note "... rollout collides"; extra `rollout_collided` > 0).
+  static bool Collided(const Run& r) {
+    if (r.path_valid && !*r.path_valid) return true;
+    const auto it = r.extra.find("rollout_collided");
+    if (it != r.extra.end() && it->second > 0) return true;
+    return r.note.find("rollout collides") != std::string::npos;
+  }
+
+  /// "median [q1, q3] (n)" of some values; "-" for none.
+  static std::string MedianCell(std::vector<double> v) {
+    if (v.empty()) return "-";
+    std::sort(v.begin(), v.end());
+    return Fmt(QuantileSorted(v, 0.5)) + " [" + Fmt(QuantileSorted(v, 0.25)) + ", " +
+           Fmt(QuantileSorted(v, 0.75)) + "] (" + std::to_string(v.size()) + ")";
+  }
+
+  /// The training records of a label.
+  std::vector<const Run*> TrainingsOf(const std::string& label) const {
+    std::vector<const Run*> out;
+    for (const auto& t : options_.trainings) {
+      if (t.label == label) out.push_back(&t);
+    }
+    return out;
+  }
+
+  /// "8 exact, 2 timeout" for the statuses of some runs.
+  static std::string StatusCounts(const std::vector<const Run*>& runs) {
+    std::map<std::string, int> counts;
+    for (const Run* r : runs) ++counts[r->status];
+    std::string s;
+    for (const auto& [status, n] : counts)
+      s += (s.empty() ? "" : ", ") + std::to_string(n) + " " + status;
+    return s;
+  }
+
+  /// Train on some scenes, test on held-out ones (`train_scenes:` / `test_scenes:`): per label,
+  /// on the test scenes, success, collisions and path length over each scene's A* optimum, with
+  /// the training time apart from the queries' (generalisation.csv).
+  void Generalisation() {
+    if (info_.train_sets.empty()) return;
+    std::set<std::string> trained;
+    for (const auto& c : info_.configs) {
+      if (!c.train_set.empty()) trained.insert(c.label);
+    }
+    std::vector<std::string> scenes;  // the test scenes: where a trained configuration ran
+    for (const auto& scene : info_.scenes) {
+      for (const ConfigInfo* c : ConfigsOn(info_, scene.name)) {
+        if (trained.count(c->label)) {
+          scenes.push_back(scene.name);
+          break;
+        }
+      }
+    }
+    if (scenes.empty()) return;
+    // The A* optimum of a test scene: the median length of astar's solved runs there (astar is
+    // deterministic: every seed has the same path).
+    std::map<std::string, double> optimum;
+    for (const auto& scene : scenes) {
+      for (const ConfigInfo* c : ConfigsOn(info_, scene)) {
+        if (c->method != "astar" || c->smooth) continue;
+        const auto lengths = SolvedValues(index_.Find(scene, c->label), "path_length");
+        if (!lengths.empty()) {
+          optimum[scene] = Median(lengths);
+          break;
+        }
+      }
+    }
+    std::vector<const ConfigInfo*> configs;
+    for (const auto& c : info_.configs) {
+      for (const auto& scene : scenes) {
+        if (Planned(info_, scene, c.label) > 0) {
+          configs.push_back(&c);
+          break;
+        }
+      }
+    }
+    md_ << "## Generalisation\n\n";
+    md_ << "Trained on one set of scenes, tested unchanged on " << scenes.size()
+        << " held-out test scenes. A configuration that transfers trains once per seed on its "
+           "train set (its training record, `\"kind\": \"training\"` in `records.jsonl`), "
+           "then every test scene loads what that training saved; the others run on the test "
+           "scenes as usual. *Solved* counts runs over all test scenes; *collisions*, runs whose "
+           "returned path collides or whose rollout collided (its note says `rollout collides`); "
+           "*length / A** "
+           "is a solved run's path length over the median A* length of its scene (median, "
+           "quartiles and count over the runs that have one; "
+        << optimum.size() << " of " << scenes.size()
+        << " test scenes have an A* optimum). The query time is a run's planning time (with a "
+           "loaded policy: no training in it); the training time is apart, the median over the "
+           "seeds' trainings with its range.\n\n";
+    for (const auto& t : info_.train_sets) {
+      md_ << "- train set `" << t.name << "`: " << t.scenes.size() << " scenes (";
+      for (size_t i = 0; i < t.scenes.size(); ++i) md_ << (i ? ", " : "") << t.scenes[i];
+      md_ << ")\n";
+    }
+    md_ << "\n";
+    Csv csv(dir_ + "/generalisation.csv",
+            {"label", "method", "train_set", "test_scenes", "runs", "solved", "collisions",
+             "length_ratio_median", "length_ratio_q1", "length_ratio_q3", "length_ratio_values",
+             "query_time_median_s", "trainings", "training_statuses", "train_s_median",
+             "train_s_min", "train_s_max", "train_episodes_median"});
+    std::vector<std::vector<std::string>> rows;
+    for (const ConfigInfo* c : configs) {
+      int runs = 0, solved = 0, collisions = 0;
+      std::vector<double> ratios, times;
+      for (const auto& scene : scenes) {
+        for (const Run* r : index_.Find(scene, c->label)) {
+          ++runs;
+          solved += r->solved;
+          collisions += Collided(*r);
+          if (const auto t = r->Value("planning_time_s")) times.push_back(*t);
+          const auto it = optimum.find(scene);
+          const auto length = r->Value("path_length");
+          if (r->solved && length && it != optimum.end() && it->second > 0)
+            ratios.push_back(*length / it->second);
+        }
+      }
+      const auto trainings = TrainingsOf(c->label);
+      std::vector<double> train_s, episodes;
+      for (const Run* t : trainings) {
+        if (t->train_s) train_s.push_back(*t->train_s);
+        if (t->episodes) episodes.push_back(*t->episodes);
+      }
+      std::string training = "-";
+      if (!c->train_set.empty()) {
+        training = train_s.empty()
+                       ? "no record (" + std::to_string(trainings.size()) + ")"
+                       : Fmt(Median(train_s)) + " [" +
+                             Fmt(*std::min_element(train_s.begin(), train_s.end())) + ", " +
+                             Fmt(*std::max_element(train_s.begin(), train_s.end())) + "] (" +
+                             StatusCounts(trainings) + ")";
+      }
+      std::vector<double> sorted = ratios;
+      std::sort(sorted.begin(), sorted.end());
+      rows.push_back({c->label, Settings(*c), c->train_set.empty() ? "-" : c->train_set,
+                      std::to_string(solved) + "/" + std::to_string(runs),
+                      std::to_string(collisions), MedianCell(ratios),
+                      times.empty() ? "-" : Fmt(Median(times)), training,
+                      episodes.empty() ? "-" : Fmt(Median(episodes))});
+      csv.Row({c->label, c->method, c->train_set, std::to_string(scenes.size()),
+               std::to_string(runs), std::to_string(solved), std::to_string(collisions),
+               Num(sorted.empty() ? NAN : QuantileSorted(sorted, 0.5)),
+               Num(sorted.empty() ? NAN : QuantileSorted(sorted, 0.25)),
+               Num(sorted.empty() ? NAN : QuantileSorted(sorted, 0.75)),
+               std::to_string(sorted.size()), Num(times.empty() ? NAN : Median(times)),
+               std::to_string(trainings.size()), StatusCounts(trainings),
+               Num(train_s.empty() ? NAN : Median(train_s)),
+               Num(train_s.empty() ? NAN : *std::min_element(train_s.begin(), train_s.end())),
+               Num(train_s.empty() ? NAN : *std::max_element(train_s.begin(), train_s.end())),
+               Num(episodes.empty() ? NAN : Median(episodes))});
+    }
+    md_ << Table({"label", "method and settings", "trained on", "solved", "collisions",
+                  "length / A*: median [q1, q3] (n)", "query time, s (median)",
+                  "training time, s: median [min, max] (statuses)", "training episodes (median)"},
+                 rows);
+  }
+
+  /// Whether a transferring configuration plans with a policy it did not learn in the run: one
+  /// its training saved (train_scenes), or one its policy parameter names (hrl-ddpg's builtin
+  /// controller or a file; `train` trains one first and is not amortised).
+  static bool LoadsPolicy(const ConfigInfo& c) {
+    if (!c.transfers) return false;
+    if (!c.train_set.empty()) return true;
+    const auto it = c.params.find(c.policy_parameter);
+    return it != c.params.end() && !it->second.empty() && it->second != "train";
+  }
+
+  /// Planning again with what was learned: per query, a transferring method's planning time
+  /// with its loaded policy against rrt-star's time to its first solution on the same query, and
+  /// the median ratio over the queries with a bootstrap interval (amortised.csv).
+  void AmortisedPlanning() {
+    const ConfigInfo* rrt = nullptr;
+    for (const auto& c : info_.configs) {
+      if (c.method == "rrt-star" && !c.smooth && (!rrt || c.label == "rrt-star")) rrt = &c;
+    }
+    std::vector<const ConfigInfo*> loaded;
+    for (const auto& c : info_.configs) {
+      if (LoadsPolicy(c)) loaded.push_back(&c);
+    }
+    if (!rrt || loaded.empty()) return;
+    struct Query {
+      std::string scene;
+      int runs = 0, solved = 0, rrt_runs = 0, rrt_found = 0;
+      double time = NAN, first = NAN, ratio = NAN;
+    };
+    std::vector<std::pair<const ConfigInfo*, std::vector<Query>>> all;
+    for (const ConfigInfo* c : loaded) {
+      std::vector<Query> queries;
+      for (const auto& scene : info_.scenes) {
+        if (Planned(info_, scene.name, c->label) == 0 ||
+            Planned(info_, scene.name, rrt->label) == 0)
+          continue;
+        Query q;
+        q.scene = scene.name;
+        const Group& g = index_.Find(scene.name, c->label);
+        const Group& b = index_.Find(scene.name, rrt->label);
+        q.runs = static_cast<int>(g.size());
+        q.solved = Successes(g);
+        q.rrt_runs = static_cast<int>(b.size());
+        const auto times = SolvedValues(g, "planning_time_s");
+        const auto firsts = Present(b, "convergence_time_s");
+        q.rrt_found = static_cast<int>(firsts.size());
+        if (!times.empty()) q.time = Median(times);
+        if (!firsts.empty()) q.first = Median(firsts);
+        if (std::isfinite(q.time) && std::isfinite(q.first) && q.first > 0)
+          q.ratio = q.time / q.first;
+        queries.push_back(q);
+      }
+      if (!queries.empty()) all.push_back({c, std::move(queries)});
+    }
+    if (all.empty()) return;
+    md_ << "## Amortised planning\n\n";
+    md_ << "A method that transfers plans a new query with a policy learned before (its "
+           "training, or a controller built in), so its cost per query is a rollout. Per query "
+           "(scene): its planning time, the median over its solved runs, against `"
+        << rrt->label
+        << "`'s time to its first solution (`convergence_time_s`, the median over its runs "
+           "that found one); the ratio of the two, and its median over the queries with a "
+        << Fmt(100 * options_.stats.confidence) << "% percentile-bootstrap interval (queries "
+        << "resampled, " << options_.stats.resamples
+        << " resamples). A ratio below 1: the loaded policy answers faster than a fresh "
+           "search finds its first path. Queries where either side has no time have no ratio "
+           "and are counted apart.\n\n";
+    Csv csv(dir_ + "/amortised.csv",
+            {"label", "baseline", "scene", "runs", "solved", "planning_time_median_s",
+             "baseline_runs", "baseline_found", "first_solution_median_s", "ratio"});
+    for (const auto& [c, queries] : all) {
+      std::vector<double> ratios;
+      int solved_queries = 0;
+      for (const auto& q : queries) {
+        if (std::isfinite(q.ratio)) ratios.push_back(q.ratio);
+        if (q.solved > 0) ++solved_queries;
+        csv.Row({c->label, rrt->label, q.scene, std::to_string(q.runs), std::to_string(q.solved),
+                 Num(q.time), std::to_string(q.rrt_runs), std::to_string(q.rrt_found), Num(q.first),
+                 Num(q.ratio)});
+      }
+      md_ << "- **" << c->label << "** (" << Settings(*c) << ") against `" << rrt->label << "` on "
+          << queries.size() << " queries: ";
+      if (ratios.empty()) {
+        md_ << "no query has both times (" << solved_queries << " solved by " << c->label << ")";
+      } else {
+        const Interval ci = BootstrapMedianCi(ratios, options_.stats);
+        md_ << "median ratio **" << Fmt(Median(ratios)) << "** [" << Fmt(ci.low) << ", "
+            << Fmt(ci.high) << "] over " << ratios.size() << " queries";
+      }
+      md_ << "; " << c->label << " solved " << solved_queries << " of " << queries.size()
+          << " queries";
+      const auto trainings = TrainingsOf(c->label);
+      std::vector<double> train_s;
+      for (const Run* t : trainings) {
+        if (t->train_s) train_s.push_back(*t->train_s);
+      }
+      if (!train_s.empty()) {
+        md_ << "; its training, apart: median " << Fmt(Median(train_s)) << " s over "
+            << train_s.size() << " seeds";
+      }
+      md_ << ".\n";
+    }
+    md_ << "\n";
+    for (const auto& [c, queries] : all) {
+      std::vector<std::vector<std::string>> rows;
+      for (const auto& q : queries) {
+        rows.push_back({q.scene, std::to_string(q.solved) + "/" + std::to_string(q.runs),
+                        std::isfinite(q.time) ? Fmt(q.time) : "-",
+                        std::to_string(q.rrt_found) + "/" + std::to_string(q.rrt_runs),
+                        std::isfinite(q.first) ? Fmt(q.first) : "-",
+                        std::isfinite(q.ratio) ? Fmt(q.ratio) : "-"});
+      }
+      md_ << "### " << c->label << " against " << rrt->label << "\n\n";
+      md_ << Table({"query", c->label + " solved", c->label + " planning time, s",
+                    rrt->label + " found", rrt->label + " first solution, s", "ratio"},
+                   rows);
+    }
+  }
 
   /// The files of the run directory.
   void Files() {

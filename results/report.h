@@ -21,6 +21,8 @@ struct ReportOptions {
   std::vector<std::string> figures;  ///< figure files, relative to DIR
   std::vector<std::string> notes;    ///< lines for the "Files" section (database, figures, ...)
   double wall_time_s = -1.0;         ///< time the experiment took (negative: unknown)
+  /// The training runs' records (train_scenes), apart from the query runs (SelectTrainings).
+  std::vector<Run> trainings;
 
   /// Returns "" when valid, else the bad field and why.
   std::string Validate() const;
@@ -60,6 +62,10 @@ TestResult EvaluateTest(const std::string& base, const std::string& other,
 
 /// The runs of the report: those of the experiment's planned runs, first record per run.
 std::vector<Run> SelectRuns(const ExperimentInfo& info, const std::vector<Run>& records);
+
+/// The training runs of the report: those of the experiment's planned trainings, first record
+/// per training.
+std::vector<Run> SelectTrainings(const ExperimentInfo& info, const std::vector<Run>& records);
 
 /// Writes DIR/report.md and DIR/summary.csv, statuses.csv, table1.csv, table2.csv,
 /// learners.csv, families.csv, claims.csv. Throws std::runtime_error when a file cannot be written.

@@ -64,6 +64,9 @@ Run RunFromJson(const json& r) {
       r.contains("label") && r["label"].is_string() ? r["label"].get<std::string>() : run.method;
   run.scene = Text(r, "scene");
   run.status = Text(r, "status");
+  if (r.contains("kind") && r["kind"].is_string()) run.kind = r["kind"].get<std::string>();
+  run.train_s = Number(r, "train_s");
+  run.episodes = Number(r, "episodes");
   if (!r.contains("seed") || !r["seed"].is_number_integer() || r["seed"].get<long long>() < 0) {
     throw std::runtime_error("'seed' is missing or not a non-negative integer");
   }

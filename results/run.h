@@ -30,6 +30,11 @@ const MetricInfo& Metric(const std::string& key);
 /// One run as the report sees it.
 struct Run {
   std::string method, label, scene, status, note;
+  /// "" for a query run; "training" for a training run (`train_scenes:`), whose scene is the
+  /// train set's name and which has train_s and episodes instead of a path.
+  std::string kind;
+  std::optional<double> train_s;
+  std::optional<double> episodes;
   uint64_t seed = 0;
   bool solved = false;
   std::optional<bool> path_valid;  ///< null when the run returned no path

@@ -90,6 +90,14 @@ Interval BootstrapMeanCi(const std::vector<double>& values, const StatsOptions& 
   return PercentileInterval(std::move(means), options.confidence);
 }
 
+Interval BootstrapMedianCi(const std::vector<double>& values, const StatsOptions& options) {
+  if (values.empty()) return {kNaN, kNaN};
+  std::mt19937_64 rng(options.seed);
+  std::vector<double> medians(options.resamples);
+  for (auto& m : medians) m = Median(Resample(values, rng));
+  return PercentileInterval(std::move(medians), options.confidence);
+}
+
 Summary Summarize(const std::vector<std::optional<double>>& values, const StatsOptions& options) {
   Summary s;
   s.runs = static_cast<int>(values.size());

@@ -40,6 +40,10 @@ double QuantileSorted(const std::vector<double>& sorted, double q);
 /// (1-c)/2 and (1+c)/2 quantiles of the resampled means. A single value gives [v, v].
 Interval BootstrapMeanCi(const std::vector<double>& values, const StatsOptions& options);
 
+/// Percentile bootstrap interval of the median, as BootstrapMeanCi: for one sample of paired
+/// values (a ratio per query), where the median's robustness matters more than the mean's.
+Interval BootstrapMedianCi(const std::vector<double>& values, const StatsOptions& options);
+
 /// Everything the report prints about one metric of one configuration on one scene.
 struct Summary {
   int runs = 0;     ///< runs considered

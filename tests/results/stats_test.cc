@@ -67,6 +67,20 @@ TEST(Stats, BootstrapAgreesWithTheNormalIntervalOnALargeSample) {
   EXPECT_NEAR(ci.high, Mean(v) + half, 0.2 * half);
 }
 
+TEST(Stats, TheMedianIntervalIgnoresAnOutlierThatMovesTheMeanInterval) {
+  // Nine ratios near 0.1 and one query where the loaded policy was 50 times slower.
+  const std::vector<double> v = {0.08, 0.09, 0.1, 0.1, 0.11, 0.12, 0.09, 0.1, 0.11, 5.0};
+  const StatsOptions o;
+  const Interval median = BootstrapMedianCi(v, o), again = BootstrapMedianCi(v, o);
+  EXPECT_EQ(median.low, again.low);
+  EXPECT_EQ(median.high, again.high);
+  EXPECT_LE(median.low, Median(v));
+  EXPECT_GE(median.high, Median(v));
+  EXPECT_LT(median.high, 0.2);
+  EXPECT_GT(BootstrapMeanCi(v, o).high, 0.5);
+  EXPECT_TRUE(std::isnan(BootstrapMedianCi({}, o).low));
+}
+
 TEST(Stats, MannWhitneyOnTheTextbookExample) {
   // Mann & Whitney's setting as in SciPy's documentation: U counts the pairs where a male
   // exceeds a female: 19 > 3, 22 > 4, 16 > 2, 29 > 4, 24 > 4 females, U = 17 of 20 pairs.
