@@ -390,10 +390,11 @@ class Builder {
     if (!method) r.Fail(node["set"] ? node["set"] : node, error);
     m.params = method->params().Values();
     m.capabilities = method->capabilities();
-    if (m.capabilities.transfers) {
+    // A learner's policy parameter says whether it runs with a loaded policy (the report's
+    // amortised planning); only a transferring one trains on train_scenes.
+    if (m.capabilities.transfers || m.capabilities.learns)
       m.policy_parameter = method->policy_parameter();
-      m.train_set = train_set;
-    }
+    if (m.capabilities.transfers) m.train_set = train_set;
 
     for (size_t i = 0; i < x_.methods.size(); ++i) {
       const MethodEntry& o = x_.methods[i];

@@ -83,7 +83,7 @@ struct MethodEntry {
   bool smooth = false;
   geometry::Budget budget;
   std::string where;  ///< FILE:LINE of its first entry
-  /// The parameter that loads what Method::Train saved; "" when the method does not transfer.
+  /// The parameter that loads a learner's policy (what Method::Train saved); "" for a planner.
   std::string policy_parameter;
   /// Index into Experiment::train_sets of the set this configuration trains on, or -1 (it runs
   /// with its own settings).

@@ -105,11 +105,9 @@ json ToJson(const ExperimentInfo& info) {
                             {"params", c.params},
                             {"smooth", c.smooth},
                             {"budget", BudgetToJson(c.budget)}});
-    if (c.transfers) {
-      j["configs"].back()["transfers"] = true;
-      j["configs"].back()["policy_parameter"] = c.policy_parameter;
-      if (!c.train_set.empty()) j["configs"].back()["train_set"] = c.train_set;
-    }
+    if (c.transfers) j["configs"].back()["transfers"] = true;
+    if (!c.policy_parameter.empty()) j["configs"].back()["policy_parameter"] = c.policy_parameter;
+    if (!c.train_set.empty()) j["configs"].back()["train_set"] = c.train_set;
   }
   // Only experiments with train_scenes have these keys, so earlier experiment.json files (and
   // their merge hashes) stay as they were.

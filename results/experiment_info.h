@@ -30,7 +30,7 @@ struct ConfigInfo {
   bool smooth = false;
   geometry::Budget budget;
   bool transfers = false;        ///< Capabilities::transfers: trains on some scenes, solves others
-  std::string policy_parameter;  ///< what loads its trained policy ("" when it does not transfer)
+  std::string policy_parameter;  ///< what loads a learner's policy ("" for a planner)
   std::string train_set;         ///< the TrainSetInfo it trained on; "" when it did not
 };
 

@@ -1233,12 +1233,12 @@ class ReportWriter {
                  rows);
   }
 
-  /// Whether a transferring configuration plans with a policy it did not learn in the run: one
-  /// its training saved (train_scenes), or one its policy parameter names (hrl-ddpg's builtin
-  /// controller or a file; `train` trains one first and is not amortised).
+  /// Whether a learner plans with a policy it did not learn in the run: one its training saved
+  /// (train_scenes), or one its policy parameter names (a file, or hrl-ddpg's `controller`
+  /// builtin; `train` trains one first, and is not amortised).
   static bool LoadsPolicy(const ConfigInfo& c) {
-    if (!c.transfers) return false;
     if (!c.train_set.empty()) return true;
+    if (c.policy_parameter.empty()) return false;
     const auto it = c.params.find(c.policy_parameter);
     return it != c.params.end() && !it->second.empty() && it->second != "train";
   }
@@ -1288,8 +1288,9 @@ class ReportWriter {
     }
     if (all.empty()) return;
     md_ << "## Amortised planning\n\n";
-    md_ << "A method that transfers plans a new query with a policy learned before (its "
-           "training, or a controller built in), so its cost per query is a rollout. Per query "
+    md_ << "A learner that loads a policy learned before (its training on the train scenes, a "
+           "policy file, or hrl-ddpg's built-in controller, whose high level still learns on "
+           "each query) plans a new query without that training. Per query "
            "(scene): its planning time, the median over its solved runs, against `"
         << rrt->label
         << "`'s time to its first solution (`convergence_time_s`, the median over its runs "
