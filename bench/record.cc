@@ -13,6 +13,22 @@ using nlohmann::json;
 json Optional(const std::optional<double>& v) { return v && std::isfinite(*v) ? json(*v) : json(); }
 json Finite(double v) { return std::isfinite(v) ? json(v) : json(); }
 
+/// [episode, time_s, return, steps, reached_goal, greedy_length (null: does not reach)] each.
+json Curve(const std::vector<geometry::EpisodeSample>& samples) {
+  json curve = json::array();
+  for (const auto& e : samples) {
+    curve.push_back(
+        {e.episode, e.time_s, e.return_, e.steps, e.reached_goal, Optional(e.greedy_length)});
+  }
+  return curve;
+}
+
+json Extra(const std::map<std::string, double>& values) {
+  json extra;
+  for (const auto& [k, v] : values) extra[k] = Finite(v);
+  return extra;
+}
+
 json Base(const RunSpec& spec) {
   json r;
   r["method"] = spec.method;
@@ -62,20 +78,8 @@ json MakeRecord(const RunSpec& spec, const geometry::MethodResult& result,
     for (const auto& s : result.progress) prog.push_back({s.time_s, Finite(s.best_cost)});
     r["progress"] = prog;
   }
-  if (!result.learning_curve.empty()) {
-    json curve = json::array();
-    for (const auto& e : result.learning_curve) {
-      curve.push_back(
-          {e.episode, e.time_s, e.return_, e.steps, e.reached_goal, Optional(e.greedy_length)});
-    }
-    // [episode, time_s, return, steps, reached_goal, greedy_length (null: does not reach)]
-    r["learning_curve"] = curve;
-  }
-  if (!result.extra.empty()) {
-    json extra;
-    for (const auto& [k, v] : result.extra) extra[k] = Finite(v);
-    r["extra"] = extra;
-  }
+  if (!result.learning_curve.empty()) r["learning_curve"] = Curve(result.learning_curve);
+  if (!result.extra.empty()) r["extra"] = Extra(result.extra);
   if (!result.note.empty()) r["note"] = result.note;
   return r;
 }
@@ -109,17 +113,8 @@ json MakeTrainingRecord(const RunSpec& spec, const geometry::TrainingResult& res
   r["episodes"] = result.episodes ? json(*result.episodes) : json();
   r["train_scenes"] = train_scenes;
   r["policy_file"] = policy_file.empty() ? json() : json(policy_file);
-  json curve = json::array();
-  for (const auto& e : result.learning_curve) {
-    curve.push_back(
-        {e.episode, e.time_s, e.return_, e.steps, e.reached_goal, Optional(e.greedy_length)});
-  }
-  r["learning_curve"] = curve;
-  if (!result.extra.empty()) {
-    json extra;
-    for (const auto& [k, v] : result.extra) extra[k] = Finite(v);
-    r["extra"] = extra;
-  }
+  r["learning_curve"] = Curve(result.learning_curve);
+  if (!result.extra.empty()) r["extra"] = Extra(result.extra);
   if (!result.note.empty()) r["note"] = result.note;
   return r;
 }
