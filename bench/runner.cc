@@ -589,6 +589,9 @@ class Fd {
   int fd_;
 };
 
+/// How the progress names a configuration's trainings.
+std::string TrainingLabel(const MethodEntry& m) { return m.label + " (training)"; }
+
 /// "" when a training record says it saved a policy that is there to load; else why not.
 std::string TrainingOutcome(const json& record) {
   const std::string status = record.value("status", "crash");
@@ -815,8 +818,9 @@ class RunPool {
     const std::string status_name = record.value("status", "crash");
     ++summary_.ran;
     if (status_name == "crash" || status_name == "timeout") ++summary_.failures;
-    progress_.Finished(m.label, scene, seed, status_name, record.value("solved", false),
-                       Seconds(Clock::now() - c.start));
+    // A training has its own key in the ETA: it lasts far longer than the runs that load it.
+    progress_.Finished(c.training ? TrainingLabel(m) : m.label, scene, seed, status_name,
+                       record.value("solved", false), Seconds(Clock::now() - c.start));
   }
 
   static void CloseFds(Child& c) {
@@ -993,7 +997,7 @@ RunnerSummary RunExperiment(const Experiment& x, const RunnerOptions& options) {
                     options.jobs);
   {
     std::vector<std::string> labels;
-    for (size_t i : train_todo) labels.push_back(x.methods[x.trainings[i].method].label);
+    for (size_t i : train_todo) labels.push_back(TrainingLabel(x.methods[x.trainings[i].method]));
     for (size_t i : todo) labels.push_back(x.methods[x.runs[i].method].label);
     progress.Start(labels);
   }
