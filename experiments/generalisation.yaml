@@ -5,9 +5,16 @@
 # beside them. The report's "Generalisation" section: success out of runs, collisions, length over
 # the A* optimum, and the training time apart from each query's time. Each training may spend the
 # whole 300 s budget on the 8 scenes (the same budget bounds each test run, a rollout of the
-# loaded policy: well under a second). A method missing from the build is skipped with
-# --allow-missing.
-#   planbench run experiments/generalisation.yaml --out out/generalisation --allow-missing
+# loaded policy: well under a second). hrl-ddpg has no Method::Train: its transferable part is its
+# built-in controller (trained on hops of generated scenes 1-8 and held-out 101-104, never on
+# 1001-1030), so it runs on each test scene as usual, its high level learning there. A method
+# missing from the build is skipped with --allow-missing.
+#   planbench run experiments/generalisation.yaml --out out/generalisation --allow-missing --jobs 2
+# Measured (load average 8-10 on the shared 2-core machine, --jobs 2): 6.2 minutes in all; the
+# five ddpg trainings 28-67 s each (all converged), the 600 runs 1.5 minutes (rrt-star spends
+# its 1 s), the report with its figures of 30 scenes 2.5 minutes. ddpg solved 113 of 150
+# held-out runs (36 collide), hrl-ddpg 115 of 150 (the 35 others: goal unreachable on the step-3
+# lattice).
 format: planbench-experiment/1
 name: generalisation
 seeds: 5
