@@ -16,5 +16,5 @@ target_sources(planbench_learners PRIVATE env/distance_field.cc env/drive_env.cc
   ddpg/ddpg_agent.cc ddpg/ddpg_file.cc ddpg/ddpg_method.cc)
 # a3c: the asynchronous actor-critic on real threads.
 find_package(Threads REQUIRED)
-target_sources(planbench_learners PRIVATE a3c/a3c_agent.cc a3c/a3c_method.cc)
+target_sources(planbench_learners PRIVATE a3c/a3c_agent.cc a3c/a3c_method.cc a3c/shared_network.cc)
 target_link_libraries(planbench_learners PUBLIC Threads::Threads)

@@ -1,5 +1,8 @@
 #include "learners/a3c/a3c_agent.h"
 
+#include <sys/resource.h>
+#include <time.h>
+
 #include <algorithm>
 #include <cmath>
 #include <exception>
@@ -41,6 +44,21 @@ int GreedyAction(A3cAgent::Network& actor, const LatticeFeatures& features, int 
   Logits(actor, features, state, z);
   *entropy += Softmax(z, num_actions, p);
   return ArgMax(z, num_actions);
+}
+
+// The calling thread's CPU time (its own clock, to the nanosecond: getrusage's is counted in
+// scheduler ticks) and voluntary context switches so far (zero where the system has neither).
+A3cAgent::WorkerStats ThreadUsage() {
+  A3cAgent::WorkerStats w;
+  timespec cpu{};
+  if (clock_gettime(CLOCK_THREAD_CPUTIME_ID, &cpu) == 0) {
+    w.cpu_s = static_cast<double>(cpu.tv_sec) + 1e-9 * static_cast<double>(cpu.tv_nsec);
+  }
+#ifdef RUSAGE_THREAD
+  rusage u{};
+  if (getrusage(RUSAGE_THREAD, &u) == 0) w.voluntary_switches = u.ru_nvcsw;
+#endif
+  return w;
 }
 
 }  // namespace
@@ -86,6 +104,10 @@ A3cAgent::A3cAgent(const geometry::Problem& problem, const LatticeMdp& mdp,
       seed_(seed),
       actor_({features_.size(), options_.hidden, mdp.num_actions()}),
       critic_({features_.size(), options_.hidden, 1}),
+      shared_actor_(actor_.parameters().size(),
+                    {nn::OptimizerOptions::Kind::kAdam, options_.learning_rate}),
+      shared_critic_(critic_.parameters().size(),
+                     {nn::OptimizerOptions::Kind::kAdam, options_.critic_learning_rate}),
       visits_(new std::atomic<uint32_t>[mdp.num_states()]),
       roller_(mdp) {
   for (int i = 0; i < mdp.num_states(); ++i) visits_[i].store(0, std::memory_order_relaxed);
@@ -98,14 +120,13 @@ A3cAgent::A3cAgent(const geometry::Problem& problem, const LatticeMdp& mdp,
   actor_.ZeroOutputLayer();
   critic_.Initialize(rng);
   critic_.ZeroOutputLayer();
-  nn::OptimizerOptions adam{nn::OptimizerOptions::Kind::kAdam, options_.learning_rate};
-  actor_optimizer_ = nn::MakeOptimizer<Real>(actor_.parameters().size(), adam);
-  adam.learning_rate = options_.critic_learning_rate;
-  critic_optimizer_ = nn::MakeOptimizer<Real>(critic_.parameters().size(), adam);
 }
 
 void A3cAgent::Train(TrainingLog* log) {
   stop_ = log->Done();
+  shared_actor_.Set(actor_.parameters());
+  shared_critic_.Set(critic_.parameters());
+  worker_stats_.assign(options_.workers, WorkerStats());
   std::vector<std::exception_ptr> errors(options_.workers);
   std::vector<std::thread> threads;
   for (int i = 0; i < options_.workers; ++i) {
@@ -119,18 +140,39 @@ void A3cAgent::Train(TrainingLog* log) {
     });
   }
   for (auto& t : threads) t.join();
+  shared_actor_.CopyTo(&actor_.parameters());
+  shared_critic_.CopyTo(&critic_.parameters());
+  for (const WorkerStats& w : worker_stats_) {
+    env_steps_ += w.env_steps;
+    updates_ += w.updates;
+  }
   for (const auto& e : errors) {
     if (e) std::rethrow_exception(e);
   }
 }
 
 void A3cAgent::RunWorker(int index, TrainingLog* log) {
+  // This thread's CPU time and sleeps, and its moves and updates, counted locally and written
+  // to worker_stats_[index] however the worker ends (Train reads them after the join).
+  struct Counters {
+    WorkerStats* out;
+    WorkerStats start = ThreadUsage();
+    long env_steps = 0, updates = 0;
+    ~Counters() {
+      const WorkerStats end = ThreadUsage();
+      out->env_steps = env_steps;
+      out->updates = updates;
+      out->cpu_s = end.cpu_s - start.cpu_s;
+      out->voluntary_switches = end.voluntary_switches - start.voluntary_switches;
+    }
+  } counters{&worker_stats_[index]};
   // Each worker's stream is derived from the run's seed and its index (a seed_seq mixes them,
   // so that neighbouring seeds and workers do not give correlated streams).
   std::seed_seq seq{static_cast<uint32_t>(seed_), static_cast<uint32_t>(seed_ >> 32),
                     static_cast<uint32_t>(index), 0xa3cu};
   std::mt19937_64 rng(seq);
   Network actor(actor_.shape()), critic(critic_.shape());
+  std::vector<SharedNetwork::Vector> actor_scratch, critic_scratch;
   GreedyRoller roller(mdp_);
   const int num_actions = mdp_.num_actions(), n = options_.n_steps;
   const double gamma = mdp_.options().discount;
@@ -140,6 +182,10 @@ void A3cAgent::RunWorker(int index, TrainingLog* log) {
   double z[kMaxActions], p[kMaxActions], dz[kMaxActions];
 
   while (!stop_) {
+    // A fresh copy as the episode starts; within it, each update leaves the copy for the next
+    // segment (StepAndCopyTo).
+    shared_actor_.CopyTo(&actor.parameters());
+    shared_critic_.CopyTo(&critic.parameters());
     int s = mdp_.start_state();
     EpisodeStats stats;
     bool episode_over = false;
@@ -147,14 +193,6 @@ void A3cAgent::RunWorker(int index, TrainingLog* log) {
       if (stop_ || log->OutOfTime()) {
         stop_ = true;  // the episode is cut short: not recorded
         return;
-      }
-      {
-        std::lock_guard<std::mutex> lock(actor_mutex_);
-        actor.CopyParametersFrom(actor_);
-      }
-      {
-        std::lock_guard<std::mutex> lock(critic_mutex_);
-        critic.CopyParametersFrom(critic_);
       }
       // A segment of up to n moves, sampled from the local copy of the policy.
       int t = 0;
@@ -204,25 +242,16 @@ void A3cAgent::RunWorker(int index, TrainingLog* log) {
       critic.Backward(d_value.leftCols(t));
       nn::ClipGradientNorm(actor.gradients(), options_.max_grad_norm);
       nn::ClipGradientNorm(critic.gradients(), options_.max_grad_norm);
-      {
-        std::lock_guard<std::mutex> lock(actor_mutex_);
-        actor_optimizer_->Step(actor_.parameters(), actor.gradients());
-      }
-      {
-        std::lock_guard<std::mutex> lock(critic_mutex_);
-        critic_optimizer_->Step(critic_.parameters(), critic.gradients());
-      }
-      env_steps_ += t;
-      ++updates_;
+      shared_actor_.StepAndCopyTo(actor.gradients(), &actor.parameters(), &actor_scratch);
+      shared_critic_.StepAndCopyTo(critic.gradients(), &critic.parameters(), &critic_scratch);
+      counters.env_steps += t;
+      ++counters.updates;
     }
-    // The convergence rule's greedy rollout of the shared policy as this episode ends: rolled out
-    // on this worker's copy (in parallel with the other workers), then recorded under the log's
-    // lock. Two workers' records may be in the other order than their copies, by the time one
-    // rollout takes: that only decides which of two nearly simultaneous episodes counts first.
-    {
-      std::lock_guard<std::mutex> lock(actor_mutex_);
-      actor.CopyParametersFrom(actor_);
-    }
+    // The convergence rule's greedy rollout of the shared policy as this episode ends, on this
+    // worker's copy (taken as its last update was applied), in parallel with the other workers
+    // and without any lock; then recorded under the log's lock. Two workers' records may be in
+    // the other order than their copies, by the time one rollout takes: that only decides which
+    // of two nearly simultaneous episodes counts first.
     double entropy = 0.0;
     const Rollout& rollout = roller.Run(
         [&](int state) { return GreedyAction(actor, features_, state, num_actions, &entropy); });

@@ -15,16 +15,18 @@
 /// is one more constant to tune); two networks need none, each has its own learning rate, and
 /// the cost (a second forward pass of a ~5000-weight network) is small.
 ///
-/// Concurrency: a short lock per update, not Hogwild. A worker copies the shared parameters
-/// into its local networks under each network's mutex, computes a whole n-step segment and its
-/// gradients without any lock, and takes the locks again for the Adam steps on the shared
-/// parameters. Every access to a shared network and its optimiser state is under its mutex,
-/// so there is no data race (ThreadSanitizer reports none: scripts/test --sanitize thread);
-/// a lock is held for one vector copy or one Adam step (a few microseconds against the
-/// tens of a segment), so the workers still run mostly in parallel. Hogwild's benign races would
-/// be undefined behaviour for plain floats in C++ and would hide real races from TSan.
-/// The gradients are still asynchronous in Mnih et al.'s sense: a worker's gradient was computed
-/// on parameters that other workers may have updated since its copy.
+/// Concurrency: short locks per update, not Hogwild. The shared parameters and their Adam
+/// statistics are cut into stripes with a mutex each (SharedNetwork,
+/// learners/a3c/shared_network.h). A worker computes a whole n-step segment and its gradients on
+/// its local copies without any lock, then steps the shared networks stripe by stripe, copying each
+/// stripe as stepped into its local copy for the next segment; two workers' steps thus proceed side
+/// by side on different stripes. Every access to shared parameters or optimiser state is under its
+/// stripe's mutex, so there is no data race (ThreadSanitizer reports none: scripts/test --sanitize
+/// thread). Hogwild's benign races would be undefined behaviour for plain floats in C++ and would
+/// hide real races from TSan. The gradients are still asynchronous in Mnih et al.'s sense: a
+/// worker's gradient was computed on parameters that other workers may have updated since its copy,
+/// and a copy may mix stripes from before and after another worker's update, as Mnih et al.'s
+/// lock-free reads do.
 
 #include <atomic>
 #include <cstdint>
@@ -34,6 +36,7 @@
 #include <vector>
 
 #include "geometry/problem.h"
+#include "learners/a3c/shared_network.h"
 #include "learners/common/lattice_learning.h"
 #include "learners/common/lattice_options.h"
 #include "learners/dqn/lattice_features.h"
@@ -93,6 +96,15 @@ class A3cAgent {
   /// The greedy (argmax, lowest index among ties) rollout of the shared actor. Not during Train.
   const Rollout& GreedyRollout();
 
+  /// What one worker did in the last Train: for the benchmark's CPU-normalised figures.
+  struct WorkerStats {
+    long env_steps = 0, updates = 0;
+    double cpu_s = 0.0;           ///< the thread's CPU time (user + system)
+    long voluntary_switches = 0;  ///< times the thread slept: waits for a mutex, mostly
+  };
+  /// One entry a worker, for the last Train.
+  const std::vector<WorkerStats>& worker_stats() const { return worker_stats_; }
+
   /// Loads trained parameters (actor's then critic's, the networks' flat layouts).
   void LoadParameters(const std::vector<float>& actor_then_critic);
   /// The actor's then the critic's parameters, as a network file stores them.
@@ -117,18 +129,22 @@ class A3cAgent {
   A3cOptions options_;
   long max_steps_;
   uint64_t seed_;
-  /// Guard each network with its optimiser during Train (two, so that one worker's actor
-  /// update and the other's critic update do not wait for each other).
-  std::mutex actor_mutex_, critic_mutex_;
+  /// The networks outside Train: initial, loaded or trained parameters.
   Network actor_, critic_;
-  std::unique_ptr<nn::Optimizer<Real>> actor_optimizer_, critic_optimizer_;
+  /// Their parameters and Adam statistics as the workers share them during Train.
+  SharedNetwork shared_actor_, shared_critic_;
   std::mutex log_mutex_;  ///< one worker at a time records in the log (and greedy_entropy_)
-  std::atomic<bool> stop_{false};
+  /// Read by every worker at every move: on a cache line of its own, so that nothing written
+  /// often shares it (false sharing).
+  alignas(64) std::atomic<bool> stop_{false};
+  /// Totals over the workers, added up by Train after they end (each worker counts its own, so
+  /// that no counter is written by several threads in the hot loop).
   std::atomic<long> env_steps_{0}, updates_{0};
   /// N(s), shared by the workers: relaxed atomic increments, so a count may lag another worker's
   /// visit by a few moves (which only shifts a bonus), but there is no data race.
   std::unique_ptr<std::atomic<uint32_t>[]> visits_;
   double greedy_entropy_ = 0.0;
+  std::vector<WorkerStats> worker_stats_;
   GreedyRoller roller_;
 };
 
