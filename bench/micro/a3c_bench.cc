@@ -4,10 +4,20 @@
 // clock (the workers run in parallel): environment steps and updates (one n-step segment's
 // gradients applied to the shared networks) a second. On a machine with two free cores, 2 workers
 // should do at least 1.6 times the work of 1.
+//
+// Wall rates on a machine that others load say little about scaling, so each also reports what
+// does not depend on the load: the work per CPU second of the workers (equal for 1 and 2 workers
+// when sharing costs nothing), the share of the wall time each worker thread was on a CPU
+// (below 1 when it waited for a lock or for a core) and its sleeps per update (a wait for a
+// mutex is a sleep; a preemption by another process is not). BM_A3cIndependent runs agents with
+// one worker each, side by side on their own threads, sharing nothing: the most that this machine
+// gives two threads of this work at the moment, to compare BM_A3cTrain/workers:2 with.
 #include <benchmark/benchmark.h>
 
-#include <ctime>
+#include <chrono>
 #include <memory>
+#include <thread>
+#include <vector>
 
 #include "geometry/world.h"
 #include "learners/a3c/a3c_agent.h"
@@ -16,43 +26,107 @@
 
 namespace {
 
-void BM_A3cTrain(benchmark::State& state) {
-  const auto scene =
-      planbench::maps::LoadScene(std::string(PLANBENCH_SHARED_DIR) + "/scenes/P1.yaml");
-  const auto problem = scene.MakeProblem(scene.BuildWorld());
-  auto options = planbench::learners::A3cDefaults();
-  options.agent.workers = static_cast<int>(state.range(0));
-  const planbench::learners::LatticeMdp mdp(problem, options.lattice.mdp);
-  planbench::learners::ConvergenceOptions never;
-  never.window = 1 << 30;  // measure training, not the stop
+namespace learners = planbench::learners;
+
+// What the iterations of one benchmark did, summed.
+struct Totals {
+  double steps = 0, updates = 0, cpu_s = 0, thread_wall_s = 0, sleeps = 0;
+  void Add(const learners::A3cAgent& agent, double wall_s) {
+    steps += static_cast<double>(agent.env_steps());
+    updates += static_cast<double>(agent.updates());
+    for (const auto& w : agent.worker_stats()) {
+      cpu_s += w.cpu_s;
+      sleeps += static_cast<double>(w.voluntary_switches);
+      thread_wall_s += wall_s;
+    }
+  }
+  void Report(benchmark::State& state) const {
+    state.counters["env_steps_per_s"] = benchmark::Counter(steps, benchmark::Counter::kIsRate);
+    state.counters["updates_per_s"] = benchmark::Counter(updates, benchmark::Counter::kIsRate);
+    state.counters["steps_per_cpu_s"] = steps / cpu_s;
+    state.counters["updates_per_cpu_s"] = updates / cpu_s;
+    // The workers' CPU seconds a wall second: near 2 with 2 workers when neither waits.
+    state.counters["cpu_per_s"] = benchmark::Counter(cpu_s, benchmark::Counter::kIsRate);
+    state.counters["cpu_per_thread"] = cpu_s / thread_wall_s;
+    state.counters["sleeps_per_update"] = sleeps / updates;
+  }
+};
+
+// P1 and a3c's defaults with `workers` threads.
+struct Setup {
+  explicit Setup(int workers)
+      : scene(planbench::maps::LoadScene(std::string(PLANBENCH_SHARED_DIR) + "/scenes/P1.yaml")),
+        problem(scene.MakeProblem(scene.BuildWorld())),
+        options(learners::A3cDefaults()),
+        mdp(problem, options.lattice.mdp) {
+    options.agent.workers = workers;
+    never.window = 1 << 30;  // measure training, not the stop
+    budget.time_limit_s = 1e9;
+    budget.max_episodes = 200;
+  }
+  std::unique_ptr<learners::A3cAgent> MakeAgent(uint64_t seed) const {
+    return std::make_unique<learners::A3cAgent>(problem, mdp, options.lattice.episodes,
+                                                options.agent, seed);
+  }
+  // Trains `agent` for the first 200 episodes; returns the wall seconds.
+  double Train(learners::A3cAgent* agent) const {
+    learners::TrainingLog log(mdp, never, budget, learners::Clock::now());
+    const auto t0 = std::chrono::steady_clock::now();
+    agent->Train(&log);
+    return std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+  }
+  planbench::maps::Scene scene;
+  planbench::geometry::Problem problem;
+  learners::A3cMethodOptions options;
+  learners::LatticeMdp mdp;
+  learners::ConvergenceOptions never;
   planbench::geometry::Budget budget;
-  budget.time_limit_s = 1e9;
-  budget.max_episodes = 200;
-  double steps = 0, updates = 0;
+};
+
+void BM_A3cTrain(benchmark::State& state) {
+  const Setup setup(static_cast<int>(state.range(0)));
+  Totals totals;
   uint64_t seed = 1;
-  const std::clock_t cpu0 = std::clock();
   for (auto _ : state) {
     // A fresh agent each iteration, so that 1 and 2 workers time the same phase of training
     // (episodes lengthen as the policy learns to avoid the walls).
     state.PauseTiming();
-    auto agent = std::make_unique<planbench::learners::A3cAgent>(
-        problem, mdp, options.lattice.episodes, options.agent, seed++);
-    planbench::learners::TrainingLog log(mdp, never, budget, planbench::learners::Clock::now());
+    auto agent = setup.MakeAgent(seed++);
     state.ResumeTiming();
-    agent->Train(&log);
-    steps += static_cast<double>(agent->env_steps());
-    updates += static_cast<double>(agent->updates());
+    const double wall_s = setup.Train(agent.get());
+    totals.Add(*agent, wall_s);
   }
-  state.counters["env_steps_per_s"] = benchmark::Counter(steps, benchmark::Counter::kIsRate);
-  state.counters["updates_per_s"] = benchmark::Counter(updates, benchmark::Counter::kIsRate);
-  // The process's CPU seconds a wall second (set-up included): near 2 with 2 workers when both
-  // get a core; near 1 on a machine whose other jobs leave this one core's worth.
-  state.counters["cpu_per_s"] = benchmark::Counter(
-      static_cast<double>(std::clock() - cpu0) / CLOCKS_PER_SEC, benchmark::Counter::kIsRate);
+  totals.Report(state);
 }
 BENCHMARK(BM_A3cTrain)
     ->ArgName("workers")
     ->Arg(1)
+    ->Arg(2)
+    ->UseRealTime()
+    ->Unit(benchmark::kMillisecond);
+
+void BM_A3cIndependent(benchmark::State& state) {
+  const Setup setup(1);
+  const int agents = static_cast<int>(state.range(0));
+  Totals totals;
+  uint64_t seed = 1;
+  for (auto _ : state) {
+    state.PauseTiming();
+    std::vector<std::unique_ptr<learners::A3cAgent>> trained;
+    for (int i = 0; i < agents; ++i) trained.push_back(setup.MakeAgent(seed++));
+    std::vector<double> wall_s(agents);
+    state.ResumeTiming();
+    std::vector<std::thread> threads;
+    for (int i = 0; i < agents; ++i) {
+      threads.emplace_back([&, i] { wall_s[i] = setup.Train(trained[i].get()); });
+    }
+    for (auto& t : threads) t.join();
+    for (int i = 0; i < agents; ++i) totals.Add(*trained[i], wall_s[i]);
+  }
+  totals.Report(state);
+}
+BENCHMARK(BM_A3cIndependent)
+    ->ArgName("agents")
     ->Arg(2)
     ->UseRealTime()
     ->Unit(benchmark::kMillisecond);
