@@ -174,6 +174,10 @@ void A3cAgent::RunWorker(int index, TrainingLog* log) {
   Network actor(actor_.shape()), critic(critic_.shape());
   std::vector<SharedNetwork::Vector> actor_scratch, critic_scratch;
   GreedyRoller roller(mdp_);
+  // Where this worker starts its passes over the shared networks' stripes: the workers spread
+  // out, so that two updates at once step different stripes.
+  const int first_actor = shared_actor_.FirstStripe(index, options_.workers);
+  const int first_critic = shared_critic_.FirstStripe(index, options_.workers);
   const int num_actions = mdp_.num_actions(), n = options_.n_steps;
   const double gamma = mdp_.options().discount;
   Matrix x(features_.size(), n), d_logits(num_actions, n), d_value(1, n);
@@ -184,8 +188,8 @@ void A3cAgent::RunWorker(int index, TrainingLog* log) {
   while (!stop_) {
     // A fresh copy as the episode starts; within it, each update leaves the copy for the next
     // segment (StepAndCopyTo).
-    shared_actor_.CopyTo(&actor.parameters());
-    shared_critic_.CopyTo(&critic.parameters());
+    shared_actor_.CopyTo(&actor.parameters(), first_actor);
+    shared_critic_.CopyTo(&critic.parameters(), first_critic);
     int s = mdp_.start_state();
     EpisodeStats stats;
     bool episode_over = false;
@@ -242,8 +246,10 @@ void A3cAgent::RunWorker(int index, TrainingLog* log) {
       critic.Backward(d_value.leftCols(t));
       nn::ClipGradientNorm(actor.gradients(), options_.max_grad_norm);
       nn::ClipGradientNorm(critic.gradients(), options_.max_grad_norm);
-      shared_actor_.StepAndCopyTo(actor.gradients(), &actor.parameters(), &actor_scratch);
-      shared_critic_.StepAndCopyTo(critic.gradients(), &critic.parameters(), &critic_scratch);
+      shared_actor_.StepAndCopyTo(actor.gradients(), &actor.parameters(), &actor_scratch,
+                                  first_actor);
+      shared_critic_.StepAndCopyTo(critic.gradients(), &critic.parameters(), &critic_scratch,
+                                   first_critic);
       counters.env_steps += t;
       ++counters.updates;
     }

@@ -27,24 +27,42 @@ void SharedNetwork::Set(const Vector& params) {
   }
 }
 
-void SharedNetwork::CopyTo(Vector* out) const {
-  for (const auto& s : stripes_) {
-    std::lock_guard<std::mutex> lock(s->mutex);
-    out->segment(s->begin, s->params.size()) = s->params;
+std::unique_lock<std::mutex> SharedNetwork::Lock(std::mutex& mutex) {
+  // About a microsecond of tries: the other worker's Adam step of a stripe takes a fraction of
+  // that; past it the holder has likely been preempted, and sleeping is better than spinning.
+  constexpr int kTries = 64;
+  for (int i = 0; i < kTries; ++i) {
+    if (mutex.try_lock()) return std::unique_lock<std::mutex>(mutex, std::adopt_lock);
+#if defined(__x86_64__) || defined(__i386__)
+    __builtin_ia32_pause();
+#endif
+  }
+  return std::unique_lock<std::mutex>(mutex);
+}
+
+void SharedNetwork::CopyTo(Vector* out, int first) const {
+  const int k = num_stripes();
+  for (int j = 0; j < k; ++j) {
+    const Stripe& s = *stripes_[(first + j) % k];
+    const auto lock = Lock(s.mutex);
+    out->segment(s.begin, s.params.size()) = s.params;
   }
 }
 
-void SharedNetwork::StepAndCopyTo(const Vector& grads, Vector* out, std::vector<Vector>* scratch) {
+void SharedNetwork::StepAndCopyTo(const Vector& grads, Vector* out, std::vector<Vector>* scratch,
+                                  int first) {
   if (scratch->size() != stripes_.size()) {
     scratch->resize(stripes_.size());
     for (size_t i = 0; i < stripes_.size(); ++i) (*scratch)[i].resize(stripes_[i]->params.size());
   }
-  for (size_t i = 0; i < stripes_.size(); ++i) {
+  const int k = num_stripes();
+  for (int j = 0; j < k; ++j) {
+    const int i = (first + j) % k;
     Stripe& s = *stripes_[i];
     Vector& g = (*scratch)[i];
     // Outside the lock: the optimiser takes a whole vector, so the stripe's gradient is copied.
     g = grads.segment(s.begin, g.size());
-    std::lock_guard<std::mutex> lock(s.mutex);
+    const auto lock = Lock(s.mutex);
     s.adam->Step(s.params, g);
     out->segment(s.begin, g.size()) = s.params;
   }

@@ -45,13 +45,20 @@ class SharedNetwork {
 
   /// Sets the parameters (not while workers run).
   void Set(const Vector& params);
-  /// Copies the parameters into `out` (size()), stripe by stripe under each stripe's mutex.
-  void CopyTo(Vector* out) const;
-  /// One Adam step from `grads` (dL/dtheta, size()), stripe by stripe, and copies each stripe as
-  /// stepped into `out` (the worker's local network: the copy for its next segment, taken while
-  /// the stripe is in this core's cache). `scratch` is the caller's buffer, kept between calls so
-  /// that nothing is allocated per step.
-  void StepAndCopyTo(const Vector& grads, Vector* out, std::vector<Vector>* scratch);
+  /// Copies the parameters into `out` (size()), stripe by stripe under each stripe's mutex,
+  /// starting at stripe `first` (mod num_stripes()) and wrapping around.
+  void CopyTo(Vector* out, int first = 0) const;
+  /// One Adam step from `grads` (dL/dtheta, size()), stripe by stripe from stripe `first`, and
+  /// copies each stripe as stepped into `out` (the worker's local network: the copy for its next
+  /// segment, taken while the stripe is in this core's cache). Workers that start at different
+  /// stripes (FirstStripe) go through different stripes at the same time instead of queueing
+  /// behind each other. `scratch` is the caller's buffer, kept between calls so that nothing is
+  /// allocated per step.
+  void StepAndCopyTo(const Vector& grads, Vector* out, std::vector<Vector>* scratch, int first = 0);
+  /// Where worker `index` of `workers` starts: spread evenly over the stripes.
+  int FirstStripe(int index, int workers) const {
+    return static_cast<int>(static_cast<long>(index) * num_stripes() / workers);
+  }
 
  private:
   // alignas: a stripe's mutex and header on lines of their own (C++17 aligned new).
@@ -61,6 +68,10 @@ class SharedNetwork {
     Vector params;
     std::unique_ptr<nn::Optimizer<Real>> adam;
   };
+  /// Locks a stripe: a few tries before sleeping, as a stripe is held for well under a
+  /// microsecond, less than the wake-up of a sleeping thread costs (std::mutex sleeps at once).
+  static std::unique_lock<std::mutex> Lock(std::mutex& mutex);
+
   long size_;
   std::vector<std::unique_ptr<Stripe>> stripes_;
 };

@@ -21,7 +21,7 @@ Vector Ramp(long n, float scale) {
   return v;
 }
 
-TEST(A3cSharedNetwork, SteppingStripeByStripeIsOneAdamStepOfTheWholeVectorBitForBit) {
+TEST(A3cSharedNetwork, SteppingStripeByStripeFromAnyStripeIsOneAdamStepOfTheWholeVectorBitForBit) {
   SharedNetwork shared(kSize, AdamAt(1e-2));
   ASSERT_EQ(shared.num_stripes(), 3);
   Vector whole = Ramp(kSize, 0.01f);
@@ -32,11 +32,11 @@ TEST(A3cSharedNetwork, SteppingStripeByStripeIsOneAdamStepOfTheWholeVectorBitFor
   for (int step = 0; step < 5; ++step) {
     const Vector grads = Ramp(kSize, 0.1f * static_cast<float>(step + 1));
     adam->Step(whole, grads);
-    shared.StepAndCopyTo(grads, &local, &scratch);
+    shared.StepAndCopyTo(grads, &local, &scratch, step % shared.num_stripes());
     ASSERT_EQ(local, whole) << "step " << step;
   }
   Vector copied = Vector::Zero(kSize);
-  shared.CopyTo(&copied);
+  shared.CopyTo(&copied, 2);
   EXPECT_EQ(copied, whole);
 }
 
@@ -50,16 +50,26 @@ TEST(A3cSharedNetwork, TwoThreadsSteppingAtOnceLoseNoUpdate) {
   for (int i = 0; i < 400; ++i) adam->Step(expected, grads);
   std::vector<std::thread> threads;
   for (int t = 0; t < 2; ++t) {
-    threads.emplace_back([&] {
+    threads.emplace_back([&, t] {
       Vector local = Vector::Zero(kSize);
       std::vector<Vector> scratch;
-      for (int i = 0; i < 200; ++i) shared.StepAndCopyTo(grads, &local, &scratch);
+      for (int i = 0; i < 200; ++i) {
+        shared.StepAndCopyTo(grads, &local, &scratch, shared.FirstStripe(t, 2));
+      }
     });
   }
   for (auto& t : threads) t.join();
   Vector result = Vector::Zero(kSize);
   shared.CopyTo(&result);
   EXPECT_EQ(result, expected);
+}
+
+TEST(A3cSharedNetwork, WorkersStartAtStripesSpreadEvenly) {
+  const SharedNetwork shared(6 * SharedNetwork::kStripe, AdamAt(1e-3));
+  EXPECT_EQ(shared.FirstStripe(0, 2), 0);
+  EXPECT_EQ(shared.FirstStripe(1, 2), 3);
+  EXPECT_EQ(shared.FirstStripe(2, 3), 4);
+  EXPECT_EQ(shared.FirstStripe(0, 1), 0);
 }
 
 TEST(A3cSharedNetwork, RefusesAnOptimiserOtherThanAdam) {
