@@ -28,9 +28,9 @@ void SharedNetwork::Set(const Vector& params) {
 }
 
 std::unique_lock<std::mutex> SharedNetwork::Lock(std::mutex& mutex) {
-  // About a microsecond of tries: the other worker's Adam step of a stripe takes a fraction of
-  // that; past it the holder has likely been preempted, and sleeping is better than spinning.
-  constexpr int kTries = 64;
+  // A few microseconds of tries: the other worker's Adam step of a stripe takes about one; past
+  // that the holder has likely been preempted, and sleeping is better than spinning.
+  constexpr int kTries = 128;
   for (int i = 0; i < kTries; ++i) {
     if (mutex.try_lock()) return std::unique_lock<std::mutex>(mutex, std::adopt_lock);
 #if defined(__x86_64__) || defined(__i386__)

@@ -32,9 +32,10 @@ class SharedNetwork {
 
   /// Floats a stripe: a multiple of Eigen's packet and of a cache line, so that the stripes
   /// vectorise as the whole vector does (the same results, bit for bit) and no two stripes share
-  /// a cache line. 1024 (4 KiB): 6 stripes for a3c's 19-64-64-4 actor, few enough that the 12
-  /// lock operations of a step cost a fraction of a microsecond.
-  static constexpr long kStripe = 1024;
+  /// a cache line. 2048 (8 KiB): 3 stripes for each of a3c's networks, enough for two workers to
+  /// step different stripes at once, few enough that the lock operations cost little (with 1024,
+  /// locking and unlocking were 6% of a worker's time).
+  static constexpr long kStripe = 2048;
 
   /// `size` parameters (zero) with Adam at `adam` (kind kAdam). Throws std::invalid_argument on
   /// another kind.
@@ -68,8 +69,8 @@ class SharedNetwork {
     Vector params;
     std::unique_ptr<nn::Optimizer<Real>> adam;
   };
-  /// Locks a stripe: a few tries before sleeping, as a stripe is held for well under a
-  /// microsecond, less than the wake-up of a sleeping thread costs (std::mutex sleeps at once).
+  /// Locks a stripe: a few tries before sleeping, as a stripe is held for about a microsecond,
+  /// less than the wake-up of a sleeping thread costs (std::mutex sleeps at once).
   static std::unique_lock<std::mutex> Lock(std::mutex& mutex);
 
   long size_;
