@@ -3,9 +3,10 @@
 /// stripes with a mutex each, so that two workers' updates of one network run side by side on
 /// different stripes instead of one waiting for the other's whole Adam step.
 ///
-/// Why stripes: an Adam step over the actor's 5700 parameters (a square root and a division each)
-/// is about a fifth of a worker's time on P1; under one mutex per network the second worker
-/// waited for it (2 workers did 0.78 times the work of 1 on a quiet machine). Adam is elementwise,
+/// Why stripes: the Adam steps and copies of the two networks (a square root and a division a
+/// parameter) are about a quarter of a worker's time on P1 (learners/README.md); under one mutex
+/// a network the second worker waited for the other's whole step (2 workers did 0.78 times the
+/// work of 1 on a quiet machine). Adam is elementwise,
 /// so stepping stripe by stripe is the same update; each stripe has its own moments and its own
 /// step count, which stay equal to the whole vector's because every update steps every stripe.
 /// Every access to a stripe's parameters and moments is under that stripe's mutex, so there is
