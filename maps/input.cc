@@ -1,6 +1,7 @@
 #include "maps/input.h"
 
 #include <sys/stat.h>
+#include <yaml-cpp/eventhandler.h>
 #include <yaml-cpp/yaml.h>
 
 #include <algorithm>
@@ -8,7 +9,6 @@
 #include <map>
 #include <set>
 #include <sstream>
-#include <vector>
 
 #include "geometry/errors.h"
 
@@ -83,52 +83,97 @@ class TreeCheck {
   size_t visited_ = 0;
 };
 
-// yaml-cpp 0.7 never returns from a ',' at the start of a line outside any [ ] or { } (a
-// document ", x" loops forever; found by tests/fuzz): such a line is refused before it parses.
-// Quotes and comments are skipped; a quote opens only where a scalar can start.
-int StrayFlowEntryLine(const std::string& text) {
-  int line = 1, depth = 0;
-  bool line_start = true;
-  char quote = 0, prev = '\n';
-  for (size_t i = 0; i < text.size(); ++i) {
-    const char c = text[i];
-    if (c == '\n') {
-      ++line;
-      line_start = true;
-      prev = c;
-      if (quote == 0) continue;
-    }
-    if (quote != 0) {
-      if (c == '\\' && quote == '"') {
-        ++i;
-      } else if (c == quote) {
-        quote = 0;
-      }
-      prev = c;
-      continue;
-    }
-    if (c == ' ' || c == '\t' || c == '\r') {
-      prev = c;
-      continue;
-    }
-    if (line_start && c == ',' && depth == 0) return line;
-    line_start = false;
-    if (c == '#' && (prev == ' ' || prev == '\t' || prev == '\n')) {
-      while (i + 1 < text.size() && text[i + 1] != '\n') ++i;
-      continue;
-    }
-    const bool scalar_start = prev == ' ' || prev == '\t' || prev == '\n' || prev == '[' ||
-                              prev == '{' || prev == ',' || prev == ':';
-    if ((c == '"' || c == '\'') && scalar_start) {
-      quote = c;
-    } else if (c == '[' || c == '{') {
-      ++depth;
-    } else if ((c == ']' || c == '}') && depth > 0) {
-      --depth;
-    }
-    prev = c;
+// Watches the documents of a stream for what yaml-cpp 0.7 cannot parse: a token its parser
+// matches to no node (a ',' outside any [ ] or { }: after a quoted scalar, a flow collection,
+// an anchor or a tag, or at a line's start) becomes an empty document that consumes nothing, and
+// YAML::LoadAll then returns endless empty documents (a hang that fills the memory; upstream
+// yaml-cpp issue 1040, fixed after 0.7 by PR 1319). Reading at most two documents, and looking
+// at where the second one starts, refuses that input and a true second document alike.
+class DocumentWatch : public YAML::EventHandler {
+ public:
+  /// The mark of the document's first node, and whether that node is an empty one that starts
+  /// where its document does: the parser consumed no token (its ',' is still there).
+  YAML::Mark node_mark;
+  bool consumed_nothing = false;
+  /// Where the last document started (its '---' when it has one).
+  YAML::Mark doc_mark;
+
+  void OnDocumentStart(const YAML::Mark& mark) override {
+    doc_mark = mark;
+    first_node_ = true;
   }
-  return 0;
+  void OnDocumentEnd() override {}
+  void OnNull(const YAML::Mark& mark, YAML::anchor_t) override {
+    if (first_node_) consumed_nothing = mark.pos == doc_mark.pos;
+    Node(mark);
+  }
+  void OnAlias(const YAML::Mark& mark, YAML::anchor_t) override { Node(mark); }
+  void OnScalar(const YAML::Mark& mark, const std::string&, YAML::anchor_t,
+                const std::string&) override {
+    Node(mark);
+  }
+  void OnSequenceStart(const YAML::Mark& mark, const std::string&, YAML::anchor_t,
+                       YAML::EmitterStyle::value) override {
+    Node(mark);
+  }
+  void OnSequenceEnd() override {}
+  void OnMapStart(const YAML::Mark& mark, const std::string&, YAML::anchor_t,
+                  YAML::EmitterStyle::value) override {
+    Node(mark);
+  }
+  void OnMapEnd() override {}
+
+ private:
+  void Node(const YAML::Mark& mark) {
+    if (!first_node_) return;
+    first_node_ = false;
+    node_mark = mark;
+  }
+
+  bool first_node_ = false;
+};
+
+// Whether the document that yaml-cpp starts at byte `pos` was opened by a '---' or follows a
+// '...' (comment lines between): a true second document. yaml-cpp 0.7 also starts one at a
+// second node after the first (`"a" "b"`), which is malformed YAML instead.
+bool ExplicitDocumentStart(const std::string& text, size_t pos) {
+  if (pos > text.size()) return false;
+  if (text.compare(pos, 3, "---") == 0) return true;
+  size_t end = pos;
+  while (true) {
+    const size_t nl = end == 0 ? std::string::npos : text.rfind('\n', end - 1);
+    const size_t begin = nl == std::string::npos ? 0 : nl + 1;
+    const size_t first = text.find_first_not_of(" \t\r", begin);
+    if (first < end && text[first] != '#') return text.compare(first, 3, "...") == 0;
+    if (begin == 0) return false;
+    end = begin - 1;
+  }
+}
+
+// Refuses a file with a second document, or with the ',' that makes yaml-cpp 0.7 loop (see
+// DocumentWatch), at its line, before YAML::Load builds the tree. Parse errors of the first
+// two documents surface here as yaml-cpp reports them.
+void CheckOneDocument(const std::string& text, const std::string& file) {
+  std::istringstream in(text);
+  YAML::Parser parser(in);
+  DocumentWatch watch;
+  if (!parser.HandleNextDocument(watch)) throw ConfigError(file, 0, "no YAML document in the file");
+  const bool first_empty = watch.consumed_nothing;
+  if (!parser.HandleNextDocument(watch)) return;
+  const int line = watch.node_mark.line + 1;
+  if (first_empty || watch.consumed_nothing) {
+    throw ConfigError(file, line, "malformed YAML: a ',' outside any [ ] or { }");
+  }
+  // yaml-cpp's marks count the bytes after a UTF-8 byte order mark.
+  const size_t bom = text.compare(0, 3, "\xEF\xBB\xBF") == 0 ? 3 : 0;
+  if (!ExplicitDocumentStart(text, bom + static_cast<size_t>(std::max(0, watch.doc_mark.pos)))) {
+    throw ConfigError(file, line,
+                      "malformed YAML: a second node after the file's top-level node (a missing "
+                      "':', or a quote or bracket too many?)");
+  }
+  throw ConfigError(file, line,
+                    "a second YAML document: a file holds one (remove the '---' and what "
+                    "follows, or merge them)");
 }
 
 }  // namespace
@@ -173,25 +218,24 @@ std::string ReadInputFile(const std::string& path, const std::string& what, size
 }
 
 YAML::Node LoadYamlDocument(const std::string& text, const std::string& file) {
-  if (const int line = StrayFlowEntryLine(text)) {
-    throw ConfigError(file, line, "malformed YAML: a ',' outside any [ ] or { }");
+  // A NUL is no character of a YAML file; yaml-cpp would read a leading one as UTF-16 or UTF-32
+  // and then count its marks in characters, not in this text's bytes.
+  if (const auto nul = text.find('\0'); nul != std::string::npos) {
+    throw ConfigError(
+        file, 1 + static_cast<int>(std::count(text.begin(), text.begin() + nul, '\n')),
+        "a NUL byte at byte offset " + std::to_string(nul) + ": not a YAML text file (UTF-8)");
   }
-  std::vector<YAML::Node> docs;
+  YAML::Node doc;
   try {
-    docs = YAML::LoadAll(text);
+    CheckOneDocument(text, file);
+    doc = YAML::Load(text);
   } catch (const YAML::ParserException& e) {
     throw ConfigError(file, e.mark.line + 1, "malformed YAML: " + e.msg);
   } catch (const YAML::Exception& e) {
     throw ConfigError(file, 0, std::string("malformed YAML: ") + e.what());
   }
-  if (docs.empty()) throw ConfigError(file, 0, "no YAML document in the file");
-  if (docs.size() > 1) {
-    throw ConfigError(file, YamlLine(docs[1], 0),
-                      "a second YAML document: a file holds one (remove the '---' and what "
-                      "follows, or merge them)");
-  }
-  TreeCheck(text, file).Visit(docs[0]);
-  return docs[0];
+  TreeCheck(text, file).Visit(doc);
+  return doc;
 }
 
 }  // namespace planbench::maps

@@ -127,6 +127,30 @@ TEST_F(RobustInput, AStrayCommaThatHungYamlCppIsRefused) {
   ExpectRefused("run " + x + " --out " + dir_ + "/out", {"comma_x.yaml:4: malformed YAML"});
 }
 
+TEST_F(RobustInput, EveryInputThatHungTheFuzzersIsRefusedAtItsLine) {
+  // Saved by scripts/fuzz as timeouts (yaml-cpp 0.7 looping on a ',' outside [ ] or { }); they
+  // are in the seed corpora too, so that every fuzz run and CI's replay tries them again.
+  const std::string corpus = std::string(PLANBENCH_TEST_RESOURCES) + "/../fuzz/corpus/";
+  const std::string comma = ": malformed YAML: a ',' outside any [ ] or { }";
+  const std::string out = " --out " + dir_ + "/out";
+  const struct {
+    std::string command, file, message;
+  } cases[] = {
+      {"check ", "scene/hang_anchor_comma.yaml", ":1" + comma},
+      {"check ", "scene/hang_leading_comma.yaml", ":1" + comma},
+      // `","""` is a scalar, then `""` a second node, before yaml-cpp reaches the ','.
+      {"check ", "ros_map/hang_quoted_comma.bin", ":1: malformed YAML: a second node"},
+      {"check ", "ros_map/hang_leading_comma.bin", ":1" + comma},
+      {"run ", "experiment/hang_comma_after_comment.yaml", ":8" + comma},
+      {"run ", "experiment/hang_comma_after_flow.yaml", ":6" + comma},
+      {"run ", "experiment/hang_nul_comma.yaml", ":1: a NUL byte at byte offset 0"},
+  };
+  for (const auto& c : cases) {
+    const bool run = c.command == "run ";
+    ExpectRefused(c.command + corpus + c.file + (run ? out : ""), {c.file + c.message});
+  }
+}
+
 TEST_F(RobustInput, ABadStartIsReportedAtTheStartsLineWhateverThePath) {
   // The path holds "goal": the line must come from the parser's marks, not the message's words.
   RunCommand("mkdir -p " + dir_ + "/goal");

@@ -44,9 +44,55 @@ TEST(Input, AStrayCommaIsRefusedBeforeYamlCppLoopsOnIt) {
   EXPECT_EQ(RefusedAt("a: [1\n  , 2]\nb: \"x\n, y\"\nc: it's, fine # , no\n"), -1);
 }
 
+TEST(Input, ACommaAfterACompleteTopLevelNodeIsRefusedBeforeYamlCppLoopsOnIt) {
+  // yaml-cpp 0.7 reads each of these as endless empty documents (tests/fuzz found them after
+  // an anchor, a quoted scalar and a flow collection; upstream yaml-cpp issue 1040).
+  EXPECT_EQ(RefusedAt("&a ,"), 1);
+  EXPECT_EQ(RefusedAt("!tag ,"), 1);
+  EXPECT_EQ(RefusedAt("\"a\" ,"), 1);
+  EXPECT_EQ(RefusedAt("'a',"), 1);
+  EXPECT_EQ(RefusedAt("[a],"), 1);
+  EXPECT_EQ(RefusedAt(" ,"), 1);
+  // A ',' inside a plain scalar is text, in a block or after a line break.
+  EXPECT_EQ(RefusedAt("a, b"), -1);
+  EXPECT_EQ(RefusedAt("a\n, b"), -1);
+  try {
+    LoadYamlDocument("# x\n{x: &a [1]} ,", "t.yaml");
+    FAIL() << "accepted";
+  } catch (const geometry::ConfigError& e) {
+    EXPECT_STREQ(e.what(), "t.yaml:2: malformed YAML: a ',' outside any [ ] or { }");
+  }
+}
+
+TEST(Input, ANulByteIsRefusedAtItsOffset) {
+  // yaml-cpp would read a leading NUL as UTF-16 or UTF-32 and loop on the ',' it decodes.
+  try {
+    LoadYamlDocument(std::string("a: 1\nb: \0,,", 11), "t.yaml");
+    FAIL() << "accepted";
+  } catch (const geometry::ConfigError& e) {
+    EXPECT_STREQ(e.what(), "t.yaml:2: a NUL byte at byte offset 8: not a YAML text file (UTF-8)");
+  }
+}
+
 TEST(Input, ASecondDocumentIsRefusedAtItsLine) {
   EXPECT_EQ(RefusedAt("a: 1\n---\nb: 2\n"), 3);
+  EXPECT_EQ(RefusedAt("a: 1\n...\nb: 2\n"), 3);
+  EXPECT_EQ(RefusedAt("a: 1\n---\n"), 3);
   EXPECT_EQ(RefusedAt("---\na: 1\n"), -1);
+  EXPECT_EQ(RefusedAt("a: 1\n...\n"), -1);
+  EXPECT_EQ(RefusedAt("\"a\"\n# x\n...   \n# y\n\"b\"\n"), 5);
+}
+
+TEST(Input, ASecondNodeWithNoDocumentStartIsRefusedAsMalformed) {
+  // yaml-cpp 0.7 reads `"a" "b"` as two documents; YAML needs a '---' between them.
+  try {
+    LoadYamlDocument("\"a\"\n  \"b\"", "t.yaml");
+    FAIL() << "accepted";
+  } catch (const geometry::ConfigError& e) {
+    EXPECT_NE(std::string(e.what()).find("t.yaml:2: malformed YAML: a second node"),
+              std::string::npos)
+        << e.what();
+  }
 }
 
 TEST(Input, AliasesAreCheckedOnceNotExpanded) {

@@ -1,0 +1,1 @@
+&UUUUUUU+UUUUUUUUUUU,,,,,,,,,,,<,,,,,,,format:,,,,, ,
