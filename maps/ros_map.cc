@@ -84,6 +84,13 @@ RosMapInfo LoadRosMapInfo(const std::string& path) {
   info.image = (image.empty() || image[0] == '/' || slash == std::string::npos)
                    ? image
                    : path.substr(0, slash + 1) + image;
+  // A missing or unreadable image is the YAML's mistake: named at its `image:` line, with why.
+  try {
+    CheckInputFile(info.image, "PGM image");
+  } catch (const ConfigError& e) {
+    throw ConfigError(path, YamlLine(root["image"], 1), "image '" + image + "': " + e.what());
+  }
+  info.origin_line = YamlLine(root["origin"], 1);
   info.resolution = Number(root["resolution"], path, "resolution");
   if (!(info.resolution >= 1e-6)) {
     throw ConfigError(
@@ -195,7 +202,7 @@ Scene LoadRosScene(const std::string& path, const LoadOptions& options) {
   s.lattice_origin = info.origin;
   s.goal_tolerance = options.goal_tolerance.value_or(0.5 * s.lattice_spacing);
   if (std::max(std::abs(s.bounds.x_max), std::abs(s.bounds.y_max)) > kMaxSceneCoordinate) {
-    throw ConfigError(path, 0,
+    throw ConfigError(path, info.origin_line,
                       "origin + size x resolution reaches beyond +-1e6 (the largest coordinate)");
   }
   const std::string too_big = LatticeSizeProblem(s);

@@ -16,6 +16,7 @@ struct RosMapInfo {
   bool negate = false;
   double occupied_thresh = 0.65;
   double free_thresh = 0.196;
+  int origin_line = 0;  ///< the YAML line of `origin`, for the messages of the grid's extent
 };
 
 /// Reads the YAML metadata. Throws ConfigError.
