@@ -179,6 +179,8 @@ void CheckOneDocument(const std::string& text, const std::string& file) {
 }  // namespace
 
 int YamlLine(const YAML::Node& node, int fallback) {
+  // A missing key of a const mapping is an invalid node, whose Mark() throws YAML::InvalidNode.
+  if (!node.IsDefined()) return fallback;
   const int line = node.Mark().line;
   return line >= 0 ? line + 1 : fallback;
 }

@@ -117,8 +117,11 @@ RosMapInfo LoadRosMapInfo(const std::string& path) {
     (std::string(key) == "free_thresh" ? info.free_thresh : info.occupied_thresh) = v;
   }
   if (!(info.free_thresh < info.occupied_thresh)) {
-    throw ConfigError(path, YamlLine(root["free_thresh"], 1),
-                      "free_thresh must be below occupied_thresh");
+    // At the line of the one given when the other is the default.
+    const YAML::Node given = root["free_thresh"] ? root["free_thresh"] : root["occupied_thresh"];
+    throw ConfigError(path, YamlLine(given, 1),
+                      "free_thresh must be below occupied_thresh (their defaults: 0.196 and "
+                      "0.65)");
   }
   return info;
 }

@@ -218,6 +218,11 @@ TEST_F(RobustInput, DamagedRosMapsAreRefusedWithTheLineOrTheByte) {
                 {"map.yaml:4: duplicated key 'resolution' (lines 2 and 4)"});
   ExpectRefused(ros("image: map.pgm\nresolution: 0.5\norigin: [0, 0, 0]\nnegate: 7\n", pgm),
                 {"map.yaml:4: negate must be 0 or 1"});
+  // Found by tests/fuzz/ros_map_fuzz.cc: the message's line came from the missing key's node,
+  // whose mark yaml-cpp refuses with an exception nothing caught (std::terminate).
+  ExpectRefused(
+      ros("image: map.pgm\nresolution: 0.1\norigin: [0, 0, 0]\noccupied_thresh: 0.\n", pgm),
+      {"map.yaml:4: free_thresh must be below occupied_thresh (their defaults: 0.196"});
   // The YAML's lines for what the image alone cannot show: a missing image, an extent too far.
   ExpectRefused("check " + Write("lost.yaml", "resolution: 0.5\nimage: lost.pgm\norigin: [0, 0]\n"),
                 {"lost.yaml:2: image 'lost.pgm': ", "lost.pgm: cannot open file (PGM image)"});

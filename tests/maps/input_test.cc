@@ -108,6 +108,12 @@ TEST(Input, AliasesAreCheckedOnceNotExpanded) {
   EXPECT_LT(std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count(), 5.0);
 }
 
+TEST(Input, AMissingKeysLineIsTheFallbackNotAnException) {
+  const YAML::Node root = LoadYamlDocument("a: 1\nb: 2\n", "t.yaml");
+  EXPECT_EQ(YamlLine(root["b"], 7), 2);
+  EXPECT_EQ(YamlLine(root["missing"], 7), 7);
+}
+
 TEST(Input, OnlyRegularFilesOfBoundedSizeAreRead) {
   EXPECT_THROW(ReadInputFile("/dev/zero", "scene file"), geometry::ConfigError);
   EXPECT_THROW(ReadInputFile("/", "scene file"), geometry::ConfigError);
