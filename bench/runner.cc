@@ -199,6 +199,14 @@ RunSpec SpecOf(const Experiment& x, const PlannedRun& run) {
   return RunSpec{m.method, m.label, x.scenes[run.scene].scene.name, run.seed, m.budget, m.params};
 }
 
+// The process's address-space size in bytes (what RLIMIT_AS compares with), 0 if unknown.
+rlim_t MappedBytes() {
+  std::ifstream statm("/proc/self/statm");
+  unsigned long long pages = 0;
+  if (!(statm >> pages)) return 0;
+  return static_cast<rlim_t>(pages) * static_cast<rlim_t>(::sysconf(_SC_PAGESIZE));
+}
+
 /// The child: builds the method, solves, sends the record and leaves without running any of
 /// the parent's exit handlers.
 [[noreturn]] void RunChild(const Experiment& x, const PlannedRun& run,
@@ -216,7 +224,12 @@ RunSpec SpecOf(const Experiment& x, const PlannedRun& run) {
   const MethodEntry& m = x.methods[run.method];
   struct rlimit core = {0, 0};
   ::setrlimit(RLIMIT_CORE, &core);
-  const rlim_t bytes = static_cast<rlim_t>(m.budget.memory_limit_mb * 1024.0 * 1024.0);
+  rlim_t bytes = static_cast<rlim_t>(m.budget.memory_limit_mb * 1024.0 * 1024.0);
+  // AddressSanitizer reserves terabytes of address space at startup (its shadow memory and its
+  // allocator's region: reserved, not backed), and RLIMIT_AS counts them: a plain limit fails
+  // the run's first mmap. So in an ASan build the limit starts from what is already mapped; it
+  // still bounds what the run maps, and an allocation past it ends in ASan's report.
+  if (BuiltWithAddressSanitizer()) bytes += MappedBytes();
   struct rlimit as = {bytes, bytes};
   ::setrlimit(RLIMIT_AS, &as);
 
@@ -752,6 +765,20 @@ std::vector<size_t> RunsToDo(const Experiment& x, const RunnerOptions& options,
 }
 
 }  // namespace
+
+bool BuiltWithAddressSanitizer() {
+#if defined(__SANITIZE_ADDRESS__)
+  return true;
+#elif defined(__has_feature)
+#if __has_feature(address_sanitizer)
+  return true;
+#else
+  return false;
+#endif
+#else
+  return false;
+#endif
+}
 
 RunnerSummary RunExperiment(const Experiment& x, const RunnerOptions& options) {
   const std::string bad = options.Validate();

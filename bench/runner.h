@@ -69,6 +69,10 @@ std::pair<int, int> ParseShard(const std::string& text);
 /// running are killed and reaped, the signal handlers restored).
 RunnerSummary RunExperiment(const Experiment& experiment, const RunnerOptions& options);
 
+/// Whether this build runs under AddressSanitizer: the memory limit then counts from the
+/// address space ASan reserved at startup, and a run past it ends in ASan's out-of-memory report.
+bool BuiltWithAddressSanitizer();
+
 /// What GenerateReport made.
 struct ReportSummary {
   int records = 0;                 ///< records of the experiment's runs

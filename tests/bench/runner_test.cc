@@ -51,6 +51,10 @@ int ProcessesMentioning(const std::string& text) {
   return n;
 }
 
+// In an AddressSanitizer build a segfault and an exhausted memory limit end in ASan's report and
+// abort (signal 6); the record is the same `crash`, with the report's summary as its note.
+const bool kAsan = BuiltWithAddressSanitizer();
+
 const char* kEmptyScene = "{generate: {seed: 1, num_boxes: 0, num_circles: 0}, name: empty}";
 
 TEST(Runner, CrashesHangsAndMemoryHogsAreRecordedAndTheExperimentCompletes) {
@@ -81,12 +85,12 @@ TEST(Runner, CrashesHangsAndMemoryHogsAreRecordedAndTheExperimentCompletes) {
     EXPECT_EQ(rec["solved"], rec["scene"] != "P1");
   }
   const std::map<std::string, std::pair<std::string, std::string>> expected = {
-      {"segfault", {"crash", "signal 11"}},
+      {"segfault", {"crash", kAsan ? "AddressSanitizer: SEGV" : "signal 11"}},
       {"abort", {"crash", "test-crash: aborting on purpose"}},
       {"throw", {"crash", "the method threw: test-crash: thrown on purpose"}},
       {"exit", {"crash", "exited with status 3"}},
       {"test-hang", {"timeout", "killed by the runner"}},
-      {"test-hog", {"crash", "out of memory"}}};
+      {"test-hog", {"crash", kAsan ? "AddressSanitizer: out-of-memory" : "out of memory"}}};
   for (const auto& [label, want] : expected) {
     ASSERT_EQ(labels[label].size(), 4u) << label;
     for (const auto& rec : labels[label]) {
