@@ -203,6 +203,14 @@ RunSpec SpecOf(const Experiment& x, const PlannedRun& run, const std::string& ou
   return spec;
 }
 
+// The process's address-space size in bytes (what RLIMIT_AS compares with), 0 if unknown.
+rlim_t MappedBytes() {
+  std::ifstream statm("/proc/self/statm");
+  unsigned long long pages = 0;
+  if (!(statm >> pages)) return 0;
+  return static_cast<rlim_t>(pages) * static_cast<rlim_t>(::sysconf(_SC_PAGESIZE));
+}
+
 /// A training's identity: its scene is the train set's name.
 RunSpec TrainingSpecOf(const Experiment& x, const PlannedTraining& t) {
   const MethodEntry& m = x.methods[t.method];
@@ -230,7 +238,12 @@ void ChildPrologue(const MethodEntry& m, int output_fd, pid_t parent) {
   if (null >= 0) ::dup2(null, STDIN_FILENO);
   struct rlimit core = {0, 0};
   ::setrlimit(RLIMIT_CORE, &core);
-  const rlim_t bytes = static_cast<rlim_t>(m.budget.memory_limit_mb * 1024.0 * 1024.0);
+  rlim_t bytes = static_cast<rlim_t>(m.budget.memory_limit_mb * 1024.0 * 1024.0);
+  // AddressSanitizer reserves terabytes of address space at startup (its shadow memory and its
+  // allocator's region: reserved, not backed), and RLIMIT_AS counts them: a plain limit fails
+  // the run's first mmap. So in an ASan build the limit starts from what is already mapped; it
+  // still bounds what the run maps, and an allocation past it ends in ASan's report.
+  if (BuiltWithAddressSanitizer()) bytes += MappedBytes();
   struct rlimit as = {bytes, bytes};
   ::setrlimit(RLIMIT_AS, &as);
 }
@@ -949,6 +962,20 @@ void RefuseShardedTraining(const Experiment& x, int shards) {
                     "train_scenes cannot be sharded (--shard, planbench slurm): a run on a test "
                     "scene needs the policy its training saved in the same --out; run this "
                     "experiment without shards");
+}
+
+bool BuiltWithAddressSanitizer() {
+#if defined(__SANITIZE_ADDRESS__)
+  return true;
+#elif defined(__has_feature)
+#if __has_feature(address_sanitizer)
+  return true;
+#else
+  return false;
+#endif
+#else
+  return false;
+#endif
 }
 
 RunnerSummary RunExperiment(const Experiment& x, const RunnerOptions& options) {

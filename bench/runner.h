@@ -73,6 +73,10 @@ void RefuseShardedTraining(const Experiment& experiment, int shards);
 /// a write fails (the children still running are killed and reaped, the signal handlers restored).
 RunnerSummary RunExperiment(const Experiment& experiment, const RunnerOptions& options);
 
+/// Whether this build runs under AddressSanitizer: the memory limit then counts from the
+/// address space ASan reserved at startup, and a run past it ends in ASan's out-of-memory report.
+bool BuiltWithAddressSanitizer();
+
 /// What GenerateReport made.
 struct ReportSummary {
   int records = 0;                 ///< records of the experiment's runs
