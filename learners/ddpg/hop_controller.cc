@@ -118,7 +118,13 @@ void WriteController(std::ostream& out, const HopControllerFile& f) {
   out << "ray_range " << geometry::FormatNumber(f.ray_range) << "\n";
   out << "hop_scale " << geometry::FormatNumber(f.hop_scale) << "\n";
   out << "tolerance " << geometry::FormatNumber(f.tolerance) << "\n";
-  out << "train_scene_seeds " << JoinSeeds(f.train_scene_seeds, " ") << "\n";
+  // A controller of given scenes names them; one of generated scenes gives their seeds (and its
+  // file is what it was before train_scenes existed).
+  if (f.train_scenes.empty()) {
+    out << "train_scene_seeds " << JoinSeeds(f.train_scene_seeds, " ") << "\n";
+  } else {
+    out << "train_scenes " << f.train_scenes << "\n";
+  }
   out << "held_out_scene_seeds " << JoinSeeds(f.held_out_scene_seeds, " ") << "\n";
   out << "train_s " << geometry::FormatNumber(f.train_s) << "\n";
   out << "episodes " << f.episodes << "\n";
@@ -199,6 +205,7 @@ HopControllerFile ParseController(std::istream& in, const std::string& name) {
   f.held_out_success = number("held_out_success");
   f.held_out_hops = static_cast<int>(number("held_out_hops"));
   f.train_scene_seeds = seeds("train_scene_seeds");
+  if (header.count("train_scenes")) f.train_scenes = header["train_scenes"];
   f.held_out_scene_seeds = seeds("held_out_scene_seeds");
   if (!(f.dt > 0)) fail("dt must be > 0");
   const long count = static_cast<long>(number("actor_parameters"));
@@ -381,9 +388,10 @@ std::string DdpgWaypointController::Describe() const {
   std::snprintf(rate, sizeof rate, "%.1f%%", 100.0 * file_.held_out_success);
   return "ddpg hop controller from " + source_ + ", trained " +
          geometry::FormatNumber(std::round(file_.train_s * 10) / 10) + " s (" +
-         std::to_string(file_.episodes) + " hops) on generated scenes " +
-         JoinSeeds(file_.train_scene_seeds, ",") + ", held-out success " + rate + " of " +
-         std::to_string(file_.held_out_hops) + " hops";
+         std::to_string(file_.episodes) + " hops) on " +
+         (file_.train_scenes.empty() ? "generated scenes " + JoinSeeds(file_.train_scene_seeds, ",")
+                                     : "scenes " + file_.train_scenes) +
+         ", held-out success " + rate + " of " + std::to_string(file_.held_out_hops) + " hops";
 }
 
 void DdpgWaypointController::Save(const std::string& path) const {
@@ -418,22 +426,27 @@ std::unique_ptr<DdpgWaypointController> BuiltinHopController() {
   return std::make_unique<DdpgWaypointController>(file, name);
 }
 
-HopTrainingResult TrainHopController(const HopTrainingOptions& options, uint64_t seed,
+HopTrainingResult TrainHopController(const std::vector<const geometry::Problem*>& problems,
+                                     const HopTrainingOptions& options, uint64_t seed,
                                      Clock::time_point deadline, const std::string& save_path) {
   if (const std::string bad = options.Validate(); !bad.empty()) {
     throw geometry::ConfigError("", 0, "hop controller training: " + bad);
+  }
+  if (problems.empty()) {
+    throw geometry::ConfigError("", 0, "hop controller training: no problems to train on");
   }
   const auto t0 = Clock::now();
   HopTrainingResult result;
   const DriveEnvOptions env_options = options.EnvOptions();
 
-  std::vector<std::unique_ptr<GeneratedProblem>> train, held_out;
+  std::vector<std::unique_ptr<GeneratedProblem>> held_out;
   std::vector<std::unique_ptr<HopSampler>> samplers;
   std::vector<std::unique_ptr<DriveEnv>> envs;
-  for (const uint64_t s : options.train_scene_seeds) {
-    train.push_back(std::make_unique<GeneratedProblem>(s, options.scenes));
-    samplers.push_back(std::make_unique<HopSampler>(train.back()->problem, options));
-    envs.push_back(std::make_unique<DriveEnv>(train.back()->problem, env_options));
+  std::string names;
+  for (const geometry::Problem* p : problems) {
+    samplers.push_back(std::make_unique<HopSampler>(*p, options));
+    envs.push_back(std::make_unique<DriveEnv>(*p, env_options));
+    names += (names.empty() ? "" : "+") + (p->scene_name.empty() ? "?" : p->scene_name);
   }
   // The held-out hops are fixed by the held-out scenes' seeds alone, so that every training
   // seed is judged on the same hops.
@@ -463,7 +476,7 @@ HopTrainingResult TrainHopController(const HopTrainingOptions& options, uint64_t
   file.ray_range = env_options.ray_range;
   file.hop_scale = options.hop_scale;
   file.tolerance = options.tolerance;
-  file.train_scene_seeds = options.train_scene_seeds;
+  file.train_scenes = names;
   file.held_out_scene_seeds = options.held_out_scene_seeds;
   file.held_out_hops = static_cast<int>(held_out_hops.size());
   auto snapshot = [&file](const DdpgAgent& a) {
@@ -520,6 +533,32 @@ HopTrainingResult TrainHopController(const HopTrainingOptions& options, uint64_t
   file.held_out_success = best;
   result.controller = std::make_unique<DdpgWaypointController>(
       file, save_path.empty() ? std::string("training") : save_path);
+  if (!save_path.empty()) result.controller->Save(save_path);
+  return result;
+}
+
+HopTrainingResult TrainHopController(const HopTrainingOptions& options, uint64_t seed,
+                                     Clock::time_point deadline, const std::string& save_path) {
+  if (const std::string bad = options.Validate(); !bad.empty()) {
+    throw geometry::ConfigError("", 0, "hop controller training: " + bad);
+  }
+  const auto t0 = Clock::now();
+  std::vector<std::unique_ptr<GeneratedProblem>> train;
+  std::vector<const geometry::Problem*> problems;
+  for (const uint64_t s : options.train_scene_seeds) {
+    train.push_back(std::make_unique<GeneratedProblem>(s, options.scenes));
+    problems.push_back(&train.back()->problem);
+  }
+  HopTrainingResult result = TrainHopController(problems, options, seed, deadline, "");
+  // The scenes are named by their seeds (reproducible from the options alone), and the time
+  // counts their generation too.
+  HopControllerFile file = result.controller->file();
+  file.train_scenes.clear();
+  file.train_scene_seeds = options.train_scene_seeds;
+  result.train_s = SecondsSince(t0);
+  file.train_s = result.train_s;
+  result.controller = std::make_unique<DdpgWaypointController>(
+      std::move(file), save_path.empty() ? std::string("training") : save_path);
   if (!save_path.empty()) result.controller->Save(save_path);
   return result;
 }

@@ -110,6 +110,10 @@ struct HopControllerFile {
   double hop_scale = 15.0;
   double tolerance = 1.25;  ///< the arrival tolerance it was trained and evaluated with
   std::vector<uint64_t> train_scene_seeds, held_out_scene_seeds;
+  /// The names of the given scenes it was trained on, joined by '+' (TrainHopController on
+  /// problems: an experiment's train scenes); empty for generated training scenes, whose
+  /// train_scene_seeds say it (the key is then not written, so such files stay as they were).
+  std::string train_scenes;
   double train_s = 0.0;
   long episodes = 0;
   double held_out_success = 0.0;  ///< of the last held-out evaluation
@@ -171,10 +175,22 @@ struct HopTrainingResult {
   std::unique_ptr<DdpgWaypointController> controller;
 };
 
-/// Trains a controller with ddpg on random hops of the training scenes until the held-out
-/// success rate reaches options.success_threshold, `deadline` or options.max_episodes; every
-/// random stream from `seed`. Writes the controller to `save_path` unless it is empty. Throws
-/// geometry::ConfigError on invalid options (Validate) or scenes that cannot be generated.
+/// Trains a controller with ddpg on random hops in the free space of `problems` (SampleHops'
+/// draws; each hop in a problem chosen uniformly) until the success rate on the fixed held-out
+/// hops of the generated scenes options.held_out_scene_seeds reaches options.success_threshold,
+/// `deadline` or options.max_episodes; every random stream from `seed`. The held-out hops are
+/// never the given problems' (an experiment's test scenes stay unseen). options.scenes and
+/// train_scene_seeds are not used; the file records the problems' names (train_scenes).
+/// Writes the controller to `save_path` unless it is empty. Throws geometry::ConfigError on
+/// invalid options (Validate) or no problems.
+HopTrainingResult TrainHopController(const std::vector<const geometry::Problem*>& problems,
+                                     const HopTrainingOptions& options, uint64_t seed,
+                                     Clock::time_point deadline, const std::string& save_path);
+
+/// The same on generated training scenes, options.train_scene_seeds with options.scenes (the
+/// built-in controller's command): their problems go to the overload above, and the file
+/// records the seeds instead of names. Throws geometry::ConfigError also on scenes that cannot
+/// be generated.
 HopTrainingResult TrainHopController(const HopTrainingOptions& options, uint64_t seed,
                                      Clock::time_point deadline, const std::string& save_path);
 

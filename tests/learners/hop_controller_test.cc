@@ -12,6 +12,7 @@
 #include "geometry/errors.h"
 #include "geometry/world.h"
 #include "learners/registry.h"
+#include "maps/generator.h"
 #include "maps/scene.h"
 #include "support/exact_geometry.h"
 #include "test_world.h"
@@ -44,6 +45,17 @@ std::unique_ptr<DdpgWaypointController> ConstantController(float bias) {
   f.actor_parameters[shape.num_parameters() - 1] = bias;
   f.actor_parameters[shape.num_parameters() - 2] = bias;
   return std::make_unique<DdpgWaypointController>(f, "test");
+}
+
+// A training of 60 hops on generated scenes 1 and 2, judged twice on 20 hops of scene 101.
+HopTrainingOptions SmallTraining() {
+  HopTrainingOptions o;
+  o.train_scene_seeds = {1, 2};
+  o.held_out_scene_seeds = {101};
+  o.held_out_hops = 20;
+  o.max_episodes = 60;
+  o.eval_interval = 30;
+  return o;
 }
 
 TEST(HopSampling, HopsStartNearALatticePointAndEndAtACompassOffsetOverAFreeSegment) {
@@ -137,12 +149,7 @@ TEST(HopTraining, RefusesBadOptionsNamingTheField) {
 // A short training run (a fixed budget of hops, not of time): the file it writes loads back
 // as the same actor, and files of another layout or shape are refused naming both.
 TEST(HopTraining, SavesAControllerThatLoadsBackDrivingTheSameHops) {
-  HopTrainingOptions o;
-  o.train_scene_seeds = {1, 2};
-  o.held_out_scene_seeds = {101};
-  o.held_out_hops = 20;
-  o.max_episodes = 60;
-  o.eval_interval = 30;
+  const HopTrainingOptions o = SmallTraining();
   const std::string file = ::testing::TempDir() + "hop.controller";
   const auto far = DeadlineAfter(Clock::now(), 600.0);
   const HopTrainingResult r = TrainHopController(o, 3, far, file);
@@ -195,6 +202,35 @@ TEST(HopTraining, SavesAControllerThatLoadsBackDrivingTheSameHops) {
   EXPECT_NE(layout.find("rays:16@50"), std::string::npos) << layout;
   EXPECT_NE(refused("actor_parameters 5826", "actor_parameters 5825").find("5826"),
             std::string::npos);
+  std::remove(file.c_str());
+}
+
+// The seed-based entry point is the problem-based one on the generated scenes: the same actor
+// from the same seed; only what the file says it was trained on differs (seeds, or names).
+TEST(HopTraining, OnGivenProblemsTrainsTheSameActorAsOnTheirSeedsAndNamesTheScenes) {
+  const HopTrainingOptions o = SmallTraining();
+  const auto far = DeadlineAfter(Clock::now(), 600.0);
+  const HopTrainingResult by_seeds = TrainHopController(o, 3, far, "");
+  std::vector<maps::Scene> scenes;
+  std::vector<geometry::Problem> problems;
+  for (const uint64_t s : o.train_scene_seeds)
+    scenes.push_back(maps::GenerateRandomScene(s, o.scenes));
+  for (const auto& scene : scenes) problems.push_back(scene.MakeProblem(scene.BuildWorld()));
+  const std::string file = ::testing::TempDir() + "hop_given.controller";
+  const HopTrainingResult given = TrainHopController({&problems[0], &problems[1]}, o, 3, far, file);
+  EXPECT_EQ(given.episodes, by_seeds.episodes);
+  EXPECT_EQ(given.env_steps, by_seeds.env_steps);
+  EXPECT_DOUBLE_EQ(given.held_out_success, by_seeds.held_out_success);
+  EXPECT_EQ(given.controller->file().actor_parameters,
+            by_seeds.controller->file().actor_parameters);
+  EXPECT_EQ(by_seeds.controller->file().train_scene_seeds, (std::vector<uint64_t>{1, 2}));
+  EXPECT_EQ(by_seeds.controller->file().train_scenes, "");
+  const auto loaded = LoadHopController(file);
+  EXPECT_EQ(loaded->file().train_scenes, "random-1+random-2");
+  EXPECT_TRUE(loaded->file().train_scene_seeds.empty());
+  EXPECT_NE(loaded->Describe().find("on scenes random-1+random-2"), std::string::npos)
+      << loaded->Describe();
+  EXPECT_THROW(TrainHopController({}, o, 3, far, ""), geometry::ConfigError);
   std::remove(file.c_str());
 }
 
