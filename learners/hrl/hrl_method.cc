@@ -64,6 +64,9 @@ geometry::Capabilities HrlDdpgMethod::capabilities() const {
   geometry::Capabilities c;
   c.kinematic = true;
   c.learns = true;
+  // The ddpg controller is what carries over to other scenes; the scripted one has nothing
+  // learned to carry, so an experiment's train_scenes leave it alone.
+  c.transfers = options_.low_level == LowLevel::kDdpg;
   return c;
 }
 
@@ -213,6 +216,40 @@ geometry::MethodResult HrlDdpgMethod::Solve(const geometry::Problem& problem,
     FinishTrainedResult(converged, rollout, t0, &result);
   }
   if (final.timed_out) AppendNote("the greedy rollout's last option timed out", &result);
+  return result;
+}
+
+geometry::TrainingResult HrlDdpgMethod::Train(const std::vector<const geometry::Problem*>& problems,
+                                              const geometry::Budget& budget, uint64_t seed,
+                                              const std::string& save_path) {
+  const auto t0 = Clock::now();
+  geometry::TrainingResult result;
+  auto refuse = [&](const std::string& why) {
+    result.status = geometry::Status::kInfeasible;
+    result.note = why + "; nothing saved";
+    result.train_s = SecondsSince(t0);
+    return result;
+  };
+  if (problems.empty()) return refuse("no problems to train on");
+  if (options_.low_level != LowLevel::kDdpg) {
+    return refuse("low_level=scripted has no controller to train");
+  }
+  if (budget.max_episodes < 1) return refuse("the budget allows no training episodes");
+  HopTrainingOptions hop_options;
+  hop_options.max_episodes = budget.max_episodes;
+  const HopTrainingResult trained = TrainHopController(
+      problems, hop_options, seed, DeadlineAfter(t0, budget.time_limit_s), save_path);
+  result.status = trained.status;
+  result.episodes = trained.episodes;
+  result.extra["held_out_success"] = trained.held_out_success;
+  result.extra["held_out_hops"] = trained.held_out_hops;
+  result.extra["evaluations"] = trained.evaluations;
+  result.extra["env_steps"] = static_cast<double>(trained.env_steps);
+  result.extra["problems"] = static_cast<double>(problems.size());
+  result.note = "hop controller trained on " + std::to_string(problems.size()) +
+                " problems' free space: " + trained.note +
+                "; the high level learns on each test scene";
+  result.train_s = SecondsSince(t0);
   return result;
 }
 

@@ -8,6 +8,7 @@
 #include <cstdint>
 #include <memory>
 #include <string>
+#include <vector>
 
 #include "geometry/method.h"
 #include "learners/common/lattice_options.h"
@@ -57,7 +58,18 @@ class HrlDdpgMethod : public geometry::Method {
   /// saved for another scene, goal or shape.
   geometry::MethodResult Solve(const geometry::Problem& problem, const geometry::Budget& budget,
                                uint64_t seed) override;
-  /// What Train would save is a controller (`controller=FILE`).
+  /// Trains the low level, the hop controller, on hops in the free space of `problems` (an
+  /// experiment's train scenes; TrainHopController with its defaults, at most
+  /// budget.max_episodes hops within budget.time_limit_s, from `seed`) and writes it to
+  /// `save_path` as a controller file. kExact when its held-out success rate (generated scenes
+  /// 101-104, never the experiment's) reached the threshold, kTimeout when the budget came first
+  /// (the best evaluated controller is saved). The high level is not trained: a table of one
+  /// scene and goal, it learns on each test scene in Solve (what transfers is the low level).
+  /// Only with low_level=ddpg (capabilities().transfers).
+  geometry::TrainingResult Train(const std::vector<const geometry::Problem*>& problems,
+                                 const geometry::Budget& budget, uint64_t seed,
+                                 const std::string& save_path) override;
+  /// What Train saves is a controller (`controller=FILE`).
   std::string policy_parameter() const override { return "controller"; }
 
   const HrlDdpgMethodOptions& options() const { return options_; }

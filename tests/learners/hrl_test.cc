@@ -7,11 +7,13 @@
 
 #include "geometry/errors.h"
 #include "geometry/world.h"
+#include "learners/ddpg/hop_controller.h"
 #include "learners/hrl/high_level.h"
 #include "learners/hrl/hrl_method.h"
 #include "learners/hrl/option_table.h"
 #include "learners/hrl/scripted_controller.h"
 #include "learners/registry.h"
+#include "maps/generator.h"
 #include "maps/scene.h"
 #include "support/exact_geometry.h"
 #include "support/run_command.h"
@@ -244,6 +246,61 @@ TEST(HrlDdpgPolicy, ASavedHighLevelTablePlansWithoutTrainingAndIsRefusedElsewher
     EXPECT_NE(what.find("step=1"), std::string::npos) << what;
   }
   std::remove(file.c_str());
+}
+
+// Method::Train (an experiment's train_scenes), the fast case: the low level trains on hops in
+// the free space of two generated scenes (the generator's defaults, 200 x 200) for an episode
+// budget of 1000 hops, far short of the held-out threshold (HrlDdpgSlow trains one to it), and
+// is saved anyway as a controller file that `controller=FILE` loads and drives: every trace of
+// its hops on a third scene passes the exact arc check.
+TEST(HrlDdpgTrain, SavesWhatABudgetOfHopsTrainedAsAControllerFileThatControllerFileDrives) {
+  std::vector<maps::Scene> scenes;
+  std::vector<geometry::Problem> problems;
+  for (const uint64_t seed : {1, 2, 3}) scenes.push_back(maps::GenerateRandomScene(seed, {}));
+  for (const auto& scene : scenes) problems.push_back(scene.MakeProblem(scene.BuildWorld()));
+  auto trainer = MakeHrl();
+  EXPECT_TRUE(trainer->capabilities().transfers);
+  EXPECT_EQ(trainer->policy_parameter(), "controller");
+  const std::string file = ::testing::TempDir() + "/hrl_trained.controller";
+  const long kHops = 1000;
+  const auto trained = trainer->Train({&problems[0], &problems[1]}, Episodes(kHops), 1, file);
+  ASSERT_EQ(trained.status, geometry::Status::kTimeout) << trained.note;
+  EXPECT_EQ(trained.episodes, kHops);
+  EXPECT_GT(trained.train_s, 0.0);
+  EXPECT_EQ(trained.extra.at("evaluations"), 2.0);  // every 500 hops
+  EXPECT_EQ(trained.extra.at("held_out_hops"), 500.0);
+  EXPECT_LT(trained.extra.at("held_out_success"), 0.99);
+  EXPECT_NE(trained.note.find("threshold not reached"), std::string::npos) << trained.note;
+
+  const auto loaded = LoadHopController(file);
+  EXPECT_EQ(loaded->file().train_scenes, "random-1+random-2");
+  EXPECT_EQ(loaded->file().episodes, kHops);
+  EXPECT_DOUBLE_EQ(loaded->file().held_out_success, trained.extra.at("held_out_success"));
+  const HopTrainingOptions hops;
+  for (const HopTask& h : SampleHops(problems[2], hops, 20, 7)) {
+    geometry::Path trace{h.from};
+    loaded->Drive(problems[2], h.from, h.waypoint, hops.tolerance, h.max_steps, &trace);
+    EXPECT_EQ(testing::ExactTrajectoryCheck(trace, scenes[2].robot.radius, scenes[2].bounds,
+                                            scenes[2].obstacles),
+              "");
+  }
+  const auto room =
+      maps::LoadScene(std::string(PLANBENCH_TEST_RESOURCES) + "/scenes/open_room.yaml");
+  auto player = MakeHrl({{"controller", file}});
+  ASSERT_EQ(player->Validate(), "");
+  const auto r = player->Solve(room.MakeProblem(room.BuildWorld()), Episodes(20), 1);
+  EXPECT_NE(r.note.find("from " + file), std::string::npos) << r.note;
+  EXPECT_EQ(r.extra.at("controller_train_s"), 0.0);
+  EXPECT_EQ(r.extra.at("episodes"), 20.0);
+  std::remove(file.c_str());
+
+  // The scripted low level has nothing learned to carry over.
+  auto scripted = MakeHrl({{"low_level", "scripted"}});
+  EXPECT_FALSE(scripted->capabilities().transfers);
+  const auto refused = scripted->Train({&problems[0]}, Episodes(10), 1, file);
+  EXPECT_EQ(refused.status, geometry::Status::kInfeasible);
+  EXPECT_NE(refused.note.find("nothing saved"), std::string::npos) << refused.note;
+  EXPECT_FALSE(std::ifstream(file).good());
 }
 
 // Through the command line: the record's path_steps are the options (not the trajectory's
