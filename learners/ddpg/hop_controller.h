@@ -4,7 +4,8 @@
 /// spacings) with continuous wheel speeds, through the exact arcs of geometry/diff_drive.h.
 ///
 /// It is trained once, on random short hops in the free space of generated scenes
-/// (TrainHopController, `planbench train-controller`), saved as a `planbench-hop-controller/1`
+/// (TrainHopController, `planbench train-controller`) or of an experiment's train scenes
+/// (HrlDdpgMethod::Train), saved as a `planbench-hop-controller/1`
 /// file and reused unchanged on every scene: its observation holds nothing of the scene but
 /// the range rays (the waypoint's distance over a fixed hop scale, not over the scene's
 /// diagonal; Euclidean bearing and heading error, no distance field). The file committed at
