@@ -260,5 +260,54 @@ TEST(TransferRun, AMethodThatDoesNotTransferRunsOnTheTestScenesAsUsual) {
   }
 }
 
+// hrl-ddpg through the binary: each seed trains its hop controller once on the train scenes (a
+// budget of 500 hops: cheap, far short of the held-out threshold, so a timeout that still
+// saves), and its run on the test scene loads it as controller=FILE; with the scripted low
+// level it has nothing to carry and runs untrained, as any method that does not transfer.
+TEST(TransferRun, HrlDdpgTrainsItsControllerOnceAndItsTestRunsLoadItAsControllerFile) {
+  TempDir dir;
+  const std::string file = Experiment(
+      dir,
+      "  - {method: hrl-ddpg, budget: {time_limit_s: 60, max_episodes: 500}}\n"
+      "  - {method: hrl-ddpg, label: hrl-scripted, set: {low_level: scripted}}\n",
+      1,
+      "train_scenes:\n"
+      "  - {generate: {seed: 1}, name: t1}\n"
+      "  - {generate: {seed: 2}, name: t2}\n"
+      "test_scenes:\n"
+      "  - {generate: {seed: 1001, num_boxes: 0, num_circles: 0, goal: [95, 5]}, name: q}\n");
+  const std::string out = dir.File("out");
+  const auto r = Planbench({"run", file, "--out", out, "--no-report"});
+  ASSERT_EQ(r.status, 0) << r.err;
+  const auto records = Records(out);
+  ASSERT_EQ(records.size(), 3u);
+  const json& t = records[0];
+  ASSERT_TRUE(IsTraining(t)) << t.dump();
+  EXPECT_EQ(t["label"], "hrl-ddpg");
+  EXPECT_EQ(t["status"], "timeout") << t.dump();
+  EXPECT_EQ(t["episodes"], 500);
+  EXPECT_EQ(t["train_scenes"], json::array({"t1", "t2"}));
+  const std::string controller = out + "/policies/hrl-ddpg/seed-1.controller";
+  EXPECT_EQ(t["policy_file"], controller);
+  EXPECT_NE(ReadText(controller).find("train_scenes t1+t2\n"), std::string::npos);
+  for (size_t i = 1; i < records.size(); ++i) {
+    const json& q = records[i];
+    ASSERT_FALSE(IsTraining(q)) << q.dump();
+    EXPECT_NE(q["status"], "crash") << q.dump();
+    if (q["label"] == "hrl-scripted") {
+      EXPECT_FALSE(q.contains("training_set"));
+      EXPECT_EQ(q["params"]["controller"], "builtin");
+      EXPECT_TRUE(q["solved"].get<bool>()) << q.dump();
+      continue;
+    }
+    EXPECT_EQ(q["training_set"], "gen-train");
+    EXPECT_EQ(q["params"]["controller"], controller);
+    EXPECT_NE(q["note"].get<std::string>().find("hop controller from " + controller),
+              std::string::npos)
+        << q.dump();
+    EXPECT_EQ(q["extra"]["controller_train_s"], 0.0);
+  }
+}
+
 }  // namespace
 }  // namespace planbench::bench
