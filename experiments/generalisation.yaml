@@ -5,16 +5,21 @@
 # beside them. The report's "Generalisation" section: success out of runs, collisions, length over
 # the A* optimum, and the training time apart from each query's time. Each training may spend the
 # whole 300 s budget on the 8 scenes (the same budget bounds each test run, a rollout of the
-# loaded policy: well under a second). hrl-ddpg has no Method::Train: its transferable part is its
-# built-in controller (trained on hops of generated scenes 1-8 and held-out 101-104, never on
-# 1001-1030), so it runs on each test scene as usual, its high level learning there. A method
-# missing from the build is skipped with --allow-missing.
+# loaded policy: well under a second). hrl-ddpg's Method::Train trains its low level, the hop
+# controller, on hops in the 8 train scenes' free space (held-out hops: generated scenes 101-104,
+# never 1001-1030), and each test run loads it (controller=FILE) while its high level learns on
+# that scene. Its max_episodes bounds the training's hops (the most a seed needed here: 20500)
+# and, as one budget, each test run's high-level episodes too (a run that never converges spends
+# all 30000: 165 s for one of them). A method missing from the build is skipped with
+# --allow-missing.
 #   planbench run experiments/generalisation.yaml --out out/generalisation --allow-missing --jobs 2
-# Measured (load average 8-10 on the shared 2-core machine, --jobs 2): 6.2 minutes in all; the
-# five ddpg trainings 28-67 s each (all converged), the 600 runs 1.5 minutes (rrt-star spends
-# its 1 s), the report with its figures of 30 scenes 2.5 minutes. ddpg solved 113 of 150
-# held-out runs (36 collide), hrl-ddpg 115 of 150 (the 35 others: goal unreachable on the step-3
-# lattice).
+# Measured with hrl-ddpg trained (load average 3-7 on the shared 2-core machine, --jobs 2):
+# 10.5 minutes in all; the five ddpg trainings 11-59 s (all converged), the five hrl-ddpg
+# trainings 35-87 s (7000-20500 hops, all reached 99 % held-out), the 600 runs about 4 minutes
+# (one hrl-ddpg run 165 s, rrt-star spends its 1 s), the report with its figures of 30 scenes
+# the rest. ddpg solved 113 of 150 held-out runs (36 collide), hrl-ddpg 110 of 150, none
+# colliding (35 others: goal unreachable on the step-3 lattice; 5 not converged in 30000
+# episodes). With the built-in controller instead (before Train) hrl-ddpg solved 115 of 150.
 format: planbench-experiment/1
 name: generalisation
 seeds: 5
@@ -61,6 +66,6 @@ test_scenes:
   - {generate: {seed: 1030}}
 methods:
   - {method: ddpg, label: ddpg-transfer, budget: {time_limit_s: 300}}
-  - {method: hrl-ddpg, label: hrl-ddpg-transfer, budget: {time_limit_s: 300}}
+  - {method: hrl-ddpg, label: hrl-ddpg-transfer, budget: {time_limit_s: 300, max_episodes: 30000}}
   - {method: astar}
   - {method: rrt-star}
