@@ -963,7 +963,9 @@ class ReportWriter {
         << " ddpg is our flat continuous "
            "learner (wheel speeds from start to goal, no high "
            "level): it is not the paper's DDPG-HRL, which is hrl-ddpg, and the paper's values "
-           "are not set beside it.\n\n";
+           "are not set beside it. Its convergence is the continuous form of the common rule: "
+           "K consecutive noise-free rollouts (every `eval_interval` episodes) reach the goal "
+           "with lengths within `convergence_tolerance` (learners/README.md).\n\n";
   }
 
   /// Figures 8-9: the learners compared, and the paper's statements on them (learners.csv).
