@@ -501,7 +501,7 @@ def main():
                              ["q-learning", "dqn", "pdqn", "a3c", "ddqn", "ddpg", "hrl-ddpg"],
                              [("planning_time_s", "planning time (s)"), ("path_steps", "path steps"),
                               ("convergence_time_s", "convergence time (s)"),
-                              ("cumulative_reward", "cumulative reward")],
+                              ("cumulative_reward", "cumulative reward\n(ddpg: its own reward, not comparable)")],
                              "Figures 8-9: learners (path steps: lattice moves; hrl-ddpg: options; "
                              "ddpg: trajectory points)", out, "learners.png",
                              {("path_steps", "ddpg"): "trajectory points"})
