@@ -181,6 +181,12 @@ int Compare(const CompareArgs& args, std::ostream& md) {
         success.flag = "improvement";
       }
       rows.push_back(success);
+      // An anytime planner's path at a wall-clock budget is as good as the iterations that
+      // fitted in it: on a slower or busier machine it is longer, so its path metrics measure
+      // the machine as its timings do (flagged, failing only with --timings).
+      const auto improves = [](const results::Run& r) { return r.progress.size() > 1; };
+      const bool anytime =
+          std::any_of(a.begin(), a.end(), improves) || std::any_of(b.begin(), b.end(), improves);
       for (const auto& m : results::Metrics()) {
         std::vector<double> va, vb;
         for (const auto& r : a)
@@ -208,8 +214,11 @@ int Compare(const CompareArgs& args, std::ostream& md) {
         const bool worse = m.higher_is_better ? row.delta < 0 : row.delta > 0;
         if (row.p < o.alpha && std::fabs(row.delta) > o.min_delta) {
           if (worse) {
-            row.flag = IsTiming(m.key) ? "timing regression" : "regression";
-            row.why = "significantly " + std::string(m.higher_is_better ? "lower" : "higher");
+            row.flag = IsTiming(m.key) || anytime ? "timing regression" : "regression";
+            row.why = "significantly " + std::string(m.higher_is_better ? "lower" : "higher") +
+                      (anytime && !IsTiming(m.key) ? " (an anytime planner: its path depends on "
+                                                     "the iterations its budget allowed)"
+                                                   : "");
           } else {
             row.flag = "improvement";
           }
@@ -231,8 +240,9 @@ int Compare(const CompareArgs& args, std::ostream& md) {
      << ", or a metric that is worse with Mann-Whitney p < " << Num(o.alpha)
      << " and |Cliff's delta| > " << Num(o.min_delta)
      << ", or a configuration that the new run lacks. Timings (planning, convergence and "
-        "last-improvement time, peak memory, and a success rate that fell only because seeds "
-        "now stop at their time limit) are flagged but fail only with --timings.\n\n";
+        "last-improvement time, peak memory, an anytime planner's path metrics, and a success "
+        "rate that fell only because seeds now stop at their time limit) are flagged but fail "
+        "only with --timings.\n\n";
   md << "**" << (fail ? "FAIL" : "PASS") << "**: " << regressions << " regression"
      << (regressions == 1 ? "" : "s") << ", " << timing << " timing regression"
      << (timing == 1 ? "" : "s") << (o.timings ? "" : " (not failing without --timings)") << ", "

@@ -2,6 +2,10 @@
 // regression (exit 1), an unchanged rerun is not (exit 0), and a timing only fails with --timings.
 #include <gtest/gtest.h>
 
+#include <nlohmann/json.hpp>
+#include <sstream>
+#include <string>
+
 #include "test_support.h"
 
 namespace planbench::bench {
@@ -100,6 +104,36 @@ TEST(Compare, ATimingRegressionIsFlaggedButFailsOnlyWithTimings) {
   EXPECT_NE(line.find("**timing regression**"), std::string::npos) << line;
   EXPECT_NE(r.out.find("**PASS**: 0 regressions"), std::string::npos) << r.out;
   EXPECT_EQ(Planbench({"compare", base, slow, "--timings"}).status, 1);
+}
+
+/// Gives every record of `label` in DIR/records.jsonl two progress samples, as an anytime
+/// planner's records have.
+void MarkAnytime(const std::string& dir, const std::string& label) {
+  std::istringstream in(ReadText(dir + "/records.jsonl"));
+  std::string line, out;
+  while (std::getline(in, line)) {
+    auto j = nlohmann::json::parse(line);
+    if (j["label"] == label) j["progress"] = {{0.01, 500.0}, {0.02, 400.0}};
+    out += j.dump() + "\n";
+  }
+  WriteText(dir + "/records.jsonl", out);
+}
+
+TEST(Compare, AnAnytimePlannersLongerPathIsATimingRegressionNotAFailure) {
+  TempDir dir;
+  const std::string base = RunWith(dir, "base", "");
+  const std::string worse = RunWith(dir, "worse", "detour: 30");
+  MarkAnytime(base, "line");
+  MarkAnytime(worse, "line");
+  const auto r = Planbench({"compare", base, worse});
+  EXPECT_EQ(r.status, 0) << r.out << r.err;
+  const size_t row = r.out.find("| empty | line | path_length |");
+  ASSERT_NE(row, std::string::npos) << r.out;
+  const std::string text = r.out.substr(row, r.out.find('\n', row) - row);
+  EXPECT_NE(text.find("**timing regression**: significantly higher (an anytime planner"),
+            std::string::npos)
+      << text;
+  EXPECT_EQ(Planbench({"compare", base, worse, "--timings"}).status, 1);
 }
 
 TEST(Compare, BadInputExitsTwo) {
