@@ -19,17 +19,9 @@
 namespace planbench::learners {
 namespace {
 
-struct Loaded {
-  maps::Scene scene;
-  geometry::Problem problem;
-};
+using Loaded = testing::SharedScene;
 
-Loaded Load(const std::string& scene) {
-  Loaded l;
-  l.scene = maps::LoadScene(std::string(PLANBENCH_SHARED_DIR) + "/scenes/" + scene + ".yaml");
-  l.problem = l.scene.MakeProblem(l.scene.BuildWorld());
-  return l;
-}
+Loaded Load(const std::string& scene) { return testing::LoadSharedScene(scene); }
 
 std::unique_ptr<geometry::Method> MakeA3c(
     const std::vector<std::pair<std::string, std::string>>& set = {}) {
