@@ -90,7 +90,7 @@ TEST(Runner, CrashesHangsAndMemoryHogsAreRecordedAndTheExperimentCompletes) {
       {"throw", {"crash", "the method threw: test-crash: thrown on purpose"}},
       {"exit", {"crash", "exited with status 3"}},
       {"test-hang", {"timeout", "killed by the runner"}},
-      {"test-hog", {"crash", kAsan ? "AddressSanitizer: out-of-memory" : "out of memory"}}};
+      {"test-hog", {"crash", "out of memory"}}};  // ASan: "allocator is out of memory"
   for (const auto& [label, want] : expected) {
     ASSERT_EQ(labels[label].size(), 4u) << label;
     for (const auto& rec : labels[label]) {
