@@ -58,6 +58,15 @@ std::string PolicyShape::ToString() const {
   return ss.str();
 }
 
+const PolicyHeader& RequireTableSize(const std::string& path, const PolicyHeader& h) {
+  if (h.count != h.shape.size()) {
+    throw geometry::ConfigError(path, h.count_line,
+                                "values expects the table size " + std::to_string(h.shape.size()) +
+                                    " (" + h.shape.ToString() + ")");
+  }
+  return h;
+}
+
 PolicyHeader OpenPolicyFile(const std::string& path, const PolicyFormat& format,
                             std::ifstream* file, int* line) {
   // A device or a FIFO is refused before it is opened (opening a FIFO would block).

@@ -68,6 +68,9 @@ struct PolicyHeader {
 /// missing or malformed.
 PolicyHeader OpenPolicyFile(const std::string& path, const PolicyFormat& format, std::ifstream* in,
                             int* line);
+/// A table's header (q-learning's, hrl-ddpg's high level): its `count` must be its shape's size,
+/// or ConfigError at the count's line. Returns `h`.
+const PolicyHeader& RequireTableSize(const std::string& path, const PolicyHeader& h);
 /// The header of the file at `path` alone (what Validate() checks); throws as OpenPolicyFile.
 PolicyHeader ReadPolicyHeader(const std::string& path, const PolicyFormat& format);
 

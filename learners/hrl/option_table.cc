@@ -15,13 +15,7 @@ const PolicyFormat& OptionTableFormat() {
 }
 
 PolicyHeader Open(const std::string& path, std::ifstream* in, int* line) {
-  const PolicyHeader h = OpenPolicyFile(path, OptionTableFormat(), in, line);
-  if (h.count != h.shape.size()) {
-    throw geometry::ConfigError(path, h.count_line,
-                                "values expects the table size " + std::to_string(h.shape.size()) +
-                                    " (" + h.shape.ToString() + ")");
-  }
-  return h;
+  return RequireTableSize(path, OpenPolicyFile(path, OptionTableFormat(), in, line));
 }
 
 }  // namespace

@@ -13,15 +13,6 @@ const PolicyFormat& QTableFormat() {
   return kFormat;
 }
 
-const PolicyHeader& CheckedCount(const std::string& path, const PolicyHeader& h) {
-  if (h.count != h.shape.size()) {
-    throw geometry::ConfigError(path, h.count_line,
-                                "values expects the table size " + std::to_string(h.shape.size()) +
-                                    " (" + h.shape.ToString() + ")");
-  }
-  return h;
-}
-
 }  // namespace
 
 PolicyHeader ReadQTableHeader(const std::string& path) {
@@ -29,7 +20,7 @@ PolicyHeader ReadQTableHeader(const std::string& path) {
   // Validate(), before any run, rather than by Solve().
   std::ifstream in;
   int line = 0;
-  const PolicyHeader h = CheckedCount(path, OpenPolicyFile(path, QTableFormat(), &in, &line));
+  const PolicyHeader h = RequireTableSize(path, OpenPolicyFile(path, QTableFormat(), &in, &line));
   ReadPolicyNumbers<double>(in, path, h, h.shape.actions, &line);
   return h;
 }
@@ -46,7 +37,7 @@ void SaveQTable(const std::string& path, const QTableFile& table) {
 QTableFile LoadQTable(const std::string& path) {
   std::ifstream in;
   int line = 0;
-  const PolicyHeader h = CheckedCount(path, OpenPolicyFile(path, QTableFormat(), &in, &line));
+  const PolicyHeader h = RequireTableSize(path, OpenPolicyFile(path, QTableFormat(), &in, &line));
   QTableFile t;
   t.method = h.method;
   t.scene = h.scene;

@@ -21,14 +21,9 @@ using nlohmann::json;
 using testing::Lines;
 using testing::Planbench;
 using testing::ReadText;
+using testing::Records;
 using testing::TempDir;
 using testing::WriteText;
-
-std::vector<json> Records(const std::string& dir) {
-  std::vector<json> out;
-  for (const auto& l : Lines(ReadText(dir + "/records.jsonl"))) out.push_back(json::parse(l));
-  return out;
-}
 
 std::map<std::string, std::vector<json>> ByLabel(const std::vector<json>& records) {
   std::map<std::string, std::vector<json>> out;

@@ -7,6 +7,7 @@
 
 #include <cstdlib>
 #include <fstream>
+#include <nlohmann/json.hpp>
 #include <sstream>
 #include <string>
 #include <vector>
@@ -50,6 +51,14 @@ inline std::vector<std::string> Lines(const std::string& text) {
     if (!l.empty()) lines.push_back(l);
   }
   return lines;
+}
+
+/// The run records of a run directory (DIR/records.jsonl), one JSON object a line.
+inline std::vector<nlohmann::json> Records(const std::string& dir) {
+  std::vector<nlohmann::json> out;
+  for (const auto& l : Lines(ReadText(dir + "/records.jsonl")))
+    out.push_back(nlohmann::json::parse(l));
+  return out;
 }
 
 /// What a finished planbench command said.

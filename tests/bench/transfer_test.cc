@@ -17,14 +17,9 @@ using nlohmann::json;
 using testing::Lines;
 using testing::Planbench;
 using testing::ReadText;
+using testing::Records;
 using testing::TempDir;
 using testing::WriteText;
-
-std::vector<json> Records(const std::string& dir) {
-  std::vector<json> out;
-  for (const auto& l : Lines(ReadText(dir + "/records.jsonl"))) out.push_back(json::parse(l));
-  return out;
-}
 
 bool IsTraining(const json& r) { return r.value("kind", "") == "training"; }
 
