@@ -65,7 +65,16 @@ Scene GenerateRandomScene(uint64_t seed, const RandomSceneOptions& o) {
   std::mt19937_64 rng(seed);
   std::uniform_real_distribution<double> size(o.min_size, o.max_size);
   std::uniform_real_distribution<double> ux(0.0, o.width), uy(0.0, o.height);
-  for (int attempt = 0; attempt < o.max_attempts; ++attempt) {
+  const long obstacles = static_cast<long>(o.num_boxes) + o.num_circles;
+  // The lattice's points, as Validate counts them (at most kMaxGeneratedLatticePoints).
+  const long lattice_points = static_cast<long>(std::ceil(o.width / o.lattice_spacing)) *
+                              static_cast<long>(std::ceil(o.height / o.lattice_spacing));
+  long work = 0;
+  int attempt = 0;
+  for (; attempt < o.max_attempts; ++attempt) {
+    // Counted before the draw, as if it built its lattice: a draw is made only when it fits.
+    if (work + obstacles + lattice_points > kMaxGeneratedWork) break;
+    work += obstacles;
     Scene s;
     s.name = "random-" + std::to_string(seed);
     s.source = s.name;
@@ -85,12 +94,20 @@ Scene GenerateRandomScene(uint64_t seed, const RandomSceneOptions& o) {
     }
     const auto world = s.BuildWorld();
     if (!world->IsValid(s.start) || !world->IsValid(s.goal)) continue;
+    work += lattice_points;
     const Lattice lattice(s.MakeProblem(world), LatticeOptions{1});
     if (Connected(lattice)) return s;
   }
-  throw geometry::ConfigError("random scene", 0,
-                              "no connected scene in " + std::to_string(o.max_attempts) +
-                                  " draws for seed " + std::to_string(seed));
+  std::string why = "no connected scene in " + std::to_string(attempt) + " draws for seed " +
+                    std::to_string(seed);
+  if (attempt < o.max_attempts) {
+    why += " (of max_attempts " + std::to_string(o.max_attempts) +
+           "; the generation's work limit, " + std::to_string(kMaxGeneratedWork) +
+           " obstacles and lattice points built over all draws, allows no more with " +
+           std::to_string(obstacles) + " obstacles and " + std::to_string(lattice_points) +
+           " lattice points a draw: ask for fewer obstacles or a coarser lattice)";
+  }
+  throw geometry::ConfigError("random scene", 0, why);
 }
 
 }  // namespace planbench::maps

@@ -15,6 +15,14 @@ constexpr int kMaxGeneratedObstacles = 10000;
 constexpr int kMaxGeneratedAttempts = 1000;
 /// The largest lattice of a generated scene (every draw builds it): 256 x 256 points.
 constexpr long kMaxGeneratedLatticePoints = 1L << 16;
+/// The most work all draws of one generated scene may do together, counted as the obstacles
+/// each draw builds into its world plus the lattice points of each lattice it builds (a unit
+/// costs 0.25-2 us in a release build, 10-30 times that under the fuzzers' sanitizers). A draw
+/// that would pass it is not made, and the scene fails with a message that says so. Without it,
+/// 1000 draws of 20000 obstacles or of a 256 x 256 lattice took 15-18 s; now any generation
+/// ends within about 0.3 s. The defaults (9 obstacles, a 40 x 40 lattice) may make 81 draws;
+/// seeds 1-2000 need at most 8.
+constexpr long kMaxGeneratedWork = 1L << 17;
 
 struct RandomSceneOptions {
   double width = 200.0, height = 200.0;
@@ -33,7 +41,7 @@ struct RandomSceneOptions {
 
 /// Draws obstacles until start and goal are valid and connected by 8-direction unit moves on
 /// the lattice. The same seed gives the same scene. Throws geometry::ConfigError on bad options
-/// or when no connected scene is found in max_attempts draws.
+/// or when no connected scene is found in max_attempts draws or within kMaxGeneratedWork.
 Scene GenerateRandomScene(uint64_t seed, const RandomSceneOptions& options = {});
 
 }  // namespace planbench::maps

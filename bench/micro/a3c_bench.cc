@@ -52,14 +52,15 @@ struct Totals {
   }
 };
 
-// P1 and a3c's defaults with `workers` threads.
+// P1 and a3c's defaults with `workers` threads and `n_steps` moves an update.
 struct Setup {
-  explicit Setup(int workers)
+  explicit Setup(int workers, int n_steps = 5)
       : scene(planbench::maps::LoadScene(std::string(PLANBENCH_SHARED_DIR) + "/scenes/P1.yaml")),
         problem(scene.MakeProblem(scene.BuildWorld())),
         options(learners::A3cDefaults()),
         mdp(problem, options.lattice.mdp) {
     options.agent.workers = workers;
+    options.agent.n_steps = n_steps;
     never.window = 1 << 30;  // measure training, not the stop
     budget.time_limit_s = 1e9;
     budget.max_episodes = 200;
@@ -84,7 +85,7 @@ struct Setup {
 };
 
 void BM_A3cTrain(benchmark::State& state) {
-  const Setup setup(static_cast<int>(state.range(0)));
+  const Setup setup(static_cast<int>(state.range(0)), static_cast<int>(state.range(1)));
   Totals totals;
   uint64_t seed = 1;
   for (auto _ : state) {
@@ -98,15 +99,19 @@ void BM_A3cTrain(benchmark::State& state) {
   }
   totals.Report(state);
 }
+// n_steps 5 is a3c's default; 20 makes a quarter as many updates a move, which shows how much of
+// what a second worker costs is paid at the updates (the shared networks' cache lines).
 BENCHMARK(BM_A3cTrain)
-    ->ArgName("workers")
-    ->Arg(1)
-    ->Arg(2)
+    ->ArgNames({"workers", "n_steps"})
+    ->Args({1, 5})
+    ->Args({2, 5})
+    ->Args({1, 20})
+    ->Args({2, 20})
     ->UseRealTime()
     ->Unit(benchmark::kMillisecond);
 
 void BM_A3cIndependent(benchmark::State& state) {
-  const Setup setup(1);
+  const Setup setup(1, static_cast<int>(state.range(1)));
   const int agents = static_cast<int>(state.range(0));
   Totals totals;
   uint64_t seed = 1;
@@ -126,8 +131,9 @@ void BM_A3cIndependent(benchmark::State& state) {
   totals.Report(state);
 }
 BENCHMARK(BM_A3cIndependent)
-    ->ArgName("agents")
-    ->Arg(2)
+    ->ArgNames({"agents", "n_steps"})
+    ->Args({2, 5})
+    ->Args({2, 20})
     ->UseRealTime()
     ->Unit(benchmark::kMillisecond);
 

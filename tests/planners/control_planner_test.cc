@@ -7,6 +7,7 @@
 #include "geometry/metrics.h"
 #include "geometry/pose.h"
 #include "planner_test_util.h"
+#include "support/sanitizers.h"
 
 namespace planbench::planners {
 namespace {
@@ -64,7 +65,7 @@ TEST(OmplControl, SstCostIsTheTrajectorysArcLength) {
   const auto s = Load("P1");
   OmplControlMethod sst(ControlPlanner::kSst);
   geometry::Budget budget;
-  budget.time_limit_s = 2.0;
+  budget.time_limit_s = 2.0 * testing::kWallClockScale;
   const auto r = sst.Solve(s.problem, budget, 2);
   ASSERT_EQ(r.status, geometry::Status::kExact);
   ASSERT_FALSE(r.progress.empty());

@@ -8,6 +8,7 @@
 
 #include "geometry/metrics.h"
 #include "planner_test_util.h"
+#include "support/sanitizers.h"
 
 namespace planbench::planners {
 namespace {
@@ -74,12 +75,14 @@ TEST(Planners, AnytimePlannersImproveOverTheBudgetAndReportTheirProgress) {
       // Control-based planning finds its first solution later (P3: up to ~0.9 s on a loaded
       // machine).
       geometry::Budget budget;
-      budget.time_limit_s = method->capabilities().kinematic ? 2.0 : 0.6;
+      budget.time_limit_s =
+          (method->capabilities().kinematic ? 2.0 : 0.6) * testing::kWallClockScale;
       const auto r = method->Solve(s.problem, budget, 7);
       ASSERT_EQ(r.status, geometry::Status::kExact) << info.name << " on " << scene;
       EXPECT_TRUE(ExactlyCollisionFree(s.problem, r.path)) << info.name << " on " << scene;
       EXPECT_GE(r.planning_time_s, budget.time_limit_s) << info.name << " stops early";
-      EXPECT_LE(r.planning_time_s, budget.time_limit_s + 0.1) << info.name;
+      EXPECT_LE(r.planning_time_s, budget.time_limit_s + 0.1 * testing::kWallClockScale)
+          << info.name;
       ASSERT_FALSE(r.progress.empty()) << info.name;
       for (size_t i = 1; i < r.progress.size(); ++i) {
         EXPECT_GT(r.progress[i].time_s, r.progress[i - 1].time_s) << info.name;
