@@ -183,6 +183,14 @@ OmplGeometricMethod::OmplGeometricMethod(GeometricPlanner planner) : planner_(pl
     // std::bad_alloc out of OMPL), so a batch is bounded where that stays a fraction of a run.
     params().Declare("samples_per_batch", &options_.samples_per_batch, "samples added per batch",
                      geometry::IntWithin(1, 100000));
+    // OMPL 1.5's pruning removes samples from its GNAT one by one, each removal past a cache
+    // rebuilding the whole structure, and looks at no termination condition meanwhile: 100-270
+    // ms in one step on MovingAI's Berlin, so 0.2 s budgets ended after 0.37 s. Off, no wait
+    // between two looks at the condition lasted 5 ms in 1 s runs on Berlin and P3, and the paths
+    // were as short.
+    params().Declare("prune", &options_.prune,
+                     "OMPL's graph pruning (off: it cannot be interrupted, 0.1-0.3 s a prune on "
+                     "a 256 x 256 map)");
   }
   if (planner_ == GeometricPlanner::kFmt) {
     params().Declare("num_samples", &options_.num_samples, "samples of FMT*'s first batch",
@@ -311,6 +319,7 @@ geometry::MethodResult OmplGeometricMethod::Solve(const geometry::Problem& probl
         p = std::make_shared<og::ABITstar>(si, "kABITstar");
       }
       p->setSamplesPerBatch(static_cast<unsigned int>(options_.samples_per_batch));
+      p->setPruning(options_.prune);
       p->setRewireFactor(options_.rewire_factor);
       planner = p;
       break;

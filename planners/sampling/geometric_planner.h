@@ -33,6 +33,7 @@ struct GeometricPlannerOptions {
   double goal_bias = 0.05;      ///< rrt, (informed) rrt-star
   double rewire_factor = 1.1;   ///< (informed) rrt-star, bit-star, abit-star; fmt's radius
   int samples_per_batch = 100;  ///< bit-star, abit-star
+  bool prune = false;           ///< bit-star, abit-star: OMPL's graph pruning (see its param)
   int num_samples = 1000;       ///< fmt
   bool simplify = false;
   bool stop_on_first_solution = false;  ///< anytime planners
