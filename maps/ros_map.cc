@@ -91,6 +91,7 @@ RosMapInfo LoadRosMapInfo(const std::string& path) {
     throw ConfigError(path, YamlLine(root["image"], 1), "image '" + image + "': " + e.what());
   }
   info.origin_line = YamlLine(root["origin"], 1);
+  info.resolution_line = YamlLine(root["resolution"], 1);
   info.resolution = Number(root["resolution"], path, "resolution");
   if (!(info.resolution >= 1e-6)) {
     throw ConfigError(
@@ -208,8 +209,15 @@ Scene LoadRosScene(const std::string& path, const LoadOptions& options) {
     throw ConfigError(path, info.origin_line,
                       "origin + size x resolution reaches beyond +-1e6 (the largest coordinate)");
   }
+  // The lattice's size is the map's extent (the image's cells x `resolution`) over the spacing
+  // (the robot's radius unless given): named at the resolution's line, with the image's size.
   const std::string too_big = LatticeSizeProblem(s);
-  if (!too_big.empty()) throw ConfigError(path, 0, too_big);
+  if (!too_big.empty()) {
+    std::ostringstream msg;
+    msg << "resolution " << r << " x the image's " << grid.width << " x " << grid.height
+        << " cells: " << too_big;
+    throw ConfigError(path, info.resolution_line, msg.str());
+  }
   for (const auto& b : MergeOccupiedCells(grid, r, info.origin)) s.obstacles.push_back(b);
   s.has_query = options.start.has_value() && options.goal.has_value();
   if (s.has_query) {

@@ -244,6 +244,10 @@ TEST_F(RobustInput, DamagedRosMapsAreRefusedWithTheLineOrTheByte) {
                 {"lost.yaml:2: image 'lost.pgm': ", "lost.pgm: cannot open file (PGM image)"});
   ExpectRefused(ros("image: map.pgm\nresolution: 1\norigin: [999999, 0, 0]\n", pgm),
                 {"map.yaml:3: origin + size x resolution reaches beyond +-1e6"});
+  // A lattice too large for the suite: the map's extent is the image's cells x `resolution`.
+  ExpectRefused(ros("image: map.pgm\nresolution: 1000\norigin: [0, 0, 0]\n", pgm),
+                {"map.yaml:2: resolution 1000 x the image's 2 x 2 cells: a lattice spacing of "
+                 "0.105 over bounds 2000 x 2000 gives 19048 x 19048 lattice points"});
 }
 
 TEST_F(RobustInput, MovingAiHeadersThatTheBodyContradictsAreRefused) {
