@@ -17,7 +17,7 @@ constexpr int kMaxGeneratedAttempts = 1000;
 constexpr long kMaxGeneratedLatticePoints = 1L << 16;
 /// The most work all draws of one generated scene may do together, counted as the obstacles
 /// each draw builds into its world plus the lattice points of each lattice it builds (a unit
-/// costs 0.25-2 us in a release build, 10-30 times that under the fuzzers' sanitizers). A draw
+/// costs 0.25-2 us in a release build, 10-40 times that under the fuzzers' sanitizers). A draw
 /// that would pass it is not made, and the scene fails with a message that says so. Without it,
 /// 1000 draws of 20000 obstacles or of a 256 x 256 lattice took 15-18 s; now any generation
 /// ends within about 0.3 s. The defaults (9 obstacles, a 40 x 40 lattice) may make 81 draws;

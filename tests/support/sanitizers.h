@@ -13,11 +13,10 @@ namespace planbench::testing {
 #endif
 
 /// The factor by which a test stretches a wall-clock budget and its slack: 1 in a normal build;
-/// 6 under AddressSanitizer or ThreadSanitizer. ASan's full unwinding at every allocation, which
-/// scripts/test turns on so that tests/sanitizers/lsan.supp sees inside OMPL, makes OMPL's
-/// planners (an allocation a state) several times slower: SST's first solution on P1 took more
-/// than its 2 s there. Only tests that time a planner against the clock use it; a test of a
-/// result (a path, a status) keeps its release budget.
+/// 6 under AddressSanitizer or ThreadSanitizer, where OMPL's planners (an allocation a state)
+/// run several times slower (with full allocation stacks, SST's first solution on P1 took more
+/// than its 2 s). Only tests that time a planner against the clock use it; a test of a result
+/// (a path, a status) keeps its release budget.
 #ifdef PLANBENCH_TESTS_SANITIZED
 constexpr double kWallClockScale = 6.0;
 #else
