@@ -292,9 +292,36 @@ void ValidateQuery(const Scene& s, const geometry::World& world) {
   if (!bad.empty()) throw ConfigError(s.source, 0, bad);
 }
 
+namespace {
+// A planbench scene sets its own query, robot and lattice: options meant for a map that has
+// none would be ignored without a word (`check P1 --spacing 1e-3` reported spacing 5).
+void RefuseMapOptions(const std::string& path, const LoadOptions& options) {
+  std::string given;
+  auto add = [&](bool set, const char* what) {
+    if (set) given += std::string(given.empty() ? "" : ", ") + what;
+  };
+  add(options.start.has_value(), "start");
+  add(options.goal.has_value(), "goal");
+  add(options.robot.has_value(), "robot");
+  add(options.goal_tolerance.has_value(), "tolerance");
+  add(options.lattice_spacing.has_value(), "spacing");
+  if (given.empty()) return;
+  throw ConfigError(path, 0,
+                    given + " given, but a planbench scene sets its own start, goal, robot and "
+                            "lattice: --start, --goal, --robot-radius, --wheel-base, "
+                            "--max-wheel-speed, --tolerance and --spacing (and an experiment "
+                            "entry's start, goal, robot, tolerance and spacing) are for maps (ROS "
+                            "map_server YAML, MovingAI .map); edit a copy of the scene instead");
+}
+}  // namespace
+
 Scene LoadScene(const std::string& given_path, const LoadOptions& options) {
   const std::string path = ResolveScenePath(given_path);
-  if (IsBuiltinScene(path)) return ParseScene(EmbeddedScenes().at(path), path);
+  if (IsBuiltinScene(path)) {
+    Scene scene = ParseScene(EmbeddedScenes().at(path), path);
+    RefuseMapOptions(path, options);
+    return scene;
+  }
   auto ends_with = [&](const std::string& suffix) {
     return path.size() >= suffix.size() &&
            path.compare(path.size() - suffix.size(), suffix.size(), suffix) == 0;
@@ -320,7 +347,10 @@ Scene LoadScene(const std::string& given_path, const LoadOptions& options) {
     }
   }
   if (is_ros) return LoadRosScene(path, options);
-  return ParseScene(text, path);
+  // Parsed first: text that is no scene at all (a damaged map's YAML) gets the parser's message.
+  Scene scene = ParseScene(text, path);
+  RefuseMapOptions(path, options);
+  return scene;
 }
 
 std::vector<std::string> BuiltinSceneNames() {

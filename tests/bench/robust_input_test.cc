@@ -162,6 +162,29 @@ TEST_F(RobustInput, ABadStartIsReportedAtTheStartsLineWhateverThePath) {
       {"goal/bad_goal.yaml:8: goal (100, 45) is not a valid pose"});
 }
 
+TEST_F(RobustInput, MapOptionsGivenToAPlanbenchSceneAreRefusedNotIgnored) {
+  // `check P1 --spacing 1e-3` reported P1's own spacing 5: a flag that does nothing misleads.
+  ExpectRefused("check P1 --spacing 1e-3",
+                {"P1: spacing given, but a planbench scene sets its own start, goal, robot and "
+                 "lattice"});
+  ExpectRefused("plan " + kShared + "/scenes/P2.yaml --method astar --start 5,5 --goal 9,9",
+                {"P2.yaml: start, goal given", "are for maps"});
+  const std::string x = Write("x.yaml",
+                              "format: planbench-experiment/1\nname: x\nseeds: 1\nscenes:\n"
+                              "  - {file: " +
+                                  kShared +
+                                  "/scenes/P1.yaml, start: [5, 5], goal: [9, 9]}\n"
+                                  "methods: [{method: astar}]\n");
+  ExpectRefused("run " + x + " --out " + dir_ + "/out",
+                {"x.yaml:5: scene '", "start, goal given, but a planbench scene"});
+  // Maps still take them.
+  const auto r = RunCommand("timeout 20 " + kBin + " check " + kShared +
+                            "/data/ros/turtlebot3_world.yaml --start -2,-0.5 --goal 1.5,0.5 "
+                            "--spacing 0.2");
+  EXPECT_EQ(r.exit_code, 0) << r.output;
+  EXPECT_NE(r.output.find("(spacing 0.2)"), std::string::npos) << r.output;
+}
+
 TEST_F(RobustInput, GeneratedScenesAreBoundedAndNotTruncated) {
   for (const char* n : {"2000000000", "4294967302"}) {
     const std::string x =
