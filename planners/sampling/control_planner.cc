@@ -19,6 +19,7 @@
 #include <cmath>
 #include <cstdlib>
 #include <limits>
+#include <set>
 
 #include "geometry/diff_drive.h"
 #include "geometry/metrics.h"
@@ -309,8 +310,7 @@ geometry::MethodResult OmplControlMethod::Solve(const geometry::Problem& problem
         ob::Cost(std::numeric_limits<double>::infinity()));
   }
   sampling::AnytimeMonitor monitor(t0, budget.time_limit_s, nullptr);
-  auto solution_cost = [&] {
-    const auto& path = *pdef->getSolutionPath()->as<oc::PathControl>();
+  auto cost_of = [&](const oc::PathControl& path) {
     double cost = 0.0;
     for (std::size_t i = 0; i + 1 < path.getStateCount(); ++i) {
       cost += pdef->getOptimizationObjective()
@@ -318,6 +318,25 @@ geometry::MethodResult OmplControlMethod::Solve(const geometry::Problem& problem
                   .value();
     }
     return cost;
+  };
+  // The exact solution of least objective cost (arc length) among those published so far.
+  // OMPL orders a problem's solutions by whether they meet the objective's threshold and then
+  // by PathControl::length(), the controls' total duration, not by the objective: its first
+  // solution is not always the shortest trajectory (a run reported a best cost of 530.9 and
+  // returned a path of 531.7). Each published path is costed once.
+  ob::PathPtr best_path;
+  double best_cost = std::numeric_limits<double>::infinity();
+  std::set<const ob::Path*> costed;
+  auto solution_cost = [&] {
+    for (const auto& solution : pdef->getSolutions()) {
+      if (solution.approximate_ || !costed.insert(solution.path_.get()).second) continue;
+      const double cost = cost_of(*solution.path_->as<oc::PathControl>());
+      if (cost < best_cost) {
+        best_cost = cost;
+        best_path = solution.path_;
+      }
+    }
+    return best_cost;
   };
   ob::PlannerStatus status = ob::PlannerStatus::CRASH;
   try {
@@ -348,8 +367,12 @@ geometry::MethodResult OmplControlMethod::Solve(const geometry::Problem& problem
   const bool exact = result.status == Status::kExact;
 
   double final_cost = std::numeric_limits<double>::infinity();
-  if (exact) {
-    const auto& solution = *pdef->getSolutionPath()->as<oc::PathControl>();
+  if (exact) solution_cost();  // solutions published by the last solve()
+  if (exact && !best_path) {
+    result.status = Status::kCrash;
+    result.note = "OMPL reported an exact solution but published none";
+  } else if (exact) {
+    const auto& solution = *best_path->as<oc::PathControl>();
     geometry::Path path{problem.start};
     bool ok = true;
     for (std::size_t i = 0; ok && i + 1 < solution.getStateCount(); ++i) {
@@ -365,7 +388,7 @@ geometry::MethodResult OmplControlMethod::Solve(const geometry::Problem& problem
     }
     if (ok && geometry::CheckSolutionPath(problem, path).valid()) {
       result.path = std::move(path);
-      final_cost = solution_cost();  // the objective's (arc length), as reported in progress
+      final_cost = best_cost;  // the objective's (arc length), as reported in progress
       result.extra["controls"] = static_cast<double>(solution.getControlCount());
     } else {
       result.status = Status::kCrash;
