@@ -16,7 +16,7 @@ struct RosMapInfo {
   bool negate = false;
   double occupied_thresh = 0.65;
   double free_thresh = 0.196;
-  int origin_line = 0;  ///< the YAML line of `origin`, for the messages of the grid's extent
+  int origin_line = 0;      ///< the YAML line of `origin`, for the messages of the grid's extent
   int resolution_line = 0;  ///< the YAML line of `resolution`: the map's size in metres
 };
 

@@ -307,11 +307,12 @@ void RefuseMapOptions(const std::string& path, const LoadOptions& options) {
   add(options.lattice_spacing.has_value(), "spacing");
   if (given.empty()) return;
   throw ConfigError(path, 0,
-                    given + " given, but a planbench scene sets its own start, goal, robot and "
-                            "lattice: --start, --goal, --robot-radius, --wheel-base, "
-                            "--max-wheel-speed, --tolerance and --spacing (and an experiment "
-                            "entry's start, goal, robot, tolerance and spacing) are for maps (ROS "
-                            "map_server YAML, MovingAI .map); edit a copy of the scene instead");
+                    given +
+                        " given, but a planbench scene sets its own start, goal, robot and "
+                        "lattice: --start, --goal, --robot-radius, --wheel-base, "
+                        "--max-wheel-speed, --tolerance and --spacing (and an experiment "
+                        "entry's start, goal, robot, tolerance and spacing) are for maps (ROS "
+                        "map_server YAML, MovingAI .map); edit a copy of the scene instead");
 }
 }  // namespace
 

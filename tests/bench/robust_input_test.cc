@@ -197,19 +197,21 @@ TEST_F(RobustInput, GeneratedScenesAreBoundedAndNotTruncated) {
   }
   // Draws that never connect, with the most obstacles or the largest lattice allowed: 1000 of
   // them took 15-18 s; the generation's work limit ends them within about 0.3 s (release).
-  for (const std::string g : {
-           // 20000 obstacles covering the start: every draw builds its world, none its lattice.
-           "width: 1280, height: 1280, num_boxes: 10000, num_circles: 10000, max_size: 2000",
-           // A 256 x 256 lattice with no point near the goal: every draw builds the lattice.
-           "width: 1280, height: 1280, num_boxes: 10000, num_circles: 10000, min_size: 0.01, "
-           "max_size: 0.02, goal: [2.5, 2.5], goal_tolerance: 0.1"}) {
-    const std::string x = Write("gen.yaml", "format: planbench-experiment/1\nname: x\n"
-                                            "seeds: 1\nscenes:\n  - {generate: {seed: 1, " +
-                                                g + "}}\nmethods: [{method: astar}]\n");
-    ExpectRefused("run " + x + " --out " + dir_ + "/out",
-                  {"gen.yaml:5: generate: random scene: no connected scene in ",
-                   "(of max_attempts 1000; the generation's work limit, 131072 obstacles and "
-                   "lattice points built over all draws, allows no more with 20000 obstacles and "});
+  for (const std::string g :
+       {// 20000 obstacles covering the start: every draw builds its world, none its lattice.
+        "width: 1280, height: 1280, num_boxes: 10000, num_circles: 10000, max_size: 2000",
+        // A 256 x 256 lattice with no point near the goal: every draw builds the lattice.
+        "width: 1280, height: 1280, num_boxes: 10000, num_circles: 10000, min_size: 0.01, "
+        "max_size: 0.02, goal: [2.5, 2.5], goal_tolerance: 0.1"}) {
+    const std::string x = Write("gen.yaml",
+                                "format: planbench-experiment/1\nname: x\n"
+                                "seeds: 1\nscenes:\n  - {generate: {seed: 1, " +
+                                    g + "}}\nmethods: [{method: astar}]\n");
+    ExpectRefused(
+        "run " + x + " --out " + dir_ + "/out",
+        {"gen.yaml:5: generate: random scene: no connected scene in ",
+         "(of max_attempts 1000; the generation's work limit, 131072 obstacles and "
+         "lattice points built over all draws, allows no more with 20000 obstacles and "});
   }
 }
 
