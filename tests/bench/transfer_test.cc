@@ -8,6 +8,7 @@
 #include <set>
 #include <string>
 
+#include "learners/outcome_cases.h"
 #include "test_support.h"
 
 namespace planbench::bench {
@@ -261,10 +262,14 @@ TEST(TransferRun, AMethodThatDoesNotTransferRunsOnTheTestScenesAsUsual) {
 // level it has nothing to carry and runs untrained, as any method that does not transfer.
 TEST(TransferRun, HrlDdpgTrainsItsControllerOnceAndItsTestRunsLoadItAsControllerFile) {
   TempDir dir;
+  // The scripted run must solve: an episode budget (the learners' outcome table's), not a clock.
+  const auto& scripted = planbench::testing::FindOutcomeCase("hrl-ddpg/scripted/empty");
   const std::string file = Experiment(
       dir,
       "  - {method: hrl-ddpg, budget: {time_limit_s: 60, max_episodes: 500}}\n"
-      "  - {method: hrl-ddpg, label: hrl-scripted, set: {low_level: scripted}}\n",
+      "  - {method: hrl-ddpg, label: hrl-scripted, set: {low_level: scripted}, budget: "
+      "{time_limit_s: 600, max_episodes: " +
+          std::to_string(scripted.max_episodes) + "}}\n",
       1,
       "train_scenes:\n"
       "  - {generate: {seed: 1}, name: t1}\n"

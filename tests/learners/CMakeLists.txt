@@ -1,6 +1,7 @@
 file(GLOB LEARNERS_TESTS ${CMAKE_CURRENT_SOURCE_DIR}/*_test.cc)
 list(FILTER LEARNERS_TESTS EXCLUDE REGEX "_slow_test\\.cc$")
-planbench_test(learners_tests SOURCES ${LEARNERS_TESTS} LIBS planbench::learners planbench::maps)
+planbench_test(learners_tests SOURCES ${LEARNERS_TESTS} LIBS planbench::learners planbench::maps
+  nlohmann_json::nlohmann_json)
 add_dependencies(learners_tests planbench)
 
 # Slow learner tests (*_slow_test.cc): one ctest entry with the label `slow`, outside the
@@ -11,7 +12,8 @@ target_link_libraries(learners_slow_tests PRIVATE planbench::learners planbench:
   GTest::gtest GTest::gtest_main)
 target_include_directories(learners_slow_tests PRIVATE ${PLANBENCH_INCLUDE_ROOT}/tests)
 target_compile_definitions(learners_slow_tests PRIVATE
-  PLANBENCH_SHARED_DIR="${PLANBENCH_SHARED_DIR}")
+  PLANBENCH_SHARED_DIR="${PLANBENCH_SHARED_DIR}"
+  PLANBENCH_TEST_RESOURCES="${PLANBENCH_INCLUDE_ROOT}/tests/resources")
 add_test(NAME learners_slow_tests COMMAND learners_slow_tests)
 set_tests_properties(learners_slow_tests PROPERTIES LABELS slow TIMEOUT 1800)
 

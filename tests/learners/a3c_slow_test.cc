@@ -1,14 +1,15 @@
 // a3c learns each of the paper's scenes with one worker (deterministic) and fixed seeds, within
-// 5000 episodes (the budget of experiments/learners.yaml; 120 s of wall time as a guard): the
-// shared convergence rule holds and the greedy path is collision-free and reaches the goal.
+// the episodes of outcome_cases.h (at least twice the largest count of seeds 1-30: 5000 on P2
+// and P3, the budget of experiments/learners.yaml; 10000 on P1, whose counts have a long tail):
+// the shared convergence rule holds and the greedy path is collision-free and reaches the goal.
 // Label `slow` (about 10 s); the fast P1 case is in a3c_test.cc.
 #include <gtest/gtest.h>
 
 #include <cmath>
 #include <string>
 
-#include "learners/a3c/a3c_method.h"
 #include "maps/scene.h"
+#include "outcome_cases.h"
 #include "support/exact_geometry.h"
 
 namespace planbench::learners {
@@ -18,12 +19,8 @@ void ExpectConverges(const std::string& name, uint64_t seed) {
   const maps::Scene scene =
       maps::LoadScene(std::string(PLANBENCH_SHARED_DIR) + "/scenes/" + name + ".yaml");
   const geometry::Problem problem = scene.MakeProblem(scene.BuildWorld());
-  A3cMethod method;
-  ASSERT_EQ(method.params().Set("workers", "1"), "");
-  geometry::Budget budget;
-  budget.time_limit_s = 120;
-  budget.max_episodes = 5000;
-  const auto r = method.Solve(problem, budget, seed);
+  const testing::OutcomeCase& c = testing::FindOutcomeCase("a3c/" + name);
+  const auto r = testing::MakeOutcomeMethod(c)->Solve(problem, testing::OutcomeBudget(c), seed);
   ASSERT_EQ(r.status, geometry::Status::kExact) << name << " seed " << seed << ": " << r.note;
   ASSERT_GE(r.path.size(), 2u);
   EXPECT_LE(std::hypot(r.path.back().x - problem.goal.x, r.path.back().y - problem.goal.y),
@@ -39,10 +36,10 @@ TEST(A3cScenes, ConvergesOnP1WithOneWorker) {
   for (uint64_t seed : {1, 3}) ExpectConverges("P1", seed);
 }
 TEST(A3cScenes, ConvergesOnP2WithOneWorker) {
-  for (uint64_t seed : {1, 2}) ExpectConverges("P2", seed);
+  for (uint64_t seed : testing::FindOutcomeCase("a3c/P2").seeds) ExpectConverges("P2", seed);
 }
 TEST(A3cScenes, ConvergesOnP3WithOneWorker) {
-  for (uint64_t seed : {1, 2}) ExpectConverges("P3", seed);
+  for (uint64_t seed : testing::FindOutcomeCase("a3c/P3").seeds) ExpectConverges("P3", seed);
 }
 
 }  // namespace

@@ -13,6 +13,7 @@
 #include "learners/nn/mlp.h"
 #include "learners/registry.h"
 #include "maps/scene.h"
+#include "outcome_cases.h"
 #include "support/exact_geometry.h"
 #include "test_world.h"
 
@@ -177,19 +178,24 @@ void ExpectValidPath(const Loaded& l, const geometry::Path& path) {
   }
 }
 
-// The fast case of the default tests: P1, one worker (deterministic), seed 2, within 4000
-// episodes; by the shared rule, a collision-free path to the goal.
+// The fast case of the default tests: P1, one worker (deterministic), seed 2; by the shared
+// rule, a collision-free path to the goal. a3c's convergence count has a long tail (seeds 1-100
+// in the Release build: median 1190, largest 4922), so its budget (outcome_cases.h) is 10000
+// episodes: with 4000, another build's floating-point path left seed 2 unconverged.
 TEST(A3cOutcome, OneWorkerConvergesOnP1WithACollisionFreePath) {
-  const Loaded l = Load("P1");
-  const auto r = MakeA3c({{"workers", "1"}})->Solve(l.problem, Budget(120, 4000), 2);
-  ASSERT_EQ(r.status, geometry::Status::kExact) << r.note;
-  ExpectValidPath(l, r.path);
-  ASSERT_TRUE(r.convergence_episodes.has_value());
-  EXPECT_EQ(static_cast<long>(r.learning_curve.size()), *r.convergence_episodes + 19);
-  EXPECT_LE(*r.convergence_time_s, r.planning_time_s);
-  EXPECT_NE(r.note.find("converged at episode"), std::string::npos) << r.note;
-  EXPECT_GT(r.extra.at("updates"), 0.0);
-  EXPECT_EQ(r.extra.at("greedy_moves"), static_cast<double>(r.path.size() - 1));
+  const testing::OutcomeCase& c = testing::FindOutcomeCase("a3c/P1");
+  const Loaded l = Load(c.problem);
+  for (const uint64_t seed : c.seeds) {
+    const auto r = testing::MakeOutcomeMethod(c)->Solve(l.problem, testing::OutcomeBudget(c), seed);
+    ASSERT_EQ(r.status, geometry::Status::kExact) << "seed " << seed << ": " << r.note;
+    ExpectValidPath(l, r.path);
+    ASSERT_TRUE(r.convergence_episodes.has_value());
+    EXPECT_EQ(static_cast<long>(r.learning_curve.size()), *r.convergence_episodes + 19);
+    EXPECT_LE(*r.convergence_time_s, r.planning_time_s);
+    EXPECT_NE(r.note.find("converged at episode"), std::string::npos) << r.note;
+    EXPECT_GT(r.extra.at("updates"), 0.0);
+    EXPECT_EQ(r.extra.at("greedy_moves"), static_cast<double>(r.path.size() - 1));
+  }
 }
 
 // workers=1 and a fixed seed: two runs give the same record, timings aside.
@@ -240,18 +246,13 @@ TEST(A3c, TwoWorkersRecordEveryEpisodeOnceInTimeOrder) {
 // Saved, then replayed without training: the same greedy path. A file of another shape is
 // refused naming both shapes.
 TEST(A3c, ASavedActorReplaysItsPathAndAnotherShapeIsRefused) {
-  const auto problem = testing::SmallProblem();
+  const testing::OutcomeCase& c = testing::FindOutcomeCase("a3c/small-M1");
+  const auto problem = testing::LoadOutcomeProblem(c.problem).problem;
   const std::string path = ::testing::TempDir() + "/a3c_policy.txt";
-  const std::vector<std::pair<std::string, std::string>> set = {
-      {"step", "1"}, {"headings", "1"}, {"hidden", "16,16"}, {"workers", "1"}};
-  auto with = [&](const std::string& key, const std::string& value) {
-    auto s = set;
-    s.emplace_back(key, value);
-    return s;
-  };
-  const auto a = MakeA3c(with("save", path))->Solve(problem, Budget(60, 3000), 3);
+  const auto a = testing::MakeOutcomeMethod(c, {{"save", path}})
+                     ->Solve(problem, testing::OutcomeBudget(c), c.seeds.at(0));
   ASSERT_EQ(a.status, geometry::Status::kExact) << a.note;
-  const auto b = MakeA3c(with("policy", path))->Solve(problem, Budget(60), 4);
+  const auto b = testing::MakeOutcomeMethod(c, {{"policy", path}})->Solve(problem, Budget(60), 4);
   ASSERT_EQ(b.status, geometry::Status::kExact) << b.note;
   EXPECT_TRUE(b.learning_curve.empty());
   EXPECT_NE(b.note.find("policy loaded"), std::string::npos) << b.note;

@@ -13,6 +13,7 @@
 #include "learners/registry.h"
 #include "maps/generator.h"
 #include "maps/scene.h"
+#include "outcome_cases.h"
 #include "support/exact_geometry.h"
 #include "test_world.h"
 
@@ -142,14 +143,13 @@ TEST(DdpgMethod, ATruncatedPolicyFileIsRefused) {
 
 // The fast learning case of the default tests: an open 50 x 50 room with one box, start and
 // goal on either side of it. Fixed seed, asserted outcome; the budget is episodes (the time
-// limit is far away), so the outcome does not depend on the machine's load. ~1.5 s.
+// limit is far away), so the outcome does not depend on the machine's load, and it is that of
+// outcome_cases.h (at least twice the largest count of seeds 1-30). ~1.5 s.
 TEST(DdpgMethod, LearnsToDriveAroundABoxAndItsTrajectoryIsExactlyCollisionFree) {
-  const auto problem = testing::SmallProblem();
-  auto m = MakeDdpg({});
-  geometry::Budget budget;
-  budget.time_limit_s = 600;
-  budget.max_episodes = 2000;
-  const auto r = m->Solve(problem, budget, 1);
+  const testing::OutcomeCase& c = testing::FindOutcomeCase("ddpg/small");
+  const auto problem = testing::LoadOutcomeProblem(c.problem).problem;
+  const auto r =
+      testing::MakeOutcomeMethod(c)->Solve(problem, testing::OutcomeBudget(c), c.seeds.at(0));
   ASSERT_EQ(r.status, geometry::Status::kExact) << r.note;
   ASSERT_FALSE(r.path.empty());
   EXPECT_DOUBLE_EQ(r.path.front().x, problem.start.x);

@@ -10,6 +10,7 @@
 #include "learners/dqn/dqn_method.h"
 #include "learners/registry.h"
 #include "maps/scene.h"
+#include "outcome_cases.h"
 #include "support/exact_geometry.h"
 #include "support/run_command.h"
 #include "test_world.h"
@@ -245,23 +246,27 @@ void ExpectValidPath(const Loaded& l, const geometry::Path& path) {
 }
 
 // Each of the three learns P1 with its defaults and a fixed seed: converged by the shared rule,
-// a collision-free path to the goal, the learner's numbers filled as q-learning fills them.
+// a collision-free path to the goal, the learner's numbers filled as q-learning fills them. The
+// budget is that of outcome_cases.h (at least twice the largest count of seeds 1-30).
 TEST(DqnFamilyOutcome, EachConvergesOnP1WithACollisionFreePath) {
   const Loaded l = LoadP1();
   for (const char* name : {"dqn", "ddqn", "pdqn"}) {
-    auto m = Make(name);
-    const auto r = m->Solve(l.problem, Budget(), 1);
-    ASSERT_EQ(r.status, geometry::Status::kExact) << name << ": " << r.note;
-    ExpectValidPath(l, r.path);
-    ASSERT_TRUE(r.convergence_episodes.has_value());
-    EXPECT_GE(*r.convergence_episodes, 1);
-    EXPECT_LE(*r.convergence_time_s, r.planning_time_s);
-    EXPECT_EQ(static_cast<long>(r.learning_curve.size()), *r.convergence_episodes + 19) << name;
-    ASSERT_TRUE(r.cumulative_reward.has_value());
-    EXPECT_LT(*r.cumulative_reward, 0.0) << name;
-    EXPECT_NE(r.note.find("converged at episode"), std::string::npos) << r.note;
-    EXPECT_GT(r.extra.at("gradient_steps"), 0.0);
-    EXPECT_EQ(r.extra.at("greedy_moves"), static_cast<double>(r.path.size() - 1));
+    const testing::OutcomeCase& c = testing::FindOutcomeCase(std::string(name) + "/P1");
+    for (const uint64_t seed : c.seeds) {
+      const auto r =
+          testing::MakeOutcomeMethod(c)->Solve(l.problem, testing::OutcomeBudget(c), seed);
+      ASSERT_EQ(r.status, geometry::Status::kExact) << name << ": " << r.note;
+      ExpectValidPath(l, r.path);
+      ASSERT_TRUE(r.convergence_episodes.has_value());
+      EXPECT_GE(*r.convergence_episodes, 1);
+      EXPECT_LE(*r.convergence_time_s, r.planning_time_s);
+      EXPECT_EQ(static_cast<long>(r.learning_curve.size()), *r.convergence_episodes + 19) << name;
+      ASSERT_TRUE(r.cumulative_reward.has_value());
+      EXPECT_LT(*r.cumulative_reward, 0.0) << name;
+      EXPECT_NE(r.note.find("converged at episode"), std::string::npos) << r.note;
+      EXPECT_GT(r.extra.at("gradient_steps"), 0.0);
+      EXPECT_EQ(r.extra.at("greedy_moves"), static_cast<double>(r.path.size() - 1));
+    }
   }
 }
 
@@ -383,15 +388,17 @@ TEST(DqnFamilyCli, ABadConfigurationExitsWithStatusTwoNamingTheParameter) {
 
 // The small world end to end with step 1 and no headings (M1's conditions), all three.
 TEST(DqnFamilyOutcome, TheSmallWorldIsLearnedUnderM1Conditions) {
-  const auto problem = testing::SmallProblem();
   for (const char* name : {"dqn", "ddqn", "pdqn"}) {
-    const auto r = Make(name, {{"step", "1"}, {"headings", "1"}, {"hidden", "32,32"}})
-                       ->Solve(problem, Budget(), 2);
-    ASSERT_EQ(r.status, geometry::Status::kExact) << name << ": " << r.note;
-    ASSERT_FALSE(r.path.empty());
-    EXPECT_TRUE(problem.InGoal(r.path.back()));
-    for (size_t i = 0; i + 1 < r.path.size(); ++i) {
-      EXPECT_TRUE(problem.world->IsMotionValid(r.path[i], r.path[i + 1]));
+    const testing::OutcomeCase& c = testing::FindOutcomeCase(std::string(name) + "/small-M1");
+    const auto problem = testing::LoadOutcomeProblem(c.problem).problem;
+    for (const uint64_t seed : c.seeds) {
+      const auto r = testing::MakeOutcomeMethod(c)->Solve(problem, testing::OutcomeBudget(c), seed);
+      ASSERT_EQ(r.status, geometry::Status::kExact) << name << ": " << r.note;
+      ASSERT_FALSE(r.path.empty());
+      EXPECT_TRUE(problem.InGoal(r.path.back()));
+      for (size_t i = 0; i + 1 < r.path.size(); ++i) {
+        EXPECT_TRUE(problem.world->IsMotionValid(r.path[i], r.path[i + 1]));
+      }
     }
   }
 }

@@ -14,6 +14,7 @@
 #include "learners/registry.h"
 #include "maps/generator.h"
 #include "maps/scene.h"
+#include "outcome_cases.h"
 #include "support/exact_geometry.h"
 #include "test_world.h"
 
@@ -350,21 +351,16 @@ TEST(BuiltinHopController, LeavesTheWallTouchingStartsOfP1ToP3) {
 
 // With this controller as its low level (hrl-ddpg's defaults: controller=builtin), hrl-ddpg
 // leaves the wall-touching starts and reaches the goal on P1-P3, seeds 1-2, within an episode
-// budget (so the outcome does not depend on the load); every trajectory exactly free.
+// budget (outcome_cases.h: so the outcome does not depend on the load, and at least twice the
+// largest count of seeds 1-30); every trajectory exactly free.
 TEST(BuiltinHopController, CarriesHrlDdpgToTheGoalOnP1ToP3) {
   for (const char* name : {"P1", "P2", "P3"}) {
     const Loaded l = Load(name);
-    for (const uint64_t seed : {1, 2}) {
-      std::unique_ptr<geometry::Method> m;
-      for (const auto& info : LearnerMethods()) {
-        if (info.name == "hrl-ddpg") m = info.make();
-      }
-      ASSERT_NE(m, nullptr);
+    const testing::OutcomeCase& c = testing::FindOutcomeCase(std::string("hrl-ddpg/") + name);
+    for (const uint64_t seed : c.seeds) {
+      const auto m = testing::MakeOutcomeMethod(c);
       ASSERT_EQ(m->Validate(), "");
-      geometry::Budget budget;
-      budget.time_limit_s = 600;
-      budget.max_episodes = 3000;
-      const auto r = m->Solve(l.problem, budget, seed);
+      const auto r = m->Solve(l.problem, testing::OutcomeBudget(c), seed);
       ASSERT_EQ(r.status, geometry::Status::kExact) << name << " seed " << seed << ": " << r.note;
       EXPECT_NE(r.note.find("ddpg hop controller"), std::string::npos) << r.note;
       ASSERT_FALSE(r.path.empty());

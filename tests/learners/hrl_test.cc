@@ -3,6 +3,7 @@
 #include <cmath>
 #include <cstdio>
 #include <fstream>
+#include <nlohmann/json.hpp>
 #include <string>
 
 #include "geometry/errors.h"
@@ -15,6 +16,7 @@
 #include "learners/registry.h"
 #include "maps/generator.h"
 #include "maps/scene.h"
+#include "outcome_cases.h"
 #include "support/exact_geometry.h"
 #include "support/run_command.h"
 #include "test_world.h"
@@ -161,11 +163,12 @@ TEST(HrlDdpgMethod, RefusesACombinationThatCannotRunNamingTheParameter) {
 // (the start and goal off the walls), seed 1, an episode budget; every option driven by the
 // actor, the trajectory exactly collision-free.
 TEST(HrlDdpgOutcome, TheBuiltinDdpgControllerDrivesTheHighLevelsWaypointsToTheGoal) {
+  const testing::OutcomeCase& c = testing::FindOutcomeCase("hrl-ddpg/open_room");
   const auto scene =
-      maps::LoadScene(std::string(PLANBENCH_TEST_RESOURCES) + "/scenes/open_room.yaml");
+      maps::LoadScene(std::string(PLANBENCH_TEST_RESOURCES) + "/scenes/" + c.problem + ".yaml");
   const auto problem = scene.MakeProblem(scene.BuildWorld());
-  auto m = MakeHrl();
-  const auto r = m->Solve(problem, Episodes(2000), 1);
+  const auto r =
+      testing::MakeOutcomeMethod(c)->Solve(problem, testing::OutcomeBudget(c), c.seeds.at(0));
   ASSERT_EQ(r.status, geometry::Status::kExact) << r.note;
   EXPECT_NE(r.note.find("ddpg hop controller"), std::string::npos) << r.note;
   ASSERT_FALSE(r.path.empty());
@@ -176,12 +179,10 @@ TEST(HrlDdpgOutcome, TheBuiltinDdpgControllerDrivesTheHighLevelsWaypointsToTheGo
   EXPECT_EQ(r.extra.at("controller_train_s"), 0.0);
 }
 
-// The fast case of the default tests: P1 with the scripted low level, seed 1, an episode
-// budget; the driven trajectory passes the FCL-independent exact arc check.
-TEST(HrlDdpgOutcome, ReachesTheGoalOnP1WithTheScriptedLowLevelOnAnExactlyCollisionFreeTrajectory) {
-  const Loaded l = Load("P1");
-  auto m = MakeHrl({{"low_level", "scripted"}});
-  const auto r = m->Solve(l.problem, Episodes(3000), 1);
+// One scripted hrl-ddpg run of the case on P1: converged, on an exactly free trajectory.
+void ExpectScriptedRunOnP1(const Loaded& l, const testing::OutcomeCase& c, uint64_t seed) {
+  SCOPED_TRACE("seed " + std::to_string(seed));
+  const auto r = testing::MakeOutcomeMethod(c)->Solve(l.problem, testing::OutcomeBudget(c), seed);
   ASSERT_EQ(r.status, geometry::Status::kExact) << r.note;
   ASSERT_FALSE(r.path.empty());
   EXPECT_DOUBLE_EQ(r.path.front().x, l.problem.start.x);
@@ -202,11 +203,21 @@ TEST(HrlDdpgOutcome, ReachesTheGoalOnP1WithTheScriptedLowLevelOnAnExactlyCollisi
   EXPECT_FALSE(r.learning_curve.empty());
 }
 
+// The fast case of the default tests: P1 with the scripted low level, seeds 1 and 2, an
+// episode budget (outcome_cases.h); the driven trajectory passes the FCL-independent exact arc
+// check.
+TEST(HrlDdpgOutcome, ReachesTheGoalOnP1WithTheScriptedLowLevelOnAnExactlyCollisionFreeTrajectory) {
+  const testing::OutcomeCase& c = testing::FindOutcomeCase("hrl-ddpg/scripted/P1");
+  const Loaded l = Load(c.problem);
+  for (const uint64_t seed : c.seeds) ExpectScriptedRunOnP1(l, c, seed);
+}
+
 TEST(HrlDdpgPolicy, ASavedHighLevelTablePlansWithoutTrainingAndIsRefusedElsewhere) {
-  const Loaded p1 = Load("P1");
+  const testing::OutcomeCase& c = testing::FindOutcomeCase("hrl-ddpg/scripted/P1");
+  const Loaded p1 = Load(c.problem);
   const std::string file = ::testing::TempDir() + "/hrl_table.txt";
-  const auto trained =
-      MakeHrl({{"low_level", "scripted"}, {"save", file}})->Solve(p1.problem, Episodes(3000), 2);
+  const auto trained = testing::MakeOutcomeMethod(c, {{"save", file}})
+                           ->Solve(p1.problem, testing::OutcomeBudget(c), c.seeds.back());
   ASSERT_EQ(trained.status, geometry::Status::kExact) << trained.note;
   auto replay = MakeHrl({{"low_level", "scripted"}, {"policy", file}});
   ASSERT_EQ(replay->Validate(), "");
@@ -308,7 +319,16 @@ TEST(HrlDdpgCli, RecordsItsOptionsAsPathStepsAndRefusesATableOfAnotherSceneWithE
   ASSERT_EQ(saved.exit_code, 0) << saved.output;
   std::ifstream in(json);
   const std::string record((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
-  EXPECT_NE(record.find("\"path_steps\":23"), std::string::npos) << record.substr(0, 400);
+  // The options, not the trajectory's points: P1's shortest option sequence under M4 is 23
+  // (learners/README.md); how close to it a run converges depends on the build's floating-point
+  // path, as in the in-process test above.
+  const auto j = nlohmann::json::parse(record);
+  ASSERT_TRUE(j.at("path_steps").is_number()) << record.substr(0, 400);
+  const double steps = j.at("path_steps").get<double>();
+  EXPECT_GE(steps, 23.0) << record.substr(0, 400);
+  EXPECT_LE(steps, 30.0) << record.substr(0, 400);
+  EXPECT_EQ(steps, j.at("extra").at("path_steps").get<double>());
+  EXPECT_LT(steps + 1, static_cast<double>(j.at("path").size()));
   const auto refused = testing::RunCommand(bin +
                                            " plan P2 --method hrl-ddpg --set "
                                            "low_level=scripted --policy " +

@@ -5,8 +5,8 @@
 #include <string>
 
 #include "geometry/metrics.h"
-#include "learners/tabular/q_learning.h"
 #include "maps/scene.h"
+#include "outcome_cases.h"
 
 namespace planbench::learners {
 namespace {
@@ -17,11 +17,9 @@ namespace {
 TEST(LatticeLearning, EveryLearningCurveSampleCarriesTheGreedyPathLength) {
   const maps::Scene scene = maps::LoadScene(std::string(PLANBENCH_SHARED_DIR) + "/scenes/P1.yaml");
   const geometry::Problem problem = scene.MakeProblem(scene.BuildWorld());
-  QLearningMethod m;
-  geometry::Budget budget;
-  budget.time_limit_s = 30;
-  budget.max_episodes = 5000;
-  const auto r = m.Solve(problem, budget, 1);
+  const testing::OutcomeCase& c = testing::FindOutcomeCase("q-learning/defaults/P1");
+  const auto r =
+      testing::MakeOutcomeMethod(c)->Solve(problem, testing::OutcomeBudget(c), c.seeds.at(0));
   ASSERT_EQ(r.status, geometry::Status::kExact) << r.note;
   ASSERT_FALSE(r.learning_curve.empty());
   EXPECT_FALSE(r.learning_curve.front().greedy_length.has_value())

@@ -12,6 +12,7 @@
 #include "learners/registry.h"
 #include "learners/tabular/q_table.h"
 #include "maps/scene.h"
+#include "outcome_cases.h"
 #include "support/exact_geometry.h"
 #include "support/run_command.h"
 #include "test_world.h"
@@ -59,17 +60,12 @@ void ExpectValidPath(const Loaded& l, const geometry::Path& path) {
   }
 }
 
-const std::vector<std::pair<std::string, std::vector<std::pair<std::string, std::string>>>> kRows =
-    {
-        {"M1", {{"actions", "4"}, {"step", "1"}, {"headings", "1"}, {"potential_field", "off"}}},
-        {"M2", {{"actions", "8"}, {"step", "1"}, {"headings", "1"}, {"potential_field", "off"}}},
-        {"M3", {{"actions", "8"}, {"step", "3"}, {"headings", "1"}, {"potential_field", "off"}}},
-        {"M4", {{"actions", "4"}, {"step", "3"}, {"headings", "8"}, {"potential_field", "off"}}},
-        {"M5",
-         {{"actions", "4"}, {"step", "1"}, {"headings", "1"}, {"potential_field", "reward+init"}}},
-        {"M6",
-         {{"actions", "4"}, {"step", "3"}, {"headings", "8"}, {"potential_field", "reward+init"}}},
-};
+const char* const kRows[] = {"M1", "M2", "M3", "M4", "M5", "M6"};
+
+// A default test's learner outcome (outcome_cases.h): its settings, seeds and budget.
+const testing::OutcomeCase& Case(const std::string& name) {
+  return testing::FindOutcomeCase("q-learning/" + name);
+}
 
 TEST(QLearning, IsRegisteredWithTheTableConditionsAsParameters) {
   const auto methods = LearnerMethods();
@@ -89,11 +85,12 @@ TEST(QLearning, IsRegisteredWithTheTableConditionsAsParameters) {
 // collision-free, and the result carries the learner's numbers.
 TEST(QLearningOutcome, EveryTable1ConditionConvergesOnP1) {
   const Loaded l = Load("P1");
-  for (const auto& [label, set] : kRows) {
-    for (uint64_t seed : {1u, 2u}) {
-      auto m = Make(set);
-      const auto r = m->Solve(l.problem, Budget(), seed);
-      ASSERT_EQ(r.status, geometry::Status::kExact) << label << " seed " << seed << ": " << r.note;
+  for (const char* row : kRows) {
+    const testing::OutcomeCase& c = Case(std::string(row) + "/P1");
+    for (const uint64_t seed : c.seeds) {
+      const auto r =
+          testing::MakeOutcomeMethod(c)->Solve(l.problem, testing::OutcomeBudget(c), seed);
+      ASSERT_EQ(r.status, geometry::Status::kExact) << row << " seed " << seed << ": " << r.note;
       ExpectValidPath(l, r.path);
       ASSERT_TRUE(r.convergence_episodes.has_value());
       EXPECT_GE(*r.convergence_episodes, 1);
@@ -104,17 +101,21 @@ TEST(QLearningOutcome, EveryTable1ConditionConvergesOnP1) {
   }
 }
 
+// Runs a case's seeds on `l` and expects each to converge with a valid path.
+void ExpectCaseConverges(const testing::OutcomeCase& c, const Loaded& l) {
+  for (const uint64_t seed : c.seeds) {
+    const auto r = testing::MakeOutcomeMethod(c)->Solve(l.problem, testing::OutcomeBudget(c), seed);
+    ASSERT_EQ(r.status, geometry::Status::kExact) << c.name << " seed " << seed << ": " << r.note;
+    ExpectValidPath(l, r.path);
+  }
+}
+
 // P2 and P3 with the same conditions: since their corridors were widened (issue 8) every row,
 // step 3 included, converges with a valid path.
 TEST(QLearningOutcome, EveryTable1ConditionConvergesOnP2AndP3) {
   for (const char* scene : {"P2", "P3"}) {
     const Loaded l = Load(scene);
-    for (const auto& [label, set] : kRows) {
-      auto m = Make(set);
-      const auto r = m->Solve(l.problem, Budget(), 3);
-      ASSERT_EQ(r.status, geometry::Status::kExact) << scene << " " << label << ": " << r.note;
-      ExpectValidPath(l, r.path);
-    }
+    for (const char* row : kRows) ExpectCaseConverges(Case(std::string(row) + "/" + scene), l);
   }
 }
 
@@ -123,56 +124,40 @@ TEST(QLearningOutcome, EveryTable1ConditionConvergesOnP2AndP3) {
 // and step 1 passes it.
 TEST(QLearningOutcome, ACorridorOffTheStepThreeSubLatticeIsProvedInfeasible) {
   const Loaded l = Load(std::string(PLANBENCH_TEST_RESOURCES) + "/scenes/sublattice_corridor");
-  for (const auto& [label, set] : kRows) {
-    auto m = Make(set);
-    const auto r = m->Solve(l.problem, Budget(), 3);
+  for (const char* row : kRows) {
+    const testing::Settings set = testing::TableRow(row);
     if (set[1].second == "3") {
-      EXPECT_EQ(r.status, geometry::Status::kInfeasible) << label;
+      const auto r = Make(set)->Solve(l.problem, Budget(), 3);
+      EXPECT_EQ(r.status, geometry::Status::kInfeasible) << row;
       EXPECT_TRUE(r.path.empty());
       continue;
     }
-    ASSERT_EQ(r.status, geometry::Status::kExact) << label << ": " << r.note;
-    ExpectValidPath(l, r.path);
+    ExpectCaseConverges(Case(std::string(row) + "/sublattice_corridor"), l);
   }
 }
 
 TEST(QLearningOutcome, M6WithStepOneSolvesP2AndP3) {
   for (const char* scene : {"P2", "P3"}) {
-    const Loaded l = Load(scene);
-    auto m = Make(
-        {{"actions", "4"}, {"step", "1"}, {"headings", "8"}, {"potential_field", "reward+init"}});
-    const auto r = m->Solve(l.problem, Budget(), 5);
-    ASSERT_EQ(r.status, geometry::Status::kExact) << scene << ": " << r.note;
-    ExpectValidPath(l, r.path);
+    ExpectCaseConverges(Case(std::string("M6-step1/") + scene), Load(scene));
   }
 }
 
 TEST(QLearning, TheSameSeedGivesTheSameRun) {
   const Loaded l = Load("P1");
-  auto a = Make(kRows[0].second)->Solve(l.problem, Budget(), 9);
-  auto b = Make(kRows[0].second)->Solve(l.problem, Budget(), 9);
+  auto a = Make(testing::TableRow("M1"))->Solve(l.problem, Budget(), 9);
+  auto b = Make(testing::TableRow("M1"))->Solve(l.problem, Budget(), 9);
   EXPECT_EQ(a.convergence_episodes, b.convergence_episodes);
   ASSERT_EQ(a.path.size(), b.path.size());
   for (size_t i = 0; i < a.path.size(); ++i) EXPECT_EQ(a.path[i].x, b.path[i].x);
 }
 
 TEST(QLearning, BoltzmannExplorationAlsoConverges) {
-  const Loaded l = Load("P1");
-  auto m = Make({{"exploration", "boltzmann"},
-                 {"temperature_start", "0.5"},
-                 {"temperature_end", "0"},
-                 {"temperature_decay", "20"},
-                 {"step", "3"},
-                 {"headings", "8"},
-                 {"potential_field", "reward+init"}});
-  const auto r = m->Solve(l.problem, Budget(), 4);
-  ASSERT_EQ(r.status, geometry::Status::kExact) << r.note;
-  ExpectValidPath(l, r.path);
+  ExpectCaseConverges(Case("boltzmann/P1"), Load("P1"));
 }
 
 TEST(QLearning, AnExhaustedBudgetIsATimeoutThatSaysHowFarItGot) {
   const Loaded l = Load("P1");
-  auto m = Make(kRows[0].second);
+  auto m = Make(testing::TableRow("M1"));
   const auto r = m->Solve(l.problem, Budget(10), 1);
   EXPECT_EQ(r.status, geometry::Status::kTimeout);
   EXPECT_FALSE(r.convergence_episodes.has_value());
@@ -249,13 +234,11 @@ TEST(QTable, MalformedFilesAreRefusedWithTheLine) {
 TEST(QLearning, ASavedPolicyReplaysItsPathWithoutTraining) {
   const Loaded l = Load("P1");
   const std::string file = ::testing::TempDir() + "/qtable_policy.txt";
-  auto trained =
-      Make({{"step", "3"}, {"headings", "8"}, {"potential_field", "reward+init"}, {"save", file}});
-  const auto a = trained->Solve(l.problem, Budget(), 1);
-  ASSERT_EQ(a.status, geometry::Status::kExact);
-  auto loaded = Make(
-      {{"step", "3"}, {"headings", "8"}, {"potential_field", "reward+init"}, {"policy", file}});
-  const auto b = loaded->Solve(l.problem, Budget(), 2);
+  const testing::OutcomeCase& c = Case("M6/P1");
+  const auto a = testing::MakeOutcomeMethod(c, {{"save", file}})
+                     ->Solve(l.problem, testing::OutcomeBudget(c), c.seeds.at(0));
+  ASSERT_EQ(a.status, geometry::Status::kExact) << a.note;
+  const auto b = testing::MakeOutcomeMethod(c, {{"policy", file}})->Solve(l.problem, Budget(), 2);
   ASSERT_EQ(b.status, geometry::Status::kExact) << b.note;
   EXPECT_TRUE(b.learning_curve.empty());
   EXPECT_NE(b.note.find("policy loaded"), std::string::npos);

@@ -7,6 +7,7 @@
 
 #include "geometry/errors.h"
 #include "learners/registry.h"
+#include "outcome_cases.h"
 #include "test_world.h"
 
 namespace planbench::learners {
@@ -93,20 +94,15 @@ std::unique_ptr<geometry::Method> Make(
 // Trained on the small world, saved, and replayed without training: the same greedy path. The
 // same file under another action set has another shape: refused.
 TEST(QNetworkFile, ASavedNetworkReplaysItsPathWithoutTraining) {
-  const auto problem = testing::SmallProblem();
+  const testing::OutcomeCase& c = testing::FindOutcomeCase("ddqn/small-M1");
+  const auto problem = testing::LoadOutcomeProblem(c.problem).problem;
   const std::string path = ::testing::TempDir() + "/qnet_policy.txt";
-  const std::vector<std::pair<std::string, std::string>> set = {
-      {"step", "1"}, {"headings", "1"}, {"hidden", "32,32"}};
-  auto with = [&](const std::string& key, const std::string& value) {
-    auto s = set;
-    s.emplace_back(key, value);
-    return s;
-  };
+  const auto a = testing::MakeOutcomeMethod(c, {{"save", path}})
+                     ->Solve(problem, testing::OutcomeBudget(c), c.seeds.at(0));
+  ASSERT_EQ(a.status, geometry::Status::kExact) << a.note;
   geometry::Budget budget;
   budget.time_limit_s = 30;
-  const auto a = Make("ddqn", with("save", path))->Solve(problem, budget, 3);
-  ASSERT_EQ(a.status, geometry::Status::kExact) << a.note;
-  const auto b = Make("ddqn", with("policy", path))->Solve(problem, budget, 4);
+  const auto b = testing::MakeOutcomeMethod(c, {{"policy", path}})->Solve(problem, budget, 4);
   ASSERT_EQ(b.status, geometry::Status::kExact) << b.note;
   EXPECT_TRUE(b.learning_curve.empty());
   EXPECT_NE(b.note.find("policy loaded"), std::string::npos) << b.note;
