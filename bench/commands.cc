@@ -45,6 +45,8 @@ CLI::Validator PositiveInteger() {
       },
       "INT>=1");
 }
+}  // namespace
+
 CLI::Validator PositiveSeconds() {
   return CLI::Validator(
       [](std::string& text) -> std::string {
@@ -62,6 +64,8 @@ CLI::Validator PositiveSeconds() {
       "SECONDS>0");
 }
 
+namespace {
+
 void AddList(CLI::App* app) {
   auto* cmd = app->add_subcommand("list", "every method and built-in scene, one a line");
   auto params = std::make_shared<bool>(false);
@@ -72,7 +76,8 @@ void AddList(CLI::App* app) {
     for (const auto& m : AllMethods()) {
       std::cout << "method " << m.name << "  " << m.summary << "\n";
       if (*params) {
-        std::cout << "  (plan's default time limit: " << m.default_time_limit_s << " s)\n";
+        std::cout << "  (default time limit, when no budget gives one: " << m.default_time_limit_s
+                  << " s)\n";
         std::cout << m.make()->params().Describe();
       }
     }
@@ -163,20 +168,16 @@ void AddPlan(CLI::App* app) {
         throw geometry::ConfigError(known ? "" : "--method", 0, error);
       }
       geometry::Budget budget;
-      budget.time_limit_s = args->time_limit;
-      if (!(budget.time_limit_s > 0.0)) {
-        budget.time_limit_s = 1.0;
-        for (const auto& m : AllMethods()) {
-          if (m.name == args->method) budget.time_limit_s = m.default_time_limit_s;
-        }
-      }
+      const bool time_limit_default = !(args->time_limit > 0.0);
+      budget.time_limit_s = time_limit_default ? DefaultTimeLimit(args->method) : args->time_limit;
       if (args->episodes > 0) budget.max_episodes = args->episodes;
       const std::string bad = budget.Validate();
       if (!bad.empty()) throw geometry::ConfigError("budget", 0, bad);
       const auto world = scene.BuildWorld();
       const auto problem = scene.MakeProblem(world);
-      const RunSpec spec{args->method, args->label, scene.name,
-                         args->seed,   budget,      method->params().Values()};
+      const RunSpec spec{args->method,      args->label, scene.name,
+                         args->seed,        budget,      method->params().Values(),
+                         time_limit_default};
       geometry::MethodResult result;
       const nlohmann::json record = SolveAndRecord(*method, problem, spec, args->smooth, &result);
       // With --json - stdout carries the record alone (for | jq): the summary goes to stderr.

@@ -6,7 +6,8 @@
 
 namespace CLI {
 class App;
-}
+class Validator;
+}  // namespace CLI
 
 namespace planbench::bench {
 
@@ -33,6 +34,10 @@ void AddCompareCommand(CLI::App* app);
 /// `planbench train-controller --out FILE [--seed N] [--time-limit S]`: hrl-ddpg's hop
 /// controller (bench/train_controller_command.cc).
 void AddTrainControllerCommand(CLI::App* app);
+
+/// CLI11's check of a --time-limit flag: a finite number of seconds > 0, at most
+/// geometry::kMaxTimeLimitS, checked on the text before CLI11 converts it.
+CLI::Validator PositiveSeconds();
 
 /// A hash of a resolved experiment (DIR/experiment.json without the file's path): 16 hex digits,
 /// equal for the shards of one experiment on any machine.

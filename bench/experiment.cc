@@ -329,7 +329,8 @@ class Builder {
 
   /// Null for a skipped unknown method.
   std::optional<size_t> AddMethod(const Reader& r, const YAML::Node& node,
-                                  const geometry::Budget& file_budget, long train_set) {
+                                  const geometry::Budget& file_budget, bool file_gives_time_limit,
+                                  long train_set) {
     r.ExpectMap(node, "a method entry", {"method"}, {"label", "set", "smooth", "budget"});
     MethodEntry m;
     m.method = r.Text(node["method"], "method");
@@ -350,12 +351,13 @@ class Builder {
     }
     if (node["smooth"]) m.smooth = r.Bool(node["smooth"], "smooth");
     m.budget = node["budget"] ? ReadBudget(r, node["budget"], file_budget, "budget") : file_budget;
+    // No budget of the entry or of its file gives a time limit: the method's own.
+    m.time_limit_default =
+        !file_gives_time_limit && !(node["budget"] && node["budget"]["time_limit_s"]);
+    if (m.time_limit_default) m.budget.time_limit_s = DefaultTimeLimit(m.method);
     m.where = r.Where(node);
 
-    const auto& all = AllMethods();
-    const bool known = std::any_of(
-        all.begin(), all.end(), [&](const geometry::MethodInfo& i) { return i.name == m.method; });
-    if (!known) {
+    if (!FindMethod(m.method)) {
       if (options_.allow_missing_methods) {
         if (!missing_labels_.insert(m.label).second) return std::nullopt;
         x_.missing.push_back({m.label, m.method, m.where});
@@ -578,7 +580,9 @@ class Builder {
           r.Fail(item, "label '" + label +
                            "' is listed twice in this file: give each configuration its own label");
         }
-        if (const auto id = AddMethod(r, item, budget, train_set)) method_ids.push_back(*id);
+        const bool gives_time_limit = root["budget"] && root["budget"]["time_limit_s"];
+        if (const auto id = AddMethod(r, item, budget, gives_time_limit, train_set))
+          method_ids.push_back(*id);
       }
       for (size_t m : method_ids) {
         if (x_.methods[m].train_set < 0) continue;

@@ -82,6 +82,8 @@ struct MethodEntry {
   geometry::Capabilities capabilities;
   bool smooth = false;
   geometry::Budget budget;
+  bool time_limit_default =
+      false;          ///< no budget gave time_limit_s: the method's (DefaultTimeLimit)
   std::string where;  ///< FILE:LINE of its first entry
   /// The parameter that loads a learner's policy (what Method::Train saved); "" for a planner.
   std::string policy_parameter;

@@ -26,7 +26,7 @@ struct MovingAiArgs {
   std::vector<std::string> settings;
   long limit = 0;
   uint64_t seed = 1;
-  double time_limit = 1.0;
+  double time_limit = 0.0;  ///< 0: the method's default (DefaultTimeLimit)
   bool verbose = false;
 };
 
@@ -122,7 +122,7 @@ Tally RunMethod(const MovingAiArgs& args, const std::vector<maps::MovingAiProble
   auto method = MakeMethod(args.method, args.settings, &error);
   if (!method) throw geometry::ConfigError("--method", 0, error);
   geometry::Budget budget;
-  budget.time_limit_s = args.time_limit;
+  budget.time_limit_s = args.time_limit > 0.0 ? args.time_limit : DefaultTimeLimit(args.method);
   if (const std::string bad = budget.Validate(); !bad.empty()) {
     throw geometry::ConfigError("--time-limit", 0, bad);
   }
@@ -169,7 +169,11 @@ void AddMovingAiCommand(CLI::App* app) {
   cmd->add_option("--limit", args->limit,
                   "only N problems, spread evenly over the file's buckets (default all)");
   cmd->add_option("--seed", args->seed, "seed of every random stream (default 1)");
-  cmd->add_option("--time-limit", args->time_limit, "budget per problem in seconds (default 1)");
+  cmd->add_option(
+         "--time-limit", args->time_limit,
+         "budget per problem in seconds, > 0 (default: the method's, which `planbench list "
+         "--params` shows)")
+      ->check(PositiveSeconds());
   cmd->add_flag("--verbose,-v", args->verbose, "one line per problem");
   cmd->callback([args] {
     try {

@@ -36,6 +36,7 @@ json Base(const RunSpec& spec) {
   r["scene"] = spec.scene;
   r["seed"] = spec.seed;
   r["time_limit_s"] = spec.budget.time_limit_s;
+  r["time_limit_source"] = spec.time_limit_default ? "method default" : "budget";
   r["max_episodes"] = spec.budget.max_episodes;
   r["params"] = spec.params;
   return r;

@@ -20,6 +20,8 @@ struct RunSpec {
   uint64_t seed = 0;
   geometry::Budget budget;
   std::map<std::string, std::string> params;
+  /// No budget gave a time limit: budget.time_limit_s is the method's default (DefaultTimeLimit).
+  bool time_limit_default = false;
 };
 
 /// Builds the record. The path is checked here, independently of the method: `solved` is true

@@ -18,6 +18,18 @@ const std::vector<geometry::MethodInfo>& AllMethods() {
   return all;
 }
 
+const geometry::MethodInfo* FindMethod(const std::string& name) {
+  for (const auto& info : AllMethods()) {
+    if (info.name == name) return &info;
+  }
+  return nullptr;
+}
+
+double DefaultTimeLimit(const std::string& method) {
+  const geometry::MethodInfo* info = FindMethod(method);
+  return info ? info->default_time_limit_s : geometry::Budget().time_limit_s;
+}
+
 std::unique_ptr<geometry::Method> MakeMethod(const std::string& name,
                                              const std::vector<std::string>& settings,
                                              std::string* error) {

@@ -198,7 +198,13 @@ constexpr size_t kOutputKeep = 64 * 1024;  // bytes of a child's output kept for
 /// A run's identity; a run that loads a training's policy has the file in its parameters.
 RunSpec SpecOf(const Experiment& x, const PlannedRun& run, const std::string& out_dir) {
   const MethodEntry& m = x.methods[run.method];
-  RunSpec spec{m.method, m.label, x.scenes[run.scene].scene.name, run.seed, m.budget, m.params};
+  RunSpec spec{m.method,
+               m.label,
+               x.scenes[run.scene].scene.name,
+               run.seed,
+               m.budget,
+               m.params,
+               m.time_limit_default};
   if (run.training >= 0) spec.params[m.policy_parameter] = PolicyPath(out_dir, m, run.seed);
   return spec;
 }
@@ -214,7 +220,13 @@ rlim_t MappedBytes() {
 /// A training's identity: its scene is the train set's name.
 RunSpec TrainingSpecOf(const Experiment& x, const PlannedTraining& t) {
   const MethodEntry& m = x.methods[t.method];
-  return RunSpec{m.method, m.label, x.train_sets[m.train_set].name, t.seed, m.budget, m.params};
+  return RunSpec{m.method,
+                 m.label,
+                 x.train_sets[m.train_set].name,
+                 t.seed,
+                 m.budget,
+                 m.params,
+                 m.time_limit_default};
 }
 
 std::vector<std::string> TrainSceneNames(const Experiment& x, const PlannedTraining& t) {

@@ -120,9 +120,11 @@ struct MethodInfo {
   std::string name;     ///< command-line name, lower case with dashes
   std::string summary;  ///< one line for `planbench list`
   std::unique_ptr<Method> (*make)();
-  /// The time limit `plan` gives when --time-limit is not: enough for the method to solve P1
-  /// (a deep learner trains for seconds where a planner needs milliseconds).
-  double default_time_limit_s = 1.0;
+  /// The time limit of a run whose budget gives none (`plan` without --time-limit, an experiment
+  /// entry whose budgets have no time_limit_s, `movingai`): enough for the method to solve P1 (a
+  /// deep learner trains for seconds where a planner needs milliseconds). bench::DefaultTimeLimit
+  /// reads it; a method without its own takes Budget's.
+  double default_time_limit_s = Budget().time_limit_s;
 };
 
 }  // namespace planbench::geometry

@@ -140,7 +140,7 @@ geometry::MethodInfo A3cInfo() {
           "asynchronous advantage actor-critic (Eq. 26): softmax actor and critic MLPs, n-step "
           "returns, entropy bonus, `workers` threads on shared Adam; lattice MDP parameters as "
           "q-learning's (default M4 as dqn)",
-          MakeA3c};
+          MakeA3c, kDeepLearnerTimeLimitS};
 }
 
 }  // namespace planbench::learners

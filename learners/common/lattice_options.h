@@ -18,6 +18,11 @@
 
 namespace planbench::learners {
 
+/// The time limit of a lattice learner with a network (dqn, ddqn, pdqn, a3c, hrl-ddpg) when a
+/// budget gives none (MethodInfo::default_time_limit_s): they train for seconds on P1 (dqn 4.2 s,
+/// ddqn 2.6 s, pdqn 0.7 s on a 2-core machine at load 12), where q-learning needs milliseconds.
+constexpr double kDeepLearnerTimeLimitS = 15.0;
+
 // The checks of ParamSet::Declare that the learners' parameters use.
 using geometry::Above;
 using geometry::AtLeast;

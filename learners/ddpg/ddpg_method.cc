@@ -9,6 +9,10 @@
 
 namespace planbench::learners {
 
+/// ddpg's time limit when a budget gives none (MethodInfo::default_time_limit_s): it trains for
+/// 5-35 s on P1-P3 (learners/README.md, "Measured").
+constexpr double kDdpgTimeLimitS = 30.0;
+
 using geometry::AtLeast;
 using geometry::Within;
 
@@ -373,7 +377,7 @@ geometry::MethodInfo DdpgInfo() {
           "deep deterministic policy gradient on the continuous differential drive: wheel "
           "speeds, exact arcs, 16 range rays, geodesic progress reward; TD3 refinements as "
           "options (twin_critics, target_smoothing, policy_delay)",
-          MakeDdpg};
+          MakeDdpg, kDdpgTimeLimitS};
 }
 
 }  // namespace planbench::learners

@@ -226,21 +226,21 @@ geometry::MethodInfo DqnInfo() {
   return {"dqn",
           "deep Q-network (Eq. 23): MLP on lattice-state features, replay, target network, "
           "epsilon-greedy; lattice MDP parameters as q-learning's (default M4: step 3, 8 headings)",
-          MakeDqn};
+          MakeDqn, kDeepLearnerTimeLimitS};
 }
 
 geometry::MethodInfo DdqnInfo() {
   return {"ddqn",
           "double DQN (Eq. 27): dqn with the online network choosing and the target evaluating "
           "a' (double_q=true)",
-          MakeDdqn};
+          MakeDdqn, kDeepLearnerTimeLimitS};
 }
 
 geometry::MethodInfo PdqnInfo() {
   return {"pdqn",
           "DQN with the potential field (Eq. 24-25): its reward term, its seeded Q-values for "
           "untried moves and as the network's pre-training (potential_field=on; default M6)",
-          MakePdqn};
+          MakePdqn, kDeepLearnerTimeLimitS};
 }
 
 }  // namespace planbench::learners

@@ -262,7 +262,7 @@ geometry::MethodInfo HrlDdpgInfo() {
           "hierarchical RL: SMDP Q-learning of the next lattice waypoint (options under the "
           "M-conditions actions/step/headings/potential_field), driven by a waypoint "
           "controller (low_level=ddpg | scripted); returns the driven trajectory",
-          MakeHrlDdpg};
+          MakeHrlDdpg, kDeepLearnerTimeLimitS};
 }
 
 }  // namespace planbench::learners

@@ -63,9 +63,10 @@ TEST(Cli, PlanUsesTheMethodsDefaultBudgetAndListShowsIt) {
   const auto list = Planbench({"list", "--params"});
   EXPECT_EQ(list.status, 0);
   const std::string dqn = list.out.substr(list.out.find("method dqn "));
-  EXPECT_EQ(dqn.find("(plan's default time limit: 15 s)"), dqn.find('\n') + 3) << dqn;
+  EXPECT_EQ(dqn.find("(default time limit, when no budget gives one: 15 s)"), dqn.find('\n') + 3)
+      << dqn;
   const std::string astar = list.out.substr(list.out.find("method astar "));
-  EXPECT_NE(astar.find("(plan's default time limit: 1 s)"), std::string::npos);
+  EXPECT_NE(astar.find("(default time limit, when no budget gives one: 1 s)"), std::string::npos);
   // One training episode: quick, and the record shows the budget plan gave.
   const auto r = Planbench({"plan", "P1", "--method", "dqn", "--episodes", "1", "--json", "-"});
   ASSERT_FALSE(r.out.empty()) << r.err;

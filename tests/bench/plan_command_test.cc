@@ -2,7 +2,9 @@
 // file's key names as flags, and the error policy's exit statuses (issue 8).
 #include <gtest/gtest.h>
 
+#include <map>
 #include <nlohmann/json.hpp>
+#include <string>
 
 #include "test_support.h"
 
@@ -10,6 +12,9 @@ namespace planbench::bench {
 namespace {
 
 using testing::Planbench;
+using testing::Records;
+using testing::TempDir;
+using testing::WriteText;
 
 struct Refusal {
   std::vector<std::string> args;
@@ -75,6 +80,55 @@ TEST(PlanCommand, ADirectoryGivenAsASceneSaysSo) {
   const auto r = Planbench({"plan", "/tmp", "--method", "astar"});
   EXPECT_EQ(r.status, 2);
   EXPECT_NE(r.err.find("/tmp: is a directory"), std::string::npos) << r.err;
+}
+
+// One default per setting: a method whose budget gives no time limit gets its own
+// (MethodInfo::default_time_limit_s, `list --params`), from `plan` and from `run` alike, and the
+// record says where its limit came from. A given limit, in the file's budget or the entry's, is
+// the limit, and the record says so too. (Before, an experiment entry for ddpg without a time
+// limit got Budget's 1 s while `plan` gave it 30 s.)
+TEST(TimeLimitDefault, PlanAndRunGiveAMethodWithoutATimeLimitItsOwnAndTheRecordSaysSo) {
+  const auto plan = Planbench({"plan", "P1", "--method", "ddpg", "--episodes", "1", "--json", "-"});
+  const auto planned = nlohmann::json::parse(plan.out.substr(plan.out.find('{')));
+  EXPECT_EQ(planned["time_limit_s"], 30.0) << plan.err;
+  EXPECT_EQ(planned["time_limit_source"], "method default");
+  const auto given = Planbench(
+      {"plan", "P1", "--method", "ddpg", "--episodes", "1", "--time-limit", "7", "--json", "-"});
+  const auto given_record = nlohmann::json::parse(given.out.substr(given.out.find('{')));
+  EXPECT_EQ(given_record["time_limit_s"], 7.0);
+  EXPECT_EQ(given_record["time_limit_source"], "budget");
+
+  TempDir dir;
+  const std::string file = dir.File("x.yaml");
+  WriteText(file,
+            "format: planbench-experiment/1\nname: limits\nseeds: 1\nscenes: [P1]\n"
+            "budget: {max_episodes: 1}\nmethods:\n"
+            "  - {method: ddpg}\n"
+            "  - {method: astar}\n"
+            "  - {method: ddpg, label: ddpg-given, budget: {time_limit_s: 7}}\n");
+  const std::string out = dir.File("out");
+  const auto run = Planbench({"run", file, "--out", out, "--no-report"});
+  ASSERT_EQ(run.status, 0) << run.err;
+  std::map<std::string, nlohmann::json> by_label;
+  for (const auto& r : Records(out)) by_label[r["label"]] = r;
+  ASSERT_EQ(by_label.size(), 3u);
+  EXPECT_EQ(by_label["ddpg"]["time_limit_s"], planned["time_limit_s"]);
+  EXPECT_EQ(by_label["ddpg"]["time_limit_source"], "method default");
+  EXPECT_EQ(by_label["astar"]["time_limit_s"], 1.0);
+  EXPECT_EQ(by_label["astar"]["time_limit_source"], "method default");
+  EXPECT_EQ(by_label["ddpg-given"]["time_limit_s"], 7.0);
+  EXPECT_EQ(by_label["ddpg-given"]["time_limit_source"], "budget");
+
+  // A time limit in the file's budget is every entry's.
+  WriteText(file,
+            "format: planbench-experiment/1\nname: limits2\nseeds: 1\nscenes: [P1]\n"
+            "budget: {time_limit_s: 2, max_episodes: 1}\nmethods:\n  - {method: ddpg}\n");
+  const std::string out2 = dir.File("out2");
+  ASSERT_EQ(Planbench({"run", file, "--out", out2, "--no-report"}).status, 0);
+  const auto records = Records(out2);
+  ASSERT_EQ(records.size(), 1u);
+  EXPECT_EQ(records[0]["time_limit_s"], 2.0);
+  EXPECT_EQ(records[0]["time_limit_source"], "budget");
 }
 
 }  // namespace
