@@ -28,26 +28,28 @@ std::string StatusCounts(const std::vector<const Run*>& runs) {
   return s;
 }
 
-}  // namespace
-
-void Generalisation(ReportContext& ctx) {
-  if (ctx.info.train_sets.empty()) return;
+/// The test scenes: those where a configuration that trains on a train set ran.
+std::vector<std::string> TestScenes(const ExperimentInfo& info) {
   std::set<std::string> trained;
-  for (const auto& c : ctx.info.configs) {
+  for (const auto& c : info.configs) {
     if (!c.train_set.empty()) trained.insert(c.label);
   }
-  std::vector<std::string> scenes;  // the test scenes: where a trained configuration ran
-  for (const auto& scene : ctx.info.scenes) {
-    for (const ConfigInfo* c : ConfigsOn(ctx.info, scene.name)) {
+  std::vector<std::string> scenes;
+  for (const auto& scene : info.scenes) {
+    for (const ConfigInfo* c : ConfigsOn(info, scene.name)) {
       if (trained.count(c->label)) {
         scenes.push_back(scene.name);
         break;
       }
     }
   }
-  if (scenes.empty()) return;
-  // The A* optimum of a test scene: the median length of astar's solved runs there (astar is
-  // deterministic: every seed has the same path).
+  return scenes;
+}
+
+/// The A* optimum of each test scene that has one: the median length of astar's solved runs
+/// there (astar is deterministic: every seed has the same path).
+std::map<std::string, double> Optima(const ReportContext& ctx,
+                                     const std::vector<std::string>& scenes) {
   std::map<std::string, double> optimum;
   for (const auto& scene : scenes) {
     for (const ConfigInfo* c : ConfigsOn(ctx.info, scene)) {
@@ -59,6 +61,66 @@ void Generalisation(ReportContext& ctx) {
       }
     }
   }
+  return optimum;
+}
+
+/// One configuration's row of the table and of generalisation.csv, over the test scenes.
+void AddRow(const ReportContext& ctx, const ConfigInfo& c, const std::vector<std::string>& scenes,
+            const std::map<std::string, double>& optimum,
+            std::vector<std::vector<std::string>>& rows, Csv& csv) {
+  int runs = 0, solved = 0, collisions = 0;
+  std::vector<double> ratios, times;
+  for (const auto& scene : scenes) {
+    for (const Run* r : ctx.index.Find(scene, c.label)) {
+      ++runs;
+      solved += r->solved;
+      collisions += Collided(*r);
+      if (const auto t = r->Value("planning_time_s")) times.push_back(*t);
+      const auto it = optimum.find(scene);
+      const auto length = r->Value("path_length");
+      if (r->solved && length && it != optimum.end() && it->second > 0)
+        ratios.push_back(*length / it->second);
+    }
+  }
+  const auto trainings = TrainingsOf(ctx.options, c.label);
+  std::vector<double> train_s, episodes;
+  for (const Run* t : trainings) {
+    if (t->train_s) train_s.push_back(*t->train_s);
+    if (t->episodes) episodes.push_back(*t->episodes);
+  }
+  std::string training = "-";
+  if (!c.train_set.empty()) {
+    training = train_s.empty() ? "no record (" + std::to_string(trainings.size()) + ")"
+                               : Fmt(Median(train_s)) + " [" +
+                                     Fmt(*std::min_element(train_s.begin(), train_s.end())) + ", " +
+                                     Fmt(*std::max_element(train_s.begin(), train_s.end())) +
+                                     "] (" + StatusCounts(trainings) + ")";
+  }
+  std::vector<double> sorted = ratios;
+  std::sort(sorted.begin(), sorted.end());
+  rows.push_back({c.label, Settings(c), c.train_set.empty() ? "-" : c.train_set,
+                  std::to_string(solved) + "/" + std::to_string(runs), std::to_string(collisions),
+                  MedianCell(ratios), times.empty() ? "-" : Fmt(Median(times)), training,
+                  episodes.empty() ? "-" : Fmt(Median(episodes))});
+  csv.Row({c.label, c.method, c.train_set, std::to_string(scenes.size()), std::to_string(runs),
+           std::to_string(solved), std::to_string(collisions),
+           Num(sorted.empty() ? NAN : QuantileSorted(sorted, 0.5)),
+           Num(sorted.empty() ? NAN : QuantileSorted(sorted, 0.25)),
+           Num(sorted.empty() ? NAN : QuantileSorted(sorted, 0.75)), std::to_string(sorted.size()),
+           Num(times.empty() ? NAN : Median(times)), std::to_string(trainings.size()),
+           StatusCounts(trainings), Num(train_s.empty() ? NAN : Median(train_s)),
+           Num(train_s.empty() ? NAN : *std::min_element(train_s.begin(), train_s.end())),
+           Num(train_s.empty() ? NAN : *std::max_element(train_s.begin(), train_s.end())),
+           Num(episodes.empty() ? NAN : Median(episodes))});
+}
+
+}  // namespace
+
+void Generalisation(ReportContext& ctx) {
+  if (ctx.info.train_sets.empty()) return;
+  const std::vector<std::string> scenes = TestScenes(ctx.info);
+  if (scenes.empty()) return;
+  const std::map<std::string, double> optimum = Optima(ctx, scenes);
   std::vector<const ConfigInfo*> configs;
   for (const auto& c : ctx.info.configs) {
     for (const auto& scene : scenes) {
@@ -95,52 +157,7 @@ void Generalisation(ReportContext& ctx) {
            "train_s_max", "train_episodes_median"});
   std::vector<std::vector<std::string>> rows;
   for (const ConfigInfo* c : configs) {
-    int runs = 0, solved = 0, collisions = 0;
-    std::vector<double> ratios, times;
-    for (const auto& scene : scenes) {
-      for (const Run* r : ctx.index.Find(scene, c->label)) {
-        ++runs;
-        solved += r->solved;
-        collisions += Collided(*r);
-        if (const auto t = r->Value("planning_time_s")) times.push_back(*t);
-        const auto it = optimum.find(scene);
-        const auto length = r->Value("path_length");
-        if (r->solved && length && it != optimum.end() && it->second > 0)
-          ratios.push_back(*length / it->second);
-      }
-    }
-    const auto trainings = TrainingsOf(ctx.options, c->label);
-    std::vector<double> train_s, episodes;
-    for (const Run* t : trainings) {
-      if (t->train_s) train_s.push_back(*t->train_s);
-      if (t->episodes) episodes.push_back(*t->episodes);
-    }
-    std::string training = "-";
-    if (!c->train_set.empty()) {
-      training = train_s.empty()
-                     ? "no record (" + std::to_string(trainings.size()) + ")"
-                     : Fmt(Median(train_s)) + " [" +
-                           Fmt(*std::min_element(train_s.begin(), train_s.end())) + ", " +
-                           Fmt(*std::max_element(train_s.begin(), train_s.end())) + "] (" +
-                           StatusCounts(trainings) + ")";
-    }
-    std::vector<double> sorted = ratios;
-    std::sort(sorted.begin(), sorted.end());
-    rows.push_back({c->label, Settings(*c), c->train_set.empty() ? "-" : c->train_set,
-                    std::to_string(solved) + "/" + std::to_string(runs), std::to_string(collisions),
-                    MedianCell(ratios), times.empty() ? "-" : Fmt(Median(times)), training,
-                    episodes.empty() ? "-" : Fmt(Median(episodes))});
-    csv.Row({c->label, c->method, c->train_set, std::to_string(scenes.size()), std::to_string(runs),
-             std::to_string(solved), std::to_string(collisions),
-             Num(sorted.empty() ? NAN : QuantileSorted(sorted, 0.5)),
-             Num(sorted.empty() ? NAN : QuantileSorted(sorted, 0.25)),
-             Num(sorted.empty() ? NAN : QuantileSorted(sorted, 0.75)),
-             std::to_string(sorted.size()), Num(times.empty() ? NAN : Median(times)),
-             std::to_string(trainings.size()), StatusCounts(trainings),
-             Num(train_s.empty() ? NAN : Median(train_s)),
-             Num(train_s.empty() ? NAN : *std::min_element(train_s.begin(), train_s.end())),
-             Num(train_s.empty() ? NAN : *std::max_element(train_s.begin(), train_s.end())),
-             Num(episodes.empty() ? NAN : Median(episodes))});
+    AddRow(ctx, *c, scenes, optimum, rows, csv);
   }
   ctx.md << Table({"label", "method and settings", "trained on", "solved", "collisions",
                    "length / A*: median [q1, q3] (n)", "query time, s (median)",
