@@ -4,6 +4,7 @@
 /// sections share; and the questions about runs and configurations that several sections ask.
 
 #include <map>
+#include <optional>
 #include <sstream>
 #include <string>
 #include <utility>
