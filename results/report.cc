@@ -11,13 +11,25 @@
 namespace planbench::results {
 namespace {
 
-/// The sections of report.md in their order (results/report/sections.h).
+/// The sections of report.md in their order (results/report/sections.h), one a line so that
+/// adding one adds a line here.
 using Section = void (*)(report::ReportContext&);
+// clang-format off
 constexpr Section kSections[] = {
-    report::Header,         report::Configurations,    report::Statuses, report::Scenes,
-    report::PaperTables,    report::LearnerComparison, report::Families, report::EqualBudgets,
-    report::Generalisation, report::AmortisedPlanning, report::Claims,   report::Files,
+    report::Header,
+    report::Configurations,
+    report::Statuses,
+    report::Scenes,
+    report::PaperTables,
+    report::LearnerComparison,
+    report::Families,
+    report::EqualBudgets,
+    report::Generalisation,
+    report::AmortisedPlanning,
+    report::Claims,
+    report::Files,
 };
+// clang-format on
 
 }  // namespace
 
