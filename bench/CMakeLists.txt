@@ -1,5 +1,6 @@
 add_library(planbench_bench commands.cc experiment.cc movingai_command.cc record.cc registry.cc solve.cc
-  run_command.cc runner.cc scene_options.cc test_methods.cc verify_command.cc
+  progress.cc record_file.cc report.cc run_child.cc run_command.cc run_pool.cc runner.cc
+  scene_options.cc shard.cc test_methods.cc verify_command.cc
   merge_command.cc slurm_command.cc compare_command.cc train_controller_command.cc)
 add_library(planbench::bench ALIAS planbench_bench)
 target_link_libraries(planbench_bench PUBLIC planbench::maps planbench::planners planbench::learners planbench::results nlohmann_json::nlohmann_json PRIVATE CLI11::CLI11 yaml-cpp)

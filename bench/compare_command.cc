@@ -16,7 +16,7 @@
 
 #include "bench/commands.h"
 #include "bench/record.h"
-#include "bench/runner.h"
+#include "bench/record_file.h"
 #include "geometry/errors.h"
 #include "results/run.h"
 #include "results/stats.h"

@@ -15,7 +15,8 @@
 #include <tuple>
 
 #include "bench/commands.h"
-#include "bench/runner.h"
+#include "bench/record_file.h"
+#include "bench/report.h"
 #include "geometry/errors.h"
 #include "results/experiment_info.h"
 

@@ -6,7 +6,10 @@
 
 #include "bench/commands.h"
 #include "bench/experiment.h"
+#include "bench/record_file.h"
+#include "bench/report.h"
 #include "bench/runner.h"
+#include "bench/shard.h"
 #include "geometry/errors.h"
 
 namespace planbench::bench {

@@ -8,18 +8,17 @@
 /// the experiment goes on. Each record is appended to DIR/records.jsonl and flushed the moment
 /// its run ends, so a killed experiment loses nothing that had finished, and `resume` skips the
 /// runs recorded there (key: label, scene, seed).
+///
+/// Its parts: the child processes (bench/run_child.h) and their pool (bench/run_pool.h), the
+/// progress line (bench/progress.h), the shares of `--shard` (bench/shard.h) and the run
+/// directory's files (bench/record_file.h).
 
-#include <nlohmann/json_fwd.hpp>
 #include <string>
-#include <utility>
-#include <vector>
 
 #include "bench/experiment.h"
+#include "bench/progress.h"
 
 namespace planbench::bench {
-
-/// How the runner reports progress.
-enum class ProgressStyle { kAuto, kBar, kLines, kQuiet };
 
 /// Options of one `planbench run`.
 struct RunnerOptions {
@@ -48,54 +47,15 @@ struct RunnerSummary {
   bool interrupted = false;  ///< stopped by SIGINT or SIGTERM; the finished runs are recorded
 };
 
-/// The expected seconds of one run of a configuration, for balancing shards: an anytime planner
-/// or a learner may spend its whole time limit; a one-shot planner mostly returns early (a
-/// tenth of it), and every run pays the child process's start (10 ms).
-double ExpectedRunCost(const MethodEntry& method);
-
-/// The runs of shard `shard` of `shards` (indices into x.runs, in file order): the runs sorted by
-/// expected cost, longest first (file order among equals), each given to the shard with the least
-/// expected cost so far (the lowest index among equals), after Graham's LPT rule. Deterministic:
-/// the same experiment and N give every shard the same share on any machine, so N independent
-/// `--shard K/N` runs cover each run exactly once.
-std::vector<size_t> ShardRuns(const Experiment& x, int shard, int shards);
-
-/// Parses "K/N" (0 <= K < N); throws geometry::ConfigError naming the text.
-std::pair<int, int> ParseShard(const std::string& text);
-
-/// Refuses (geometry::ConfigError at the experiment's `train_scenes:`) sharding an experiment
-/// that trains: the runs on its test scenes need the policies saved in the same directory.
-void RefuseShardedTraining(const Experiment& experiment, int shards);
-
 /// Runs what is not yet recorded (the trainings of `train_scenes:` first, then the runs), then
-/// (options.report) writes the report. Throws geometry::ConfigError for bad options, an unusable
-/// DIR, or records already in DIR without `resume`; geometry::SystemError when fork, pipe, poll or
-/// a write fails (the children still running are killed and reaped, the signal handlers restored).
+/// (options.report) writes the report (GenerateReport, bench/report.h). Throws
+/// geometry::ConfigError for bad options, an unusable DIR, or records already in DIR without
+/// `resume`; geometry::SystemError when fork, pipe, poll or a write fails (the children still
+/// running are killed and reaped, the signal handlers restored).
 RunnerSummary RunExperiment(const Experiment& experiment, const RunnerOptions& options);
 
 /// Whether this build runs under AddressSanitizer: the memory limit then counts from the
 /// address space ASan reserved at startup, and a run past it ends in ASan's out-of-memory report.
 bool BuiltWithAddressSanitizer();
-
-/// What GenerateReport made.
-struct ReportSummary {
-  int records = 0;                 ///< records of the experiment's runs
-  std::vector<std::string> notes;  ///< one line per artefact (database, figures)
-};
-
-/// Writes DIR/report.md, DIR/*.csv, DIR/ompl/*.log, DIR/results.db (when OMPL's tool is there)
-/// and DIR/figures/ (when Python and matplotlib are there) from DIR/records.jsonl and the
-/// experiment. `wall_s` < 0 when unknown. Throws geometry::ConfigError on unreadable records.
-ReportSummary GenerateReport(const std::string& dir, const results::ExperimentInfo& info,
-                             double wall_s);
-
-/// Reads DIR/experiment.json, written by the runner. Throws geometry::ConfigError.
-results::ExperimentInfo ReadExperimentInfo(const std::string& dir);
-
-/// Reads every record of a records.jsonl file, in file order. A final line without its newline
-/// (a write cut short by a kill) is dropped, and with `repair` cut from the file; any other
-/// malformed line is a geometry::ConfigError naming the line.
-std::vector<nlohmann::json> ReadRecordFile(const std::string& path, bool repair,
-                                           std::string* warning);
 
 }  // namespace planbench::bench

@@ -15,7 +15,7 @@
 
 #include "bench/commands.h"
 #include "bench/experiment.h"
-#include "bench/runner.h"
+#include "bench/shard.h"
 #include "geometry/errors.h"
 
 namespace planbench::bench {

@@ -14,7 +14,7 @@
 
 #include "bench/commands.h"
 #include "bench/experiment.h"
-#include "bench/runner.h"
+#include "bench/record_file.h"
 #include "geometry/errors.h"
 #include "geometry/metrics.h"
 #include "geometry/world.h"

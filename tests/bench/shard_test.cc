@@ -1,4 +1,6 @@
-// `planbench run --shard K/N`: the runner's deterministic, cost-balanced shares (bench/runner.cc).
+// `planbench run --shard K/N`: the runner's deterministic, cost-balanced shares (bench/shard.cc).
+#include "bench/shard.h"
+
 #include <gtest/gtest.h>
 
 #include <algorithm>
@@ -7,7 +9,6 @@
 #include <set>
 
 #include "bench/experiment.h"
-#include "bench/runner.h"
 #include "geometry/errors.h"
 #include "test_support.h"
 
