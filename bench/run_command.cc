@@ -72,9 +72,12 @@ void AddRunCommand(CLI::App* app) {
                          : args->progress == "lines" ? ProgressStyle::kLines
                          : args->progress == "quiet" ? ProgressStyle::kQuiet
                                                      : ProgressStyle::kAuto;
-      options.report = !args->no_report;
       if (!args->shard.empty()) std::tie(options.shard, options.shards) = ParseShard(args->shard);
       const RunnerSummary s = RunExperiment(x, options);
+      // The runner only runs; the report is made from what it recorded, as `planbench report`
+      // makes it, with the wall time that only this run knows.
+      if (!s.interrupted && !args->no_report)
+        GenerateReport(options.out_dir, MakeExperimentInfo(x), s.wall_s);
       std::cout << "planbench run: " << x.name << ": " << s.planned << " runs, " << s.ran
                 << " run now, " << s.skipped << " already recorded, " << s.failures
                 << " crashed or timed out, " << s.wall_s << " s\n";
@@ -84,7 +87,7 @@ void AddRunCommand(CLI::App* app) {
         SetExitCode(130);
         return;
       }
-      if (options.report)
+      if (!args->no_report)
         std::cout << "planbench run: report in " << options.out_dir << "/report.md\n";
       SetExitCode(0);
     } catch (...) {

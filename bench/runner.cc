@@ -15,7 +15,6 @@
 
 #include "bench/record.h"
 #include "bench/record_file.h"
-#include "bench/report.h"
 #include "bench/run_pool.h"
 #include "bench/shard.h"
 #include "geometry/errors.h"
@@ -165,8 +164,8 @@ RunnerSummary RunExperiment(const Experiment& x, const RunnerOptions& options) {
   for (size_t i : train_todo)
     MakeDirectory(options.out_dir + "/policies/" + x.methods[x.trainings[i].method].label);
   WriteShardFile(options.out_dir, options.shard, options.shards);
-  const results::ExperimentInfo info = MakeExperimentInfo(x);
-  WriteFile(options.out_dir + "/experiment.json", results::ToJson(info).dump(1) + "\n");
+  WriteFile(options.out_dir + "/experiment.json",
+            results::ToJson(MakeExperimentInfo(x)).dump(1) + "\n");
 
   const std::vector<geometry::Problem> problems = MakeProblems(x.scenes);
   std::vector<std::vector<geometry::Problem>> train_problems;
@@ -198,7 +197,6 @@ RunnerSummary RunExperiment(const Experiment& x, const RunnerOptions& options) {
   }
   progress.End();
   summary.wall_s = std::chrono::duration<double>(Clock::now() - t0).count();
-  if (!summary.interrupted && options.report) GenerateReport(options.out_dir, info, summary.wall_s);
   return summary;
 }
 

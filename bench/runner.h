@@ -9,9 +9,10 @@
 /// its run ends, so a killed experiment loses nothing that had finished, and `resume` skips the
 /// runs recorded there (key: label, scene, seed).
 ///
-/// Its parts: the child processes (bench/run_child.h) and their pool (bench/run_pool.h), the
-/// progress line (bench/progress.h), the shares of `--shard` (bench/shard.h) and the run
-/// directory's files (bench/record_file.h).
+/// The runner only runs: the report is written after it, from the records, by its caller
+/// (GenerateReport in bench/report.h). Its parts: the child processes (bench/run_child.h) and
+/// their pool (bench/run_pool.h), the progress line (bench/progress.h), the shares of `--shard`
+/// (bench/shard.h) and the run directory's files (bench/record_file.h).
 
 #include <string>
 
@@ -28,7 +29,6 @@ struct RunnerOptions {
   double grace_s = 1.0;         ///< fixed part of the margin past the time limit
   double grace_fraction = 0.2;  ///< part of the margin proportional to the time limit
   ProgressStyle progress = ProgressStyle::kAuto;  ///< kAuto: a bar on a terminal, lines otherwise
-  bool report = true;  ///< write the report, OMPL logs, database and figures at the end
   /// `--shard K/N`: run only share K (0-based, as Slurm's SLURM_ARRAY_TASK_ID) of N (ShardRuns).
   int shard = 0;
   int shards = 1;
@@ -47,11 +47,11 @@ struct RunnerSummary {
   bool interrupted = false;  ///< stopped by SIGINT or SIGTERM; the finished runs are recorded
 };
 
-/// Runs what is not yet recorded (the trainings of `train_scenes:` first, then the runs), then
-/// (options.report) writes the report (GenerateReport, bench/report.h). Throws
-/// geometry::ConfigError for bad options, an unusable DIR, or records already in DIR without
-/// `resume`; geometry::SystemError when fork, pipe, poll or a write fails (the children still
-/// running are killed and reaped, the signal handlers restored).
+/// Runs what is not yet recorded: the trainings of `train_scenes:` first, then the runs. Writes
+/// DIR/experiment.json, DIR/records.jsonl, DIR/runs.log (and DIR/shard.json for a shard), not the
+/// report. Throws geometry::ConfigError for bad options, an unusable DIR, or records already in
+/// DIR without `resume`; geometry::SystemError when fork, pipe, poll or a write fails (the
+/// children still running are killed and reaped, the signal handlers restored).
 RunnerSummary RunExperiment(const Experiment& experiment, const RunnerOptions& options);
 
 /// Whether this build runs under AddressSanitizer: the memory limit then counts from the

@@ -22,7 +22,6 @@ void BM_IsolatedRun(benchmark::State& state) {
   const auto experiment = planbench::bench::LoadExperiment(file);
   planbench::bench::RunnerOptions options;
   options.progress = planbench::bench::ProgressStyle::kQuiet;
-  options.report = false;
   int i = 0;
   for (auto _ : state) {
     options.out_dir = dir + "/out" + std::to_string(i++);
