@@ -119,114 +119,108 @@ constexpr const char* kTableHead =
     "Mann-Whitney p | Cliff's delta | base solved | new solved | flag |\n"
     "|---|---|---|---|---|---|---|---|---|---|---|\n";
 
-/// Compares; writes the Markdown to `md`; returns the exit status (0, or 1 on a regression).
-int Compare(const CompareArgs& args, std::ostream& md) {
-  const CompareOptions& o = args.options;
-  const std::string bad = o.Validate();
-  if (!bad.empty()) throw ConfigError("planbench compare", 0, bad);
-  std::vector<std::string> scenes;
-  const auto base = ReadRuns(args.base, &scenes);
-  const auto fresh = ReadRuns(args.fresh, &scenes);
-  std::vector<Row> rows;
-  std::vector<std::string> only_base, only_new;
-  for (const auto& [key, b] : fresh) {
-    if (!base.count(key)) only_new.push_back(key.second + " on " + key.first);
+/// How many runs of `g` solved their query.
+int Solved(const Group& g) {
+  return static_cast<int>(
+      std::count_if(g.begin(), g.end(), [](const auto& r) { return r.solved; }));
+}
+
+/// The success-rate row of configuration `label` on `scene`: base runs `a`, new runs `b`.
+Row SuccessRow(const std::string& scene, const std::string& label, const Group& a, const Group& b,
+               const CompareOptions& o) {
+  Row success;
+  success.scene = scene;
+  success.label = label;
+  success.metric = "success rate";
+  success.base_runs = static_cast<int>(a.size());
+  success.new_runs = static_cast<int>(b.size());
+  success.base_solved = Solved(a);
+  success.new_solved = Solved(b);
+  success.base_mean = static_cast<double>(success.base_solved) / a.size();
+  success.new_mean = static_cast<double>(success.new_solved) / b.size();
+  success.base_values = success.base_runs;
+  success.new_values = success.new_runs;
+  success.change = success.new_mean - success.base_mean;  // in points, not relative
+  success.p = NAN;                                        // counts, not a sample: no rank test
+  success.delta = NAN;
+  if (success.new_mean < success.base_mean - o.max_success_drop - 1e-12) {
+    // Seed by seed: a run that now stops at its time limit lost to the clock (a loaded
+    // machine gives an anytime or control planner fewer iterations); any other loss
+    // (infeasible, approximate, crash, a seed missing) is the method's.
+    int lost_to_time = 0, lost_otherwise = 0;
+    for (const auto& ra : a) {
+      if (!ra.solved) continue;
+      const auto rb =
+          std::find_if(b.begin(), b.end(), [&](const auto& r) { return r.seed == ra.seed; });
+      if (rb != b.end() && rb->solved) continue;
+      ++(rb != b.end() && rb->status == "timeout" ? lost_to_time : lost_otherwise);
+    }
+    const bool clock = lost_otherwise == 0 && lost_to_time > 0;
+    success.flag = clock ? "timing regression" : "regression";
+    success.why =
+        "success rate fell" +
+        (clock ? " (" + std::to_string(lost_to_time) + " seeds now stop at their time limit)" : "");
+  } else if (success.new_mean > success.base_mean + 1e-12) {
+    success.flag = "improvement";
   }
-  for (const auto& scene : scenes) {
-    for (const auto& [key, a] : base) {
-      if (key.first != scene) continue;
-      const auto it = fresh.find(key);
-      if (it == fresh.end()) {
-        only_base.push_back(key.second + " on " + key.first);
-        continue;
-      }
-      const Group& b = it->second;
-      const auto solved = [](const Group& g) {
-        return static_cast<int>(
-            std::count_if(g.begin(), g.end(), [](const auto& r) { return r.solved; }));
-      };
-      Row success;
-      success.scene = scene;
-      success.label = key.second;
-      success.metric = "success rate";
-      success.base_runs = static_cast<int>(a.size());
-      success.new_runs = static_cast<int>(b.size());
-      success.base_solved = solved(a);
-      success.new_solved = solved(b);
-      success.base_mean = static_cast<double>(success.base_solved) / a.size();
-      success.new_mean = static_cast<double>(success.new_solved) / b.size();
-      success.base_values = success.base_runs;
-      success.new_values = success.new_runs;
-      success.change = success.new_mean - success.base_mean;  // in points, not relative
-      success.p = NAN;                                        // counts, not a sample: no rank test
-      success.delta = NAN;
-      if (success.new_mean < success.base_mean - o.max_success_drop - 1e-12) {
-        // Seed by seed: a run that now stops at its time limit lost to the clock (a loaded
-        // machine gives an anytime or control planner fewer iterations); any other loss
-        // (infeasible, approximate, crash, a seed missing) is the method's.
-        int lost_to_time = 0, lost_otherwise = 0;
-        for (const auto& ra : a) {
-          if (!ra.solved) continue;
-          const auto rb =
-              std::find_if(b.begin(), b.end(), [&](const auto& r) { return r.seed == ra.seed; });
-          if (rb != b.end() && rb->solved) continue;
-          ++(rb != b.end() && rb->status == "timeout" ? lost_to_time : lost_otherwise);
-        }
-        const bool clock = lost_otherwise == 0 && lost_to_time > 0;
-        success.flag = clock ? "timing regression" : "regression";
-        success.why = "success rate fell" + (clock ? " (" + std::to_string(lost_to_time) +
-                                                         " seeds now stop at their time limit)"
-                                                   : "");
-      } else if (success.new_mean > success.base_mean + 1e-12) {
-        success.flag = "improvement";
-      }
-      rows.push_back(success);
-      // An anytime planner's path at a wall-clock budget is as good as the iterations that
-      // fitted in it: on a slower or busier machine it is longer, so its path metrics measure
-      // the machine as its timings do (flagged, failing only with --timings).
-      const auto improves = [](const results::Run& r) { return r.progress.size() > 1; };
-      const bool anytime =
-          std::any_of(a.begin(), a.end(), improves) || std::any_of(b.begin(), b.end(), improves);
-      for (const auto& m : results::Metrics()) {
-        std::vector<double> va, vb;
-        for (const auto& r : a)
-          if (const auto v = r.Value(m.key)) va.push_back(*v);
-        for (const auto& r : b)
-          if (const auto v = r.Value(m.key)) vb.push_back(*v);
-        if (va.empty() && vb.empty()) continue;
-        Row row = success;
-        row.p = 1.0;
-        row.delta = 0.0;
-        row.metric = m.key;
-        row.flag.clear();
-        row.why.clear();
-        row.base_values = static_cast<int>(va.size());
-        row.new_values = static_cast<int>(vb.size());
-        row.base_mean = results::Mean(va);
-        row.new_mean = results::Mean(vb);
-        row.change = std::isfinite(row.base_mean) && row.base_mean != 0.0
-                         ? (row.new_mean - row.base_mean) / std::fabs(row.base_mean)
-                         : NAN;
-        // Cliff's delta of new against base: > 0 when the new values tend to be larger.
-        const results::MannWhitney t = results::MannWhitneyU(vb, va);
-        row.p = t.p;
-        row.delta = t.cliffs_delta;
-        const bool worse = m.higher_is_better ? row.delta < 0 : row.delta > 0;
-        if (row.p < o.alpha && std::fabs(row.delta) > o.min_delta) {
-          if (worse) {
-            row.flag = IsTiming(m.key) || anytime ? "timing regression" : "regression";
-            row.why = "significantly " + std::string(m.higher_is_better ? "lower" : "higher") +
-                      (anytime && !IsTiming(m.key) ? " (an anytime planner: its path depends on "
-                                                     "the iterations its budget allowed)"
-                                                   : "");
-          } else {
-            row.flag = "improvement";
-          }
-        }
-        rows.push_back(row);
+  return success;
+}
+
+/// Appends a row per metric that base runs `a` or new runs `b` have values of; `success` (the
+/// configuration's success-rate row) gives the scene, label and solved counts.
+void AddMetricRows(const Row& success, const Group& a, const Group& b, const CompareOptions& o,
+                   std::vector<Row>* rows) {
+  // An anytime planner's path at a wall-clock budget is as good as the iterations that
+  // fitted in it: on a slower or busier machine it is longer, so its path metrics measure
+  // the machine as its timings do (flagged, failing only with --timings).
+  const auto improves = [](const results::Run& r) { return r.progress.size() > 1; };
+  const bool anytime =
+      std::any_of(a.begin(), a.end(), improves) || std::any_of(b.begin(), b.end(), improves);
+  for (const auto& m : results::Metrics()) {
+    std::vector<double> va, vb;
+    for (const auto& r : a)
+      if (const auto v = r.Value(m.key)) va.push_back(*v);
+    for (const auto& r : b)
+      if (const auto v = r.Value(m.key)) vb.push_back(*v);
+    if (va.empty() && vb.empty()) continue;
+    Row row = success;
+    row.p = 1.0;
+    row.delta = 0.0;
+    row.metric = m.key;
+    row.flag.clear();
+    row.why.clear();
+    row.base_values = static_cast<int>(va.size());
+    row.new_values = static_cast<int>(vb.size());
+    row.base_mean = results::Mean(va);
+    row.new_mean = results::Mean(vb);
+    row.change = std::isfinite(row.base_mean) && row.base_mean != 0.0
+                     ? (row.new_mean - row.base_mean) / std::fabs(row.base_mean)
+                     : NAN;
+    // Cliff's delta of new against base: > 0 when the new values tend to be larger.
+    const results::MannWhitney t = results::MannWhitneyU(vb, va);
+    row.p = t.p;
+    row.delta = t.cliffs_delta;
+    const bool worse = m.higher_is_better ? row.delta < 0 : row.delta > 0;
+    if (row.p < o.alpha && std::fabs(row.delta) > o.min_delta) {
+      if (worse) {
+        row.flag = IsTiming(m.key) || anytime ? "timing regression" : "regression";
+        row.why = "significantly " + std::string(m.higher_is_better ? "lower" : "higher") +
+                  (anytime && !IsTiming(m.key) ? " (an anytime planner: its path depends on "
+                                                 "the iterations its budget allowed)"
+                                               : "");
+      } else {
+        row.flag = "improvement";
       }
     }
+    rows->push_back(row);
   }
+}
+
+/// Writes the comparison's Markdown to `md`; returns whether it fails.
+bool WriteComparison(const CompareArgs& args, const std::vector<Row>& rows,
+                     const std::vector<std::string>& only_base,
+                     const std::vector<std::string>& only_new, std::ostream& md) {
+  const CompareOptions& o = args.options;
   int regressions = 0, timing = 0;
   for (const auto& r : rows) {
     regressions += r.flag == "regression";
@@ -260,7 +254,36 @@ int Compare(const CompareArgs& args, std::ostream& md) {
         "of a metric, relative to the base mean.\n\n"
      << kTableHead;
   for (const auto& r : rows) md << RowText(r);
-  return fail ? 1 : 0;
+  return fail;
+}
+
+/// Compares; writes the Markdown to `md`; returns the exit status (0, or 1 on a regression).
+int Compare(const CompareArgs& args, std::ostream& md) {
+  const CompareOptions& o = args.options;
+  const std::string bad = o.Validate();
+  if (!bad.empty()) throw ConfigError("planbench compare", 0, bad);
+  std::vector<std::string> scenes;
+  const auto base = ReadRuns(args.base, &scenes);
+  const auto fresh = ReadRuns(args.fresh, &scenes);
+  std::vector<Row> rows;
+  std::vector<std::string> only_base, only_new;
+  for (const auto& [key, b] : fresh) {
+    if (!base.count(key)) only_new.push_back(key.second + " on " + key.first);
+  }
+  for (const auto& scene : scenes) {
+    for (const auto& [key, a] : base) {
+      if (key.first != scene) continue;
+      const auto it = fresh.find(key);
+      if (it == fresh.end()) {
+        only_base.push_back(key.second + " on " + key.first);
+        continue;
+      }
+      const Row success = SuccessRow(scene, key.second, a, it->second, o);
+      rows.push_back(success);
+      AddMetricRows(success, a, it->second, o, &rows);
+    }
+  }
+  return WriteComparison(args, rows, only_base, only_new, md) ? 1 : 0;
 }
 
 }  // namespace
