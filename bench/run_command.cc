@@ -6,7 +6,10 @@
 
 #include "bench/commands.h"
 #include "bench/experiment.h"
+#include "bench/record_file.h"
+#include "bench/report.h"
 #include "bench/runner.h"
+#include "bench/shard.h"
 #include "geometry/errors.h"
 
 namespace planbench::bench {
@@ -69,9 +72,12 @@ void AddRunCommand(CLI::App* app) {
                          : args->progress == "lines" ? ProgressStyle::kLines
                          : args->progress == "quiet" ? ProgressStyle::kQuiet
                                                      : ProgressStyle::kAuto;
-      options.report = !args->no_report;
       if (!args->shard.empty()) std::tie(options.shard, options.shards) = ParseShard(args->shard);
       const RunnerSummary s = RunExperiment(x, options);
+      // The runner only runs; the report is made from what it recorded, as `planbench report`
+      // makes it, with the wall time that only this run knows.
+      if (!s.interrupted && !args->no_report)
+        GenerateReport(options.out_dir, MakeExperimentInfo(x), s.wall_s);
       std::cout << "planbench run: " << x.name << ": " << s.planned << " runs, " << s.ran
                 << " run now, " << s.skipped << " already recorded, " << s.failures
                 << " crashed or timed out, " << s.wall_s << " s\n";
@@ -81,7 +87,7 @@ void AddRunCommand(CLI::App* app) {
         SetExitCode(130);
         return;
       }
-      if (options.report)
+      if (!args->no_report)
         std::cout << "planbench run: report in " << options.out_dir << "/report.md\n";
       SetExitCode(0);
     } catch (...) {
