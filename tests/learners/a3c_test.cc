@@ -247,7 +247,7 @@ TEST(A3c, TwoWorkersRecordEveryEpisodeOnceInTimeOrder) {
 // refused naming both shapes.
 TEST(A3c, ASavedActorReplaysItsPathAndAnotherShapeIsRefused) {
   const testing::OutcomeCase& c = testing::FindOutcomeCase("a3c/small-M1");
-  const auto problem = testing::LoadOutcomeProblem(c.problem).problem;
+  const auto problem = testing::LoadOutcomeProblem(c.problem);
   const std::string path = ::testing::TempDir() + "/a3c_policy.txt";
   const auto a = testing::MakeOutcomeMethod(c, {{"save", path}})
                      ->Solve(problem, testing::OutcomeBudget(c), c.seeds.at(0));

@@ -147,7 +147,7 @@ TEST(DdpgMethod, ATruncatedPolicyFileIsRefused) {
 // outcome_cases.h (at least twice the largest count of seeds 1-30). ~1.5 s.
 TEST(DdpgMethod, LearnsToDriveAroundABoxAndItsTrajectoryIsExactlyCollisionFree) {
   const testing::OutcomeCase& c = testing::FindOutcomeCase("ddpg/small");
-  const auto problem = testing::LoadOutcomeProblem(c.problem).problem;
+  const auto problem = testing::LoadOutcomeProblem(c.problem);
   const auto r =
       testing::MakeOutcomeMethod(c)->Solve(problem, testing::OutcomeBudget(c), c.seeds.at(0));
   ASSERT_EQ(r.status, geometry::Status::kExact) << r.note;

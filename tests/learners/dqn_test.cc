@@ -390,7 +390,7 @@ TEST(DqnFamilyCli, ABadConfigurationExitsWithStatusTwoNamingTheParameter) {
 TEST(DqnFamilyOutcome, TheSmallWorldIsLearnedUnderM1Conditions) {
   for (const char* name : {"dqn", "ddqn", "pdqn"}) {
     const testing::OutcomeCase& c = testing::FindOutcomeCase(std::string(name) + "/small-M1");
-    const auto problem = testing::LoadOutcomeProblem(c.problem).problem;
+    const auto problem = testing::LoadOutcomeProblem(c.problem);
     for (const uint64_t seed : c.seeds) {
       const auto r = testing::MakeOutcomeMethod(c)->Solve(problem, testing::OutcomeBudget(c), seed);
       ASSERT_EQ(r.status, geometry::Status::kExact) << name << ": " << r.note;

@@ -199,34 +199,17 @@ inline std::unique_ptr<geometry::Method> MakeOutcomeMethod(const OutcomeCase& c,
   throw std::invalid_argument(c.name + ": no learner '" + c.method + "'");
 }
 
-/// The case's problem, with the scene it came from (bounds and obstacles for the exact checks).
-struct OutcomeProblem {
-  geometry::Problem problem;
-  geometry::Bounds bounds;
-  std::vector<geometry::Obstacle> obstacles;
-  double radius = 0.0;
-};
-
-inline OutcomeProblem LoadOutcomeProblem(const std::string& name) {
-  OutcomeProblem o;
-  if (name == "small") {
-    o.problem = SmallProblem();
-  } else if (name == "empty-generated") {
-    const maps::Scene scene =
-        maps::GenerateRandomScene(kEmptyGeneratedSeed, EmptyGeneratedOptions());
-    o.problem = scene.MakeProblem(scene.BuildWorld());
-  } else {
-    const std::string file =
-        name.size() == 2 && name[0] == 'P'
-            ? std::string(PLANBENCH_SHARED_DIR) + "/scenes/" + name + ".yaml"
-            : std::string(PLANBENCH_TEST_RESOURCES) + "/scenes/" + name + ".yaml";
-    const maps::Scene scene = maps::LoadScene(file);
-    o.problem = scene.MakeProblem(scene.BuildWorld());
-  }
-  o.bounds = o.problem.world->bounds();
-  o.obstacles = o.problem.world->obstacles();
-  o.radius = o.problem.robot.radius;
-  return o;
+/// The case's problem (its world holds the bounds and obstacles for the exact checks).
+inline geometry::Problem LoadOutcomeProblem(const std::string& name) {
+  if (name == "small") return SmallProblem();
+  const maps::Scene scene =
+      name == "empty-generated"
+          ? maps::GenerateRandomScene(kEmptyGeneratedSeed, EmptyGeneratedOptions())
+          : maps::LoadScene(name.size() == 2 && name[0] == 'P'
+                                ? std::string(PLANBENCH_SHARED_DIR) + "/scenes/" + name + ".yaml"
+                                : std::string(PLANBENCH_TEST_RESOURCES) + "/scenes/" + name +
+                                      ".yaml");
+  return scene.MakeProblem(scene.BuildWorld());
 }
 
 }  // namespace planbench::testing

@@ -23,11 +23,13 @@ constexpr int kSeeds = 30;
 
 class OutcomeMargin : public ::testing::TestWithParam<size_t> {};
 
-std::string FreeOrWhy(const OutcomeProblem& o, const geometry::Path& path, bool kinematic) {
-  if (kinematic) return ExactTrajectoryCheck(path, o.radius, o.bounds, o.obstacles);
+std::string FreeOrWhy(const geometry::Problem& p, const geometry::Path& path, bool kinematic) {
+  const double r = p.robot.radius;
+  const auto& bounds = p.world->bounds();
+  const auto& obstacles = p.world->obstacles();
+  if (kinematic) return ExactTrajectoryCheck(path, r, bounds, obstacles);
   for (size_t i = 0; i + 1 < path.size(); ++i) {
-    if (!ExactSegmentFree(path[i].position(), path[i + 1].position(), o.radius, o.bounds,
-                          o.obstacles)) {
+    if (!ExactSegmentFree(path[i].position(), path[i + 1].position(), r, bounds, obstacles)) {
       return "segment " + std::to_string(i) + " collides";
     }
   }
@@ -36,14 +38,14 @@ std::string FreeOrWhy(const OutcomeProblem& o, const geometry::Path& path, bool 
 
 TEST_P(OutcomeMargin, EverySeedOfThirtyConvergesWithinHalfTheBudget) {
   const OutcomeCase& c = OutcomeCases()[GetParam()];
-  const OutcomeProblem o = LoadOutcomeProblem(c.problem);
+  const geometry::Problem problem = LoadOutcomeProblem(c.problem);
   std::vector<long> counts;
   std::vector<uint64_t> failed;
   const auto start = std::chrono::steady_clock::now();
   for (uint64_t seed = 1; seed <= kSeeds; ++seed) {
     auto m = MakeOutcomeMethod(c);
     ASSERT_EQ(m->Validate(), "") << c.name;
-    const auto r = m->Solve(o.problem, OutcomeBudget(c, 2 * c.max_episodes), seed);
+    const auto r = m->Solve(problem, OutcomeBudget(c, 2 * c.max_episodes), seed);
     if (r.status != geometry::Status::kExact || !r.convergence_episodes) {
       failed.push_back(seed);
       ADD_FAILURE() << c.name << " seed " << seed << ": " << r.note;
@@ -51,8 +53,9 @@ TEST_P(OutcomeMargin, EverySeedOfThirtyConvergesWithinHalfTheBudget) {
     }
     counts.push_back(*r.convergence_episodes);
     ASSERT_FALSE(r.path.empty());
-    EXPECT_TRUE(o.problem.InGoal(r.path.back())) << c.name << " seed " << seed;
-    EXPECT_EQ(FreeOrWhy(o, r.path, m->capabilities().kinematic), "") << c.name << " seed " << seed;
+    EXPECT_TRUE(problem.InGoal(r.path.back())) << c.name << " seed " << seed;
+    EXPECT_EQ(FreeOrWhy(problem, r.path, m->capabilities().kinematic), "")
+        << c.name << " seed " << seed;
   }
   const double seconds =
       std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();

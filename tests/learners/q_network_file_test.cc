@@ -95,7 +95,7 @@ std::unique_ptr<geometry::Method> Make(
 // same file under another action set has another shape: refused.
 TEST(QNetworkFile, ASavedNetworkReplaysItsPathWithoutTraining) {
   const testing::OutcomeCase& c = testing::FindOutcomeCase("ddqn/small-M1");
-  const auto problem = testing::LoadOutcomeProblem(c.problem).problem;
+  const auto problem = testing::LoadOutcomeProblem(c.problem);
   const std::string path = ::testing::TempDir() + "/qnet_policy.txt";
   const auto a = testing::MakeOutcomeMethod(c, {{"save", path}})
                      ->Solve(problem, testing::OutcomeBudget(c), c.seeds.at(0));
