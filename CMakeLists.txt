@@ -57,6 +57,7 @@ set(PLANBENCH_INCLUDE_ROOT ${CMAKE_CURRENT_SOURCE_DIR})
 get_filename_component(PLANBENCH_SHARED_DIR "${CMAKE_CURRENT_SOURCE_DIR}/../shared" ABSOLUTE)
 
 add_subdirectory(geometry)
+add_subdirectory(method)
 add_subdirectory(maps)
 foreach(folder planners learners results)
   if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/${folder}/CMakeLists.txt)

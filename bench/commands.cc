@@ -13,10 +13,10 @@
 #include "bench/registry.h"
 #include "bench/scene_options.h"
 #include "bench/solve.h"
-#include "geometry/errors.h"
 #include "geometry/world.h"
 #include "maps/lattice.h"
 #include "maps/scene.h"
+#include "method/errors.h"
 
 namespace planbench::bench {
 namespace {
@@ -55,7 +55,7 @@ CLI::Validator PositiveSeconds() {
         const bool ok =
             !text.empty() && end == text.c_str() + text.size() && std::isfinite(v) && v > 0.0;
         if (!ok) return "must be a number of seconds > 0, not '" + text + "'";
-        return v <= geometry::kMaxTimeLimitS
+        return v <= method::kMaxTimeLimitS
                    ? ""
                    : "must be at most 1e6 seconds (about 11.6 days; the clock cannot represent "
                      "much longer deadlines), not '" +
@@ -154,8 +154,8 @@ void AddPlan(CLI::App* app) {
     try {
       const maps::Scene scene = args->scene.Load();
       if (!scene.has_query) {
-        throw geometry::ConfigError(scene.source, 0,
-                                    "this map has no start and goal: give --start and --goal");
+        throw method::ConfigError(scene.source, 0,
+                                  "this map has no start and goal: give --start and --goal");
       }
       auto settings = args->settings;
       if (!args->save.empty()) settings.push_back("save=" + args->save);
@@ -165,20 +165,20 @@ void AddPlan(CLI::App* app) {
       if (!method) {
         // A known method's message starts with its name; an unknown one is the flag's fault.
         const bool known = error.rfind(args->method + ": ", 0) == 0;
-        throw geometry::ConfigError(known ? "" : "--method", 0, error);
+        throw method::ConfigError(known ? "" : "--method", 0, error);
       }
-      geometry::Budget budget;
+      method::Budget budget;
       const bool time_limit_default = !(args->time_limit > 0.0);
       budget.time_limit_s = time_limit_default ? DefaultTimeLimit(args->method) : args->time_limit;
       if (args->episodes > 0) budget.max_episodes = args->episodes;
       const std::string bad = budget.Validate();
-      if (!bad.empty()) throw geometry::ConfigError("budget", 0, bad);
+      if (!bad.empty()) throw method::ConfigError("budget", 0, bad);
       const auto world = scene.BuildWorld();
       const auto problem = scene.MakeProblem(world);
       const RunSpec spec{args->method,      args->label, scene.name,
                          args->seed,        budget,      method->params().Values(),
                          time_limit_default};
-      geometry::MethodResult result;
+      method::MethodResult result;
       const nlohmann::json record = SolveAndRecord(*method, problem, spec, args->smooth, &result);
       // With --json - stdout carries the record alone (for | jq): the summary goes to stderr.
       std::ostream& summary = args->json_file == "-" ? std::cerr : std::cout;
@@ -201,7 +201,7 @@ void AddPlan(CLI::App* app) {
       } else if (!args->json_file.empty()) {
         std::ofstream out(args->json_file);
         out << record.dump() << "\n";
-        if (!out) throw geometry::ConfigError(args->json_file, 0, "cannot write the record");
+        if (!out) throw method::ConfigError(args->json_file, 0, "cannot write the record");
       }
       g_exit_code = record["solved"].get<bool>() ? 0 : 1;
     } catch (...) {
@@ -215,10 +215,10 @@ void AddPlan(CLI::App* app) {
 int ReportException(const std::string& command) {
   try {
     throw;
-  } catch (const geometry::ConfigError& e) {
+  } catch (const method::ConfigError& e) {
     std::cerr << e.what() << "\n";
     return 2;
-  } catch (const geometry::SystemError& e) {
+  } catch (const method::SystemError& e) {
     std::cerr << "planbench " << command << ": " << e.what() << "\n";
     return 3;
   } catch (const std::bad_alloc&) {

@@ -36,7 +36,7 @@ void AddCompareCommand(CLI::App* app);
 void AddTrainControllerCommand(CLI::App* app);
 
 /// CLI11's check of a --time-limit flag: a finite number of seconds > 0, at most
-/// geometry::kMaxTimeLimitS, checked on the text before CLI11 converts it.
+/// method::kMaxTimeLimitS, checked on the text before CLI11 converts it.
 CLI::Validator PositiveSeconds();
 
 /// A hash of a resolved experiment (DIR/experiment.json without the file's path): 16 hex digits,

@@ -17,14 +17,14 @@
 #include "bench/commands.h"
 #include "bench/record.h"
 #include "bench/record_file.h"
-#include "geometry/errors.h"
+#include "method/errors.h"
 #include "results/run.h"
 #include "results/stats.h"
 
 namespace planbench::bench {
 namespace {
 
-using geometry::ConfigError;
+using method::ConfigError;
 
 /// What counts as a regression (the rule: a success-rate drop, or a metric that is
 /// significantly worse with a large effect).
@@ -313,7 +313,7 @@ void AddCompareCommand(CLI::App* app) {
       if (!args->options.markdown.empty()) {
         std::ofstream out(args->options.markdown);
         out << md.str();
-        if (!out) throw geometry::SystemError(args->options.markdown + ": cannot write the file");
+        if (!out) throw method::SystemError(args->options.markdown + ": cannot write the file");
       }
       SetExitCode(code);
     } catch (...) {

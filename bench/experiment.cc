@@ -15,14 +15,14 @@
 #include <tuple>
 
 #include "bench/registry.h"
-#include "geometry/errors.h"
 #include "maps/generator.h"
 #include "maps/input.h"
+#include "method/errors.h"
 
 namespace planbench::bench {
 namespace {
 
-using geometry::ConfigError;
+using method::ConfigError;
 
 constexpr const char* kFormat = "planbench-experiment/1";
 
@@ -135,8 +135,8 @@ bool SafeLabel(const std::string& label) {
   });
 }
 
-geometry::Budget ReadBudget(const Reader& r, const YAML::Node& node, geometry::Budget budget,
-                            const std::string& where) {
+method::Budget ReadBudget(const Reader& r, const YAML::Node& node, method::Budget budget,
+                          const std::string& where) {
   r.ExpectMap(node, where, {}, {"time_limit_s", "max_episodes", "memory_limit_mb"});
   if (node["time_limit_s"])
     budget.time_limit_s = r.Positive(node["time_limit_s"], where + ".time_limit_s");
@@ -329,7 +329,7 @@ class Builder {
 
   /// Null for a skipped unknown method.
   std::optional<size_t> AddMethod(const Reader& r, const YAML::Node& node,
-                                  const geometry::Budget& file_budget, bool file_gives_time_limit,
+                                  const method::Budget& file_budget, bool file_gives_time_limit,
                                   long train_set) {
     r.ExpectMap(node, "a method entry", {"method"}, {"label", "set", "smooth", "budget"});
     MethodEntry m;
@@ -505,9 +505,9 @@ class Builder {
       r.Fail(root["description"], "description must be text");
     const auto own_seeds = ReadSeeds(r, root["seeds"]);
     const auto& seeds = seeds_override ? *seeds_override : own_seeds;
-    const geometry::Budget budget =
-        root["budget"] ? ReadBudget(r, root["budget"], geometry::Budget{}, "budget")
-                       : geometry::Budget{};
+    const method::Budget budget = root["budget"]
+                                      ? ReadBudget(r, root["budget"], method::Budget{}, "budget")
+                                      : method::Budget{};
     if (stack.empty()) {
       x_.name = name;
       x_.file = path;

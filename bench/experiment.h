@@ -1,6 +1,6 @@
 #pragma once
 /// Experiment files (`planbench-experiment/1`, YAML), read and validated in full before the
-/// first run; every error is a geometry::ConfigError reading `FILE:LINE: what`.
+/// first run; every error is a method::ConfigError reading `FILE:LINE: what`.
 ///
 /// ```yaml
 /// format: planbench-experiment/1     # required, exactly this
@@ -9,7 +9,7 @@
 /// seeds: 30                          # required: N means seeds 1..N; or a list [1, 5, 9] of
 ///                                    #   distinct integers >= 0
 /// budget: {time_limit_s: 10, max_episodes: 5000, memory_limit_mb: 2048}
-///                                    # optional, each key optional (defaults: geometry::Budget)
+///                                    # optional, each key optional (defaults: method::Budget)
 /// scenes:                            # required unless `include` is given
 ///   - P1                             # a built-in scene (P1, P2, P3)
 ///   - maps/room.yaml                 # a scene file (planbench-scene/1, ROS map_server YAML,
@@ -58,9 +58,9 @@
 #include <string>
 #include <vector>
 
-#include "geometry/method.h"
 #include "geometry/problem.h"
 #include "maps/scene.h"
+#include "method/method.h"
 #include "results/experiment_info.h"
 
 namespace planbench::bench {
@@ -79,9 +79,9 @@ struct MethodEntry {
   std::string label;
   std::vector<std::string> settings;          ///< "key=value", in file order
   std::map<std::string, std::string> params;  ///< every parameter, after the settings
-  geometry::Capabilities capabilities;
+  method::Capabilities capabilities;
   bool smooth = false;
-  geometry::Budget budget;
+  method::Budget budget;
   bool time_limit_default =
       false;          ///< no budget gave time_limit_s: the method's (DefaultTimeLimit)
   std::string where;  ///< FILE:LINE of its first entry
@@ -133,11 +133,11 @@ struct ExperimentLoadOptions {
   bool allow_missing_methods = false;
 };
 
-/// Reads, resolves and validates an experiment file. Throws geometry::ConfigError.
+/// Reads, resolves and validates an experiment file. Throws method::ConfigError.
 Experiment LoadExperiment(const std::string& path, const ExperimentLoadOptions& options = {});
 
 /// "grid", "sampling", "learner" or "test": how the report groups a method.
-std::string MethodFamily(const std::string& method, const geometry::Capabilities& capabilities);
+std::string MethodFamily(const std::string& method, const method::Capabilities& capabilities);
 
 /// Where a training saves its policy: OUT/policies/LABEL/seed-N.EXT, EXT the method's
 /// policy_parameter() ("policy", "controller").

@@ -6,7 +6,7 @@
 
 namespace planbench::bench {
 
-std::string MethodFamily(const std::string& method, const geometry::Capabilities& capabilities) {
+std::string MethodFamily(const std::string& method, const method::Capabilities& capabilities) {
   if (method.rfind("test-", 0) == 0) return "test";
   if (capabilities.learns) return "learner";
   if (method == "astar" || method == "theta-star") return "grid";

@@ -17,13 +17,13 @@
 #include "bench/commands.h"
 #include "bench/record_file.h"
 #include "bench/report.h"
-#include "geometry/errors.h"
+#include "method/errors.h"
 #include "results/experiment_info.h"
 
 namespace planbench::bench {
 namespace {
 
-using geometry::ConfigError;
+using method::ConfigError;
 using nlohmann::json;
 using Key = std::tuple<std::string, std::string, uint64_t>;
 
@@ -61,7 +61,7 @@ json ReadExperimentJson(const std::string& dir) {
 void WriteText(const std::string& path, const std::string& text) {
   std::ofstream out(path, std::ios::binary);
   out << text;
-  if (!out) throw geometry::SystemError(path + ": cannot write the file");
+  if (!out) throw method::SystemError(path + ": cannot write the file");
 }
 
 /// Joins the shards into `args.out`; returns the number of records merged.

@@ -10,10 +10,11 @@
 
 #include "bench/commands.h"
 #include "bench/registry.h"
-#include "geometry/errors.h"
 #include "geometry/metrics.h"
 #include "geometry/world.h"
 #include "maps/movingai.h"
+#include "method/errors.h"
+#include "method/stopwatch.h"
 #include "planners/grid/grid_astar.h"
 
 namespace planbench::bench {
@@ -96,9 +97,9 @@ Tally RunGridAStar(const maps::GridMap& grid, const std::vector<maps::MovingAiPr
   Tally t;
   planners::GridAStar search(grid);
   for (const auto& p : problems) {
-    const auto t0 = std::chrono::steady_clock::now();
+    const method::Stopwatch clock;
     const planners::GridPathResult r = search.Search(p.start_x, p.start_y, p.goal_x, p.goal_y);
-    const double s = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+    const double s = clock.Seconds();
     const double error = r.found ? std::abs(r.length - p.optimal_length) : INFINITY;
     const Outcome o = Judge(r.found, r.length, p.optimal_length, false);
     if (verbose) PrintProblem(t.problems, p, r.found, r.length, o, s);
@@ -120,11 +121,11 @@ Tally RunMethod(const MovingAiArgs& args, const std::vector<maps::MovingAiProble
   const auto world = scene.BuildWorld();
   std::string error;
   auto method = MakeMethod(args.method, args.settings, &error);
-  if (!method) throw geometry::ConfigError("--method", 0, error);
-  geometry::Budget budget;
+  if (!method) throw method::ConfigError("--method", 0, error);
+  method::Budget budget;
   budget.time_limit_s = args.time_limit > 0.0 ? args.time_limit : DefaultTimeLimit(args.method);
   if (const std::string bad = budget.Validate(); !bad.empty()) {
-    throw geometry::ConfigError("--time-limit", 0, bad);
+    throw method::ConfigError("--time-limit", 0, bad);
   }
   const int height = static_cast<int>(world->bounds().height());
   Tally t;
@@ -133,8 +134,8 @@ Tally RunMethod(const MovingAiArgs& args, const std::vector<maps::MovingAiProble
     scene.start = {a.x, a.y, 0.0};
     scene.goal = maps::MovingAiCellCentre(p.goal_x, p.goal_y, height);
     const geometry::Problem problem = scene.MakeProblem(world);
-    const geometry::MethodResult r = method->Solve(problem, budget, args.seed);
-    const bool solved = r.status == geometry::Status::kExact && !r.path.empty() &&
+    const method::MethodResult r = method->Solve(problem, budget, args.seed);
+    const bool solved = r.status == method::Status::kExact && !r.path.empty() &&
                         geometry::IsCollisionFree(*world, r.path) && problem.InGoal(r.path.back());
     const double length = solved ? geometry::PathLength(r.path) : INFINITY;
     const double err = std::abs(length - p.optimal_length);
@@ -179,30 +180,30 @@ void AddMovingAiCommand(CLI::App* app) {
     try {
       const maps::GridMap grid = maps::LoadMovingAiMap(args->map);
       std::vector<maps::MovingAiProblem> problems = maps::LoadMovingAiScenarios(args->scen);
-      if (args->limit < 0) throw geometry::ConfigError("--limit", 0, "must be >= 0");
+      if (args->limit < 0) throw method::ConfigError("--limit", 0, "must be >= 0");
       problems = Spread(std::move(problems), static_cast<size_t>(args->limit));
       for (const auto& p : problems) {
         // A .scen names its map: a scenario of another map of the same size would "match" by
         // chance or not at all, and say nothing either way.
         if (BaseName(p.map) != BaseName(args->map)) {
-          throw geometry::ConfigError(
+          throw method::ConfigError(
               args->scen, 0,
               "its problems are for map '" + p.map + "', not " + BaseName(args->map));
         }
         if (p.map_width != grid.width || p.map_height != grid.height) {
-          throw geometry::ConfigError(args->scen, 0,
-                                      "a problem is for a " + std::to_string(p.map_width) + "x" +
-                                          std::to_string(p.map_height) + " map, " + args->map +
-                                          " is " + std::to_string(grid.width) + "x" +
-                                          std::to_string(grid.height));
+          throw method::ConfigError(args->scen, 0,
+                                    "a problem is for a " + std::to_string(p.map_width) + "x" +
+                                        std::to_string(p.map_height) + " map, " + args->map +
+                                        " is " + std::to_string(grid.width) + "x" +
+                                        std::to_string(grid.height));
         }
       }
       Tally t;
       if (args->method == "astar") {
         if (!args->settings.empty()) {
-          throw geometry::ConfigError("--set", 0,
-                                      "astar on a MovingAI grid follows the benchmark's rules "
-                                      "and takes no parameters");
+          throw method::ConfigError("--set", 0,
+                                    "astar on a MovingAI grid follows the benchmark's rules "
+                                    "and takes no parameters");
         }
         t = RunGridAStar(grid, problems, args->verbose);
       } else {

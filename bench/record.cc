@@ -14,7 +14,7 @@ json Optional(const std::optional<double>& v) { return v && std::isfinite(*v) ? 
 json Finite(double v) { return std::isfinite(v) ? json(v) : json(); }
 
 /// [episode, time_s, return, steps, reached_goal, greedy_length (null: does not reach)] each.
-json Curve(const std::vector<geometry::EpisodeSample>& samples) {
+json Curve(const std::vector<method::EpisodeSample>& samples) {
   json curve = json::array();
   for (const auto& e : samples) {
     curve.push_back(
@@ -43,14 +43,14 @@ json Base(const RunSpec& spec) {
 }
 }  // namespace
 
-json MakeRecord(const RunSpec& spec, const geometry::MethodResult& result,
+json MakeRecord(const RunSpec& spec, const method::MethodResult& result,
                 const geometry::Problem& problem) {
   json r = Base(spec);
   const auto& path = result.path;
   const bool has_path = !path.empty();
   const geometry::SolutionPathCheck check = geometry::CheckSolutionPath(problem, path);
-  const bool solved = result.status == geometry::Status::kExact && check.valid();
-  r["status"] = geometry::ToString(result.status);
+  const bool solved = result.status == method::Status::kExact && check.valid();
+  r["status"] = method::ToString(result.status);
   r["solved"] = solved;
   r["path_valid"] = has_path ? json(check.starts_at_start && check.collision_free) : json();
   r["reaches_goal"] = check.reaches_goal;
@@ -85,10 +85,10 @@ json MakeRecord(const RunSpec& spec, const geometry::MethodResult& result,
   return r;
 }
 
-json MakeFailureRecord(const RunSpec& spec, geometry::Status status, double wall_s,
+json MakeFailureRecord(const RunSpec& spec, method::Status status, double wall_s,
                        const std::string& note) {
   json r = Base(spec);
-  r["status"] = geometry::ToString(status);
+  r["status"] = method::ToString(status);
   r["solved"] = false;
   r["path_valid"] = json();
   r["reaches_goal"] = false;
@@ -103,12 +103,12 @@ json MakeFailureRecord(const RunSpec& spec, geometry::Status status, double wall
   return r;
 }
 
-json MakeTrainingRecord(const RunSpec& spec, const geometry::TrainingResult& result,
+json MakeTrainingRecord(const RunSpec& spec, const method::TrainingResult& result,
                         const std::vector<std::string>& train_scenes,
                         const std::string& policy_file) {
   json r = Base(spec);
   r["kind"] = "training";
-  r["status"] = geometry::ToString(result.status);
+  r["status"] = method::ToString(result.status);
   r["solved"] = false;
   r["train_s"] = result.train_s;
   r["episodes"] = result.episodes ? json(*result.episodes) : json();
@@ -120,10 +120,10 @@ json MakeTrainingRecord(const RunSpec& spec, const geometry::TrainingResult& res
   return r;
 }
 
-json MakeTrainingFailureRecord(const RunSpec& spec, geometry::Status status, double wall_s,
+json MakeTrainingFailureRecord(const RunSpec& spec, method::Status status, double wall_s,
                                const std::vector<std::string>& train_scenes,
                                const std::string& note) {
-  geometry::TrainingResult result;
+  method::TrainingResult result;
   result.status = status;
   result.train_s = wall_s;
   result.note = note;

@@ -7,8 +7,8 @@
 #include <string>
 #include <vector>
 
-#include "geometry/method.h"
 #include "geometry/problem.h"
+#include "method/method.h"
 
 namespace planbench::bench {
 
@@ -18,7 +18,7 @@ struct RunSpec {
   std::string label;  ///< the experiment's name for this configuration (default: method)
   std::string scene;
   uint64_t seed = 0;
-  geometry::Budget budget;
+  method::Budget budget;
   std::map<std::string, std::string> params;
   /// No budget gave a time limit: budget.time_limit_s is the method's default (DefaultTimeLimit).
   bool time_limit_default = false;
@@ -27,24 +27,23 @@ struct RunSpec {
 /// Builds the record. The path is checked here, independently of the method: `solved` is true
 /// only for an exact status whose path starts at the start, ends in the goal region and is
 /// collision-free; the checks are recorded as `path_valid` and `reaches_goal`.
-nlohmann::json MakeRecord(const RunSpec& spec, const geometry::MethodResult& result,
+nlohmann::json MakeRecord(const RunSpec& spec, const method::MethodResult& result,
                           const geometry::Problem& problem);
 
 /// A record for a run that produced no result (crash, killed by a limit).
-nlohmann::json MakeFailureRecord(const RunSpec& spec, geometry::Status status, double wall_s,
+nlohmann::json MakeFailureRecord(const RunSpec& spec, method::Status status, double wall_s,
                                  const std::string& note);
 
 /// The record of a training run (an experiment's `train_scenes:`): the run record's keys that
 /// identify it (`scene` is the train set's name), with `"kind": "training"`, `solved` false (it
 /// answers no query), `train_s`, `episodes`, `learning_curve`, `extra`, `train_scenes` (their
 /// names) and `policy_file` (null when nothing was saved). Readers of query records skip it.
-nlohmann::json MakeTrainingRecord(const RunSpec& spec, const geometry::TrainingResult& result,
+nlohmann::json MakeTrainingRecord(const RunSpec& spec, const method::TrainingResult& result,
                                   const std::vector<std::string>& train_scenes,
                                   const std::string& policy_file);
 
 /// A training record for a training that returned nothing (crash, killed by a limit).
-nlohmann::json MakeTrainingFailureRecord(const RunSpec& spec, geometry::Status status,
-                                         double wall_s,
+nlohmann::json MakeTrainingFailureRecord(const RunSpec& spec, method::Status status, double wall_s,
                                          const std::vector<std::string>& train_scenes,
                                          const std::string& note);
 

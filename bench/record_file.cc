@@ -11,11 +11,11 @@
 #include <nlohmann/json.hpp>
 #include <sstream>
 
-#include "geometry/errors.h"
+#include "method/errors.h"
 
 namespace planbench::bench {
 
-using geometry::ConfigError;
+using method::ConfigError;
 using nlohmann::json;
 
 RecordKey KeyOf(const json& r) {
@@ -100,10 +100,10 @@ void WriteFile(const std::string& path, const std::string& text) {
   {
     std::ofstream out(tmp);
     out << text;
-    if (!out) throw geometry::SystemError(path + ": cannot write the file");
+    if (!out) throw method::SystemError(path + ": cannot write the file");
   }
   if (std::rename(tmp.c_str(), path.c_str()) != 0)
-    throw geometry::SystemError(path + ": cannot write the file: " + std::strerror(errno));
+    throw method::SystemError(path + ": cannot write the file: " + std::strerror(errno));
 }
 
 }  // namespace planbench::bench

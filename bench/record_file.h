@@ -20,21 +20,21 @@ RecordKey KeyOf(const nlohmann::json& record);
 
 /// Reads every record of a records.jsonl file, in file order. A final line without its newline
 /// (a write cut short by a kill) is dropped, and with `repair` cut from the file; any other
-/// malformed line is a geometry::ConfigError naming the line.
+/// malformed line is a method::ConfigError naming the line.
 std::vector<nlohmann::json> ReadRecordFile(const std::string& path, bool repair,
                                            std::string* warning);
 
-/// Reads DIR/experiment.json, written by the runner. Throws geometry::ConfigError.
+/// Reads DIR/experiment.json, written by the runner. Throws method::ConfigError.
 results::ExperimentInfo ReadExperimentInfo(const std::string& dir);
 
-/// Creates `path` and its parents (mkdir -p); throws geometry::ConfigError naming it.
+/// Creates `path` and its parents (mkdir -p); throws method::ConfigError naming it.
 void MakeDirectory(const std::string& path);
 
 /// Writes a whole buffer to `fd`, retrying short writes; false when a write fails.
 bool WriteAll(int fd, const std::string& data);
 
 /// Replaces the file `path` with `text` (written beside it, then renamed, so a reader never sees
-/// half of it); throws geometry::SystemError.
+/// half of it); throws method::SystemError.
 void WriteFile(const std::string& path, const std::string& text);
 
 }  // namespace planbench::bench

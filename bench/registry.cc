@@ -6,8 +6,8 @@
 
 namespace planbench::bench {
 
-const std::vector<geometry::MethodInfo>& AllMethods() {
-  static const std::vector<geometry::MethodInfo> all = [] {
+const std::vector<method::MethodInfo>& AllMethods() {
+  static const std::vector<method::MethodInfo> all = [] {
     auto methods = planners::PlannerMethods();
     for (auto& m : learners::LearnerMethods()) methods.push_back(m);
     if (TestMethodsEnabled()) {
@@ -18,7 +18,7 @@ const std::vector<geometry::MethodInfo>& AllMethods() {
   return all;
 }
 
-const geometry::MethodInfo* FindMethod(const std::string& name) {
+const method::MethodInfo* FindMethod(const std::string& name) {
   for (const auto& info : AllMethods()) {
     if (info.name == name) return &info;
   }
@@ -26,13 +26,13 @@ const geometry::MethodInfo* FindMethod(const std::string& name) {
 }
 
 double DefaultTimeLimit(const std::string& method) {
-  const geometry::MethodInfo* info = FindMethod(method);
-  return info ? info->default_time_limit_s : geometry::Budget().time_limit_s;
+  const method::MethodInfo* info = FindMethod(method);
+  return info ? info->default_time_limit_s : method::Budget().time_limit_s;
 }
 
-std::unique_ptr<geometry::Method> MakeMethod(const std::string& name,
-                                             const std::vector<std::string>& settings,
-                                             std::string* error) {
+std::unique_ptr<method::Method> MakeMethod(const std::string& name,
+                                           const std::vector<std::string>& settings,
+                                           std::string* error) {
   for (const auto& info : AllMethods()) {
     if (info.name != name) continue;
     auto method = info.make();
@@ -62,7 +62,7 @@ std::unique_ptr<geometry::Method> MakeMethod(const std::string& name,
     names += (names.empty() ? "" : ", ") + info.name;
     valid.push_back(info.name);
   }
-  const std::string nearest = geometry::NearestName(name, valid);
+  const std::string nearest = method::NearestName(name, valid);
   *error = "unknown method '" + name + "'" +
            (nearest.empty() ? "" : "; did you mean '" + nearest + "'?") +
            " (valid: " + (names.empty() ? "none yet" : names) + ")";

@@ -7,7 +7,7 @@
 #include <nlohmann/json.hpp>
 
 #include "bench/record_file.h"
-#include "geometry/errors.h"
+#include "method/errors.h"
 #include "results/ompl_log.h"
 #include "results/report.h"
 #include "results/tools.h"
@@ -15,7 +15,7 @@
 namespace planbench::bench {
 namespace {
 
-using geometry::ConfigError;
+using method::ConfigError;
 
 /// What the OMPL logs say of this machine and the time they were written.
 results::OmplLogOptions MachineLogOptions() {

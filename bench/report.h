@@ -18,7 +18,7 @@ struct ReportSummary {
 
 /// Writes DIR/report.md, DIR/*.csv, DIR/ompl/*.log, DIR/results.db (when OMPL's tool is there)
 /// and DIR/figures/ (when Python and matplotlib are there) from DIR/records.jsonl and the
-/// experiment. `wall_s` < 0 when unknown. Throws geometry::ConfigError on unreadable records.
+/// experiment. `wall_s` < 0 when unknown. Throws method::ConfigError on unreadable records.
 ReportSummary GenerateReport(const std::string& dir, const results::ExperimentInfo& info,
                              double wall_s);
 

@@ -18,16 +18,14 @@
 #include "bench/registry.h"
 #include "bench/runner.h"
 #include "bench/solve.h"
-#include "geometry/errors.h"
+#include "method/errors.h"
+#include "method/stopwatch.h"
 
 namespace planbench::bench {
 namespace {
 
-using Clock = std::chrono::steady_clock;
-
-double SecondsSince(Clock::time_point t0) {
-  return std::chrono::duration<double>(Clock::now() - t0).count();
-}
+using method::Clock;
+using method::SecondsSince;
 
 // The process's address-space size in bytes (what RLIMIT_AS compares with), 0 if unknown.
 rlim_t MappedBytes() {
@@ -113,7 +111,7 @@ void TrainChild(const Experiment& x, const PlannedTraining& t,
   const std::string path = PolicyPath(out_dir, m, t.seed);
   const auto t0 = Clock::now();
   const auto fail = [&](const std::string& note) {
-    return MakeTrainingFailureRecord(spec, geometry::Status::kCrash, SecondsSince(t0), names, note)
+    return MakeTrainingFailureRecord(spec, method::Status::kCrash, SecondsSince(t0), names, note)
         .dump();
   };
   std::string text;
@@ -124,10 +122,10 @@ void TrainChild(const Experiment& x, const PlannedTraining& t,
     std::vector<const geometry::Problem*> pointers;
     for (const auto& p : problems) pointers.push_back(&p);
     std::remove(path.c_str());  // a file left by an earlier, killed training is not this one's
-    const geometry::TrainingResult result = method->Train(pointers, m.budget, t.seed, path);
-    const bool saved = (result.status == geometry::Status::kExact ||
-                        result.status == geometry::Status::kTimeout) &&
-                       ::access(path.c_str(), R_OK) == 0;
+    const method::TrainingResult result = method->Train(pointers, m.budget, t.seed, path);
+    const bool saved =
+        (result.status == method::Status::kExact || result.status == method::Status::kTimeout) &&
+        ::access(path.c_str(), R_OK) == 0;
     text = MakeTrainingRecord(spec, result, names, saved ? path : "").dump();
   } catch (const std::bad_alloc&) {
     text = fail("out of memory: the training exceeded its memory limit of " +
@@ -147,7 +145,7 @@ void RunChild(const Experiment& x, const PlannedRun& run, const geometry::Proble
   const RunSpec spec = SpecOf(x, run, out_dir);
   const auto t0 = Clock::now();
   const auto fail = [&](const std::string& note) {
-    return MakeFailureRecord(spec, geometry::Status::kCrash, SecondsSince(t0), note).dump();
+    return MakeFailureRecord(spec, method::Status::kCrash, SecondsSince(t0), note).dump();
   };
   std::string text;
   try {
@@ -163,7 +161,7 @@ void RunChild(const Experiment& x, const PlannedRun& run, const geometry::Proble
   } catch (const std::bad_alloc&) {
     text = fail("out of memory: the run exceeded its memory limit of " +
                 std::to_string(static_cast<long>(m.budget.memory_limit_mb)) + " MB");
-  } catch (const geometry::ConfigError& e) {
+  } catch (const method::ConfigError& e) {
     // Configuration was validated before the first run; what is left is input that only the
     // problem shows wrong (a policy file saved for another scene's shape).
     text = fail(std::string("bad input for this scene: ") + e.what());

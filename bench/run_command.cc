@@ -10,7 +10,7 @@
 #include "bench/report.h"
 #include "bench/runner.h"
 #include "bench/shard.h"
-#include "geometry/errors.h"
+#include "method/errors.h"
 
 namespace planbench::bench {
 namespace {

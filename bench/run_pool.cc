@@ -18,7 +18,7 @@
 #include "bench/record.h"
 #include "bench/record_file.h"
 #include "bench/run_child.h"
-#include "geometry/errors.h"
+#include "method/errors.h"
 
 namespace planbench::bench {
 namespace {
@@ -44,7 +44,7 @@ json Conclude(const Experiment& x, const Child& c, int status, const struct rusa
               double grace_s, const std::string& out_dir) {
   const RunSpec spec =
       c.training ? TrainingSpecOf(x, x.trainings[c.run]) : SpecOf(x, x.runs[c.run], out_dir);
-  const auto MakeFailureRecord = [&](const RunSpec& spec, geometry::Status status, double wall,
+  const auto MakeFailureRecord = [&](const RunSpec& spec, method::Status status, double wall,
                                      const std::string& note) {
     return c.training ? MakeTrainingFailureRecord(spec, status, wall,
                                                   TrainSceneNames(x, x.trainings[c.run]), note)
@@ -58,21 +58,21 @@ json Conclude(const Experiment& x, const Child& c, int status, const struct rusa
     std::snprintf(note, sizeof note,
                   "killed by the runner after %.3g s (time limit %.3g s + grace %.3g s)", wall,
                   spec.budget.time_limit_s, grace_s);
-    record = MakeFailureRecord(spec, geometry::Status::kTimeout, wall, note);
+    record = MakeFailureRecord(spec, method::Status::kTimeout, wall, note);
   } else if (WIFEXITED(status) && WEXITSTATUS(status) == 0) {
     try {
       record = json::parse(c.record);
     } catch (const json::exception&) {
-      record = MakeFailureRecord(spec, geometry::Status::kCrash, wall,
-                                 "the run sent a malformed record");
+      record =
+          MakeFailureRecord(spec, method::Status::kCrash, wall, "the run sent a malformed record");
     }
   } else if (WIFSIGNALED(status)) {
     const int sig = WTERMSIG(status);
-    record = MakeFailureRecord(spec, geometry::Status::kCrash, wall,
+    record = MakeFailureRecord(spec, method::Status::kCrash, wall,
                                "killed by signal " + std::to_string(sig) + " (" + ::strsignal(sig) +
                                    ")" + (said.empty() ? "" : ": " + said));
   } else {
-    record = MakeFailureRecord(spec, geometry::Status::kCrash, wall,
+    record = MakeFailureRecord(spec, method::Status::kCrash, wall,
                                "exited with status " + std::to_string(WEXITSTATUS(status)) +
                                    " without a record" + (said.empty() ? "" : ": " + said));
   }
@@ -82,7 +82,7 @@ json Conclude(const Experiment& x, const Child& c, int status, const struct rusa
 }
 
 [[noreturn]] void ThrowSystem(const std::string& what) {
-  throw geometry::SystemError("planbench run: " + what + ": " + std::strerror(errno));
+  throw method::SystemError("planbench run: " + what + ": " + std::strerror(errno));
 }
 
 void CloseFds(Child& c) {
@@ -175,7 +175,7 @@ void RunPool::RecordUntrained(size_t index) {
   const PlannedRun& run = x_.runs[index];
   const MethodEntry& m = x_.methods[run.method];
   json record = MakeFailureRecord(
-      SpecOf(x_, run, options_.out_dir), geometry::Status::kCrash, 0.0,
+      SpecOf(x_, run, options_.out_dir), method::Status::kCrash, 0.0,
       "not run: the training of " + m.label + " seed " + std::to_string(run.seed) + " on " +
           x_.train_sets[m.train_set].name + " saved no policy (" + Untrained(index) + ")");
   record["training_set"] = x_.train_sets[m.train_set].name;

@@ -73,7 +73,7 @@ class RunPool {
   RunPool& operator=(const RunPool&) = delete;
 
   /// Runs `todo` (indices into x.runs, or into x.trainings), `options.jobs` at a time, until
-  /// done or interrupted (then summary.interrupted). Throws geometry::SystemError when fork,
+  /// done or interrupted (then summary.interrupted). Throws method::SystemError when fork,
   /// pipe, poll or a write fails.
   void RunAll(const std::vector<size_t>& todo, bool training);
 

@@ -17,14 +17,14 @@
 #include "bench/record_file.h"
 #include "bench/run_pool.h"
 #include "bench/shard.h"
-#include "geometry/errors.h"
+#include "method/errors.h"
 #include "results/experiment_info.h"
 
 namespace planbench::bench {
 namespace {
 
 using Clock = std::chrono::steady_clock;
-using geometry::ConfigError;
+using method::ConfigError;
 using nlohmann::json;
 
 /// A file descriptor closed when it goes.
@@ -121,7 +121,7 @@ std::string RunnerOptions::Validate() const {
   if (out_dir.empty()) return "--out must name a directory";
   if (jobs < 1 || jobs > 256) return "--jobs must be in [1, 256]";
   if (!(grace_s >= 0.0) || !std::isfinite(grace_s)) return "grace_s must be >= 0";
-  if (grace_s > geometry::kMaxTimeLimitS) {
+  if (grace_s > method::kMaxTimeLimitS) {
     return "--grace must be at most 1e6 s (about 11.6 days; the clock cannot represent much "
            "longer deadlines)";
   }

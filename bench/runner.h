@@ -49,8 +49,8 @@ struct RunnerSummary {
 
 /// Runs what is not yet recorded: the trainings of `train_scenes:` first, then the runs. Writes
 /// DIR/experiment.json, DIR/records.jsonl, DIR/runs.log (and DIR/shard.json for a shard), not the
-/// report. Throws geometry::ConfigError for bad options, an unusable DIR, or records already in
-/// DIR without `resume`; geometry::SystemError when fork, pipe, poll or a write fails (the
+/// report. Throws method::ConfigError for bad options, an unusable DIR, or records already in
+/// DIR without `resume`; method::SystemError when fork, pipe, poll or a write fails (the
 /// children still running are killed and reaped, the signal handlers restored).
 RunnerSummary RunExperiment(const Experiment& experiment, const RunnerOptions& options);
 

@@ -4,7 +4,7 @@
 #include <cmath>
 #include <sstream>
 
-#include "geometry/errors.h"
+#include "method/errors.h"
 
 namespace planbench::bench {
 namespace {
@@ -20,13 +20,13 @@ std::vector<double> ParseList(const std::string& text, const std::string& what, 
       if (used != item.size() || !std::isfinite(v)) throw std::invalid_argument(item);
       out.push_back(v);
     } catch (const std::exception&) {
-      throw geometry::ConfigError("--" + what, 0, "'" + item + "' is not a finite number");
+      throw method::ConfigError("--" + what, 0, "'" + item + "' is not a finite number");
     }
   }
   if (out.size() < min || out.size() > max) {
-    throw geometry::ConfigError("--" + what, 0,
-                                "expected " + std::to_string(min) + " to " + std::to_string(max) +
-                                    " comma-separated numbers");
+    throw method::ConfigError("--" + what, 0,
+                              "expected " + std::to_string(min) + " to " + std::to_string(max) +
+                                  " comma-separated numbers");
   }
   return out;
 }
@@ -60,8 +60,8 @@ maps::Scene SceneArgs::Load() const {
     if (value != 0.0 && !(value > 0.0 && value <= maps::kMaxSceneCoordinate)) {
       std::ostringstream v;
       v << value;
-      throw geometry::ConfigError(std::string("--") + flag, 0,
-                                  "must be > 0 and at most 1e6, not " + v.str());
+      throw method::ConfigError(std::string("--") + flag, 0,
+                                "must be > 0 and at most 1e6, not " + v.str());
     }
   }
   maps::LoadOptions o;

@@ -22,7 +22,7 @@ struct SceneArgs {
 
   /// Registers the options on a CLI11 sub-command.
   void AddTo(CLI::App* app);
-  /// Loads the scene; throws geometry::ConfigError on bad input.
+  /// Loads the scene; throws method::ConfigError on bad input.
   maps::Scene Load() const;
 };
 

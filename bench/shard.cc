@@ -5,11 +5,11 @@
 #include <nlohmann/json.hpp>
 
 #include "bench/record_file.h"
-#include "geometry/errors.h"
+#include "method/errors.h"
 
 namespace planbench::bench {
 
-using geometry::ConfigError;
+using method::ConfigError;
 using nlohmann::json;
 
 double ExpectedRunCost(const MethodEntry& method) {

@@ -23,15 +23,15 @@ double ExpectedRunCost(const MethodEntry& method);
 /// `--shard K/N` runs cover each run exactly once.
 std::vector<size_t> ShardRuns(const Experiment& x, int shard, int shards);
 
-/// Parses "K/N" (0 <= K < N); throws geometry::ConfigError naming the text.
+/// Parses "K/N" (0 <= K < N); throws method::ConfigError naming the text.
 std::pair<int, int> ParseShard(const std::string& text);
 
-/// Refuses (geometry::ConfigError at the experiment's `train_scenes:`) sharding an experiment
+/// Refuses (method::ConfigError at the experiment's `train_scenes:`) sharding an experiment
 /// that trains: the runs on its test scenes need the policies saved in the same directory.
 void RefuseShardedTraining(const Experiment& experiment, int shards);
 
 /// A shard's directory says which shard it holds (DIR/shard.json): resuming it as another shard,
-/// or as the whole experiment, would mix shares. Throws geometry::ConfigError when `out_dir`
+/// or as the whole experiment, would mix shares. Throws method::ConfigError when `out_dir`
 /// holds another share (or a malformed shard.json); a directory without one passes.
 void CheckShardFile(const std::string& out_dir, int shard, int shards);
 

@@ -16,12 +16,12 @@
 #include "bench/commands.h"
 #include "bench/experiment.h"
 #include "bench/shard.h"
-#include "geometry/errors.h"
+#include "method/errors.h"
 
 namespace planbench::bench {
 namespace {
 
-using geometry::ConfigError;
+using method::ConfigError;
 
 struct SlurmArgs {
   std::string experiment, out, partition, time, binary;
@@ -33,7 +33,7 @@ struct SlurmArgs {
 std::string Absolute(const std::string& path) {
   if (!path.empty() && path[0] == '/') return path;
   char cwd[PATH_MAX];
-  if (!::getcwd(cwd, sizeof cwd)) throw geometry::SystemError("getcwd failed");
+  if (!::getcwd(cwd, sizeof cwd)) throw method::SystemError("getcwd failed");
   return std::string(cwd) + "/" + path;
 }
 
@@ -48,14 +48,14 @@ std::string Quote(const std::string& s) {
 std::string SelfPath() {
   char buf[PATH_MAX];
   const ssize_t n = ::readlink("/proc/self/exe", buf, sizeof buf - 1);
-  if (n <= 0) throw geometry::SystemError("cannot read /proc/self/exe");
+  if (n <= 0) throw method::SystemError("cannot read /proc/self/exe");
   return std::string(buf, static_cast<size_t>(n));
 }
 
 void WriteScript(const std::string& path, const std::string& text) {
   std::ofstream out(path);
   out << text;
-  if (!out) throw geometry::SystemError(path + ": cannot write the file");
+  if (!out) throw method::SystemError(path + ": cannot write the file");
   out.close();
   ::chmod(path.c_str(), 0755);
 }
@@ -63,15 +63,15 @@ void WriteScript(const std::string& path, const std::string& text) {
 /// Runs a command and returns its stdout (the job id of `sbatch --parsable`), trimmed.
 std::string Capture(const std::string& command) {
   FILE* pipe = ::popen(command.c_str(), "r");
-  if (!pipe) throw geometry::SystemError("cannot run " + command);
+  if (!pipe) throw method::SystemError("cannot run " + command);
   std::string out;
   char buf[256];
   while (std::fgets(buf, sizeof buf, pipe)) out += buf;
   const int status = ::pclose(pipe);
   while (!out.empty() && (out.back() == '\n' || out.back() == ' ')) out.pop_back();
   if (status != 0 || out.empty()) {
-    throw geometry::SystemError(command + " failed (exit status " + std::to_string(status) +
-                                "): is Slurm installed and its controller up?");
+    throw method::SystemError(command + " failed (exit status " + std::to_string(status) +
+                              "): is Slurm installed and its controller up?");
   }
   // `--parsable` prints "ID" or "ID;CLUSTER".
   return out.substr(0, out.find(';'));

@@ -6,9 +6,9 @@
 
 namespace planbench::bench {
 
-nlohmann::json SolveAndRecord(geometry::Method& method, const geometry::Problem& problem,
-                              RunSpec spec, bool smooth, geometry::MethodResult* out) {
-  geometry::MethodResult result = method.Solve(problem, spec.budget, spec.seed);
+nlohmann::json SolveAndRecord(method::Method& method, const geometry::Problem& problem,
+                              RunSpec spec, bool smooth, method::MethodResult* out) {
+  method::MethodResult result = method.Solve(problem, spec.budget, spec.seed);
   if (smooth) {
     spec.params["smooth"] = "true";
     planners::SmoothResult(problem, planners::SmootherOptions{}, &result);

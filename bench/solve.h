@@ -6,8 +6,8 @@
 #include <nlohmann/json_fwd.hpp>
 
 #include "bench/record.h"
-#include "geometry/method.h"
 #include "geometry/problem.h"
+#include "method/method.h"
 
 namespace planbench::bench {
 
@@ -15,7 +15,7 @@ namespace planbench::bench {
 /// `smooth` the result's path goes through planners::SmoothResult and the record's params say
 /// `smooth: true`. Returns the run record (bench::MakeRecord); `result`, when given, receives
 /// what the method returned after smoothing.
-nlohmann::json SolveAndRecord(geometry::Method& method, const geometry::Problem& problem,
-                              RunSpec spec, bool smooth, geometry::MethodResult* result = nullptr);
+nlohmann::json SolveAndRecord(method::Method& method, const geometry::Problem& problem,
+                              RunSpec spec, bool smooth, method::MethodResult* result = nullptr);
 
 }  // namespace planbench::bench

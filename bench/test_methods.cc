@@ -11,21 +11,18 @@
 #include <stdexcept>
 #include <thread>
 
-#include "geometry/errors.h"
 #include "geometry/world.h"
+#include "method/errors.h"
+#include "method/stopwatch.h"
 
 namespace planbench::bench {
 namespace {
 
-using Clock = std::chrono::steady_clock;
-
-double Since(Clock::time_point t0) {
-  return std::chrono::duration<double>(Clock::now() - t0).count();
-}
+using method::Clock;
 
 /// The straight segment from start to goal when it is collision-free; no path otherwise. An
 /// optional delay lets tests interrupt an experiment between runs.
-class StraightLine : public geometry::Method {
+class StraightLine : public method::Method {
  public:
   struct Options {
     double delay_s = 0.0;  ///< seconds to sleep before answering
@@ -36,22 +33,22 @@ class StraightLine : public geometry::Method {
   };
   StraightLine() {
     params().Declare("delay_s", &options_.delay_s, "seconds to sleep before answering",
-                     geometry::Within(0.0, 60.0));
+                     method::Within(0.0, 60.0));
     params().Declare("detour", &options_.detour,
                      "world units the path bends off the straight line (a worse path on purpose)",
-                     geometry::Within(0.0, 1000.0));
+                     method::Within(0.0, 1000.0));
     params().Declare("unsolved_seeds", &options_.unsolved_seeds,
                      "seeds below this are not solved (a lower success rate on purpose)",
-                     geometry::IntWithin(0, 1000000));
+                     method::IntWithin(0, 1000000));
   }
   std::string name() const override { return "test-straight"; }
-  geometry::Capabilities capabilities() const override { return {}; }
-  geometry::MethodResult Solve(const geometry::Problem& problem, const geometry::Budget&,
-                               uint64_t seed) override {
+  method::Capabilities capabilities() const override { return {}; }
+  method::MethodResult Solve(const geometry::Problem& problem, const method::Budget&,
+                             uint64_t seed) override {
     const auto t0 = Clock::now();
     if (options_.delay_s > 0)
       std::this_thread::sleep_for(std::chrono::duration<double>(options_.delay_s));
-    geometry::MethodResult r;
+    method::MethodResult r;
     const geometry::Pose2 goal{problem.goal.x, problem.goal.y, problem.start.theta};
     // Perpendicular to the line, through its midpoint.
     const double dx = goal.x - problem.start.x, dy = goal.y - problem.start.y;
@@ -60,21 +57,21 @@ class StraightLine : public geometry::Method {
                                (problem.start.y + goal.y) / 2 + dx / norm * options_.detour, 0.0};
     const bool bent = options_.detour > 0.0;
     if (seed < static_cast<uint64_t>(options_.unsolved_seeds)) {
-      r.status = geometry::Status::kInfeasible;
+      r.status = method::Status::kInfeasible;
       r.note = "unsolved on purpose (unsolved_seeds)";
     } else if (bent ? problem.world->IsMotionValid(problem.start, bend) &&
                           problem.world->IsMotionValid(bend, goal)
                     : problem.world->IsMotionValid(problem.start, goal)) {
-      r.status = geometry::Status::kExact;
+      r.status = method::Status::kExact;
       r.path =
           bent ? geometry::Path{problem.start, bend, goal} : geometry::Path{problem.start, goal};
       geometry::AssignSegmentHeadings(r.path);
       r.path.front() = problem.start;
     } else {
-      r.status = geometry::Status::kInfeasible;
+      r.status = method::Status::kInfeasible;
       r.note = "the straight line from start to goal collides";
     }
-    r.planning_time_s = Since(t0);
+    r.planning_time_s = method::SecondsSince(t0);
     return r;
   }
 
@@ -83,7 +80,7 @@ class StraightLine : public geometry::Method {
 };
 
 /// Dies the way a buggy method would: a segmentation fault, an abort, an exception or exit(3).
-class Crash : public geometry::Method {
+class Crash : public method::Method {
  public:
   enum class Mode { kSegfault, kAbort, kThrow, kExit };
   struct Options {
@@ -97,9 +94,8 @@ class Crash : public geometry::Method {
                                   {"exit", Mode::kExit}});
   }
   std::string name() const override { return "test-crash"; }
-  geometry::Capabilities capabilities() const override { return {}; }
-  geometry::MethodResult Solve(const geometry::Problem&, const geometry::Budget&,
-                               uint64_t) override {
+  method::Capabilities capabilities() const override { return {}; }
+  method::MethodResult Solve(const geometry::Problem&, const method::Budget&, uint64_t) override {
     if (options_.mode == Mode::kAbort) {
       std::fputs("test-crash: aborting on purpose\n", stderr);
       std::abort();
@@ -115,24 +111,22 @@ class Crash : public geometry::Method {
 };
 
 /// Loops forever, ignoring its budget: only the runner's timer ends it.
-class Hang : public geometry::Method {
+class Hang : public method::Method {
  public:
   std::string name() const override { return "test-hang"; }
-  geometry::Capabilities capabilities() const override { return {}; }
-  geometry::MethodResult Solve(const geometry::Problem&, const geometry::Budget&,
-                               uint64_t) override {
+  method::Capabilities capabilities() const override { return {}; }
+  method::MethodResult Solve(const geometry::Problem&, const method::Budget&, uint64_t) override {
     for (;;) std::this_thread::sleep_for(std::chrono::milliseconds(20));
   }
 };
 
 /// Allocates and touches memory in 8 MB blocks until the allocation fails (the runner's
 /// address-space limit) or the process is killed.
-class Hog : public geometry::Method {
+class Hog : public method::Method {
  public:
   std::string name() const override { return "test-hog"; }
-  geometry::Capabilities capabilities() const override { return {}; }
-  geometry::MethodResult Solve(const geometry::Problem&, const geometry::Budget&,
-                               uint64_t) override {
+  method::Capabilities capabilities() const override { return {}; }
+  method::MethodResult Solve(const geometry::Problem&, const method::Budget&, uint64_t) override {
     std::vector<std::unique_ptr<char[]>> blocks;
     constexpr size_t kBlock = size_t{8} << 20;
     for (;;) {
@@ -146,7 +140,7 @@ class Hog : public geometry::Method {
 /// its own: Train learns one number from the train problems, the mean start-goal distance, and
 /// saves it with the count of problems; Solve, with that file as `policy`, drives the straight
 /// line when it is free and reports what it loaded (extra: trained_problems, learned_mean_length).
-class Transfer : public geometry::Method {
+class Transfer : public method::Method {
  public:
   struct Options {
     std::string policy;          ///< the file Train saved; "" trains nothing (the straight line)
@@ -156,14 +150,14 @@ class Transfer : public geometry::Method {
   Transfer() {
     params().Declare("policy", &options_.policy, "the file Train saved (mean start-goal distance)");
     params().Declare("train_delay_s", &options_.train_delay_s, "seconds Train sleeps first",
-                     geometry::Within(0.0, 60.0));
+                     method::Within(0.0, 60.0));
     params().Declare("failed_seeds", &options_.failed_seeds,
                      "seeds below this fail their training on purpose (nothing saved)",
-                     geometry::IntWithin(0, 1000000));
+                     method::IntWithin(0, 1000000));
   }
   std::string name() const override { return "test-transfer"; }
-  geometry::Capabilities capabilities() const override {
-    geometry::Capabilities c;
+  method::Capabilities capabilities() const override {
+    method::Capabilities c;
     c.learns = true;
     c.transfers = true;
     return c;
@@ -172,30 +166,30 @@ class Transfer : public geometry::Method {
     if (options_.policy.empty()) return "";
     try {
       Load();
-    } catch (const geometry::ConfigError& e) {
+    } catch (const method::ConfigError& e) {
       return std::string("policy: ") + e.what();
     }
     return "";
   }
 
-  geometry::TrainingResult Train(const std::vector<const geometry::Problem*>& problems,
-                                 const geometry::Budget& budget, uint64_t seed,
-                                 const std::string& save_path) override {
+  method::TrainingResult Train(const std::vector<const geometry::Problem*>& problems,
+                               const method::Budget& budget, uint64_t seed,
+                               const std::string& save_path) override {
     const auto t0 = Clock::now();
-    geometry::TrainingResult r;
+    method::TrainingResult r;
     if (options_.train_delay_s > 0)
       std::this_thread::sleep_for(std::chrono::duration<double>(options_.train_delay_s));
     if (seed < static_cast<uint64_t>(options_.failed_seeds)) {
-      r.status = geometry::Status::kInfeasible;
+      r.status = method::Status::kInfeasible;
       r.note = "training failed on purpose (failed_seeds)";
-      r.train_s = Since(t0);
+      r.train_s = method::SecondsSince(t0);
       return r;
     }
     double sum = 0.0;
     for (const geometry::Problem* p : problems) {
       sum += std::hypot(p->goal.x - p->start.x, p->goal.y - p->start.y);
-      r.learning_curve.push_back(
-          {static_cast<long>(r.learning_curve.size()) + 1, Since(t0), 0.0, 1, true, std::nullopt});
+      r.learning_curve.push_back({static_cast<long>(r.learning_curve.size()) + 1,
+                                  method::SecondsSince(t0), 0.0, 1, true, std::nullopt});
     }
     const double mean = problems.empty() ? 0.0 : sum / static_cast<double>(problems.size());
     std::ofstream out(save_path);
@@ -206,18 +200,18 @@ class Transfer : public geometry::Method {
       r.note = "cannot write " + save_path;
       return r;  // kCrash: nothing saved
     }
-    r.status =
-        Since(t0) > budget.time_limit_s ? geometry::Status::kTimeout : geometry::Status::kExact;
+    r.status = method::SecondsSince(t0) > budget.time_limit_s ? method::Status::kTimeout
+                                                              : method::Status::kExact;
     r.episodes = static_cast<long>(problems.size());
     r.extra["mean_length"] = mean;
-    r.train_s = Since(t0);
+    r.train_s = method::SecondsSince(t0);
     return r;
   }
 
-  geometry::MethodResult Solve(const geometry::Problem& problem, const geometry::Budget&,
-                               uint64_t) override {
+  method::MethodResult Solve(const geometry::Problem& problem, const method::Budget&,
+                             uint64_t) override {
     const auto t0 = Clock::now();
-    geometry::MethodResult r;
+    method::MethodResult r;
     if (!options_.policy.empty()) {
       const auto [problems, mean] = Load();
       r.extra["trained_problems"] = static_cast<double>(problems);
@@ -225,15 +219,15 @@ class Transfer : public geometry::Method {
     }
     const geometry::Pose2 goal{problem.goal.x, problem.goal.y, problem.start.theta};
     if (problem.world->IsMotionValid(problem.start, goal)) {
-      r.status = geometry::Status::kExact;
+      r.status = method::Status::kExact;
       r.path = {problem.start, goal};
       geometry::AssignSegmentHeadings(r.path);
       r.path.front() = problem.start;
     } else {
-      r.status = geometry::Status::kInfeasible;
+      r.status = method::Status::kInfeasible;
       r.note = "the straight line from start to goal collides";
     }
-    r.planning_time_s = Since(t0);
+    r.planning_time_s = method::SecondsSince(t0);
     return r;
   }
 
@@ -241,14 +235,14 @@ class Transfer : public geometry::Method {
   /// The saved (count of problems, mean distance); throws ConfigError naming the file.
   std::pair<long, double> Load() const {
     std::ifstream in(options_.policy);
-    if (!in) throw geometry::ConfigError(options_.policy, 0, "cannot open file");
+    if (!in) throw method::ConfigError(options_.policy, 0, "cannot open file");
     std::string format, key1, key2;
     long problems = -1;
     double mean = 0.0;
     in >> format >> key1 >> problems >> key2 >> mean;
     if (!in || format != "planbench-test-transfer/1" || key1 != "problems" ||
         key2 != "mean_length" || problems < 0) {
-      throw geometry::ConfigError(options_.policy, 1, "not a test-transfer policy file");
+      throw method::ConfigError(options_.policy, 1, "not a test-transfer policy file");
     }
     return {problems, mean};
   }
@@ -257,7 +251,7 @@ class Transfer : public geometry::Method {
 };
 
 template <typename T>
-std::unique_ptr<geometry::Method> Make() {
+std::unique_ptr<method::Method> Make() {
   return std::make_unique<T>();
 }
 
@@ -268,7 +262,7 @@ bool TestMethodsEnabled() {
   return v && std::strcmp(v, "1") == 0;
 }
 
-std::vector<geometry::MethodInfo> TestMethods() {
+std::vector<method::MethodInfo> TestMethods() {
   return {
       {"test-straight", "(test only) the straight start-goal segment when it is free",
        &Make<StraightLine>},

@@ -5,12 +5,12 @@
 
 #include <vector>
 
-#include "geometry/method.h"
+#include "method/method.h"
 
 namespace planbench::bench {
 
 /// test-straight, test-crash, test-hang, test-hog, test-transfer.
-std::vector<geometry::MethodInfo> TestMethods();
+std::vector<method::MethodInfo> TestMethods();
 
 /// Whether PLANBENCH_TEST_METHODS=1 is set.
 bool TestMethodsEnabled();

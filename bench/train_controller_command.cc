@@ -8,8 +8,8 @@
 #include <memory>
 
 #include "bench/commands.h"
-#include "geometry/errors.h"
 #include "learners/ddpg/hop_controller.h"
+#include "method/errors.h"
 
 namespace planbench::bench {
 namespace {
@@ -40,11 +40,11 @@ void AddTrainControllerCommand(CLI::App* app) {
                   "held-out success rate that ends training (0.99)");
   cmd->callback([args] {
     try {
-      if (!(args->time_limit_s > 0 && args->time_limit_s <= geometry::kMaxTimeLimitS)) {
-        throw geometry::ConfigError("", 0, "train-controller: --time-limit must be > 0");
+      if (!(args->time_limit_s > 0 && args->time_limit_s <= method::kMaxTimeLimitS)) {
+        throw method::ConfigError("", 0, "train-controller: --time-limit must be > 0");
       }
       if (args->max_episodes < 0) {
-        throw geometry::ConfigError("", 0, "train-controller: --max-episodes must be >= 0");
+        throw method::ConfigError("", 0, "train-controller: --max-episodes must be >= 0");
       }
       learners::HopTrainingOptions options;
       if (args->max_episodes > 0) options.max_episodes = args->max_episodes;
@@ -60,9 +60,9 @@ void AddTrainControllerCommand(CLI::App* app) {
       }
       std::printf(
           ")\nstatus %s\nwrote %s\n",
-          r.status == geometry::Status::kExact ? "threshold reached" : "threshold not reached",
+          r.status == method::Status::kExact ? "threshold reached" : "threshold not reached",
           args->out.c_str());
-      SetExitCode(r.status == geometry::Status::kExact ? 0 : 1);
+      SetExitCode(r.status == method::Status::kExact ? 0 : 1);
     } catch (...) {
       SetExitCode(ReportException("train-controller"));
     }

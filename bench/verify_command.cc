@@ -15,10 +15,10 @@
 #include "bench/commands.h"
 #include "bench/experiment.h"
 #include "bench/record_file.h"
-#include "geometry/errors.h"
 #include "geometry/metrics.h"
 #include "geometry/world.h"
 #include "maps/lattice.h"
+#include "method/errors.h"
 #include "results/ompl_log.h"
 #include "results/paper.h"
 
@@ -90,7 +90,7 @@ struct Verifier {
     }
     const std::string records_path = dir + "/records.jsonl";
     std::ifstream probe(records_path);
-    if (!probe) throw geometry::ConfigError(records_path, 0, "cannot open file");
+    if (!probe) throw method::ConfigError(records_path, 0, "cannot open file");
     std::string warning;
     const auto records = ReadRecordFile(records_path, false, &warning);
     if (!warning.empty()) Fail(records_path, warning);

@@ -19,22 +19,6 @@ double SignedArea(const std::vector<Vec2>& v) {
 }
 }  // namespace
 
-Box BoundingBox(const Obstacle& obstacle) {
-  if (const auto* box = std::get_if<Box>(&obstacle)) return *box;
-  if (const auto* c = std::get_if<Circle>(&obstacle)) {
-    return {c->cx - c->r, c->cy - c->r, c->cx + c->r, c->cy + c->r};
-  }
-  constexpr double kInf = std::numeric_limits<double>::infinity();
-  Box b{kInf, kInf, -kInf, -kInf};
-  for (const auto& v : std::get<Polygon>(obstacle).vertices) {
-    b.x_min = std::min(b.x_min, v.x);
-    b.y_min = std::min(b.y_min, v.y);
-    b.x_max = std::max(b.x_max, v.x);
-    b.y_max = std::max(b.y_max, v.y);
-  }
-  return b;
-}
-
 bool IsStrictlyConvex(const std::vector<Vec2>& vertices) {
   const size_t n = vertices.size();
   if (n < 3) return false;

@@ -40,9 +40,6 @@ struct Robot {
   double max_wheel_speed = 10.0;  ///< |v_l|, |v_r| bound, world units per second
 };
 
-/// Axis-aligned bounding box of an obstacle.
-Box BoundingBox(const Obstacle& obstacle);
-
 /// Whether the vertices form a strictly convex polygon (no three collinear, no self-crossing).
 bool IsStrictlyConvex(const std::vector<Vec2>& vertices);
 

@@ -8,7 +8,7 @@
 
 namespace planbench::learners {
 
-std::vector<geometry::MethodInfo> LearnerMethods() {
+std::vector<method::MethodInfo> LearnerMethods() {
   // Each info carries its method's default time limit (MethodInfo::default_time_limit_s).
   return {QLearningInfo(), DqnInfo(), DdqnInfo(), PdqnInfo(), A3cInfo(), DdpgInfo(), HrlDdpgInfo()};
 }

@@ -3,11 +3,11 @@
 
 #include <vector>
 
-#include "geometry/method.h"
+#include "method/method.h"
 
 namespace planbench::learners {
 
 /// Every learner this folder provides.
-std::vector<geometry::MethodInfo> LearnerMethods();
+std::vector<method::MethodInfo> LearnerMethods();
 
 }  // namespace planbench::learners

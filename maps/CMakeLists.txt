@@ -19,5 +19,5 @@ add_custom_command(OUTPUT ${PLANBENCH_EMBEDDED_SCENES}
 add_library(planbench_maps generator.cc grid.cc input.cc lattice.cc movingai.cc ros_map.cc scene.cc
   ${PLANBENCH_EMBEDDED_SCENES})
 add_library(planbench::maps ALIAS planbench_maps)
-target_link_libraries(planbench_maps PUBLIC planbench::geometry PRIVATE yaml-cpp)
+target_link_libraries(planbench_maps PUBLIC planbench::method PRIVATE yaml-cpp)
 install(FILES ${PLANBENCH_SCENE_FILES} DESTINATION share/planbench/scenes)

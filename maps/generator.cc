@@ -4,9 +4,9 @@
 #include <deque>
 #include <random>
 
-#include "geometry/errors.h"
 #include "geometry/world.h"
 #include "maps/lattice.h"
+#include "method/errors.h"
 
 namespace planbench::maps {
 
@@ -61,7 +61,7 @@ bool Connected(const Lattice& lattice) {
 
 Scene GenerateRandomScene(uint64_t seed, const RandomSceneOptions& o) {
   const std::string bad = o.Validate();
-  if (!bad.empty()) throw geometry::ConfigError("random scene", 0, bad);
+  if (!bad.empty()) throw method::ConfigError("random scene", 0, bad);
   std::mt19937_64 rng(seed);
   std::uniform_real_distribution<double> size(o.min_size, o.max_size);
   std::uniform_real_distribution<double> ux(0.0, o.width), uy(0.0, o.height);
@@ -107,7 +107,7 @@ Scene GenerateRandomScene(uint64_t seed, const RandomSceneOptions& o) {
            std::to_string(obstacles) + " obstacles and " + std::to_string(lattice_points) +
            " lattice points a draw: ask for fewer obstacles or a coarser lattice)";
   }
-  throw geometry::ConfigError("random scene", 0, why);
+  throw method::ConfigError("random scene", 0, why);
 }
 
 }  // namespace planbench::maps

@@ -40,7 +40,7 @@ struct RandomSceneOptions {
 };
 
 /// Draws obstacles until start and goal are valid and connected by 8-direction unit moves on
-/// the lattice. The same seed gives the same scene. Throws geometry::ConfigError on bad options
+/// the lattice. The same seed gives the same scene. Throws method::ConfigError on bad options
 /// or when no connected scene is found in max_attempts draws or within kMaxGeneratedWork.
 Scene GenerateRandomScene(uint64_t seed, const RandomSceneOptions& options = {});
 

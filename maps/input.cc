@@ -10,12 +10,12 @@
 #include <set>
 #include <sstream>
 
-#include "geometry/errors.h"
+#include "method/errors.h"
 
 namespace planbench::maps {
 namespace {
 
-using geometry::ConfigError;
+using method::ConfigError;
 
 // Nodes visited by the tree check before it gives up: aliases can make a small file a huge
 // tree ("billion laughs"); the check visits each aliased node once, and this bounds the rest.

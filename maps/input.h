@@ -2,7 +2,7 @@
 /// What every reader of an input file shares (scenes, experiments, ROS and MovingAI maps, saved
 /// policies): the file is a regular file of bounded size, read whole before it is parsed, and a
 /// YAML file is one document with no duplicated key and no key without its colon. Every refusal
-/// is a geometry::ConfigError naming the file (and the line where there is one).
+/// is a method::ConfigError naming the file (and the line where there is one).
 
 #include <cstddef>
 #include <string>
@@ -32,7 +32,7 @@ std::string ReadInputFile(const std::string& path, const std::string& what,
 /// Parses `text` (from `file`) as exactly one YAML document and checks the whole tree: a
 /// duplicated key in a mapping is refused naming both lines (yaml-cpp would keep one silently),
 /// a key with no colon (a truncated file's last `obstacles`) is refused at its line, and so is a
-/// second document. Throws geometry::ConfigError(file, line, ...).
+/// second document. Throws method::ConfigError(file, line, ...).
 YAML::Node LoadYamlDocument(const std::string& text, const std::string& file);
 
 /// The 1-based line of a node from the parser's marks, or `fallback` when the node has none (a

@@ -4,13 +4,13 @@
 #include <fstream>
 #include <sstream>
 
-#include "geometry/errors.h"
 #include "geometry/world.h"
 #include "maps/input.h"
+#include "method/errors.h"
 
 namespace planbench::maps {
 namespace {
-using geometry::ConfigError;
+using method::ConfigError;
 
 int ParseHeaderInt(std::istream& in, const std::string& key, const std::string& path, int line) {
   std::string text;

@@ -8,13 +8,13 @@
 #include <fstream>
 #include <sstream>
 
-#include "geometry/errors.h"
 #include "maps/input.h"
 #include "maps/scene.h"
+#include "method/errors.h"
 
 namespace planbench::maps {
 namespace {
-using geometry::ConfigError;
+using method::ConfigError;
 
 double Number(const YAML::Node& n, const std::string& file, const std::string& what) {
   const int line = YamlLine(n, 1);

@@ -7,17 +7,17 @@
 #include <set>
 #include <sstream>
 
-#include "geometry/errors.h"
 #include "geometry/world.h"
 #include "maps/input.h"
 #include "maps/lattice.h"
 #include "maps/movingai.h"
 #include "maps/ros_map.h"
+#include "method/errors.h"
 
 namespace planbench::maps {
 namespace {
 
-using geometry::ConfigError;
+using method::ConfigError;
 
 int LineOf(const YAML::Node& node, int fallback) { return YamlLine(node, fallback); }
 

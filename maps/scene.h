@@ -50,14 +50,14 @@ struct LoadOptions {
 };
 
 /// Loads a scene from a file, by its kind: a `planbench-scene/1` YAML file, a ROS map_server YAML
-/// (with `image:`) or a MovingAI `.map`. Throws geometry::ConfigError (`FILE:LINE: what`).
+/// (with `image:`) or a MovingAI `.map`. Throws method::ConfigError (`FILE:LINE: what`).
 Scene LoadScene(const std::string& path, const LoadOptions& options = {});
 
 /// Parses `planbench-scene/1` text; `file` names it in error messages.
 Scene ParseScene(const std::string& text, const std::string& file);
 
 /// Checks the scene's rules that need geometry (start and goal valid poses, inside the bounds).
-/// Throws geometry::ConfigError naming the problem.
+/// Throws method::ConfigError naming the problem.
 void ValidateQuery(const Scene& scene, const geometry::World& world);
 
 /// What is wrong with the scene's lattice size (more than kMaxLatticePoints points), or "".

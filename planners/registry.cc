@@ -11,24 +11,24 @@ namespace planbench::planners {
 namespace {
 
 template <GeometricPlanner P>
-std::unique_ptr<geometry::Method> MakeGeometric() {
+std::unique_ptr<method::Method> MakeGeometric() {
   return std::make_unique<OmplGeometricMethod>(P);
 }
 
 template <ControlPlanner P>
-std::unique_ptr<geometry::Method> MakeControl() {
+std::unique_ptr<method::Method> MakeControl() {
   return std::make_unique<OmplControlMethod>(P);
 }
 
 }  // namespace
 
-std::vector<geometry::MethodInfo> PlannerMethods() {
+std::vector<method::MethodInfo> PlannerMethods() {
   using G = GeometricPlanner;
   return {
       {"astar", "A* on the scene's lattice (4 or 8 neighbours, octile heuristic, swept moves)",
-       [] { return std::unique_ptr<geometry::Method>(std::make_unique<AStarMethod>()); }},
+       [] { return std::unique_ptr<method::Method>(std::make_unique<AStarMethod>()); }},
       {"theta-star", "Theta*: any-angle search on a 2x refined lattice, World line of sight",
-       [] { return std::unique_ptr<geometry::Method>(std::make_unique<ThetaStarMethod>()); }},
+       [] { return std::unique_ptr<method::Method>(std::make_unique<ThetaStarMethod>()); }},
       {"rrt", "OMPL RRT, geometric (stops at the first solution)", MakeGeometric<G::kRrt>},
       {"rrt-connect", "OMPL RRT-Connect, bidirectional (stops at the first solution)",
        MakeGeometric<G::kRrtConnect>},

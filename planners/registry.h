@@ -3,11 +3,11 @@
 
 #include <vector>
 
-#include "geometry/method.h"
+#include "method/method.h"
 
 namespace planbench::planners {
 
 /// Every planner this folder provides.
-std::vector<geometry::MethodInfo> PlannerMethods();
+std::vector<method::MethodInfo> PlannerMethods();
 
 }  // namespace planbench::planners

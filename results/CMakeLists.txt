@@ -8,7 +8,7 @@ add_library(planbench_results
   report/families.cc report/files.cc report/generalisation.cc report/header.cc report/learners.cc
   report/paper_tables.cc report/scenes.cc report/statuses.cc)
 add_library(planbench::results ALIAS planbench_results)
-target_link_libraries(planbench_results PUBLIC planbench::geometry nlohmann_json::nlohmann_json)
+target_link_libraries(planbench_results PUBLIC planbench::method nlohmann_json::nlohmann_json)
 target_compile_definitions(planbench_results PRIVATE
   PLANBENCH_FIGURES_SCRIPT="${CMAKE_CURRENT_SOURCE_DIR}/figures.py")
 install(FILES figures.py DESTINATION share/planbench)

@@ -39,14 +39,14 @@ geometry::Obstacle ObstacleFromJson(const json& j) {
   return p;
 }
 
-json BudgetToJson(const geometry::Budget& b) {
+json BudgetToJson(const method::Budget& b) {
   return {{"time_limit_s", b.time_limit_s},
           {"max_episodes", b.max_episodes},
           {"memory_limit_mb", b.memory_limit_mb}};
 }
 
-geometry::Budget BudgetFromJson(const json& j) {
-  geometry::Budget b;
+method::Budget BudgetFromJson(const json& j) {
+  method::Budget b;
   b.time_limit_s = j.at("time_limit_s");
   b.max_episodes = j.at("max_episodes");
   b.memory_limit_mb = j.at("memory_limit_mb");

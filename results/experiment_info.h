@@ -14,6 +14,7 @@
 #include "geometry/problem.h"
 #include "geometry/scene_spec.h"
 #include "geometry/shapes.h"
+#include "method/budget.h"
 
 namespace planbench::results {
 
@@ -28,7 +29,7 @@ struct ConfigInfo {
   std::map<std::string, std::string> settings;  ///< what the experiment set
   std::map<std::string, std::string> params;    ///< every parameter the method runs with
   bool smooth = false;
-  geometry::Budget budget;
+  method::Budget budget;
   bool transfers = false;        ///< Capabilities::transfers: trains on some scenes, solves others
   std::string policy_parameter;  ///< what loads a learner's policy ("" for a planner)
   std::string train_set;         ///< the TrainSetInfo it trained on; "" when it did not

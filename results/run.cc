@@ -112,7 +112,7 @@ Run RunFromJson(const json& r) {
     for (const auto& e : r["learning_curve"]) {
       if (!e.is_array() || (e.size() != 5 && e.size() != 6))
         throw std::runtime_error("a learning-curve entry needs 5 or 6 values");
-      geometry::EpisodeSample s;
+      method::EpisodeSample s;
       s.episode = e[0].get<long>();
       s.time_s = e[1].get<double>();
       s.return_ = e[2].is_number() ? e[2].get<double>() : std::numeric_limits<double>::quiet_NaN();

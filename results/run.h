@@ -9,8 +9,8 @@
 #include <string>
 #include <vector>
 
-#include "geometry/method.h"
 #include "geometry/pose.h"
+#include "method/method.h"
 
 namespace planbench::results {
 
@@ -43,8 +43,8 @@ struct Run {
   std::map<std::string, std::optional<double>> metrics;  ///< by MetricInfo::key; null = missing
   std::map<std::string, std::string> params;
   std::map<std::string, double> extra;  ///< method-specific numbers (finite ones)
-  std::vector<geometry::ProgressSample> progress;
-  std::vector<geometry::EpisodeSample> learning_curve;
+  std::vector<method::ProgressSample> progress;
+  std::vector<method::EpisodeSample> learning_curve;
 
   /// The value of a metric, or nullopt when the record has none.
   std::optional<double> Value(const std::string& key) const;

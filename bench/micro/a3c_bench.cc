@@ -23,6 +23,7 @@
 #include "learners/a3c/a3c_agent.h"
 #include "learners/a3c/a3c_method.h"
 #include "maps/scene.h"
+#include "method/stopwatch.h"
 
 namespace {
 
@@ -72,16 +73,16 @@ struct Setup {
   // Trains `agent` for the first 200 episodes; returns the wall seconds.
   double Train(learners::A3cAgent* agent) const {
     learners::TrainingLog log(mdp, never, budget, learners::Clock::now());
-    const auto t0 = std::chrono::steady_clock::now();
+    const planbench::method::Stopwatch clock;
     agent->Train(&log);
-    return std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+    return clock.Seconds();
   }
   planbench::maps::Scene scene;
   planbench::geometry::Problem problem;
   learners::A3cMethodOptions options;
   learners::LatticeMdp mdp;
   learners::ConvergenceOptions never;
-  planbench::geometry::Budget budget;
+  planbench::method::Budget budget;
 };
 
 void BM_A3cTrain(benchmark::State& state) {

@@ -2,8 +2,8 @@
 
 #include <memory>
 
-#include "geometry/errors.h"
 #include "learners/dqn/q_network_file.h"
+#include "method/errors.h"
 
 namespace planbench::learners {
 
@@ -45,8 +45,8 @@ A3cMethod::A3cMethod() : options_(A3cDefaults()) {
             "load the actor and critic from this file instead of training (--policy)");
 }
 
-geometry::Capabilities A3cMethod::capabilities() const {
-  geometry::Capabilities c;
+method::Capabilities A3cMethod::capabilities() const {
+  method::Capabilities c;
   c.learns = true;
   return c;
 }
@@ -73,10 +73,10 @@ std::string A3cMethod::Validate() const {
   return CheckPolicyParameter(options_.policy, ReadQNetworkHeader, name());
 }
 
-geometry::MethodResult A3cMethod::Solve(const geometry::Problem& problem,
-                                        const geometry::Budget& budget, uint64_t seed) {
+method::MethodResult A3cMethod::Solve(const geometry::Problem& problem,
+                                      const method::Budget& budget, uint64_t seed) {
   const auto t0 = Clock::now();
-  geometry::MethodResult result;
+  method::MethodResult result;
   const LatticeLearnerOptions& lattice_options = options_.lattice;
   if (RefuseSetupOverBudget(problem, lattice_options.mdp, budget, t0, &result)) return result;
   const LatticeMdp mdp(problem, lattice_options.mdp);
@@ -131,11 +131,11 @@ geometry::MethodResult A3cMethod::Solve(const geometry::Problem& problem,
 
 namespace {
 
-std::unique_ptr<geometry::Method> MakeA3c() { return std::make_unique<A3cMethod>(); }
+std::unique_ptr<method::Method> MakeA3c() { return std::make_unique<A3cMethod>(); }
 
 }  // namespace
 
-geometry::MethodInfo A3cInfo() {
+method::MethodInfo A3cInfo() {
   return {"a3c",
           "asynchronous advantage actor-critic (Eq. 26): softmax actor and critic MLPs, n-step "
           "returns, entropy bonus, `workers` threads on shared Adam; lattice MDP parameters as "

@@ -6,9 +6,9 @@
 #include <cstdint>
 #include <string>
 
-#include "geometry/method.h"
 #include "learners/a3c/a3c_agent.h"
 #include "learners/common/lattice_options.h"
+#include "method/method.h"
 
 namespace planbench::learners {
 
@@ -29,19 +29,19 @@ A3cMethodOptions A3cDefaults();
 /// a3c as a planbench Method. `save=FILE` writes the actor and the critic in the network file
 /// format (`planbench-qnet/1`, network "ACTOR+CRITIC"); `policy=FILE` replays the saved actor's
 /// greedy policy without training.
-class A3cMethod : public geometry::Method {
+class A3cMethod : public method::Method {
  public:
   A3cMethod();
   std::string name() const override { return "a3c"; }
-  geometry::Capabilities capabilities() const override;
+  method::Capabilities capabilities() const override;
   /// The lattice options' and the agent's checks; refuses what a3c cannot use (epsilon or
   /// Boltzmann exploration on top of its own sampling, the potential field's seeded Q-values),
   /// save with policy, and an unreadable `policy` header.
   std::string Validate() const override;
-  /// Expects a valid configuration. Throws geometry::ConfigError when the `policy` file does not
+  /// Expects a valid configuration. Throws method::ConfigError when the `policy` file does not
   /// fit the problem (another shape, networks or features).
-  geometry::MethodResult Solve(const geometry::Problem& problem, const geometry::Budget& budget,
-                               uint64_t seed) override;
+  method::MethodResult Solve(const geometry::Problem& problem, const method::Budget& budget,
+                             uint64_t seed) override;
 
   const A3cMethodOptions& options() const { return options_; }
 
@@ -50,6 +50,6 @@ class A3cMethod : public geometry::Method {
 };
 
 /// Registry entry.
-geometry::MethodInfo A3cInfo();
+method::MethodInfo A3cInfo();
 
 }  // namespace planbench::learners

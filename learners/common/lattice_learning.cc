@@ -12,23 +12,23 @@ namespace planbench::learners {
 std::optional<Refusal> CheckLatticeProblem(const geometry::Problem& problem,
                                            const LatticeMdp& mdp) {
   if (mdp.start_state() < 0) {
-    return Refusal{geometry::Status::kInvalidStart,
+    return Refusal{method::Status::kInvalidStart,
                    "no valid lattice point within half a spacing of the start"};
   }
   if (mdp.lattice().goal_cell() < 0) {
-    return Refusal{geometry::Status::kInvalidGoal, "no valid lattice point in the goal region"};
+    return Refusal{method::Status::kInvalidGoal, "no valid lattice point in the goal region"};
   }
   const geometry::Pose2 start_point = mdp.StatePose(mdp.start_state());
   const bool start_on_lattice = geometry::Distance(start_point, problem.start) <= 1e-9;
   if (!start_on_lattice && !problem.world->IsMotionValid(problem.start, start_point)) {
-    return Refusal{geometry::Status::kInvalidStart,
+    return Refusal{method::Status::kInvalidStart,
                    "the start cannot reach its nearest lattice point collision-free"};
   }
   if (!mdp.GoalReachable()) {
     // A property of the MDP, not of learning: no amount of training can reach the goal, so say
     // so instead of spending the budget.
     return Refusal{
-        geometry::Status::kInfeasible,
+        method::Status::kInfeasible,
         "the goal is not reachable on this lattice MDP (step " +
             std::to_string(mdp.options().step) +
             ": the robot only stands on lattice points congruent to the start modulo the "
@@ -91,13 +91,13 @@ SetupForecast ForecastLatticeMdpSetup(const geometry::Problem& problem,
 }
 
 bool RefuseSetupOverBudget(const geometry::Problem& problem, const LatticeMdpOptions& options,
-                           const geometry::Budget& budget, Clock::time_point t0,
-                           geometry::MethodResult* result) {
+                           const method::Budget& budget, Clock::time_point t0,
+                           method::MethodResult* result) {
   const SetupForecast forecast = ForecastLatticeMdpSetup(problem, options);
   result->extra["setup_forecast_s"] = forecast.seconds;
   const double left = budget.time_limit_s - SecondsSince(t0);
   if (forecast.seconds < left) return false;
-  result->status = geometry::Status::kTimeout;
+  result->status = method::Status::kTimeout;
   result->extra["lattice_cells"] = static_cast<double>(forecast.cells);
   AppendNote("the lattice MDP's tables (" + std::to_string(forecast.cells) +
                  " cells) would take about " + std::to_string(forecast.seconds) +
@@ -108,17 +108,17 @@ bool RefuseSetupOverBudget(const geometry::Problem& problem, const LatticeMdpOpt
   return true;
 }
 
-bool OutOfTime(const char* phase, const geometry::Budget& budget, Clock::time_point t0,
-               geometry::MethodResult* result) {
+bool OutOfTime(const char* phase, const method::Budget& budget, Clock::time_point t0,
+               method::MethodResult* result) {
   if (SecondsSince(t0) < budget.time_limit_s) return false;
-  result->status = geometry::Status::kTimeout;
+  result->status = method::Status::kTimeout;
   AppendNote(std::string("the budget ended ") + phase + ", before training", result);
   result->planning_time_s = SecondsSince(t0);
   return true;
 }
 
 bool RefuseUnlearnable(const geometry::Problem& problem, const LatticeMdp& mdp,
-                       Clock::time_point t0, geometry::MethodResult* result) {
+                       Clock::time_point t0, method::MethodResult* result) {
   result->extra["states"] = mdp.num_valid_states();
   result->extra["actions"] = mdp.num_actions();
   const auto refusal = CheckLatticeProblem(problem, mdp);
@@ -140,7 +140,7 @@ std::optional<double> GreedyLength(const LatticeMdp& mdp, const Rollout& rollout
 }
 
 TrainingLog::TrainingLog(const LatticeMdp& mdp, const ConvergenceOptions& convergence,
-                         const geometry::Budget& budget, Clock::time_point t0)
+                         const method::Budget& budget, Clock::time_point t0)
     : mdp_(mdp),
       budget_(budget),
       t0_(t0),
@@ -166,7 +166,7 @@ bool TrainingLog::Record(const EpisodeStats& stats, double t, const Rollout& rol
   return converged_;
 }
 
-void TrainingLog::Finish(double final_exploration, geometry::MethodResult* result) const {
+void TrainingLog::Finish(double final_exploration, method::MethodResult* result) const {
   result->learning_curve = curve_;
   if (start_in_goal_) {
     result->convergence_episodes = 0;
@@ -190,8 +190,8 @@ void TrainingLog::Finish(double final_exploration, geometry::MethodResult* resul
 }
 
 bool TrainUntilConverged(LatticeLearner& learner, const LatticeMdp& mdp,
-                         const ConvergenceOptions& convergence, const geometry::Budget& budget,
-                         Clock::time_point t0, geometry::MethodResult* result) {
+                         const ConvergenceOptions& convergence, const method::Budget& budget,
+                         Clock::time_point t0, method::MethodResult* result) {
   TrainingLog log(mdp, convergence, budget, t0);
   while (!log.Done()) {
     const EpisodeStats stats = learner.TrainEpisode(log.episodes());
@@ -203,7 +203,7 @@ bool TrainUntilConverged(LatticeLearner& learner, const LatticeMdp& mdp,
 }
 
 void AttachGreedyPath(const geometry::Problem& problem, const LatticeMdp& mdp,
-                      const Rollout& rollout, geometry::MethodResult* result) {
+                      const Rollout& rollout, method::MethodResult* result) {
   result->cumulative_reward = rollout.return_;
   result->extra["greedy_moves"] = static_cast<double>(rollout.states.size() - 1);
   if (!rollout.reached_goal) return;
@@ -218,14 +218,14 @@ void AttachGreedyPath(const geometry::Problem& problem, const LatticeMdp& mdp,
   result->path = std::move(path);
 }
 
-void AppendNote(const std::string& note, geometry::MethodResult* result) {
+void AppendNote(const std::string& note, method::MethodResult* result) {
   if (note.empty()) return;
   result->note += (result->note.empty() ? "" : "; ") + note;
 }
 
 void FinishTrainedResult(bool converged, const Rollout& rollout, Clock::time_point t0,
-                         geometry::MethodResult* result) {
-  result->status = converged ? geometry::Status::kExact : geometry::Status::kTimeout;
+                         method::MethodResult* result) {
+  result->status = converged ? method::Status::kExact : method::Status::kTimeout;
   if (!converged && !rollout.reached_goal) {
     AppendNote("the greedy rollout does not reach the goal", result);
   }
@@ -233,7 +233,7 @@ void FinishTrainedResult(bool converged, const Rollout& rollout, Clock::time_poi
 }
 
 void NoteLoadedPolicy(const std::string& path, const std::string& trained_scene,
-                      const geometry::Problem& problem, geometry::MethodResult* result) {
+                      const geometry::Problem& problem, method::MethodResult* result) {
   result->note = "policy loaded from " + path + ", no training";
   if (trained_scene != problem.scene_name) {
     result->note += " (trained on scene '" + trained_scene + "')";
@@ -241,8 +241,8 @@ void NoteLoadedPolicy(const std::string& path, const std::string& trained_scene,
 }
 
 void FinishLoadedResult(const Rollout& rollout, Clock::time_point t0,
-                        geometry::MethodResult* result) {
-  result->status = rollout.reached_goal ? geometry::Status::kExact : geometry::Status::kApproximate;
+                        method::MethodResult* result) {
+  result->status = rollout.reached_goal ? method::Status::kExact : method::Status::kApproximate;
   if (!rollout.reached_goal) {
     AppendNote(std::string("the loaded policy's greedy rollout does not reach the goal (it ") +
                    (rollout.collided ? "collides"

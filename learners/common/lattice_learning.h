@@ -11,27 +11,18 @@
 #include <string>
 #include <vector>
 
-#include "geometry/method.h"
 #include "geometry/problem.h"
 #include "learners/common/convergence.h"
 #include "learners/env/lattice_mdp.h"
+#include "method/method.h"
+#include "method/stopwatch.h"
 
 namespace planbench::learners {
 
-/// The clock of every learner's timings.
-using Clock = std::chrono::steady_clock;
-/// Seconds since t.
-inline double SecondsSince(Clock::time_point t) {
-  return std::chrono::duration<double>(Clock::now() - t).count();
-}
-
-/// The end of a budget of `seconds` from t0; a budget beyond a year (which the clock's 64-bit
-/// nanoseconds would overflow near 292 years) is a year.
-inline Clock::time_point DeadlineAfter(Clock::time_point t0, double seconds) {
-  constexpr double kYear = 365.0 * 24 * 3600;
-  return t0 + std::chrono::duration_cast<Clock::duration>(
-                  std::chrono::duration<double>(std::min(seconds, kYear)));
-}
+// The clock of every learner's timings is every method's (method/stopwatch.h).
+using method::Clock;
+using method::DeadlineAfter;
+using method::SecondsSince;
 
 /// A deterministic policy's path from the start.
 struct Rollout {
@@ -117,7 +108,7 @@ class LatticeLearner {
 
 /// Why a lattice learner cannot train on a problem.
 struct Refusal {
-  geometry::Status status;
+  method::Status status;
   std::string note;
 };
 
@@ -130,7 +121,7 @@ std::optional<Refusal> CheckLatticeProblem(const geometry::Problem& problem, con
 /// and, when CheckLatticeProblem refuses the problem, fills the result (status, note, planning
 /// time from `t0`) and returns true: the learner then returns it as it is.
 bool RefuseUnlearnable(const geometry::Problem& problem, const LatticeMdp& mdp,
-                       Clock::time_point t0, geometry::MethodResult* result);
+                       Clock::time_point t0, method::MethodResult* result);
 
 /// Length (world units) of the rollout's path from the start's lattice point, as
 /// AttachGreedyPath would return it (less the start's offset to that point, at most half a
@@ -156,13 +147,13 @@ SetupForecast ForecastLatticeMdpSetup(const geometry::Problem& problem,
 /// forecast, extra setup_forecast_s and lattice_cells) and returns true; the learner returns it
 /// as it is. Sets extra["setup_forecast_s"] either way.
 bool RefuseSetupOverBudget(const geometry::Problem& problem, const LatticeMdpOptions& options,
-                           const geometry::Budget& budget, Clock::time_point t0,
-                           geometry::MethodResult* result);
+                           const method::Budget& budget, Clock::time_point t0,
+                           method::MethodResult* result);
 
 /// Between the set-up's phases (the MDP built, the agent made, pre-training): when the budget
 /// has ended, fills `result` as a timeout whose note names `phase` and returns true.
-bool OutOfTime(const char* phase, const geometry::Budget& budget, Clock::time_point t0,
-               geometry::MethodResult* result);
+bool OutOfTime(const char* phase, const method::Budget& budget, Clock::time_point t0,
+               method::MethodResult* result);
 
 /// The one episode loop's bookkeeping: the convergence rule on the greedy rollouts, the budget,
 /// the learning curve and the counters, and the filling of the result. TrainUntilConverged runs
@@ -173,7 +164,7 @@ class TrainingLog {
  public:
   /// Training starts now; `t0` is the query's start (budget.time_limit_s counts from it).
   TrainingLog(const LatticeMdp& mdp, const ConvergenceOptions& convergence,
-              const geometry::Budget& budget, Clock::time_point t0);
+              const method::Budget& budget, Clock::time_point t0);
   /// Whether training must stop: the rule held, or budget.max_episodes episodes were recorded,
   /// or the time limit passed.
   bool Done() const;
@@ -190,15 +181,15 @@ class TrainingLog {
   long episodes() const { return episode_; }
   /// Fills the result as TrainUntilConverged documents; `final_exploration` goes to
   /// extra["final_exploration"].
-  void Finish(double final_exploration, geometry::MethodResult* result) const;
+  void Finish(double final_exploration, method::MethodResult* result) const;
 
  private:
   const LatticeMdp& mdp_;
-  const geometry::Budget budget_;
+  const method::Budget budget_;
   const Clock::time_point t0_, t_train_;
   ConvergenceMonitor monitor_;
   std::vector<int64_t> signature_;
-  std::vector<geometry::EpisodeSample> curve_;
+  std::vector<method::EpisodeSample> curve_;
   long episode_ = 0, total_steps_ = 0, collisions_ = 0, goals_ = 0;
   bool start_in_goal_, converged_;
 };
@@ -210,30 +201,29 @@ class TrainingLog {
 /// collision_episodes, goal_episodes, longest_stable_run, final_exploration, first_goal_episode).
 /// Returns whether the rule held. A start inside the goal region converges at episode 0.
 bool TrainUntilConverged(LatticeLearner& learner, const LatticeMdp& mdp,
-                         const ConvergenceOptions& convergence, const geometry::Budget& budget,
-                         Clock::time_point t0, geometry::MethodResult* result);
+                         const ConvergenceOptions& convergence, const method::Budget& budget,
+                         Clock::time_point t0, method::MethodResult* result);
 
 /// Sets result->cumulative_reward (the rollout's return), extra["greedy_moves"] and, when the
 /// rollout reaches the goal, result->path: the problem's start, its lattice point when they
 /// differ, then the rollout's lattice points, with segment headings. No path otherwise.
 void AttachGreedyPath(const geometry::Problem& problem, const LatticeMdp& mdp,
-                      const Rollout& rollout, geometry::MethodResult* result);
+                      const Rollout& rollout, method::MethodResult* result);
 
 /// The status of a trained learner: exact when converged, else timeout, with the note "the
 /// greedy rollout does not reach the goal" appended when it does not. Sets planning_time_s.
 void FinishTrainedResult(bool converged, const Rollout& rollout, Clock::time_point t0,
-                         geometry::MethodResult* result);
+                         method::MethodResult* result);
 
 /// Notes that the policy was loaded from `path` (saved on `trained_scene`), not trained.
 void NoteLoadedPolicy(const std::string& path, const std::string& trained_scene,
-                      const geometry::Problem& problem, geometry::MethodResult* result);
+                      const geometry::Problem& problem, method::MethodResult* result);
 
 /// The status of a loaded policy: exact when its greedy rollout reaches the goal, else
 /// approximate, with a note saying how the rollout ends. Sets planning_time_s.
-void FinishLoadedResult(const Rollout& rollout, Clock::time_point t0,
-                        geometry::MethodResult* result);
+void FinishLoadedResult(const Rollout& rollout, Clock::time_point t0, method::MethodResult* result);
 
 /// Appends `note` to result->note ("; "-separated).
-void AppendNote(const std::string& note, geometry::MethodResult* result);
+void AppendNote(const std::string& note, method::MethodResult* result);
 
 }  // namespace planbench::learners

@@ -15,7 +15,7 @@ bool SameUse(const FieldUse& a, const FieldUse& b) {
 // potential_field: the FieldUse is the value; the record writes it as it was given ("on" and
 // "reward+init" are the same uses, and saved records and experiment files use both), or by its
 // canonical name once the uses no longer match that text.
-void DeclareFieldUse(geometry::ParamSet& p, FieldUse* use) {
+void DeclareFieldUse(method::ParamSet& p, FieldUse* use) {
   auto spelling = std::make_shared<std::string>();
   p.DeclareText(
       "potential_field",
@@ -25,7 +25,7 @@ void DeclareFieldUse(geometry::ParamSet& p, FieldUse* use) {
       [use, spelling](const std::string& text) -> std::string {
         FieldUse parsed;
         if (!ParseFieldUse(text, &parsed)) {
-          return geometry::ParamSet::ExpectsOneOf(FieldUseChoices());
+          return method::ParamSet::ExpectsOneOf(FieldUseChoices());
         }
         *use = parsed;
         *spelling = text;
@@ -41,7 +41,7 @@ void DeclareFieldUse(geometry::ParamSet& p, FieldUse* use) {
 }
 
 // schedule: one shape for both schedules (epsilon's and the temperature's).
-void DeclareScheduleShape(geometry::ParamSet& p, ExplorationOptions* exploration) {
+void DeclareScheduleShape(method::ParamSet& p, ExplorationOptions* exploration) {
   p.DeclareText(
       "schedule",
       "schedule of epsilon / temperature over episodes: constant | linear | exponential "
@@ -49,7 +49,7 @@ void DeclareScheduleShape(geometry::ParamSet& p, ExplorationOptions* exploration
       [exploration](const std::string& text) -> std::string {
         Schedule::Shape shape;
         if (!ParseScheduleShape(text, &shape)) {
-          return geometry::ParamSet::ExpectsOneOf({"constant", "linear", "exponential"});
+          return method::ParamSet::ExpectsOneOf({"constant", "linear", "exponential"});
         }
         exploration->epsilon.shape = exploration->temperature.shape = shape;
         return "";
@@ -61,13 +61,13 @@ void DeclareScheduleShape(geometry::ParamSet& p, ExplorationOptions* exploration
 
 std::function<std::string(double)> AboveAtMost(double lo, double hi) {
   return [lo, hi](double v) {
-    return v > lo && v <= hi ? ""
-                             : "must be in (" + geometry::FormatNumber(lo) + ", " +
-                                   geometry::FormatNumber(hi) + "]";
+    return v > lo && v <= hi
+               ? ""
+               : "must be in (" + method::FormatNumber(lo) + ", " + method::FormatNumber(hi) + "]";
   };
 }
 
-void DeclareHiddenLayers(geometry::ParamSet& p, std::vector<int>* hidden,
+void DeclareHiddenLayers(method::ParamSet& p, std::vector<int>* hidden,
                          const std::string& description) {
   p.DeclareText(
       "hidden", description,
@@ -127,7 +127,7 @@ std::string EpisodeOptions::Validate() const {
   return exploration.Validate();
 }
 
-void LatticeLearnerOptions::Declare(geometry::ParamSet& p) {
+void LatticeLearnerOptions::Declare(method::ParamSet& p) {
   // The M-conditions of Table 1.
   p.Declare("actions", &mdp.actions,
             "4 or 8 actions: compass E,N,W,S / all 8 (headings=1); with headings=8 relative "

@@ -11,10 +11,10 @@
 #include <string>
 #include <vector>
 
-#include "geometry/params.h"
 #include "learners/common/convergence.h"
 #include "learners/common/exploration.h"
 #include "learners/env/lattice_mdp.h"
+#include "method/params.h"
 
 namespace planbench::learners {
 
@@ -24,14 +24,14 @@ namespace planbench::learners {
 constexpr double kDeepLearnerTimeLimitS = 15.0;
 
 // The checks of ParamSet::Declare that the learners' parameters use.
-using geometry::Above;
-using geometry::AtLeast;
-using geometry::IntAtLeast;
-using geometry::IntWithin;
-using geometry::LongAtLeast;
-using geometry::OneOf;
-using geometry::Within;
-using geometry::WithinOpen;
+using method::Above;
+using method::AtLeast;
+using method::IntAtLeast;
+using method::IntWithin;
+using method::LongAtLeast;
+using method::OneOf;
+using method::Within;
+using method::WithinOpen;
 /// lo < v <= hi, "must be in (lo, hi]": a rate that must be positive.
 std::function<std::string(double)> AboveAtMost(double lo, double hi);
 
@@ -55,7 +55,7 @@ struct LatticeLearnerOptions {
   /// Declares every shared parameter onto the fields above (the names of learners/README.md).
   /// ParamSet keeps pointers to the fields: the struct must not move afterwards (it lives in a
   /// non-copyable Method).
-  void Declare(geometry::ParamSet& params);
+  void Declare(method::ParamSet& params);
   /// "" when the options, together, describe a run; otherwise what is wrong, naming the
   /// parameters (the structs' own checks, and uses of the potential field that would do
   /// nothing).
@@ -64,7 +64,7 @@ struct LatticeLearnerOptions {
 
 /// Declares `hidden`, the widths of a network's tanh hidden layers ("64,64"; "" = none), onto
 /// `hidden` (the DQN family's Q-network, a3c's actor and critic).
-void DeclareHiddenLayers(geometry::ParamSet& params, std::vector<int>* hidden,
+void DeclareHiddenLayers(method::ParamSet& params, std::vector<int>* hidden,
                          const std::string& description);
 
 /// The name potential_field writes for a combination of uses: off, on (= reward+init, the

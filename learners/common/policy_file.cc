@@ -8,9 +8,9 @@
 #include <limits>
 #include <sstream>
 
-#include "geometry/errors.h"
 #include "maps/input.h"
 #include "maps/scene.h"
+#include "method/errors.h"
 
 namespace planbench::learners {
 namespace {
@@ -19,7 +19,7 @@ namespace {
 void NextLine(std::istream& in, const std::string& path, const std::string& expected,
               std::string* text, int* line) {
   if (!std::getline(in, *text)) {
-    throw geometry::ConfigError(path, *line, "unexpected end of file, expected " + expected);
+    throw method::ConfigError(path, *line, "unexpected end of file, expected " + expected);
   }
   ++*line;
 }
@@ -60,9 +60,9 @@ std::string PolicyShape::ToString() const {
 
 const PolicyHeader& RequireTableSize(const std::string& path, const PolicyHeader& h) {
   if (h.count != h.shape.size()) {
-    throw geometry::ConfigError(path, h.count_line,
-                                "values expects the table size " + std::to_string(h.shape.size()) +
-                                    " (" + h.shape.ToString() + ")");
+    throw method::ConfigError(path, h.count_line,
+                              "values expects the table size " + std::to_string(h.shape.size()) +
+                                  " (" + h.shape.ToString() + ")");
   }
   return h;
 }
@@ -73,15 +73,15 @@ PolicyHeader OpenPolicyFile(const std::string& path, const PolicyFormat& format,
   struct stat st;
   if (::stat(path.c_str(), &st) == 0) maps::CheckInputFile(path, format.noun + " file");
   file->open(path);
-  if (!*file) throw geometry::ConfigError(path, 0, "cannot open the " + format.noun + " file");
+  if (!*file) throw method::ConfigError(path, 0, "cannot open the " + format.noun + " file");
   std::istream& in = *file;
   *line = 0;
   PolicyHeader h;
   std::string text;
   NextLine(in, path, format.magic, &text, line);
   if (text != format.magic) {
-    throw geometry::ConfigError(
-        path, *line, "not a " + format.noun + ": the first line must be " + format.magic);
+    throw method::ConfigError(path, *line,
+                              "not a " + format.noun + ": the first line must be " + format.magic);
   }
   bool have_shape = false;
   const std::string count_line = "'" + format.count_key + " N'";
@@ -101,17 +101,17 @@ PolicyHeader OpenPolicyFile(const std::string& path, const PolicyFormat& format,
     if (!key.empty()) {
       const auto [it, fresh] = seen.emplace(id, *line);
       if (!fresh) {
-        throw geometry::ConfigError(path, *line,
-                                    "duplicated key '" + id + "' (lines " +
-                                        std::to_string(it->second) + " and " +
-                                        std::to_string(*line) + ")");
+        throw method::ConfigError(path, *line,
+                                  "duplicated key '" + id + "' (lines " +
+                                      std::to_string(it->second) + " and " + std::to_string(*line) +
+                                      ")");
       }
     }
     // At most one word: a value with spaces is a damaged line (an empty one is the writer's
     // for an unnamed method or scene).
     auto one_word = [&](std::string* value) {
       ss >> *value;
-      if (!AtEnd(ss)) throw geometry::ConfigError(path, *line, key + " expects one word");
+      if (!AtEnd(ss)) throw method::ConfigError(path, *line, key + " expects one word");
     };
     if (key == "method") {
       one_word(&h.method);
@@ -122,12 +122,12 @@ PolicyHeader OpenPolicyFile(const std::string& path, const PolicyFormat& format,
       auto& s = h.shape;
       if (!(ss >> s.nx >> s.ny >> s.headings >> s.actions >> s.step) || !AtEnd(ss) || s.nx <= 0 ||
           s.ny <= 0 || s.headings <= 0 || s.actions <= 0 || s.step <= 0) {
-        throw geometry::ConfigError(
+        throw method::ConfigError(
             path, *line, "shape expects five positive integers: NX NY HEADINGS ACTIONS STEP");
       }
       if (static_cast<long>(s.nx) * s.ny > maps::kMaxLatticePoints || s.headings > kMaxShapeField ||
           s.actions > kMaxShapeField || s.step > kMaxStep) {
-        throw geometry::ConfigError(
+        throw method::ConfigError(
             path, *line,
             "shape " + s.ToString() + " is beyond the largest the suite builds (NX x NY <= " +
                 std::to_string(maps::kMaxLatticePoints) + ", headings and actions <= " +
@@ -148,20 +148,20 @@ PolicyHeader OpenPolicyFile(const std::string& path, const PolicyFormat& format,
         if (h.keys.count(r) == 0) before += (before.empty() ? "'" : " and '") + r + "'";
       }
       if (!before.empty()) {
-        throw geometry::ConfigError(path, *line, "'" + format.count_key + "' before " + before);
+        throw method::ConfigError(path, *line, "'" + format.count_key + "' before " + before);
       }
       if (!(ss >> h.count) || !AtEnd(ss) || h.count <= 0) {
-        throw geometry::ConfigError(path, *line, format.count_key + " expects a positive count");
+        throw method::ConfigError(path, *line, format.count_key + " expects a positive count");
       }
       if (h.count > kMaxPolicyNumbers) {
-        throw geometry::ConfigError(path, *line,
-                                    format.count_key + " " + std::to_string(h.count) +
-                                        " is more than the largest policy read (" +
-                                        std::to_string(kMaxPolicyNumbers) + " numbers)");
+        throw method::ConfigError(path, *line,
+                                  format.count_key + " " + std::to_string(h.count) +
+                                      " is more than the largest policy read (" +
+                                      std::to_string(kMaxPolicyNumbers) + " numbers)");
       }
       h.count_line = *line;
     } else {
-      throw geometry::ConfigError(path, *line, "unknown key '" + key + "'");
+      throw method::ConfigError(path, *line, "unknown key '" + key + "'");
     }
   }
   // The settings it was trained with must agree with its shape: a file whose header says
@@ -171,9 +171,9 @@ PolicyHeader OpenPolicyFile(const std::string& path, const PolicyFormat& format,
                                    {"step", h.shape.step}}) {
     long setting = 0;
     if (IntSetting(h, key, &setting) && setting != value) {
-      throw geometry::ConfigError(path, seen["setting " + std::string(key)],
-                                  std::string("setting ") + key + " " + std::to_string(setting) +
-                                      " contradicts the shape (" + h.shape.ToString() + ")");
+      throw method::ConfigError(path, seen["setting " + std::string(key)],
+                                std::string("setting ") + key + " " + std::to_string(setting) +
+                                    " contradicts the shape (" + h.shape.ToString() + ")");
     }
   }
   return h;
@@ -199,23 +199,23 @@ std::vector<T> ReadPolicyNumbers(std::istream& in, const std::string& path,
     T v;
     int in_line = 0;
     while (ss >> v) {
-      if (!std::isfinite(v)) throw geometry::ConfigError(path, *line, "a value is not finite");
+      if (!std::isfinite(v)) throw method::ConfigError(path, *line, "a value is not finite");
       numbers.push_back(v);
       ++in_line;
     }
     if (!ss.eof()) {
-      throw geometry::ConfigError(path, *line,
-                                  "number " + std::to_string(in_line + 1) +
-                                      " of the line is malformed or out of range (not a finite " +
-                                      (sizeof(T) == 4 ? "float" : "double") + ")");
+      throw method::ConfigError(path, *line,
+                                "number " + std::to_string(in_line + 1) +
+                                    " of the line is malformed or out of range (not a finite " +
+                                    (sizeof(T) == 4 ? "float" : "double") + ")");
     }
     if (per_line > 0 && in_line != per_line) {
-      throw geometry::ConfigError(path, *line,
-                                  "expected " + std::to_string(per_line) +
-                                      " numbers a line, found " + std::to_string(in_line));
+      throw method::ConfigError(path, *line,
+                                "expected " + std::to_string(per_line) + " numbers a line, found " +
+                                    std::to_string(in_line));
     }
     if (static_cast<long>(numbers.size()) > header.count) {
-      throw geometry::ConfigError(
+      throw method::ConfigError(
           path, *line,
           "more numbers than the " + std::to_string(header.count) + " the header announces");
     }
@@ -225,10 +225,10 @@ std::vector<T> ReadPolicyNumbers(std::istream& in, const std::string& path,
   while (std::getline(in, text)) {
     ++*line;
     if (text.find_first_not_of(" \t\r") != std::string::npos) {
-      throw geometry::ConfigError(path, *line,
-                                  "more numbers than the " + std::to_string(header.count) +
-                                      " the header announces (shape " + header.shape.ToString() +
-                                      ")");
+      throw method::ConfigError(path, *line,
+                                "more numbers than the " + std::to_string(header.count) +
+                                    " the header announces (shape " + header.shape.ToString() +
+                                    ")");
     }
   }
   return numbers;
@@ -239,7 +239,7 @@ void WritePolicyFile(const std::string& path, const PolicyFormat& format,
                      const PolicyHeader& header, const std::vector<T>& numbers, int per_line) {
   std::ofstream out(path);
   if (!out) {
-    throw geometry::ConfigError(path, 0, "cannot open the " + format.noun + " file for writing");
+    throw method::ConfigError(path, 0, "cannot open the " + format.noun + " file for writing");
   }
   out << format.magic << "\n";
   out << "method " << header.method << "\n";
@@ -262,16 +262,16 @@ void WritePolicyFile(const std::string& path, const PolicyFormat& format,
     out << numbers[i] << ((i + 1) % per_line == 0 || i + 1 == numbers.size() ? "\n" : " ");
   }
   out.flush();
-  if (!out) throw geometry::ConfigError(path, 0, "cannot write the " + format.noun + " file");
+  if (!out) throw method::ConfigError(path, 0, "cannot write the " + format.noun + " file");
 }
 
 void CheckPolicyMethod(const std::string& path, const PolicyHeader& header,
                        const std::string& method) {
   if (method.empty() || header.method == method) return;
-  throw geometry::ConfigError(path, 0,
-                              "the policy was saved by method '" + header.method + "' (shape " +
-                                  header.shape.ToString() + "); " + method +
-                                  " loads only its own policies");
+  throw method::ConfigError(path, 0,
+                            "the policy was saved by method '" + header.method + "' (shape " +
+                                header.shape.ToString() + "); " + method +
+                                " loads only its own policies");
 }
 
 std::string CheckPolicyParameter(const std::string& path,
@@ -280,7 +280,7 @@ std::string CheckPolicyParameter(const std::string& path,
   if (path.empty()) return "";
   try {
     CheckPolicyMethod(path, read(path), method);
-  } catch (const geometry::ConfigError& e) {
+  } catch (const method::ConfigError& e) {
     return std::string("policy: ") + e.what();
   }
   return "";

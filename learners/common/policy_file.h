@@ -64,7 +64,7 @@ struct PolicyHeader {
 };
 
 /// Opens `path` into `in` and reads its header; `line` is left at the header's last line.
-/// Throws geometry::ConfigError(path, line, ...) when the file cannot be opened or its header is
+/// Throws method::ConfigError(path, line, ...) when the file cannot be opened or its header is
 /// missing or malformed.
 PolicyHeader OpenPolicyFile(const std::string& path, const PolicyFormat& format, std::ifstream* in,
                             int* line);
@@ -75,7 +75,7 @@ const PolicyHeader& RequireTableSize(const std::string& path, const PolicyHeader
 PolicyHeader ReadPolicyHeader(const std::string& path, const PolicyFormat& format);
 
 /// Reads the header's `count` numbers from `in` (after OpenPolicyFile), `per_line` a line when
-/// > 0 (otherwise any number a line); each must be finite. Throws geometry::ConfigError with
+/// > 0 (otherwise any number a line); each must be finite. Throws method::ConfigError with
 /// the line on a malformed line or an early end of file.
 template <class T>
 std::vector<T> ReadPolicyNumbers(std::istream& in, const std::string& path,
@@ -83,12 +83,12 @@ std::vector<T> ReadPolicyNumbers(std::istream& in, const std::string& path,
 
 /// Writes the header (keys of `format` in its order, from header.keys; settings whose key or
 /// value would break the line format are left out), then `numbers`, `per_line` a line, each
-/// written exactly. Throws geometry::ConfigError(path, 0, ...) when the file cannot be written.
+/// written exactly. Throws method::ConfigError(path, 0, ...) when the file cannot be written.
 template <class T>
 void WritePolicyFile(const std::string& path, const PolicyFormat& format,
                      const PolicyHeader& header, const std::vector<T>& numbers, int per_line);
 
-/// Refuses (geometry::ConfigError) a policy saved by another method than `method` ("" accepts
+/// Refuses (method::ConfigError) a policy saved by another method than `method` ("" accepts
 /// any): a DQN network read by q-learning would be numbers without meaning.
 void CheckPolicyMethod(const std::string& path, const PolicyHeader& header,
                        const std::string& method);

@@ -12,7 +12,6 @@
 #include <string>
 #include <vector>
 
-#include "geometry/params.h"
 #include "geometry/pose.h"
 #include "learners/common/convergence.h"
 #include "learners/common/exploration.h"
@@ -20,6 +19,7 @@
 #include "learners/env/drive_env.h"
 #include "learners/nn/mlp.h"
 #include "learners/nn/optimizer.h"
+#include "method/params.h"
 
 namespace planbench::learners {
 

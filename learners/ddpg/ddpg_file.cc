@@ -4,8 +4,8 @@
 #include <fstream>
 #include <sstream>
 
-#include "geometry/errors.h"
 #include "learners/nn/mlp.h"
+#include "method/errors.h"
 
 namespace planbench::learners {
 namespace {
@@ -41,7 +41,7 @@ void WriteVector(std::ostream& out, const char* name, const std::vector<float>& 
 
 void SaveDdpgFile(const std::string& path, const DdpgFile& file) {
   std::ofstream out(path);
-  if (!out) throw geometry::SystemError("cannot write the policy file " + path);
+  if (!out) throw method::SystemError("cannot write the policy file " + path);
   out << kFormat << "\n";
   out << "method " << file.method << "\n";
   out << "scene " << file.scene << "\n";
@@ -54,16 +54,16 @@ void SaveDdpgFile(const std::string& path, const DdpgFile& file) {
   WriteVector(out, "critic1_parameters", file.critic1_parameters);
   if (file.critics == 2) WriteVector(out, "critic2_parameters", file.critic2_parameters);
   out.flush();
-  if (!out) throw geometry::SystemError("cannot write the policy file " + path);
+  if (!out) throw method::SystemError("cannot write the policy file " + path);
 }
 
 DdpgFile LoadDdpgFile(const std::string& path, const DdpgFile& expected, bool header_only) {
   std::ifstream in(path);
-  if (!in) throw geometry::ConfigError(path, 0, "cannot read the policy file");
+  if (!in) throw method::ConfigError(path, 0, "cannot read the policy file");
   DdpgFile file;
   std::string line;
   int line_no = 0;
-  auto fail = [&](const std::string& what) { throw geometry::ConfigError(path, line_no, what); };
+  auto fail = [&](const std::string& what) { throw method::ConfigError(path, line_no, what); };
   auto next_line = [&]() {
     if (!std::getline(in, line)) fail("unexpected end of file");
     ++line_no;

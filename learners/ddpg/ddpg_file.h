@@ -8,7 +8,7 @@
 #include <string>
 #include <vector>
 
-#include "geometry/params.h"
+#include "method/params.h"
 
 namespace planbench::learners {
 
@@ -24,12 +24,12 @@ struct DdpgFile {
   std::vector<float> actor_parameters, critic1_parameters, critic2_parameters;
 };
 
-/// Writes `file` to `path`; throws geometry::SystemError when it cannot be written.
+/// Writes `file` to `path`; throws method::SystemError when it cannot be written.
 void SaveDdpgFile(const std::string& path, const DdpgFile& file);
 
 /// Reads `path` and checks it against `expected` (its observation, actor, critic and critics;
 /// the parameters' counts follow from the shapes and are checked before anything is
-/// allocated). Throws geometry::ConfigError (path:line) on a malformed file or one made for
+/// allocated). Throws method::ConfigError (path:line) on a malformed file or one made for
 /// another layout, naming both. With `header_only`, stops after the checks of the header.
 DdpgFile LoadDdpgFile(const std::string& path, const DdpgFile& expected, bool header_only = false);
 

@@ -3,9 +3,9 @@
 #include <chrono>
 #include <optional>
 
-#include "geometry/errors.h"
 #include "geometry/world.h"
 #include "learners/common/lattice_learning.h"
+#include "method/errors.h"
 
 namespace planbench::learners {
 
@@ -13,8 +13,8 @@ namespace planbench::learners {
 /// 5-35 s on P1-P3 (learners/README.md, "Measured").
 constexpr double kDdpgTimeLimitS = 30.0;
 
-using geometry::AtLeast;
-using geometry::Within;
+using method::AtLeast;
+using method::Within;
 
 DdpgMethod::DdpgMethod() {
   auto& p = params();
@@ -37,16 +37,16 @@ DdpgMethod::DdpgMethod() {
         return s;
       });
   p.Declare("actor_learning_rate", &o.actor_learning_rate, "Adam's rate for the actor",
-            geometry::Above(0.0));
+            method::Above(0.0));
   p.Declare("critic_learning_rate", &o.critic_learning_rate, "Adam's rate for the critic(s)",
-            geometry::Above(0.0));
+            method::Above(0.0));
   p.Declare("batch_size", &o.batch_size, "transitions per gradient step",
-            geometry::IntWithin(1, 4096));
+            method::IntWithin(1, 4096));
   p.Declare("buffer_size", &o.buffer_size, "replay ring capacity (transitions)",
-            geometry::LongWithin(1, 10000000));
+            method::LongWithin(1, 10000000));
   p.Declare("warmup_steps", &o.warmup_steps,
             "environment steps of uniform random actions before the first update",
-            geometry::LongAtLeast(0));
+            method::LongAtLeast(0));
   p.Declare("updates_per_step", &o.updates_per_step,
             "gradient steps per environment step (0.5 = one every two)", Within(0.0, 64.0));
   p.Declare("target_tau", &o.target_tau,
@@ -61,7 +61,7 @@ DdpgMethod::DdpgMethod() {
   p.Declare("target_noise_clip", &o.target_noise_clip, "its clip", AtLeast(0.0));
   p.Declare("policy_delay", &o.policy_delay,
             "TD3: actor and targets updated every N critic updates (1 = DDPG)",
-            geometry::IntWithin(1, 100));
+            method::IntWithin(1, 100));
   p.Declare("max_grad_norm", &o.max_grad_norm, "clip each network's gradient norm (0 = off)",
             AtLeast(0.0));
   p.DeclareChoice("noise", &o.noise,
@@ -77,7 +77,7 @@ DdpgMethod::DdpgMethod() {
   p.Declare("noise_start", &o.noise_sigma.start, "sigma at the first episode", AtLeast(0.0));
   p.Declare("noise_end", &o.noise_sigma.end, "sigma's limit", AtLeast(0.0));
   p.Declare("noise_decay", &o.noise_sigma.episodes, "environment steps of sigma's schedule",
-            geometry::Above(0.0));
+            method::Above(0.0));
   p.Declare("ou_theta", &o.ou_theta, "Ornstein-Uhlenbeck mean reversion per step",
             Within(1e-6, 1.0));
   p.Declare("eval_target_actor", &o.eval_target_actor,
@@ -86,19 +86,19 @@ DdpgMethod::DdpgMethod() {
   p.Declare("convergence_window", &o.convergence.window,
             "K: converged when K consecutive noise-free rollouts reach the goal with lengths "
             "within convergence_tolerance",
-            geometry::IntWithin(1, 100000));
+            method::IntWithin(1, 100000));
   p.Declare("convergence_tolerance", &o.convergence.tolerance,
             "relative change of the rollout's length allowed within the K",
-            geometry::WithinOpen(0.0, 1.0));
+            method::WithinOpen(0.0, 1.0));
   p.Declare("eval_interval", &o.convergence.eval_interval,
             "training episodes between noise-free evaluation rollouts",
-            geometry::IntWithin(1, 100000));
+            method::IntWithin(1, 100000));
   p.Declare("save", &o.save, "save actor and critics to this file (planbench plan --save)");
   p.Declare("policy", &o.policy, "drive the actor of this file without training (--policy)");
 }
 
-geometry::Capabilities DdpgMethod::capabilities() const {
-  geometry::Capabilities c;
+method::Capabilities DdpgMethod::capabilities() const {
+  method::Capabilities c;
   c.kinematic = true;
   c.learns = true;
   c.transfers = true;
@@ -134,26 +134,26 @@ std::string DdpgMethod::Validate() const {
   if (!options_.policy.empty()) {
     try {
       LoadDdpgFile(options_.policy, ExpectedFile(""), /*header_only=*/true);
-    } catch (const geometry::ConfigError& e) {
+    } catch (const method::ConfigError& e) {
       return std::string("policy: ") + e.what();
     }
   }
   return "";
 }
 
-geometry::MethodResult DdpgMethod::Solve(const geometry::Problem& problem,
-                                         const geometry::Budget& budget, uint64_t seed) {
+method::MethodResult DdpgMethod::Solve(const geometry::Problem& problem,
+                                       const method::Budget& budget, uint64_t seed) {
   const auto t0 = Clock::now();
   const auto deadline = t0 + std::chrono::duration_cast<Clock::duration>(
                                  std::chrono::duration<double>(budget.time_limit_s));
-  geometry::MethodResult result;
+  method::MethodResult result;
   if (!problem.world->IsValid(problem.start)) {
-    result.status = geometry::Status::kInvalidStart;
+    result.status = method::Status::kInvalidStart;
     result.planning_time_s = SecondsSince(t0);
     return result;
   }
   if (problem.InGoal(problem.start)) {
-    result.status = geometry::Status::kExact;
+    result.status = method::Status::kExact;
     result.path = {problem.start};
     result.convergence_episodes = 0;
     result.convergence_time_s = 0.0;
@@ -174,21 +174,21 @@ geometry::MethodResult DdpgMethod::Solve(const geometry::Problem& problem,
     result.extra["setup_forecast_s"] = forecast.seconds;
     const double left = budget.time_limit_s - SecondsSince(t0);
     if (forecast.seconds >= left) {
-      result.status = geometry::Status::kTimeout;
+      result.status = method::Status::kTimeout;
       result.extra["lattice_cells"] = static_cast<double>(forecast.cells);
-      AppendNote(
-          "the geodesic distance field (" + std::to_string(forecast.cells) +
-              " lattice cells) would take about " + geometry::FormatNumber(forecast.seconds) +
-              " s to build, more than the budget's " + geometry::FormatNumber(std::max(0.0, left)) +
-              " s left: not built (distance=euclidean needs none)",
-          &result);
+      AppendNote("the geodesic distance field (" + std::to_string(forecast.cells) +
+                     " lattice cells) would take about " + method::FormatNumber(forecast.seconds) +
+                     " s to build, more than the budget's " +
+                     method::FormatNumber(std::max(0.0, left)) +
+                     " s left: not built (distance=euclidean needs none)",
+                 &result);
       result.planning_time_s = SecondsSince(t0);
       return result;
     }
   }
   DriveEnv env(problem, options_.env);
   if (options_.env.distance == DistanceKind::kGeodesic && !env.GoalReachable()) {
-    result.status = geometry::Status::kInfeasible;
+    result.status = method::Status::kInfeasible;
     AppendNote("no lattice path from the start to the goal (distance=geodesic)", &result);
     result.planning_time_s = SecondsSince(t0);
     return result;
@@ -220,7 +220,7 @@ geometry::MethodResult DdpgMethod::Solve(const geometry::Problem& problem,
     }
     const DriveRollout r = agent.Rollout();
     attach(r);
-    result.status = r.reached_goal ? geometry::Status::kExact : geometry::Status::kApproximate;
+    result.status = r.reached_goal ? method::Status::kExact : method::Status::kApproximate;
     if (!r.reached_goal) {
       AppendNote(std::string("the loaded actor's rollout ") +
                      (r.collided ? "collides" : "does not reach the goal"),
@@ -279,7 +279,7 @@ geometry::MethodResult DdpgMethod::Solve(const geometry::Problem& problem,
   if (!converged || !have_last) last = agent.Rollout();
   attach(last);
   if (!options_.save.empty()) SavePolicy(agent, file, options_.save);
-  result.status = converged ? geometry::Status::kExact : geometry::Status::kTimeout;
+  result.status = converged ? method::Status::kExact : method::Status::kTimeout;
   if (!converged && !last.reached_goal) {
     AppendNote(std::string("the noise-free rollout ") +
                    (last.collided ? "collides" : "does not reach the goal"),
@@ -289,21 +289,21 @@ geometry::MethodResult DdpgMethod::Solve(const geometry::Problem& problem,
   return result;
 }
 
-geometry::TrainingResult DdpgMethod::Train(const std::vector<const geometry::Problem*>& problems,
-                                           const geometry::Budget& budget, uint64_t seed,
-                                           const std::string& save_path) {
+method::TrainingResult DdpgMethod::Train(const std::vector<const geometry::Problem*>& problems,
+                                         const method::Budget& budget, uint64_t seed,
+                                         const std::string& save_path) {
   const auto t0 = Clock::now();
   const auto deadline = DeadlineAfter(t0, budget.time_limit_s);
-  geometry::TrainingResult result;
-  auto refuse = [&](geometry::Status status, const std::string& why) {
+  method::TrainingResult result;
+  auto refuse = [&](method::Status status, const std::string& why) {
     result.status = status;
     result.note = why + "; nothing saved";
     result.train_s = SecondsSince(t0);
     return result;
   };
-  if (problems.empty()) return refuse(geometry::Status::kInfeasible, "no problems to train on");
+  if (problems.empty()) return refuse(method::Status::kInfeasible, "no problems to train on");
   if (!options_.policy.empty()) {
-    return refuse(geometry::Status::kInfeasible,
+    return refuse(method::Status::kInfeasible,
                   "policy= drives a saved actor; training across scenes starts from scratch");
   }
   // One environment per problem; the agent moves between them (DdpgAgent::set_env), keeping
@@ -313,11 +313,11 @@ geometry::TrainingResult DdpgMethod::Train(const std::vector<const geometry::Pro
   for (const geometry::Problem* p : problems) {
     const std::string name = p->scene_name.empty() ? "?" : p->scene_name;
     if (!p->world->IsValid(p->start)) {
-      return refuse(geometry::Status::kInvalidStart, "the start of " + name + " is not valid");
+      return refuse(method::Status::kInvalidStart, "the start of " + name + " is not valid");
     }
     envs.push_back(std::make_unique<DriveEnv>(*p, options_.env));
     if (options_.env.distance == DistanceKind::kGeodesic && !envs.back()->GoalReachable()) {
-      return refuse(geometry::Status::kInfeasible,
+      return refuse(method::Status::kInfeasible,
                     "no lattice path from the start to the goal in " + name);
     }
     scenes += (scenes.empty() ? "" : "+") + name;
@@ -358,7 +358,7 @@ geometry::TrainingResult DdpgMethod::Train(const std::vector<const geometry::Pro
   result.extra["collision_episodes"] = static_cast<double>(collisions);
   result.extra["env_steps"] = static_cast<double>(agent.env_steps());
   result.extra["gradient_steps"] = static_cast<double>(agent.gradient_steps());
-  result.status = converged ? geometry::Status::kExact : geometry::Status::kTimeout;
+  result.status = converged ? method::Status::kExact : method::Status::kTimeout;
   result.note = "trained on " + std::to_string(n) + " problems (" + scenes + "): " +
                 (converged ? "the convergence rule held on every one"
                            : "the budget ran out before the rule held on every one") +
@@ -369,10 +369,10 @@ geometry::TrainingResult DdpgMethod::Train(const std::vector<const geometry::Pro
 }
 
 namespace {
-std::unique_ptr<geometry::Method> MakeDdpg() { return std::make_unique<DdpgMethod>(); }
+std::unique_ptr<method::Method> MakeDdpg() { return std::make_unique<DdpgMethod>(); }
 }  // namespace
 
-geometry::MethodInfo DdpgInfo() {
+method::MethodInfo DdpgInfo() {
   return {"ddpg",
           "deep deterministic policy gradient on the continuous differential drive: wheel "
           "speeds, exact arcs, 16 range rays, geodesic progress reward; TD3 refinements as "

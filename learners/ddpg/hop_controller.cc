@@ -8,12 +8,12 @@
 #include <sstream>
 #include <utility>
 
-#include "geometry/errors.h"
-#include "geometry/params.h"
 #include "geometry/world.h"
 #include "learners/common/exploration.h"
 #include "maps/lattice.h"
 #include "maps/scene.h"
+#include "method/errors.h"
+#include "method/params.h"
 
 namespace planbench::learners {
 
@@ -113,11 +113,11 @@ void WriteController(std::ostream& out, const HopControllerFile& f) {
   out << kHopControllerFormat << "\n";
   out << "observation " << f.observation << "\n";
   out << "actor " << f.actor << "\n";
-  out << "dt " << geometry::FormatNumber(f.dt) << "\n";
+  out << "dt " << method::FormatNumber(f.dt) << "\n";
   out << "rays " << f.rays << "\n";
-  out << "ray_range " << geometry::FormatNumber(f.ray_range) << "\n";
-  out << "hop_scale " << geometry::FormatNumber(f.hop_scale) << "\n";
-  out << "tolerance " << geometry::FormatNumber(f.tolerance) << "\n";
+  out << "ray_range " << method::FormatNumber(f.ray_range) << "\n";
+  out << "hop_scale " << method::FormatNumber(f.hop_scale) << "\n";
+  out << "tolerance " << method::FormatNumber(f.tolerance) << "\n";
   // A controller of given scenes names them; one of generated scenes gives their seeds (and its
   // file is what it was before train_scenes existed).
   if (f.train_scenes.empty()) {
@@ -126,9 +126,9 @@ void WriteController(std::ostream& out, const HopControllerFile& f) {
     out << "train_scenes " << f.train_scenes << "\n";
   }
   out << "held_out_scene_seeds " << JoinSeeds(f.held_out_scene_seeds, " ") << "\n";
-  out << "train_s " << geometry::FormatNumber(f.train_s) << "\n";
+  out << "train_s " << method::FormatNumber(f.train_s) << "\n";
   out << "episodes " << f.episodes << "\n";
-  out << "held_out_success " << geometry::FormatNumber(f.held_out_success) << "\n";
+  out << "held_out_success " << method::FormatNumber(f.held_out_success) << "\n";
   out << "held_out_hops " << f.held_out_hops << "\n";
   out << "actor_parameters " << f.actor_parameters.size() << "\n";
   char buf[32];
@@ -149,7 +149,7 @@ HopControllerFile ParseController(std::istream& in, const std::string& name) {
   HopControllerFile f;
   int line_no = 0;
   std::string line;
-  auto fail = [&](const std::string& what) { throw geometry::ConfigError(name, line_no, what); };
+  auto fail = [&](const std::string& what) { throw method::ConfigError(name, line_no, what); };
   if (!std::getline(in, line)) fail("empty hop controller file");
   ++line_no;
   if (line != kHopControllerFormat) {
@@ -387,7 +387,7 @@ std::string DdpgWaypointController::Describe() const {
   char rate[32];
   std::snprintf(rate, sizeof rate, "%.1f%%", 100.0 * file_.held_out_success);
   return "ddpg hop controller from " + source_ + ", trained " +
-         geometry::FormatNumber(std::round(file_.train_s * 10) / 10) + " s (" +
+         method::FormatNumber(std::round(file_.train_s * 10) / 10) + " s (" +
          std::to_string(file_.episodes) + " hops) on " +
          (file_.train_scenes.empty() ? "generated scenes " + JoinSeeds(file_.train_scene_seeds, ",")
                                      : "scenes " + file_.train_scenes) +
@@ -396,15 +396,15 @@ std::string DdpgWaypointController::Describe() const {
 
 void DdpgWaypointController::Save(const std::string& path) const {
   std::ofstream out(path);
-  if (!out) throw geometry::SystemError("cannot write the hop controller file " + path);
+  if (!out) throw method::SystemError("cannot write the hop controller file " + path);
   WriteController(out, file_);
   out.flush();
-  if (!out) throw geometry::SystemError("cannot write the hop controller file " + path);
+  if (!out) throw method::SystemError("cannot write the hop controller file " + path);
 }
 
 std::unique_ptr<DdpgWaypointController> LoadHopController(const std::string& file) {
   std::ifstream in(file);
-  if (!in) throw geometry::ConfigError(file, 0, "cannot read the hop controller file");
+  if (!in) throw method::ConfigError(file, 0, "cannot read the hop controller file");
   return std::make_unique<DdpgWaypointController>(ParseController(in, file), file);
 }
 
@@ -415,10 +415,10 @@ std::unique_ptr<DdpgWaypointController> BuiltinHopController() {
   static const HopControllerFile file = [] {
     const std::string text = EmbeddedHopController();
     if (text.empty()) {
-      throw geometry::ConfigError(name, 0,
-                                  "no hop controller was embedded at build time: make one with "
-                                  "`planbench train-controller --out "
-                                  "experiments/controllers/hrl-ddpg.controller` and rebuild");
+      throw method::ConfigError(name, 0,
+                                "no hop controller was embedded at build time: make one with "
+                                "`planbench train-controller --out "
+                                "experiments/controllers/hrl-ddpg.controller` and rebuild");
     }
     std::istringstream in(text);
     return ParseController(in, name);
@@ -430,10 +430,10 @@ HopTrainingResult TrainHopController(const std::vector<const geometry::Problem*>
                                      const HopTrainingOptions& options, uint64_t seed,
                                      Clock::time_point deadline, const std::string& save_path) {
   if (const std::string bad = options.Validate(); !bad.empty()) {
-    throw geometry::ConfigError("", 0, "hop controller training: " + bad);
+    throw method::ConfigError("", 0, "hop controller training: " + bad);
   }
   if (problems.empty()) {
-    throw geometry::ConfigError("", 0, "hop controller training: no problems to train on");
+    throw method::ConfigError("", 0, "hop controller training: no problems to train on");
   }
   const auto t0 = Clock::now();
   HopTrainingResult result;
@@ -520,7 +520,7 @@ HopTrainingResult TrainHopController(const std::vector<const geometry::Problem*>
   result.train_s = SecondsSince(t0);
   result.held_out_success = best;
   result.held_out_hops = static_cast<int>(held_out_hops.size());
-  result.status = reached ? geometry::Status::kExact : geometry::Status::kTimeout;
+  result.status = reached ? method::Status::kExact : method::Status::kTimeout;
   char rate[64];
   std::snprintf(rate, sizeof rate, "held-out success %.1f%% of %d hops", 100.0 * best,
                 result.held_out_hops);
@@ -540,7 +540,7 @@ HopTrainingResult TrainHopController(const std::vector<const geometry::Problem*>
 HopTrainingResult TrainHopController(const HopTrainingOptions& options, uint64_t seed,
                                      Clock::time_point deadline, const std::string& save_path) {
   if (const std::string bad = options.Validate(); !bad.empty()) {
-    throw geometry::ConfigError("", 0, "hop controller training: " + bad);
+    throw method::ConfigError("", 0, "hop controller training: " + bad);
   }
   const auto t0 = Clock::now();
   std::vector<std::unique_ptr<GeneratedProblem>> train;

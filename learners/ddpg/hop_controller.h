@@ -24,6 +24,7 @@
 #include "learners/hrl/waypoint_controller.h"
 #include "learners/nn/mlp.h"
 #include "maps/generator.h"
+#include "method/budget.h"
 
 namespace planbench::learners {
 
@@ -141,7 +142,7 @@ class DdpgWaypointController : public WaypointController {
   const HopControllerFile& file() const { return file_; }
   /// The environment options Drive uses.
   const DriveEnvOptions& env_options() const { return env_; }
-  /// Writes the controller to `path`; throws geometry::SystemError when it cannot.
+  /// Writes the controller to `path`; throws method::SystemError when it cannot.
   void Save(const std::string& path) const;
 
  private:
@@ -153,7 +154,7 @@ class DdpgWaypointController : public WaypointController {
 
 /// Reads a controller file and checks its observation layout and actor shape against the
 /// default options' (HopTrainingOptions{}): a file of another shape or layout is refused with
-/// geometry::ConfigError (FILE:LINE) naming both.
+/// method::ConfigError (FILE:LINE) naming both.
 std::unique_ptr<DdpgWaypointController> LoadHopController(const std::string& file);
 
 /// The controller embedded in the binary at build time from
@@ -164,7 +165,7 @@ std::unique_ptr<DdpgWaypointController> BuiltinHopController();
 struct HopTrainingResult {
   /// kExact: the held-out success rate reached the threshold; kTimeout: the deadline or
   /// max_episodes came first (the controller of the best held-out evaluation is kept).
-  geometry::Status status = geometry::Status::kCrash;
+  method::Status status = method::Status::kCrash;
   double train_s = 0.0;
   long episodes = 0;
   long env_steps = 0;
@@ -182,7 +183,7 @@ struct HopTrainingResult {
 /// `deadline` or options.max_episodes; every random stream from `seed`. The held-out hops are
 /// never the given problems' (an experiment's test scenes stay unseen). options.scenes and
 /// train_scene_seeds are not used; the file records the problems' names (train_scenes).
-/// Writes the controller to `save_path` unless it is empty. Throws geometry::ConfigError on
+/// Writes the controller to `save_path` unless it is empty. Throws method::ConfigError on
 /// invalid options (Validate) or no problems.
 HopTrainingResult TrainHopController(const std::vector<const geometry::Problem*>& problems,
                                      const HopTrainingOptions& options, uint64_t seed,
@@ -190,7 +191,7 @@ HopTrainingResult TrainHopController(const std::vector<const geometry::Problem*>
 
 /// The same on generated training scenes, options.train_scene_seeds with options.scenes (the
 /// built-in controller's command): their problems go to the overload above, and the file
-/// records the seeds instead of names. Throws geometry::ConfigError also on scenes that cannot
+/// records the seeds instead of names. Throws method::ConfigError also on scenes that cannot
 /// be generated.
 HopTrainingResult TrainHopController(const HopTrainingOptions& options, uint64_t seed,
                                      Clock::time_point deadline, const std::string& save_path);

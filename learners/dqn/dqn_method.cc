@@ -2,8 +2,8 @@
 
 #include <vector>
 
-#include "geometry/errors.h"
 #include "learners/dqn/q_network_file.h"
+#include "method/errors.h"
 
 namespace planbench::learners {
 
@@ -108,8 +108,8 @@ std::string DqnMethod::name() const {
   return "dqn";
 }
 
-geometry::Capabilities DqnMethod::capabilities() const {
-  geometry::Capabilities c;
+method::Capabilities DqnMethod::capabilities() const {
+  method::Capabilities c;
   c.learns = true;
   return c;
 }
@@ -138,10 +138,10 @@ std::string DqnMethod::Validate() const {
   return CheckPolicyParameter(options_.policy, ReadQNetworkHeader, name());
 }
 
-geometry::MethodResult DqnMethod::Solve(const geometry::Problem& problem,
-                                        const geometry::Budget& budget, uint64_t seed) {
+method::MethodResult DqnMethod::Solve(const geometry::Problem& problem,
+                                      const method::Budget& budget, uint64_t seed) {
   const auto t0 = Clock::now();
-  geometry::MethodResult result;
+  method::MethodResult result;
   const LatticeLearnerOptions& lattice_options = options_.lattice;
   const LatticeMdpOptions& mdp_options = lattice_options.mdp;
   if (RefuseSetupOverBudget(problem, mdp_options, budget, t0, &result)) return result;
@@ -210,33 +210,31 @@ geometry::MethodResult DqnMethod::Solve(const geometry::Problem& problem,
 
 namespace {
 
-std::unique_ptr<geometry::Method> MakeDqn() {
-  return std::make_unique<DqnMethod>(DqnVariant::kDqn);
-}
-std::unique_ptr<geometry::Method> MakeDdqn() {
+std::unique_ptr<method::Method> MakeDqn() { return std::make_unique<DqnMethod>(DqnVariant::kDqn); }
+std::unique_ptr<method::Method> MakeDdqn() {
   return std::make_unique<DqnMethod>(DqnVariant::kDdqn);
 }
-std::unique_ptr<geometry::Method> MakePdqn() {
+std::unique_ptr<method::Method> MakePdqn() {
   return std::make_unique<DqnMethod>(DqnVariant::kPdqn);
 }
 
 }  // namespace
 
-geometry::MethodInfo DqnInfo() {
+method::MethodInfo DqnInfo() {
   return {"dqn",
           "deep Q-network (Eq. 23): MLP on lattice-state features, replay, target network, "
           "epsilon-greedy; lattice MDP parameters as q-learning's (default M4: step 3, 8 headings)",
           MakeDqn, kDeepLearnerTimeLimitS};
 }
 
-geometry::MethodInfo DdqnInfo() {
+method::MethodInfo DdqnInfo() {
   return {"ddqn",
           "double DQN (Eq. 27): dqn with the online network choosing and the target evaluating "
           "a' (double_q=true)",
           MakeDdqn, kDeepLearnerTimeLimitS};
 }
 
-geometry::MethodInfo PdqnInfo() {
+method::MethodInfo PdqnInfo() {
   return {"pdqn",
           "DQN with the potential field (Eq. 24-25): its reward term, its seeded Q-values for "
           "untried moves and as the network's pre-training (potential_field=on; default M6)",

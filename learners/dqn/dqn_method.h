@@ -8,9 +8,9 @@
 #include <cstdint>
 #include <string>
 
-#include "geometry/method.h"
 #include "learners/common/lattice_options.h"
 #include "learners/dqn/dqn_agent.h"
+#include "method/method.h"
 
 namespace planbench::learners {
 
@@ -39,21 +39,21 @@ DqnMethodOptions DqnDefaults(DqnVariant variant);
 /// holds, and returns the greedy path. `save=FILE` writes the trained network (the one the
 /// greedy rollouts use) and `policy=FILE` replays a saved one without training
 /// (`planbench plan --save/--policy`, q_network_file.h).
-class DqnMethod : public geometry::Method {
+class DqnMethod : public method::Method {
  public:
   explicit DqnMethod(DqnVariant variant);
   std::string name() const override;
-  geometry::Capabilities capabilities() const override;
+  method::Capabilities capabilities() const override;
   /// The lattice options' and the agent's checks, the combinations that cannot run or would
   /// silently do nothing (a feature set that gives the network no input, adaptive_lr without
   /// sgd, an optimism margin without optimism, save with policy), and a readable `policy`
   /// header.
   std::string Validate() const override;
-  /// Expects a valid configuration (Validate). Throws geometry::ConfigError when the `policy`
+  /// Expects a valid configuration (Validate). Throws method::ConfigError when the `policy`
   /// network does not fit the problem (another shape, layers or features) or cannot be read
   /// after all.
-  geometry::MethodResult Solve(const geometry::Problem& problem, const geometry::Budget& budget,
-                               uint64_t seed) override;
+  method::MethodResult Solve(const geometry::Problem& problem, const method::Budget& budget,
+                             uint64_t seed) override;
 
   const DqnMethodOptions& options() const { return options_; }
 
@@ -63,8 +63,8 @@ class DqnMethod : public geometry::Method {
 };
 
 /// Registry entries.
-geometry::MethodInfo DqnInfo();
-geometry::MethodInfo DdqnInfo();
-geometry::MethodInfo PdqnInfo();
+method::MethodInfo DqnInfo();
+method::MethodInfo DdqnInfo();
+method::MethodInfo PdqnInfo();
 
 }  // namespace planbench::learners

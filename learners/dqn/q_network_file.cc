@@ -4,7 +4,7 @@
 #include <fstream>
 #include <vector>
 
-#include "geometry/errors.h"
+#include "method/errors.h"
 
 namespace planbench::learners {
 namespace {
@@ -49,15 +49,15 @@ PolicyHeader CheckedHeader(const std::string& path, PolicyHeader h) {
   const std::string& network = h.keys["network"];
   const long n = NetworkParameters(network);
   if (n < 0) {
-    throw geometry::ConfigError(path, h.count_line,
-                                "network '" + network +
-                                    "' must be 2 to 16 layer widths in [1, 4096] joined by '-' "
-                                    "(several networks joined by '+')");
+    throw method::ConfigError(path, h.count_line,
+                              "network '" + network +
+                                  "' must be 2 to 16 layer widths in [1, 4096] joined by '-' "
+                                  "(several networks joined by '+')");
   }
   if (h.count != n) {
-    throw geometry::ConfigError(path, h.count_line,
-                                "parameters " + std::to_string(h.count) + " but network " +
-                                    network + " has " + std::to_string(n));
+    throw method::ConfigError(path, h.count_line,
+                              "parameters " + std::to_string(h.count) + " but network " + network +
+                                  " has " + std::to_string(n));
   }
   return h;
 }
@@ -105,11 +105,11 @@ QNetworkFile LoadQNetwork(const std::string& path, const QNetworkFile& expected)
   h.shape = f.shape;
   CheckPolicyMethod(path, h, expected.method);
   auto refuse = [&](const std::string& what, const std::string& has, const std::string& needs) {
-    throw geometry::ConfigError(path, 0,
-                                "the network has " + what + " " + has + " but this run needs " +
-                                    needs +
-                                    " (load it with the settings it was trained with, on a scene "
-                                    "of the same lattice)");
+    throw method::ConfigError(path, 0,
+                              "the network has " + what + " " + has + " but this run needs " +
+                                  needs +
+                                  " (load it with the settings it was trained with, on a scene "
+                                  "of the same lattice)");
   };
   if (f.shape != expected.shape) refuse("shape", f.shape.ToString(), expected.shape.ToString());
   if (f.network != expected.network) refuse("layers", f.network, expected.network);

@@ -25,7 +25,7 @@
 namespace planbench::learners {
 
 /// The header of the network file at `path` (what DqnMethod::Validate checks of `policy`);
-/// reads the numbers too, and throws geometry::ConfigError(path, line, ...) on a missing file or
+/// reads the numbers too, and throws method::ConfigError(path, line, ...) on a missing file or
 /// a malformed header or body.
 PolicyHeader ReadQNetworkHeader(const std::string& path);
 
@@ -40,14 +40,14 @@ struct QNetworkFile {
   std::vector<float> parameters;  ///< nn::Mlp's flat layout
 };
 
-/// Writes the file; throws geometry::ConfigError(path, 0, ...) when it cannot be written.
+/// Writes the file; throws method::ConfigError(path, 0, ...) when it cannot be written.
 void SaveQNetwork(const std::string& path, const QNetworkFile& file);
 
-/// Reads a file; throws geometry::ConfigError(path, line, ...) on a missing or malformed file.
+/// Reads a file; throws method::ConfigError(path, line, ...) on a missing or malformed file.
 QNetworkFile LoadQNetwork(const std::string& path);
 
 /// Reads a file and checks its shape, network and features against `expected`'s; a mismatch
-/// throws geometry::ConfigError naming both.
+/// throws method::ConfigError naming both.
 QNetworkFile LoadQNetwork(const std::string& path, const QNetworkFile& expected);
 
 }  // namespace planbench::learners

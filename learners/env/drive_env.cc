@@ -8,19 +8,19 @@
 
 namespace planbench::learners {
 
-using geometry::AtLeast;
 using geometry::Pose2;
 using geometry::Vec2;
+using method::AtLeast;
 
-void DriveEnvOptions::Declare(geometry::ParamSet& p) {
+void DriveEnvOptions::Declare(method::ParamSet& p) {
   p.Declare("dt", &dt, "seconds a control is held (0.5: a full-speed step is one lattice spacing)",
-            geometry::Within(1e-3, 10.0));
+            method::Within(1e-3, 10.0));
   p.Declare("max_episode_steps", &max_episode_steps, "steps before an episode is cut",
-            geometry::LongWithin(1, 1000000));
+            method::LongWithin(1, 1000000));
   p.Declare("rays", &rays, "range readings around the heading (observation)",
-            geometry::IntWithin(0, 360));
+            method::IntWithin(0, 360));
   p.Declare("ray_range", &ray_range, "range of the readings, world units from the centre",
-            geometry::Above(0.0));
+            method::Above(0.0));
   p.DeclareChoice("distance", &distance,
                   "what the progress reward measures: geodesic (Dijkstra on the scene's lattice, "
                   "interpolated) | euclidean",
@@ -46,7 +46,7 @@ void DriveEnvOptions::Declare(geometry::ParamSet& p) {
   p.Declare("action_change_cost", &action_change_cost,
             "cost per unit change of the normalised wheel speeds between steps (smoothness)",
             AtLeast(0.0));
-  p.Declare("discount", &discount, "gamma in [0, 1)", geometry::WithinOpen(0.0, 1.0));
+  p.Declare("discount", &discount, "gamma in [0, 1)", method::WithinOpen(0.0, 1.0));
   p.DeclareChoice("potential_field", &field_use,
                   "uses of the potential field U (Eq. 24-25): off | reward (r += j U) | shaping "
                   "(gamma Phi(s') - Phi(s), Phi = -shaping_gain U) | reward+shaping",
@@ -243,10 +243,10 @@ std::string DriveEnvOptions::ObservationLayout() const {
   // A fixed scale is part of the layout ("distance:euclidean/15"): a network trained on one
   // scale reads distances of another wrongly.
   const std::string scale =
-      distance_scale > 0 ? "/" + geometry::FormatNumber(distance_scale) : std::string();
+      distance_scale > 0 ? "/" + method::FormatNumber(distance_scale) : std::string();
   return std::string("distance:") + ToString(distance) + scale +
          ",bearing:2,heading_error:2,wheels:2,rays:" + std::to_string(rays) + "@" +
-         geometry::FormatNumber(ray_range);
+         method::FormatNumber(ray_range);
 }
 
 }  // namespace planbench::learners

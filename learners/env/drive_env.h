@@ -15,11 +15,11 @@
 #include <vector>
 
 #include "geometry/diff_drive.h"
-#include "geometry/params.h"
 #include "geometry/pose.h"
 #include "geometry/problem.h"
 #include "learners/env/distance_field.h"
 #include "learners/env/potential_field.h"
+#include "method/params.h"
 
 namespace planbench::learners {
 
@@ -62,7 +62,7 @@ struct DriveEnvOptions {
   double field_reward_gain = -0.5;   ///< r += j U(X'), X' the position after the step
   double field_shaping_gain = 10.0;  ///< r += gamma Phi(s') - Phi(s), Phi = -gain U
   /// Registers every field under its parameter name (the field's names as lattice_params.cc).
-  void Declare(geometry::ParamSet& params);
+  void Declare(method::ParamSet& params);
   /// Returns "" when valid, else the bad field and why.
   std::string Validate() const;
   /// The observation layout these options give (DriveEnv::ObservationLayout).

@@ -3,11 +3,11 @@
 #include <optional>
 #include <vector>
 
-#include "geometry/errors.h"
 #include "learners/common/lattice_learning.h"
 #include "learners/ddpg/hop_controller.h"
 #include "learners/hrl/option_table.h"
 #include "learners/hrl/scripted_controller.h"
+#include "method/errors.h"
 
 namespace planbench::learners {
 
@@ -43,7 +43,7 @@ HrlDdpgMethod::HrlDdpgMethod() : options_(HrlDdpgDefaults()) {
             Above(0.0));
   p.Declare("option_max_steps", &h.option_max_steps,
             "control steps before an option times out (the episode then fails)",
-            geometry::LongWithin(1, 100000));
+            method::LongWithin(1, 100000));
   p.DeclareChoice<LowLevel>("low_level", &options_.low_level,
                             "what executes the options: ddpg (the goal-conditioned controller) | "
                             "scripted (turn in place, then drive straight: the ablation)",
@@ -60,8 +60,8 @@ HrlDdpgMethod::HrlDdpgMethod() : options_(HrlDdpgDefaults()) {
             "for the scene and goal it was saved on");
 }
 
-geometry::Capabilities HrlDdpgMethod::capabilities() const {
-  geometry::Capabilities c;
+method::Capabilities HrlDdpgMethod::capabilities() const {
+  method::Capabilities c;
   c.kinematic = true;
   c.learns = true;
   // The ddpg controller is what carries over to other scenes; the scripted one has nothing
@@ -85,7 +85,7 @@ std::string HrlDdpgMethod::Validate() const {
     // any run, naming the file and line.
     try {
       loaded_controller_ = LoadHopController(options_.controller);
-    } catch (const geometry::ConfigError& e) {
+    } catch (const method::ConfigError& e) {
       return std::string("controller: ") + e.what();
     }
   }
@@ -105,9 +105,9 @@ std::shared_ptr<const WaypointController> HrlDdpgMethod::MakeController(uint64_t
     const auto t = Clock::now();
     HopTrainingResult trained = TrainHopController(HopTrainingOptions{}, seed, deadline, "");
     *train_s = SecondsSince(t);
-    *note = std::string("controller trained in this run (") + geometry::ToString(trained.status) +
+    *note = std::string("controller trained in this run (") + method::ToString(trained.status) +
             ", " + std::to_string(trained.episodes) + " hops, held-out success " +
-            geometry::FormatNumber(trained.held_out_success) + ")";
+            method::FormatNumber(trained.held_out_success) + ")";
     if (!trained.note.empty()) *note += ": " + trained.note;
     return std::shared_ptr<const WaypointController>(std::move(trained.controller));
   }
@@ -120,11 +120,11 @@ std::shared_ptr<const WaypointController> HrlDdpgMethod::MakeController(uint64_t
   return loaded_controller_;
 }
 
-geometry::MethodResult HrlDdpgMethod::Solve(const geometry::Problem& problem,
-                                            const geometry::Budget& budget, uint64_t seed) {
+method::MethodResult HrlDdpgMethod::Solve(const geometry::Problem& problem,
+                                          const method::Budget& budget, uint64_t seed) {
   const auto t0 = Clock::now();
   const auto deadline = DeadlineAfter(t0, budget.time_limit_s);
-  geometry::MethodResult result;
+  method::MethodResult result;
   const LatticeLearnerOptions& lattice_options = options_.lattice;
   if (RefuseSetupOverBudget(problem, lattice_options.mdp, budget, t0, &result)) return result;
   const LatticeMdp mdp(problem, lattice_options.mdp);
@@ -145,7 +145,7 @@ geometry::MethodResult HrlDdpgMethod::Solve(const geometry::Problem& problem,
   auto& extra = result.extra;
   extra["controller_train_s"] = controller_train_s;
   if (!controller) {
-    result.status = geometry::Status::kTimeout;
+    result.status = method::Status::kTimeout;
     AppendNote(controller_note, &result);
     result.planning_time_s = SecondsSince(t0);
     return result;
@@ -219,13 +219,13 @@ geometry::MethodResult HrlDdpgMethod::Solve(const geometry::Problem& problem,
   return result;
 }
 
-geometry::TrainingResult HrlDdpgMethod::Train(const std::vector<const geometry::Problem*>& problems,
-                                              const geometry::Budget& budget, uint64_t seed,
-                                              const std::string& save_path) {
+method::TrainingResult HrlDdpgMethod::Train(const std::vector<const geometry::Problem*>& problems,
+                                            const method::Budget& budget, uint64_t seed,
+                                            const std::string& save_path) {
   const auto t0 = Clock::now();
-  geometry::TrainingResult result;
+  method::TrainingResult result;
   auto refuse = [&](const std::string& why) {
-    result.status = geometry::Status::kInfeasible;
+    result.status = method::Status::kInfeasible;
     result.note = why + "; nothing saved";
     result.train_s = SecondsSince(t0);
     return result;
@@ -254,10 +254,10 @@ geometry::TrainingResult HrlDdpgMethod::Train(const std::vector<const geometry::
 }
 
 namespace {
-std::unique_ptr<geometry::Method> MakeHrlDdpg() { return std::make_unique<HrlDdpgMethod>(); }
+std::unique_ptr<method::Method> MakeHrlDdpg() { return std::make_unique<HrlDdpgMethod>(); }
 }  // namespace
 
-geometry::MethodInfo HrlDdpgInfo() {
+method::MethodInfo HrlDdpgInfo() {
   return {"hrl-ddpg",
           "hierarchical RL: SMDP Q-learning of the next lattice waypoint (options under the "
           "M-conditions actions/step/headings/potential_field), driven by a waypoint "

@@ -10,10 +10,10 @@
 #include <string>
 #include <vector>
 
-#include "geometry/method.h"
 #include "learners/common/lattice_options.h"
 #include "learners/hrl/high_level.h"
 #include "learners/hrl/waypoint_controller.h"
+#include "method/method.h"
 
 namespace planbench::learners {
 
@@ -46,18 +46,18 @@ struct HrlDdpgMethodOptions {
 HrlDdpgMethodOptions HrlDdpgDefaults();
 
 /// hrl-ddpg as a planbench Method.
-class HrlDdpgMethod : public geometry::Method {
+class HrlDdpgMethod : public method::Method {
  public:
   HrlDdpgMethod();
   std::string name() const override { return "hrl-ddpg"; }
-  geometry::Capabilities capabilities() const override;
+  method::Capabilities capabilities() const override;
   /// The lattice options' and the high level's checks; `controller` other than builtin with
   /// the scripted low level; an unreadable `policy` table.
   std::string Validate() const override;
-  /// Expects a valid configuration. Throws geometry::ConfigError when the `policy` table was
+  /// Expects a valid configuration. Throws method::ConfigError when the `policy` table was
   /// saved for another scene, goal or shape.
-  geometry::MethodResult Solve(const geometry::Problem& problem, const geometry::Budget& budget,
-                               uint64_t seed) override;
+  method::MethodResult Solve(const geometry::Problem& problem, const method::Budget& budget,
+                             uint64_t seed) override;
   /// Trains the low level, the hop controller, on hops in the free space of `problems` (an
   /// experiment's train scenes; TrainHopController with its defaults, at most
   /// budget.max_episodes hops within budget.time_limit_s, from `seed`) and writes it to
@@ -66,9 +66,9 @@ class HrlDdpgMethod : public geometry::Method {
   /// (the best evaluated controller is saved). The high level is not trained: a table of one
   /// scene and goal, it learns on each test scene in Solve (what transfers is the low level).
   /// Only with low_level=ddpg (capabilities().transfers).
-  geometry::TrainingResult Train(const std::vector<const geometry::Problem*>& problems,
-                                 const geometry::Budget& budget, uint64_t seed,
-                                 const std::string& save_path) override;
+  method::TrainingResult Train(const std::vector<const geometry::Problem*>& problems,
+                               const method::Budget& budget, uint64_t seed,
+                               const std::string& save_path) override;
   /// What Train saves is a controller (`controller=FILE`).
   std::string policy_parameter() const override { return "controller"; }
 
@@ -89,6 +89,6 @@ class HrlDdpgMethod : public geometry::Method {
 };
 
 /// Registry entry of `hrl-ddpg`.
-geometry::MethodInfo HrlDdpgInfo();
+method::MethodInfo HrlDdpgInfo();
 
 }  // namespace planbench::learners

@@ -2,8 +2,8 @@
 
 #include <fstream>
 
-#include "geometry/errors.h"
-#include "geometry/params.h"
+#include "method/errors.h"
+#include "method/params.h"
 
 namespace planbench::learners {
 namespace {
@@ -21,8 +21,8 @@ PolicyHeader Open(const std::string& path, std::ifstream* in, int* line) {
 }  // namespace
 
 std::string GoalKey(const geometry::Problem& problem) {
-  return geometry::FormatNumber(problem.goal.x) + "," + geometry::FormatNumber(problem.goal.y) +
-         "," + geometry::FormatNumber(problem.goal_tolerance);
+  return method::FormatNumber(problem.goal.x) + "," + method::FormatNumber(problem.goal.y) + "," +
+         method::FormatNumber(problem.goal_tolerance);
 }
 
 PolicyHeader ReadOptionTableHeader(const std::string& path) {
@@ -51,24 +51,24 @@ OptionTableFile LoadOptionTable(const std::string& path, const geometry::Problem
   const PolicyHeader h = Open(path, &in, &line);
   CheckPolicyMethod(path, h, method);
   if (h.scene != problem.scene_name) {
-    throw geometry::ConfigError(path, 0,
-                                "the high-level Q-table was learned on scene '" + h.scene +
-                                    "' but this run is on scene '" + problem.scene_name +
-                                    "' (a high-level table is reused only for its own scene and "
-                                    "goal; the controller is what transfers)");
+    throw method::ConfigError(path, 0,
+                              "the high-level Q-table was learned on scene '" + h.scene +
+                                  "' but this run is on scene '" + problem.scene_name +
+                                  "' (a high-level table is reused only for its own scene and "
+                                  "goal; the controller is what transfers)");
   }
   const std::string goal = GoalKey(problem);
   if (h.keys.at("goal") != goal) {
-    throw geometry::ConfigError(path, 0,
-                                "the high-level Q-table leads to goal " + h.keys.at("goal") +
-                                    " but this run's goal is " + goal);
+    throw method::ConfigError(path, 0,
+                              "the high-level Q-table leads to goal " + h.keys.at("goal") +
+                                  " but this run's goal is " + goal);
   }
   if (h.shape != expected) {
-    throw geometry::ConfigError(path, 0,
-                                "the high-level Q-table has shape " + h.shape.ToString() +
-                                    " but this run needs " + expected.ToString() +
-                                    " (load it with the actions, step and headings it was "
-                                    "trained with)");
+    throw method::ConfigError(path, 0,
+                              "the high-level Q-table has shape " + h.shape.ToString() +
+                                  " but this run needs " + expected.ToString() +
+                                  " (load it with the actions, step and headings it was "
+                                  "trained with)");
   }
   OptionTableFile t;
   t.method = h.method;

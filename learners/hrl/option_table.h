@@ -39,14 +39,14 @@ struct OptionTableFile {
 std::string GoalKey(const geometry::Problem& problem);
 
 /// The header of the table at `path` (what Validate checks of `policy`), reading the numbers
-/// too; throws geometry::ConfigError(path, line, ...) on a missing or malformed file.
+/// too; throws method::ConfigError(path, line, ...) on a missing or malformed file.
 PolicyHeader ReadOptionTableHeader(const std::string& path);
 
-/// Writes the table; throws geometry::ConfigError(path, 0, ...) when it cannot be written.
+/// Writes the table; throws method::ConfigError(path, 0, ...) when it cannot be written.
 void SaveOptionTable(const std::string& path, const OptionTableFile& table);
 
 /// Reads a table and checks that `method` saved it for `problem`'s scene and goal with shape
-/// `expected`; any mismatch throws geometry::ConfigError naming both.
+/// `expected`; any mismatch throws method::ConfigError naming both.
 OptionTableFile LoadOptionTable(const std::string& path, const geometry::Problem& problem,
                                 const PolicyShape& expected, const std::string& method);
 

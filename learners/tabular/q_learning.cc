@@ -2,8 +2,8 @@
 
 #include <algorithm>
 
-#include "geometry/errors.h"
 #include "learners/tabular/q_table.h"
+#include "method/errors.h"
 
 namespace planbench::learners {
 
@@ -93,8 +93,8 @@ QLearningMethod::QLearningMethod() {
             "load the Q-table from this file instead of training (--policy)");
 }
 
-geometry::Capabilities QLearningMethod::capabilities() const {
-  geometry::Capabilities c;
+method::Capabilities QLearningMethod::capabilities() const {
+  method::Capabilities c;
   c.learns = true;
   return c;
 }
@@ -106,10 +106,10 @@ std::string QLearningMethod::Validate() const {
   return CheckPolicyParameter(options_.policy, ReadQTableHeader, name());
 }
 
-geometry::MethodResult QLearningMethod::Solve(const geometry::Problem& problem,
-                                              const geometry::Budget& budget, uint64_t seed) {
+method::MethodResult QLearningMethod::Solve(const geometry::Problem& problem,
+                                            const method::Budget& budget, uint64_t seed) {
   const auto t0 = Clock::now();
-  geometry::MethodResult result;
+  method::MethodResult result;
   const LatticeLearnerOptions& lattice_options = options_.lattice;
   if (RefuseSetupOverBudget(problem, lattice_options.mdp, budget, t0, &result)) return result;
   const LatticeMdp mdp(problem, lattice_options.mdp);
@@ -153,11 +153,11 @@ geometry::MethodResult QLearningMethod::Solve(const geometry::Problem& problem,
   return result;
 }
 
-geometry::MethodInfo QLearningInfo() {
+method::MethodInfo QLearningInfo() {
   return {"q-learning",
           "tabular Q-learning on the lattice MDP (epsilon-greedy / Boltzmann, potential field), "
           "Table 1 conditions by actions/step/headings/potential_field",
-          [] { return std::unique_ptr<geometry::Method>(new QLearningMethod()); }};
+          [] { return std::unique_ptr<method::Method>(new QLearningMethod()); }};
 }
 
 }  // namespace planbench::learners

@@ -9,12 +9,12 @@
 #include <string>
 #include <vector>
 
-#include "geometry/method.h"
 #include "learners/common/convergence.h"
 #include "learners/common/exploration.h"
 #include "learners/common/lattice_learning.h"
 #include "learners/common/lattice_options.h"
 #include "learners/env/lattice_mdp.h"
+#include "method/method.h"
 
 namespace planbench::learners {
 
@@ -75,17 +75,17 @@ struct QLearningMethodOptions {
 /// table with `policy`), and returns the greedy path. Parameters are listed by `planbench list`
 /// and land in the run record; Table 1's M-conditions are `actions`, `step`, `headings` and
 /// `potential_field`.
-class QLearningMethod : public geometry::Method {
+class QLearningMethod : public method::Method {
  public:
   QLearningMethod();
   std::string name() const override { return "q-learning"; }
-  geometry::Capabilities capabilities() const override;
+  method::Capabilities capabilities() const override;
   /// The lattice options' checks, Q-learning's, and a readable `policy` table header.
   std::string Validate() const override;
-  /// Expects a valid configuration (Validate). Throws geometry::ConfigError when the `policy`
+  /// Expects a valid configuration (Validate). Throws method::ConfigError when the `policy`
   /// table does not fit the problem (another shape) or cannot be read after all.
-  geometry::MethodResult Solve(const geometry::Problem& problem, const geometry::Budget& budget,
-                               uint64_t seed) override;
+  method::MethodResult Solve(const geometry::Problem& problem, const method::Budget& budget,
+                             uint64_t seed) override;
 
   const QLearningMethodOptions& options() const { return options_; }
 
@@ -94,6 +94,6 @@ class QLearningMethod : public geometry::Method {
 };
 
 /// Registry entry of `q-learning`.
-geometry::MethodInfo QLearningInfo();
+method::MethodInfo QLearningInfo();
 
 }  // namespace planbench::learners

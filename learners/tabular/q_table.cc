@@ -2,8 +2,8 @@
 
 #include <fstream>
 
-#include "geometry/errors.h"
 #include "learners/common/policy_file.h"
+#include "method/errors.h"
 
 namespace planbench::learners {
 namespace {
@@ -55,11 +55,11 @@ QTableFile LoadQTable(const std::string& path, const PolicyShape& expected,
   h.shape = t.shape;
   CheckPolicyMethod(path, h, method);
   if (t.shape != expected) {
-    throw geometry::ConfigError(path, 0,
-                                "the Q-table has shape " + t.shape.ToString() +
-                                    " but this run needs " + expected.ToString() +
-                                    " (load it with the actions, step and headings it was trained "
-                                    "with, on a scene of the same lattice)");
+    throw method::ConfigError(path, 0,
+                              "the Q-table has shape " + t.shape.ToString() +
+                                  " but this run needs " + expected.ToString() +
+                                  " (load it with the actions, step and headings it was trained "
+                                  "with, on a scene of the same lattice)");
   }
   return t;
 }

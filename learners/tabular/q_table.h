@@ -21,7 +21,7 @@
 namespace planbench::learners {
 
 /// The header of the table at `path` (what QLearningMethod::Validate checks of `policy`);
-/// reads the numbers too, and throws geometry::ConfigError(path, line, ...) on a missing file or
+/// reads the numbers too, and throws method::ConfigError(path, line, ...) on a missing file or
 /// a malformed header or body.
 PolicyHeader ReadQTableHeader(const std::string& path);
 
@@ -34,14 +34,14 @@ struct QTableFile {
   std::vector<double> values;  ///< shape.size() values, row-major (state, action)
 };
 
-/// Writes the table; throws geometry::ConfigError(path, 0, ...) when the file cannot be written.
+/// Writes the table; throws method::ConfigError(path, 0, ...) when the file cannot be written.
 void SaveQTable(const std::string& path, const QTableFile& table);
 
-/// Reads a table; throws geometry::ConfigError(path, line, ...) on a missing or malformed file.
+/// Reads a table; throws method::ConfigError(path, line, ...) on a missing or malformed file.
 QTableFile LoadQTable(const std::string& path);
 
 /// Reads a table and checks that its shape is `expected` and that `method` saved it ("" for any
-/// method); a wrong shape or method throws geometry::ConfigError naming both.
+/// method); a wrong shape or method throws method::ConfigError naming both.
 QTableFile LoadQTable(const std::string& path, const PolicyShape& expected,
                       const std::string& method = "");
 

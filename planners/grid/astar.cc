@@ -6,6 +6,7 @@
 #include <limits>
 #include <queue>
 
+#include "method/stopwatch.h"
 #include "planners/grid/lattice_query.h"
 
 namespace planbench::planners {
@@ -15,7 +16,7 @@ constexpr double kSqrt2 = 1.41421356237309504880;
 constexpr double kInf = std::numeric_limits<double>::infinity();
 
 // The check of `neighbours`, for the options and their declaration alike.
-std::string CheckNeighbours(int v) { return geometry::OneOf(4, 8)(v); }
+std::string CheckNeighbours(int v) { return method::OneOf(4, 8)(v); }
 
 }  // namespace
 
@@ -60,9 +61,7 @@ LatticeSearchResult Search(const Lattice& lattice, int start_cell, const AStarOp
     closed[top.vertex] = 1;
     // An expansion costs at most 8 swept checks (about 0.1 ms on a MovingAI map), so a check
     // every 16 keeps the overrun to a few milliseconds.
-    if (++result.expanded % 16 == 0 &&
-        std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count() >
-            deadline_s) {
+    if (++result.expanded % 16 == 0 && method::SecondsSince(start) > deadline_s) {
       result.timed_out = true;
       return result;
     }
@@ -125,43 +124,40 @@ AStarMethod::AStarMethod() {
                    CheckNeighbours);
 }
 
-geometry::Capabilities AStarMethod::capabilities() const {
-  geometry::Capabilities c;
+method::Capabilities AStarMethod::capabilities() const {
+  method::Capabilities c;
   c.optimizing = true;  // optimal over the lattice's move graph
   return c;
 }
 
-geometry::MethodResult AStarMethod::Solve(const geometry::Problem& problem,
-                                          const geometry::Budget& budget, uint64_t /*seed*/) {
-  const auto t0 = std::chrono::steady_clock::now();
-  auto seconds = [&] {
-    return std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
-  };
+method::MethodResult AStarMethod::Solve(const geometry::Problem& problem,
+                                        const method::Budget& budget, uint64_t /*seed*/) {
+  const method::Stopwatch clock;
   // States and moves are checked as the search reaches them, inside its deadline checks.
   const grid::LazyLattice lattice(problem);
   grid::LatticeEnds ends = grid::FindLatticeEnds(problem, lattice);
   if (ends.failure) {
-    ends.failure->planning_time_s = seconds();
+    ends.failure->planning_time_s = clock.Seconds();
     return *ends.failure;
   }
   const LatticeSearchResult search =
-      LatticeAStarSearch(lattice, ends.start_cell, options_, t0, budget.time_limit_s);
-  geometry::MethodResult result;
+      LatticeAStarSearch(lattice, ends.start_cell, options_, clock.start(), budget.time_limit_s);
+  method::MethodResult result;
   result.extra["expanded"] = static_cast<double>(search.expanded);
   result.extra["lattice_checks"] = static_cast<double>(lattice.checks());
   if (search.timed_out) {
-    result.status = geometry::Status::kTimeout;
+    result.status = method::Status::kTimeout;
     result.note = "the budget ended before the search did";
   } else if (!search.found) {
-    result.status = geometry::Status::kInfeasible;
+    result.status = method::Status::kInfeasible;
     result.note =
         "no path at this resolution: no lattice path reaches the goal region (every reachable "
         "lattice state expanded)";
   } else {
-    result.status = geometry::Status::kExact;
+    result.status = method::Status::kExact;
     result.path = grid::LatticePath(problem, lattice, search.cells);
   }
-  result.planning_time_s = seconds();
+  result.planning_time_s = clock.Seconds();
   result.convergence_time_s =
       result.path.empty() ? std::nullopt : std::optional<double>(result.planning_time_s);
   return result;

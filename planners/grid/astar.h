@@ -8,8 +8,8 @@
 #include <string>
 #include <vector>
 
-#include "geometry/method.h"
 #include "maps/lattice.h"
+#include "method/method.h"
 #include "planners/grid/lazy_lattice.h"
 
 namespace planbench::planners {
@@ -49,14 +49,14 @@ LatticeSearchResult LatticeAStarSearch(
 
 /// `astar`: the lattice A* as a Method. The path runs from the real start to its lattice cell,
 /// then through lattice points to a goal cell; a goal the lattice cannot reach is kInfeasible.
-class AStarMethod : public geometry::Method {
+class AStarMethod : public method::Method {
  public:
   AStarMethod();
   std::string name() const override { return "astar"; }
-  geometry::Capabilities capabilities() const override;
+  method::Capabilities capabilities() const override;
   std::string Validate() const override { return options_.Validate(); }
-  geometry::MethodResult Solve(const geometry::Problem& problem, const geometry::Budget& budget,
-                               uint64_t seed) override;
+  method::MethodResult Solve(const geometry::Problem& problem, const method::Budget& budget,
+                             uint64_t seed) override;
 
  private:
   AStarOptions options_;

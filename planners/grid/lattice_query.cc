@@ -37,14 +37,14 @@ LatticeEnds FindLatticeEnds(const geometry::Problem& problem, const LazyLattice&
   }
   if (ends.start_cell < 0) {
     ends.failure = FailedResult(
-        geometry::Status::kInvalidStart,
+        method::Status::kInvalidStart,
         "the start is valid, but no valid lattice point within 1.5 lattice spacings of it is "
         "reachable by a collision-free straight motion (try a finer --spacing)");
     return ends;
   }
   const std::vector<int>& goals = lattice.goal_cells();
   if (goals.empty()) {
-    ends.failure = FailedResult(geometry::Status::kInvalidGoal,
+    ends.failure = FailedResult(method::Status::kInvalidGoal,
                                 "no valid lattice point lies within the goal tolerance, which the "
                                 "path must end in (try a larger --tolerance or a finer --spacing)");
     return ends;
@@ -73,8 +73,8 @@ geometry::Path LatticePath(const geometry::Problem& problem, const LazyLattice& 
   return path;
 }
 
-geometry::MethodResult FailedResult(geometry::Status status, const std::string& note) {
-  geometry::MethodResult result;
+method::MethodResult FailedResult(method::Status status, const std::string& note) {
+  method::MethodResult result;
   result.status = status;
   result.note = note;
   return result;

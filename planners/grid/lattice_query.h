@@ -6,8 +6,8 @@
 #include <string>
 #include <vector>
 
-#include "geometry/method.h"
 #include "geometry/problem.h"
+#include "method/method.h"
 #include "planners/grid/lazy_lattice.h"
 
 namespace planbench::planners::grid {
@@ -18,7 +18,7 @@ struct LatticeEnds {
   /// Bounding box of the goal cells in lattice indices (i_min, j_min, i_max, j_max).
   int goal_i_min = 0, goal_j_min = 0, goal_i_max = -1, goal_j_max = -1;
   /// Set when the lattice cannot answer the query (no start cell, no goal cell).
-  std::optional<geometry::MethodResult> failure;
+  std::optional<method::MethodResult> failure;
 };
 
 /// Finds the start cell (the lattice point nearest the start, joined to it by a valid straight
@@ -48,6 +48,6 @@ struct Later {
 };
 
 /// A result with the given failure status, no path and a note.
-geometry::MethodResult FailedResult(geometry::Status status, const std::string& note);
+method::MethodResult FailedResult(method::Status status, const std::string& note);
 
 }  // namespace planbench::planners::grid

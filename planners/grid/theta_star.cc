@@ -8,6 +8,7 @@
 #include <unordered_map>
 
 #include "geometry/world.h"
+#include "method/stopwatch.h"
 #include "planners/grid/lattice_query.h"
 #include "planners/grid/lazy_lattice.h"
 
@@ -17,7 +18,7 @@ namespace {
 constexpr double kInf = std::numeric_limits<double>::infinity();
 
 // The check of `resolution`, for the options and their declaration alike.
-std::string CheckResolution(int v) { return geometry::IntWithin(1, 16)(v); }
+std::string CheckResolution(int v) { return method::IntWithin(1, 16)(v); }
 
 }  // namespace
 
@@ -33,18 +34,15 @@ ThetaStarMethod::ThetaStarMethod() {
                    CheckResolution);
 }
 
-geometry::Capabilities ThetaStarMethod::capabilities() const {
-  geometry::Capabilities c;
+method::Capabilities ThetaStarMethod::capabilities() const {
+  method::Capabilities c;
   c.optimizing = true;  // minimises length over any-angle paths between lattice points
   return c;
 }
 
-geometry::MethodResult ThetaStarMethod::Solve(const geometry::Problem& problem,
-                                              const geometry::Budget& budget, uint64_t /*seed*/) {
-  const auto t0 = std::chrono::steady_clock::now();
-  auto seconds = [&] {
-    return std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
-  };
+method::MethodResult ThetaStarMethod::Solve(const geometry::Problem& problem,
+                                            const method::Budget& budget, uint64_t /*seed*/) {
+  const method::Stopwatch clock;
   const geometry::World& world = *problem.world;
   // The refined lattice: resolution points per scene lattice spacing, with the scene lattice's
   // origin, so that it contains every scene lattice point and every one-unit move between them
@@ -91,16 +89,16 @@ geometry::MethodResult ThetaStarMethod::Solve(const geometry::Problem& problem,
     for (int c : cells_near(problem.goal)) near_goal[c] = 1;
   }
   const bool any_goal = goal_valid || !lattice.goal_cells().empty();
-  auto fail = [&](geometry::Status status, const std::string& note) {
+  auto fail = [&](method::Status status, const std::string& note) {
     auto r = grid::FailedResult(status, note);
-    r.planning_time_s = seconds();
+    r.planning_time_s = clock.Seconds();
     return r;
   };
   if (!world.IsValid(problem.start)) {
-    return fail(geometry::Status::kInvalidStart, "the start is not a valid pose");
+    return fail(method::Status::kInvalidStart, "the start is not a valid pose");
   }
   if (!any_goal) {
-    return fail(geometry::Status::kInvalidGoal,
+    return fail(method::Status::kInvalidGoal,
                 "no valid pose at the goal or lattice point within its tolerance");
   }
   // Euclidean distance to the goal disc: admissible for every target, and consistent.
@@ -133,7 +131,7 @@ geometry::MethodResult ThetaStarMethod::Solve(const geometry::Problem& problem,
     open.push({g[c] + heuristic(c), g[c], c});
   }
   if (open.empty()) {
-    return fail(geometry::Status::kInvalidStart,
+    return fail(method::Status::kInvalidStart,
                 "no lattice point around the start is reachable from it");
   }
   // Path 2 of Theta*: straight from s's parent when it sees `next`; else path 1 via s, along a
@@ -166,7 +164,7 @@ geometry::MethodResult ThetaStarMethod::Solve(const geometry::Problem& problem,
     closed[s] = 1;
     // Every expansion: one costs up to 16 swept checks, some of them long lines of sight.
     ++expanded;
-    if (seconds() > budget.time_limit_s) {
+    if (clock.Seconds() > budget.time_limit_s) {
       timed_out = true;
       break;
     }
@@ -182,18 +180,18 @@ geometry::MethodResult ThetaStarMethod::Solve(const geometry::Problem& problem,
       update(s, target);
     }
   }
-  geometry::MethodResult result;
+  method::MethodResult result;
   result.extra["expanded"] = static_cast<double>(expanded);
   result.extra["line_of_sight_checks"] = static_cast<double>(line_of_sight_checks);
   result.extra["lattice_spacing"] = spacing;
   if (reached < 0) {
-    result.status = timed_out ? geometry::Status::kTimeout : geometry::Status::kInfeasible;
+    result.status = timed_out ? method::Status::kTimeout : method::Status::kInfeasible;
     result.note = timed_out ? "the budget ended before the search did"
                             : "no path at this resolution: no path through the refined "
                               "lattice's points reaches the goal region (every reachable "
                               "lattice state expanded)";
   } else {
-    result.status = geometry::Status::kExact;
+    result.status = method::Status::kExact;
     for (int v = reached; v != root; v = parent[v]) {
       const geometry::Vec2 p = position(v);
       result.path.push_back({p.x, p.y, 0.0});
@@ -202,7 +200,7 @@ geometry::MethodResult ThetaStarMethod::Solve(const geometry::Problem& problem,
     std::reverse(result.path.begin(), result.path.end());
     geometry::AssignSegmentHeadings(result.path);
   }
-  result.planning_time_s = seconds();
+  result.planning_time_s = clock.Seconds();
   if (!result.path.empty()) result.convergence_time_s = result.planning_time_s;
   return result;
 }

@@ -4,7 +4,7 @@
 
 #include <string>
 
-#include "geometry/method.h"
+#include "method/method.h"
 
 namespace planbench::planners {
 
@@ -26,14 +26,14 @@ struct ThetaStarOptions {
 /// points, which keep their distance from obstacle corners. On the paper's scenes the shortest
 /// path through the 5 px lattice's points is 2-4 % longer than the true shortest path, through
 /// a 2.5 px lattice's points within 1 %: hence the default resolution 2.
-class ThetaStarMethod : public geometry::Method {
+class ThetaStarMethod : public method::Method {
  public:
   ThetaStarMethod();
   std::string name() const override { return "theta-star"; }
-  geometry::Capabilities capabilities() const override;
+  method::Capabilities capabilities() const override;
   std::string Validate() const override { return options_.Validate(); }
-  geometry::MethodResult Solve(const geometry::Problem& problem, const geometry::Budget& budget,
-                               uint64_t seed) override;
+  method::MethodResult Solve(const geometry::Problem& problem, const method::Budget& budget,
+                             uint64_t seed) override;
 
  private:
   ThetaStarOptions options_;

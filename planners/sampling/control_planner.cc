@@ -24,6 +24,7 @@
 #include "geometry/diff_drive.h"
 #include "geometry/metrics.h"
 #include "geometry/world.h"
+#include "method/stopwatch.h"
 #include "planners/sampling/ompl_support.h"
 
 namespace planbench::planners {
@@ -31,7 +32,7 @@ namespace {
 
 namespace ob = ompl::base;
 namespace oc = ompl::control;
-using geometry::Status;
+using method::Status;
 
 constexpr double kNaN = std::numeric_limits<double>::quiet_NaN();
 
@@ -207,14 +208,14 @@ std::string ControlPlannerOptions::Validate() const {
 }
 
 OmplControlMethod::OmplControlMethod(ControlPlanner planner) : planner_(planner) {
-  const auto positive = geometry::Above(0.0);
+  const auto positive = method::Above(0.0);
   params().Declare("step", &options_.step, "propagation step, seconds", positive);
   params().Declare("min_steps", &options_.min_steps, "fewest steps a control is held",
-                   geometry::IntAtLeast(1));
+                   method::IntAtLeast(1));
   params().Declare("max_steps", &options_.max_steps, "most steps a control is held",
-                   geometry::IntAtLeast(1));
+                   method::IntAtLeast(1));
   params().Declare("goal_bias", &options_.goal_bias, "probability of sampling the goal disc",
-                   geometry::Within(0.0, 1.0));
+                   method::Within(0.0, 1.0));
   if (planner_ == ControlPlanner::kSst) {
     params().Declare("selection_radius", &options_.selection_radius,
                      "SST's best-near selection radius, in robot radii (SE(2) distance)", positive);
@@ -228,32 +229,29 @@ OmplControlMethod::OmplControlMethod(ControlPlanner planner) : planner_(planner)
     // so a bound keeps one extension short: 10^9 controls ran for more than 30 s.
     params().Declare("control_samples", &options_.control_samples,
                      "random controls tried per extension; the one ending nearest the sample wins",
-                     geometry::IntWithin(1, 100000));
+                     method::IntWithin(1, 100000));
     params().Declare("intermediate_states", &options_.intermediate_states,
                      "add the state after every propagation step to the tree");
   }
 }
 
-geometry::Capabilities OmplControlMethod::capabilities() const {
-  geometry::Capabilities c;
+method::Capabilities OmplControlMethod::capabilities() const {
+  method::Capabilities c;
   c.kinematic = true;
   c.optimizing = c.anytime = planner_ == ControlPlanner::kSst;
   return c;
 }
 
-geometry::MethodResult OmplControlMethod::Solve(const geometry::Problem& problem,
-                                                const geometry::Budget& budget, uint64_t seed) {
+method::MethodResult OmplControlMethod::Solve(const geometry::Problem& problem,
+                                              const method::Budget& budget, uint64_t seed) {
   const sampling::OmplRun run(seed);
-  const auto t0 = sampling::AnytimeMonitor::Clock::now();
-  auto elapsed = [&] {
-    return std::chrono::duration<double>(sampling::AnytimeMonitor::Clock::now() - t0).count();
-  };
+  const method::Stopwatch clock;
   const geometry::World& world = *problem.world;
   const geometry::DiffDriveModel model(problem.robot.wheel_base);
-  geometry::MethodResult result;
+  method::MethodResult result;
   result.extra["ompl_seed"] = run.ompl_seed();
   if (!sampling::EndsAreValid(problem, &result)) {
-    result.planning_time_s = elapsed();
+    result.planning_time_s = clock.Seconds();
     return result;
   }
   const double v_max = problem.robot.max_wheel_speed;
@@ -265,9 +263,7 @@ geometry::MethodResult OmplControlMethod::Solve(const geometry::Problem& problem
   cspace->setBounds(cbounds);
   auto si = std::make_shared<oc::SpaceInformation>(space, cspace);
   si->setStateValidityChecker(std::make_shared<PoseValidityChecker>(si, world));
-  const auto deadline =
-      t0 + std::chrono::duration_cast<sampling::AnytimeMonitor::Clock::duration>(
-               std::chrono::duration<double>(std::min(budget.time_limit_s, 365.0 * 24 * 3600)));
+  const auto deadline = method::DeadlineAfter(clock.start(), budget.time_limit_s);
   si->setStatePropagator(std::make_shared<ArcPropagator>(si, world, model, deadline));
   si->setPropagationStepSize(options_.step);
   si->setMinMaxControlDuration(static_cast<unsigned>(options_.min_steps),
@@ -309,7 +305,7 @@ geometry::MethodResult OmplControlMethod::Solve(const geometry::Problem& problem
     pdef->getOptimizationObjective()->setCostThreshold(
         ob::Cost(std::numeric_limits<double>::infinity()));
   }
-  sampling::AnytimeMonitor monitor(t0, budget.time_limit_s, nullptr);
+  sampling::AnytimeMonitor monitor(clock.start(), budget.time_limit_s, nullptr);
   auto cost_of = [&](const oc::PathControl& path) {
     double cost = 0.0;
     for (std::size_t i = 0; i + 1 < path.getStateCount(); ++i) {
@@ -362,7 +358,7 @@ geometry::MethodResult OmplControlMethod::Solve(const geometry::Problem& problem
   } catch (const ompl::Exception& e) {
     result.note = std::string("OMPL: ") + e.what();
   }
-  const double solve_s = elapsed();
+  const double solve_s = clock.Seconds();
   sampling::SetStatusFromOmpl(status, *pdef, &result);
   const bool exact = result.status == Status::kExact;
 
@@ -396,7 +392,7 @@ geometry::MethodResult OmplControlMethod::Solve(const geometry::Problem& problem
     }
   }
   monitor.Finish(final_cost, solve_s, &result);
-  result.planning_time_s = elapsed();
+  result.planning_time_s = clock.Seconds();
   return result;
 }
 

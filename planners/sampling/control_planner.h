@@ -6,7 +6,7 @@
 
 #include <string>
 
-#include "geometry/method.h"
+#include "method/method.h"
 
 namespace planbench::planners {
 
@@ -44,14 +44,14 @@ struct ControlPlannerOptions {
 /// of consecutive poses is one arc of the model. SST minimises the trajectory's arc length
 /// (exactly: the state carries an odometer). Solve expects options that Validate() accepted,
 /// as the registry checks them before any run.
-class OmplControlMethod : public geometry::Method {
+class OmplControlMethod : public method::Method {
  public:
   explicit OmplControlMethod(ControlPlanner planner);
   std::string name() const override { return planner_ == ControlPlanner::kSst ? "sst" : "krrt"; }
-  geometry::Capabilities capabilities() const override;
+  method::Capabilities capabilities() const override;
   std::string Validate() const override { return options_.Validate(); }
-  geometry::MethodResult Solve(const geometry::Problem& problem, const geometry::Budget& budget,
-                               uint64_t seed) override;
+  method::MethodResult Solve(const geometry::Problem& problem, const method::Budget& budget,
+                             uint64_t seed) override;
 
  private:
   ControlPlanner planner_;

@@ -25,6 +25,7 @@
 
 #include "geometry/metrics.h"
 #include "geometry/world.h"
+#include "method/stopwatch.h"
 #include "planners/sampling/ompl_support.h"
 
 namespace planbench::planners {
@@ -32,7 +33,7 @@ namespace {
 
 namespace ob = ompl::base;
 namespace og = ompl::geometric;
-using geometry::Status;
+using method::Status;
 
 geometry::Pose2 PoseOf(const ob::State* s) {
   const double* v = s->as<ob::RealVectorStateSpace::StateType>()->values;
@@ -164,25 +165,25 @@ OmplGeometricMethod::OmplGeometricMethod(GeometricPlanner planner) : planner_(pl
     params().Declare("range", &options_.range,
                      "longest tree extension in world units (0: OMPL's default, a fifth of the "
                      "space's diagonal)",
-                     geometry::AtLeast(0.0));
+                     method::AtLeast(0.0));
   }
   if (HasGoalBias(planner_)) {
     params().Declare("goal_bias", &options_.goal_bias, "probability of sampling the goal",
-                     geometry::Within(0.0, 1.0));
+                     method::Within(0.0, 1.0));
   }
   if (HasRewireFactor(planner_)) {
     params().Declare("rewire_factor", &options_.rewire_factor,
                      planner_ == GeometricPlanner::kFmt
                          ? "multiplier of FMT*'s connection radius"
                          : "multiplier of the rewiring radius (k-nearest) over its optimal bound",
-                     geometry::Above(0.0));
+                     method::Above(0.0));
   }
   if (HasBatches(planner_)) {
     // BIT* and ABIT* draw a whole batch without looking at the termination condition (about
     // 10 us a sample on P3: 10^5 samples end a 0.2 s budget after 1.1 s, and 2 * 10^9 throw
     // std::bad_alloc out of OMPL), so a batch is bounded where that stays a fraction of a run.
     params().Declare("samples_per_batch", &options_.samples_per_batch, "samples added per batch",
-                     geometry::IntWithin(1, 100000));
+                     method::IntWithin(1, 100000));
     // OMPL 1.5's pruning removes samples from its GNAT one by one, each removal past a cache
     // rebuilding the whole structure, and looks at no termination condition meanwhile: 100-270
     // ms in one step on MovingAI's Berlin, so 0.2 s budgets ended after 0.37 s. Off, no wait
@@ -194,7 +195,7 @@ OmplGeometricMethod::OmplGeometricMethod(GeometricPlanner planner) : planner_(pl
   }
   if (planner_ == GeometricPlanner::kFmt) {
     params().Declare("num_samples", &options_.num_samples, "samples of FMT*'s first batch",
-                     geometry::IntAtLeast(1));
+                     method::IntAtLeast(1));
   }
   params().Declare("simplify", &options_.simplify,
                    "shortcut the solution with OMPL's PathSimplifier (re-checked by the World)");
@@ -226,25 +227,22 @@ std::string OmplGeometricMethod::name() const {
   return "?";
 }
 
-geometry::Capabilities OmplGeometricMethod::capabilities() const {
-  geometry::Capabilities c;
+method::Capabilities OmplGeometricMethod::capabilities() const {
+  method::Capabilities c;
   c.anytime = IsAnytime(planner_);
   c.optimizing = c.anytime || planner_ == GeometricPlanner::kFmt;
   return c;
 }
 
-geometry::MethodResult OmplGeometricMethod::Solve(const geometry::Problem& problem,
-                                                  const geometry::Budget& budget, uint64_t seed) {
+method::MethodResult OmplGeometricMethod::Solve(const geometry::Problem& problem,
+                                                const method::Budget& budget, uint64_t seed) {
   const sampling::OmplRun run(seed);  // before any OMPL object exists
-  const auto t0 = sampling::AnytimeMonitor::Clock::now();
+  const method::Stopwatch clock;
   const geometry::World& world = *problem.world;
-  geometry::MethodResult result;
+  method::MethodResult result;
   result.extra["ompl_seed"] = run.ompl_seed();
-  auto elapsed = [&] {
-    return std::chrono::duration<double>(sampling::AnytimeMonitor::Clock::now() - t0).count();
-  };
   if (!sampling::EndsAreValid(problem, &result)) {
-    result.planning_time_s = elapsed();
+    result.planning_time_s = clock.Seconds();
     return result;
   }
 
@@ -268,7 +266,7 @@ geometry::MethodResult OmplGeometricMethod::Solve(const geometry::Problem& probl
   if (planner_ == GeometricPlanner::kPrmStar) {
     pdef->addStartState(start);
     auto disc = std::make_shared<DeadlineGoal>(
-        si, [elapsed, time_limit_s] { return elapsed() >= time_limit_s; });
+        si, [clock, time_limit_s] { return clock.Passed(time_limit_s); });
     disc->setState(goal);
     disc->setThreshold(problem.goal_tolerance);
     pdef->setGoal(disc);
@@ -353,7 +351,7 @@ geometry::MethodResult OmplGeometricMethod::Solve(const geometry::Problem& probl
     pdef->getOptimizationObjective()->setCostThreshold(
         ob::Cost(std::numeric_limits<double>::infinity()));
   }
-  sampling::AnytimeMonitor monitor(t0, budget.time_limit_s, best_cost);
+  sampling::AnytimeMonitor monitor(clock.start(), budget.time_limit_s, best_cost);
   const ob::PlannerTerminationCondition deadline([&monitor] { return monitor.ShouldStop(); });
   const ob::PlannerTerminationCondition ptc =
       stop_on_first ? ob::plannerOrTerminationCondition(
@@ -366,7 +364,7 @@ geometry::MethodResult OmplGeometricMethod::Solve(const geometry::Problem& probl
   } catch (const ompl::Exception& e) {
     result.note = std::string("OMPL: ") + e.what();
   }
-  const double solve_s = elapsed();
+  const double solve_s = clock.Seconds();
   if (std::string range; planner->params().getParam("range", range)) {
     result.extra["range"] = std::strtod(range.c_str(), nullptr);
   }
@@ -399,7 +397,7 @@ geometry::MethodResult OmplGeometricMethod::Solve(const geometry::Problem& probl
                                 : (result.path.empty() ? std::numeric_limits<double>::infinity()
                                                        : geometry::PathLength(result.path));
   monitor.Finish(final_cost, solve_s, &result);
-  result.planning_time_s = elapsed();
+  result.planning_time_s = clock.Seconds();
   if (!IsAnytime(planner_) && !result.path.empty()) result.convergence_time_s = solve_s;
   return result;
 }

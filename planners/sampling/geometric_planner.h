@@ -4,7 +4,7 @@
 
 #include <string>
 
-#include "geometry/method.h"
+#include "method/method.h"
 
 namespace planbench::planners {
 
@@ -53,13 +53,13 @@ struct GeometricPlannerOptions {
 /// stop_on_first_solution ends them inside OMPL at the first solution (then the same seed gives
 /// the same path). PRM*'s roadmap growth and its solution check are two threads, and its
 /// phases alternate by the clock: it is reproducible only in distribution.
-class OmplGeometricMethod : public geometry::Method {
+class OmplGeometricMethod : public method::Method {
  public:
   explicit OmplGeometricMethod(GeometricPlanner planner);
   std::string name() const override;
-  geometry::Capabilities capabilities() const override;
-  geometry::MethodResult Solve(const geometry::Problem& problem, const geometry::Budget& budget,
-                               uint64_t seed) override;
+  method::Capabilities capabilities() const override;
+  method::MethodResult Solve(const geometry::Problem& problem, const method::Budget& budget,
+                             uint64_t seed) override;
 
  private:
   GeometricPlanner planner_;

@@ -32,18 +32,18 @@ void SetCentreBounds(const geometry::World& world, ompl::base::RealVectorBounds*
   bounds->setHigh(1, b.y_max - r);
 }
 
-bool EndsAreValid(const geometry::Problem& problem, geometry::MethodResult* result) {
+bool EndsAreValid(const geometry::Problem& problem, method::MethodResult* result) {
   const geometry::World& world = *problem.world;
   if (world.IsValid(problem.start) && world.IsValid(problem.goal)) return true;
-  result->status = world.IsValid(problem.start) ? geometry::Status::kInvalidGoal
-                                                : geometry::Status::kInvalidStart;
+  result->status =
+      world.IsValid(problem.start) ? method::Status::kInvalidGoal : method::Status::kInvalidStart;
   result->note = "the start or the goal point is not a valid pose";
   return false;
 }
 
 void SetStatusFromOmpl(const ompl::base::PlannerStatus& status,
-                       const ompl::base::ProblemDefinition& pdef, geometry::MethodResult* result) {
-  using geometry::Status;
+                       const ompl::base::ProblemDefinition& pdef, method::MethodResult* result) {
+  using method::Status;
   using ompl::base::PlannerStatus;
   switch (static_cast<PlannerStatus::StatusType>(status)) {
     case PlannerStatus::EXACT_SOLUTION:
@@ -96,9 +96,7 @@ AnytimeMonitor::AnytimeMonitor(Clock::time_point start, double time_limit_s,
       best_cost_(std::move(best_cost)),
       poll_interval_s_(poll_interval_s) {}
 
-double AnytimeMonitor::Elapsed() const {
-  return std::chrono::duration<double>(Clock::now() - start_).count();
-}
+double AnytimeMonitor::Elapsed() const { return method::SecondsSince(start_); }
 
 void AnytimeMonitor::Poll(double now_s) {
   const double cost = best_cost_();
@@ -150,7 +148,7 @@ bool AnytimeMonitor::ShouldStop() {
   return false;
 }
 
-void AnytimeMonitor::Finish(double final_cost, double time_s, geometry::MethodResult* result) {
+void AnytimeMonitor::Finish(double final_cost, double time_s, method::MethodResult* result) {
   std::lock_guard<std::mutex> lock(mutex_);
   if (std::isfinite(final_cost)) {
     // Planners print their best cost with a few digits; the returned path's exact cost then

@@ -9,7 +9,8 @@
 #include <mutex>
 #include <vector>
 
-#include "geometry/method.h"
+#include "method/method.h"
+#include "method/stopwatch.h"
 
 namespace ompl::base {
 class ProblemDefinition;
@@ -33,7 +34,7 @@ uint32_t OmplSeed(uint64_t seed);
 
 /// Whether the start and the goal point are valid poses, as OMPL's planners need; if not, sets
 /// result's status (kInvalidStart when the start is not, else kInvalidGoal) and note.
-bool EndsAreValid(const geometry::Problem& problem, geometry::MethodResult* result);
+bool EndsAreValid(const geometry::Problem& problem, method::MethodResult* result);
 
 /// Sets result->status from how an OMPL planner's solve() ended: `status` is what it returned
 /// (CRASH when it threw), `pdef` the problem it solved. Only a solution that `pdef` holds as
@@ -43,7 +44,7 @@ bool EndsAreValid(const geometry::Problem& problem, geometry::MethodResult* resu
 /// how far off it ended goes into the note and extra["approximate_distance"]. Invalid start and
 /// goal keep their names; everything else (crash, abort, unknown) is kCrash.
 void SetStatusFromOmpl(const ompl::base::PlannerStatus& status,
-                       const ompl::base::ProblemDefinition& pdef, geometry::MethodResult* result);
+                       const ompl::base::ProblemDefinition& pdef, method::MethodResult* result);
 
 /// One OMPL run's hold on OMPL's process-global state.
 ///
@@ -73,7 +74,7 @@ class OmplRun {
 /// PRM evaluates its condition from two threads.
 class AnytimeMonitor {
  public:
-  using Clock = std::chrono::steady_clock;
+  using Clock = method::Clock;
 
   /// `best_cost` returns the planner's current best cost (+inf before a solution); null for a
   /// planner that is not anytime or that reports improvements through Report() (then only the
@@ -96,7 +97,7 @@ class AnytimeMonitor {
 
   /// Records the final cost of the returned path at `time_s` (an improvement the last poll
   /// missed) and fills progress, convergence_time_s and last_improvement_s of `result`.
-  void Finish(double final_cost, double time_s, geometry::MethodResult* result);
+  void Finish(double final_cost, double time_s, method::MethodResult* result);
 
  private:
   void Poll(double now_s);
@@ -113,7 +114,7 @@ class AnytimeMonitor {
   Clock::duration second_gap_{};   // the second longest
   std::mutex mutex_;
   double last_poll_s_ = -1.0;
-  std::vector<geometry::ProgressSample> progress_;
+  std::vector<method::ProgressSample> progress_;
 };
 
 }  // namespace planbench::planners::sampling

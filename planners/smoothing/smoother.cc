@@ -10,8 +10,9 @@
 #include <vector>
 
 #include "geometry/metrics.h"
-#include "geometry/params.h"
 #include "geometry/world.h"
+#include "method/params.h"
+#include "method/stopwatch.h"
 
 namespace planbench::planners {
 namespace {
@@ -136,8 +137,8 @@ std::vector<geometry::Vec2> Resample(const geometry::Path& path, double spacing)
 }  // namespace
 
 std::string SmootherOptions::Validate() const {
-  const auto non_negative = geometry::AtLeast(0.0);
-  const auto at_least_one = geometry::IntAtLeast(1);
+  const auto non_negative = method::AtLeast(0.0);
+  const auto at_least_one = method::IntAtLeast(1);
   for (const auto& [name, bad] :
        {std::pair<const char*, std::string>{"spacing", non_negative(spacing)},
         {"smoothness_weight", non_negative(smoothness_weight)},
@@ -168,14 +169,14 @@ std::string SmootherSummary::BriefReport() const {
 
 geometry::Path SmoothPath(const geometry::Problem& problem, const geometry::Path& path,
                           const SmootherOptions& options, SmootherSummary* summary) {
-  const auto t0 = std::chrono::steady_clock::now();
+  const method::Stopwatch clock;
   SmootherSummary local;
   SmootherSummary& s = summary != nullptr ? *summary : local;
   s = SmootherSummary{};
   auto finish = [&](const geometry::Path& out) {
     s.output_length = geometry::PathLength(out);
     s.output_corner = geometry::TotalCorner(out);
-    s.time_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+    s.time_s = clock.Seconds();
     return out;
   };
   s.input_length = geometry::PathLength(path);
@@ -272,11 +273,11 @@ geometry::Path SmoothPath(const geometry::Problem& problem, const geometry::Path
 }
 
 void SmoothResult(const geometry::Problem& problem, const SmootherOptions& options,
-                  geometry::MethodResult* result) {
+                  method::MethodResult* result) {
   auto add_note = [&](const std::string& text) {
     result->note += (result->note.empty() ? "" : "; ") + text;
   };
-  if (result->status != geometry::Status::kExact || result->path.empty()) {
+  if (result->status != method::Status::kExact || result->path.empty()) {
     add_note("smoother: no exact path to smooth");
     return;
   }

@@ -5,8 +5,8 @@
 
 #include <string>
 
-#include "geometry/method.h"
 #include "geometry/problem.h"
+#include "method/method.h"
 
 namespace planbench::planners {
 
@@ -51,6 +51,6 @@ geometry::Path SmoothPath(const geometry::Problem& problem, const geometry::Path
 /// planning_time_s, and records the outcome in the note and in extra (smoothing_time_s,
 /// smoothing_fell_back). Results without an exact path are left as they are, with a note.
 void SmoothResult(const geometry::Problem& problem, const SmootherOptions& options,
-                  geometry::MethodResult* result);
+                  method::MethodResult* result);
 
 }  // namespace planbench::planners

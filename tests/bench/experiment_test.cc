@@ -5,7 +5,7 @@
 #include <cstdlib>
 #include <set>
 
-#include "geometry/errors.h"
+#include "method/errors.h"
 #include "test_support.h"
 
 namespace planbench::bench {
@@ -96,7 +96,7 @@ TEST(Experiment, UnknownMethodsAreRefusedAllAtOnceOrSkippedWhenAllowed) {
   try {
     LoadExperiment(file);
     FAIL() << "unknown methods were accepted";
-  } catch (const geometry::ConfigError& e) {
+  } catch (const method::ConfigError& e) {
     const std::string what = e.what();
     EXPECT_EQ(e.line(), 7);
     EXPECT_NE(what.find(file + ":7: unknown method 'no-such-learner'"), std::string::npos) << what;
@@ -137,7 +137,7 @@ TEST_P(MalformedExperiment, IsRefusedWithFileAndLineBeforeAnyRun) {
   try {
     LoadExperiment(file);
     FAIL() << m.name << " was accepted";
-  } catch (const geometry::ConfigError& e) {
+  } catch (const method::ConfigError& e) {
     EXPECT_EQ(e.line(), m.line) << e.what();
     EXPECT_NE(std::string(e.what()).find(m.says), std::string::npos) << e.what();
     EXPECT_EQ(std::string(e.what()).rfind(e.file() + ":" + std::to_string(m.line) + ": ", 0), 0u)

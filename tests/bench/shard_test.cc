@@ -9,7 +9,7 @@
 #include <set>
 
 #include "bench/experiment.h"
-#include "geometry/errors.h"
+#include "method/errors.h"
 #include "test_support.h"
 
 namespace planbench::bench {
@@ -72,7 +72,7 @@ TEST(Shards, TheShardFlagIsCheckedAndAShardDirectoryKeepsItsShard) {
   EXPECT_EQ(ParseShard("0/3"), std::make_pair(0, 3));
   EXPECT_EQ(ParseShard("2/3"), std::make_pair(2, 3));
   for (const char* bad : {"3/3", "1", "-1/3", "1/0", "a/b", "1/3/4", ""})
-    EXPECT_THROW(ParseShard(bad), geometry::ConfigError) << bad;
+    EXPECT_THROW(ParseShard(bad), method::ConfigError) << bad;
 
   TempDir dir;
   const std::string file = dir.File("x.yaml");

@@ -1,7 +1,7 @@
 #pragma once
 // What the libFuzzer targets share: the input written to a file (the loaders read files, and
 // that is the path a user's input takes), and the one outcome allowed besides success, a
-// geometry::ConfigError. Anything else escaping, a crash, a leak or a sanitizer report is a bug.
+// method::ConfigError. Anything else escaping, a crash, a leak or a sanitizer report is a bug.
 
 #include <sys/stat.h>
 #include <unistd.h>

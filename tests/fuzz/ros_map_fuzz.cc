@@ -1,8 +1,8 @@
 // libFuzzer target: the ROS map_server importer. The input is the map's YAML, then a line
 // `%%pgm` and the image (the seeds' YAML names it map.pgm); loaded without and with a query.
-#include "geometry/errors.h"
 #include "maps/ros_map.h"
 #include "maps/scene.h"
+#include "method/errors.h"
 #include "tests/fuzz/fuzz_util.h"
 
 extern "C" int LLVMFuzzerTestOneInput(const uint8_t* data, size_t size) {
@@ -13,14 +13,14 @@ extern "C" int LLVMFuzzerTestOneInput(const uint8_t* data, size_t size) {
   const std::string path = planbench::fuzz::WriteFile("map.yaml", yaml);
   try {
     maps::LoadRosScene(path, {});
-  } catch (const planbench::geometry::ConfigError&) {
+  } catch (const planbench::method::ConfigError&) {
   }
   try {
     maps::LoadOptions o;
     o.start = planbench::geometry::Pose2{0.5, 0.5, 0.0};
     o.goal = planbench::geometry::Vec2{1.0, 1.0};
     maps::LoadRosScene(path, o);
-  } catch (const planbench::geometry::ConfigError&) {
+  } catch (const planbench::method::ConfigError&) {
   }
   return 0;
 }

@@ -21,7 +21,7 @@ void ExpectConverges(const std::string& name, uint64_t seed) {
   const geometry::Problem problem = scene.MakeProblem(scene.BuildWorld());
   const testing::OutcomeCase& c = testing::FindOutcomeCase("a3c/" + name);
   const auto r = testing::MakeOutcomeMethod(c)->Solve(problem, testing::OutcomeBudget(c), seed);
-  ASSERT_EQ(r.status, geometry::Status::kExact) << name << " seed " << seed << ": " << r.note;
+  ASSERT_EQ(r.status, method::Status::kExact) << name << " seed " << seed << ": " << r.note;
   ASSERT_GE(r.path.size(), 2u);
   EXPECT_LE(std::hypot(r.path.back().x - problem.goal.x, r.path.back().y - problem.goal.y),
             problem.goal_tolerance + 1e-9);

@@ -6,13 +6,13 @@
 #include <string>
 #include <vector>
 
-#include "geometry/errors.h"
 #include "geometry/world.h"
 #include "learners/a3c/a3c_agent.h"
 #include "learners/a3c/a3c_method.h"
 #include "learners/nn/mlp.h"
 #include "learners/registry.h"
 #include "maps/scene.h"
+#include "method/errors.h"
 #include "outcome_cases.h"
 #include "support/exact_geometry.h"
 #include "test_world.h"
@@ -24,7 +24,7 @@ using Loaded = testing::SharedScene;
 
 Loaded Load(const std::string& scene) { return testing::LoadSharedScene(scene); }
 
-std::unique_ptr<geometry::Method> MakeA3c(
+std::unique_ptr<method::Method> MakeA3c(
     const std::vector<std::pair<std::string, std::string>>& set = {}) {
   for (const auto& info : LearnerMethods()) {
     if (info.name != "a3c") continue;
@@ -36,8 +36,8 @@ std::unique_ptr<geometry::Method> MakeA3c(
   return nullptr;
 }
 
-geometry::Budget Budget(double seconds, long episodes = 5000) {
-  geometry::Budget b;
+method::Budget Budget(double seconds, long episodes = 5000) {
+  method::Budget b;
   b.time_limit_s = seconds;
   b.max_episodes = episodes;
   return b;
@@ -187,7 +187,7 @@ TEST(A3cOutcome, OneWorkerConvergesOnP1WithACollisionFreePath) {
   const Loaded l = Load(c.problem);
   for (const uint64_t seed : c.seeds) {
     const auto r = testing::MakeOutcomeMethod(c)->Solve(l.problem, testing::OutcomeBudget(c), seed);
-    ASSERT_EQ(r.status, geometry::Status::kExact) << "seed " << seed << ": " << r.note;
+    ASSERT_EQ(r.status, method::Status::kExact) << "seed " << seed << ": " << r.note;
     ExpectValidPath(l, r.path);
     ASSERT_TRUE(r.convergence_episodes.has_value());
     EXPECT_EQ(static_cast<long>(r.learning_curve.size()), *r.convergence_episodes + 19);
@@ -227,7 +227,7 @@ TEST(A3c, OneWorkerAndTheSameSeedGiveTheSameRun) {
 TEST(A3c, TwoWorkersRecordEveryEpisodeOnceInTimeOrder) {
   const Loaded l = Load("P1");
   const auto r = MakeA3c({{"workers", "2"}})->Solve(l.problem, Budget(60, 300), 3);
-  EXPECT_EQ(r.status, geometry::Status::kTimeout);
+  EXPECT_EQ(r.status, method::Status::kTimeout);
   ASSERT_EQ(r.learning_curve.size(), 300u);
   EXPECT_EQ(r.extra.at("episodes"), 300.0);
   double steps = 0.0;
@@ -251,9 +251,9 @@ TEST(A3c, ASavedActorReplaysItsPathAndAnotherShapeIsRefused) {
   const std::string path = ::testing::TempDir() + "/a3c_policy.txt";
   const auto a = testing::MakeOutcomeMethod(c, {{"save", path}})
                      ->Solve(problem, testing::OutcomeBudget(c), c.seeds.at(0));
-  ASSERT_EQ(a.status, geometry::Status::kExact) << a.note;
+  ASSERT_EQ(a.status, method::Status::kExact) << a.note;
   const auto b = testing::MakeOutcomeMethod(c, {{"policy", path}})->Solve(problem, Budget(60), 4);
-  ASSERT_EQ(b.status, geometry::Status::kExact) << b.note;
+  ASSERT_EQ(b.status, method::Status::kExact) << b.note;
   EXPECT_TRUE(b.learning_curve.empty());
   EXPECT_NE(b.note.find("policy loaded"), std::string::npos) << b.note;
   EXPECT_EQ(a.cumulative_reward, b.cumulative_reward);
@@ -266,7 +266,7 @@ TEST(A3c, ASavedActorReplaysItsPathAndAnotherShapeIsRefused) {
   try {
     wrong->Solve(problem, Budget(60), 1);
     ADD_FAILURE() << "a network of another shape was accepted";
-  } catch (const geometry::ConfigError& e) {
+  } catch (const method::ConfigError& e) {
     const std::string what = e.what();
     EXPECT_NE(what.find("headings=1"), std::string::npos) << what;
     EXPECT_NE(what.find("headings=8"), std::string::npos) << what;

@@ -17,14 +17,13 @@ void ExpectConvergesOn(const char* scene_name, std::initializer_list<uint64_t> s
   const auto scene =
       maps::LoadScene(std::string(PLANBENCH_SHARED_DIR) + "/scenes/" + scene_name + ".yaml");
   const auto problem = scene.MakeProblem(scene.BuildWorld());
-  geometry::Budget budget;
+  method::Budget budget;
   budget.time_limit_s = 600;
   budget.max_episodes = 3000;
   for (const uint64_t seed : seeds) {
     DdpgMethod method;
     const auto r = method.Solve(problem, budget, seed);
-    EXPECT_EQ(r.status, geometry::Status::kExact)
-        << scene_name << " seed " << seed << ": " << r.note;
+    EXPECT_EQ(r.status, method::Status::kExact) << scene_name << " seed " << seed << ": " << r.note;
     if (r.path.empty()) continue;
     EXPECT_TRUE(problem.InGoal(r.path.back())) << scene_name << " seed " << seed;
     EXPECT_EQ(

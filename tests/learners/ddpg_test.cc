@@ -5,7 +5,6 @@
 #include <random>
 
 #include "ddpg_transfer.h"
-#include "geometry/errors.h"
 #include "geometry/world.h"
 #include "learners/ddpg/ddpg_agent.h"
 #include "learners/ddpg/ddpg_file.h"
@@ -13,6 +12,7 @@
 #include "learners/registry.h"
 #include "maps/generator.h"
 #include "maps/scene.h"
+#include "method/errors.h"
 #include "outcome_cases.h"
 #include "support/exact_geometry.h"
 #include "test_world.h"
@@ -49,7 +49,7 @@ TEST(DdpgActorGradient, MatchesCentralDifferencesThroughTheCritic) {
   EXPECT_GT(analytic.norm(), 1e-6);  // not trivially zero
 }
 
-std::unique_ptr<geometry::Method> MakeDdpg(const std::vector<std::string>& settings) {
+std::unique_ptr<method::Method> MakeDdpg(const std::vector<std::string>& settings) {
   auto m = std::make_unique<DdpgMethod>();
   for (const auto& kv : settings) {
     const auto eq = kv.find('=');
@@ -89,8 +89,8 @@ TEST(DdpgMethod, RefusesBadValuesAndCombinations) {
   EXPECT_NE(m.Validate().find("save and policy"), std::string::npos);
 }
 
-geometry::Budget SmallBudget(long episodes) {
-  geometry::Budget b;
+method::Budget SmallBudget(long episodes) {
+  method::Budget b;
   b.time_limit_s = 600;
   b.max_episodes = episodes;
   return b;
@@ -126,7 +126,7 @@ TEST(DdpgMethod, ASavedActorDrivesTheSameRolloutWithoutTrainingAndOtherShapesAre
   try {
     LoadDdpgFile(file, expected);
     ADD_FAILURE() << "no ConfigError";
-  } catch (const geometry::ConfigError& e) {
+  } catch (const method::ConfigError& e) {
     EXPECT_EQ(e.file(), file);
     EXPECT_GT(e.line(), 0);
   }
@@ -150,7 +150,7 @@ TEST(DdpgMethod, LearnsToDriveAroundABoxAndItsTrajectoryIsExactlyCollisionFree) 
   const auto problem = testing::LoadOutcomeProblem(c.problem);
   const auto r =
       testing::MakeOutcomeMethod(c)->Solve(problem, testing::OutcomeBudget(c), c.seeds.at(0));
-  ASSERT_EQ(r.status, geometry::Status::kExact) << r.note;
+  ASSERT_EQ(r.status, method::Status::kExact) << r.note;
   ASSERT_FALSE(r.path.empty());
   EXPECT_DOUBLE_EQ(r.path.front().x, problem.start.x);
   EXPECT_TRUE(problem.InGoal(r.path.back()));
@@ -166,7 +166,7 @@ TEST(DdpgMethod, TransfersAndRefusesToTrainWithoutProblems) {
   EXPECT_TRUE(m->capabilities().transfers);
   EXPECT_EQ(m->policy_parameter(), "policy");
   const auto r = m->Train({}, SmallBudget(10), 1, "");
-  EXPECT_EQ(r.status, geometry::Status::kInfeasible);
+  EXPECT_EQ(r.status, method::Status::kInfeasible);
   EXPECT_NE(r.note.find("nothing saved"), std::string::npos);
 }
 
@@ -177,12 +177,12 @@ TEST(DdpgMethod, TrainsOnSeveralScenesAndItsPolicyRunsUnchangedOnAHeldOutScene) 
   const testing::Generated a(1), b(2), held_out(4);
   const std::string file = ::testing::TempDir() + "ddpg_multi.txt";
   auto trainer = MakeDdpg({});
-  geometry::Budget budget;
+  method::Budget budget;
   budget.time_limit_s = 600;
   budget.max_episodes = 200;
   const auto trained = trainer->Train({&a.problem, &b.problem}, budget, 1, file);
-  ASSERT_TRUE(trained.status == geometry::Status::kExact ||
-              trained.status == geometry::Status::kTimeout)
+  ASSERT_TRUE(trained.status == method::Status::kExact ||
+              trained.status == method::Status::kTimeout)
       << trained.note;
   ASSERT_TRUE(trained.episodes.has_value());
   EXPECT_LE(*trained.episodes, 200);
@@ -194,10 +194,10 @@ TEST(DdpgMethod, TrainsOnSeveralScenesAndItsPolicyRunsUnchangedOnAHeldOutScene) 
   ASSERT_EQ(player->Validate(), "");
   const auto r = player->Solve(held_out.problem, SmallBudget(1), 5);
   EXPECT_TRUE(r.learning_curve.empty());
-  EXPECT_TRUE(r.status == geometry::Status::kExact || r.status == geometry::Status::kApproximate);
+  EXPECT_TRUE(r.status == method::Status::kExact || r.status == method::Status::kApproximate);
   EXPECT_NE(r.note.find("trained on scene 'train:random-1+random-2'"), std::string::npos) << r.note;
   const DriveRollout rollout = testing::RolloutOfPolicy(file, held_out.problem);
-  EXPECT_EQ(rollout.reached_goal, r.status == geometry::Status::kExact);
+  EXPECT_EQ(rollout.reached_goal, r.status == method::Status::kExact);
   EXPECT_EQ(testing::ExactTrajectoryCheck(rollout.path, held_out.problem.robot.radius,
                                           held_out.problem.world->bounds(),
                                           held_out.problem.world->obstacles()),

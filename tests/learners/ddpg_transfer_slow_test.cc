@@ -25,11 +25,11 @@ int HeldOutGoals(uint64_t scenes, uint64_t seed) {
   }
   const std::string file = ::testing::TempDir() + "ddpg_transfer.txt";
   DdpgMethod method;
-  geometry::Budget budget;
+  method::Budget budget;
   budget.time_limit_s = 1200;
   budget.max_episodes = 3000;
   const auto trained = method.Train(problems, budget, seed, file);
-  EXPECT_EQ(trained.status, geometry::Status::kExact) << trained.note;
+  EXPECT_EQ(trained.status, method::Status::kExact) << trained.note;
   int reached = 0;
   for (uint64_t s = 101; s <= 110; ++s) {
     const testing::Generated held_out(s);

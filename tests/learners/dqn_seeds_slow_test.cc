@@ -14,14 +14,14 @@ namespace {
 TEST(DqnFamilySlow, NineOfTenSeedsConvergeOnP1AndEveryPathIsValid) {
   const auto scene = maps::LoadScene(std::string(PLANBENCH_SHARED_DIR) + "/scenes/P1.yaml");
   const auto problem = scene.MakeProblem(scene.BuildWorld());
-  geometry::Budget budget;
+  method::Budget budget;
   budget.time_limit_s = 30;
   for (const auto& info : LearnerMethods()) {
     if (info.name == "q-learning" || info.name == "ddpg") continue;  // ddpg: ddpg_slow_test.cc
     int converged = 0;
     for (uint64_t seed = 1; seed <= 10; ++seed) {
       const auto r = info.make()->Solve(problem, budget, seed);
-      converged += r.status == geometry::Status::kExact;
+      converged += r.status == method::Status::kExact;
       if (r.path.empty()) continue;
       EXPECT_TRUE(problem.InGoal(r.path.back())) << info.name << " seed " << seed;
       for (size_t i = 0; i + 1 < r.path.size(); ++i) {

@@ -5,11 +5,11 @@
 #include <fstream>
 #include <string>
 
-#include "geometry/errors.h"
 #include "geometry/world.h"
 #include "learners/dqn/dqn_method.h"
 #include "learners/registry.h"
 #include "maps/scene.h"
+#include "method/errors.h"
 #include "outcome_cases.h"
 #include "support/exact_geometry.h"
 #include "support/run_command.h"
@@ -30,7 +30,7 @@ Loaded LoadP1() {
   return l;
 }
 
-std::unique_ptr<geometry::Method> Make(
+std::unique_ptr<method::Method> Make(
     const std::string& name, const std::vector<std::pair<std::string, std::string>>& set = {}) {
   for (const auto& info : LearnerMethods()) {
     if (info.name != name) continue;
@@ -42,8 +42,8 @@ std::unique_ptr<geometry::Method> Make(
   return nullptr;
 }
 
-geometry::Budget Budget(long episodes = 3000) {
-  geometry::Budget b;
+method::Budget Budget(long episodes = 3000) {
+  method::Budget b;
   b.time_limit_s = 60;
   b.max_episodes = episodes;
   return b;
@@ -255,7 +255,7 @@ TEST(DqnFamilyOutcome, EachConvergesOnP1WithACollisionFreePath) {
     for (const uint64_t seed : c.seeds) {
       const auto r =
           testing::MakeOutcomeMethod(c)->Solve(l.problem, testing::OutcomeBudget(c), seed);
-      ASSERT_EQ(r.status, geometry::Status::kExact) << name << ": " << r.note;
+      ASSERT_EQ(r.status, method::Status::kExact) << name << ": " << r.note;
       ExpectValidPath(l, r.path);
       ASSERT_TRUE(r.convergence_episodes.has_value());
       EXPECT_GE(*r.convergence_episodes, 1);
@@ -292,7 +292,7 @@ TEST(DqnFamily, TheSameSeedGivesTheSameRun) {
 TEST(DqnFamily, AnExhaustedBudgetIsATimeoutThatSaysHowFarItGot) {
   const Loaded l = LoadP1();
   const auto r = Make("dqn")->Solve(l.problem, Budget(5), 1);
-  EXPECT_EQ(r.status, geometry::Status::kTimeout);
+  EXPECT_EQ(r.status, method::Status::kTimeout);
   EXPECT_FALSE(r.convergence_episodes.has_value());
   EXPECT_EQ(r.learning_curve.size(), 5u);
   EXPECT_NE(r.note.find("not converged after 5 episodes"), std::string::npos) << r.note;
@@ -304,7 +304,7 @@ TEST(DqnFamily, AnExhaustedBudgetIsATimeoutThatSaysHowFarItGot) {
 TEST(DqnFamily, AWalledOffGoalIsInfeasibleWithoutTraining) {
   const auto problem = testing::SmallProblem(0.0, {geometry::Box{0, 30, 50, 35}});
   const auto r = Make("ddqn", {{"step", "1"}, {"headings", "1"}})->Solve(problem, Budget(), 1);
-  EXPECT_EQ(r.status, geometry::Status::kInfeasible);
+  EXPECT_EQ(r.status, method::Status::kInfeasible);
   EXPECT_TRUE(r.path.empty());
   EXPECT_TRUE(r.learning_curve.empty());
 }
@@ -393,7 +393,7 @@ TEST(DqnFamilyOutcome, TheSmallWorldIsLearnedUnderM1Conditions) {
     const auto problem = testing::LoadOutcomeProblem(c.problem);
     for (const uint64_t seed : c.seeds) {
       const auto r = testing::MakeOutcomeMethod(c)->Solve(problem, testing::OutcomeBudget(c), seed);
-      ASSERT_EQ(r.status, geometry::Status::kExact) << name << ": " << r.note;
+      ASSERT_EQ(r.status, method::Status::kExact) << name << ": " << r.note;
       ASSERT_FALSE(r.path.empty());
       EXPECT_TRUE(problem.InGoal(r.path.back()));
       for (size_t i = 0; i + 1 < r.path.size(); ++i) {

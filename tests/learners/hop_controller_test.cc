@@ -9,11 +9,11 @@
 #include <thread>
 #include <utility>
 
-#include "geometry/errors.h"
 #include "geometry/world.h"
 #include "learners/registry.h"
 #include "maps/generator.h"
 #include "maps/scene.h"
+#include "method/errors.h"
 #include "outcome_cases.h"
 #include "support/exact_geometry.h"
 #include "test_world.h"
@@ -144,7 +144,7 @@ TEST(HopTraining, RefusesBadOptionsNamingTheField) {
   o = HopTrainingOptions{};
   o.ddpg.env.field_use = DriveFieldUse::kReward;
   EXPECT_NE(o.Validate().find("potential_field"), std::string::npos);
-  EXPECT_THROW(TrainHopController(o, 1, Clock::now(), ""), geometry::ConfigError);
+  EXPECT_THROW(TrainHopController(o, 1, Clock::now(), ""), method::ConfigError);
 }
 
 // A short training run (a fixed budget of hops, not of time): the file it writes loads back
@@ -187,7 +187,7 @@ TEST(HopTraining, SavesAControllerThatLoadsBackDrivingTheSameHops) {
     std::string what;
     try {
       LoadHopController(other);
-    } catch (const geometry::ConfigError& e) {
+    } catch (const method::ConfigError& e) {
       EXPECT_EQ(e.file(), other);
       EXPECT_GT(e.line(), 1);
       what = e.what();
@@ -231,7 +231,7 @@ TEST(HopTraining, OnGivenProblemsTrainsTheSameActorAsOnTheirSeedsAndNamesTheScen
   EXPECT_TRUE(loaded->file().train_scene_seeds.empty());
   EXPECT_NE(loaded->Describe().find("on scenes random-1+random-2"), std::string::npos)
       << loaded->Describe();
-  EXPECT_THROW(TrainHopController({}, o, 3, far, ""), geometry::ConfigError);
+  EXPECT_THROW(TrainHopController({}, o, 3, far, ""), method::ConfigError);
   std::remove(file.c_str());
 }
 
@@ -361,7 +361,7 @@ TEST(BuiltinHopController, CarriesHrlDdpgToTheGoalOnP1ToP3) {
       const auto m = testing::MakeOutcomeMethod(c);
       ASSERT_EQ(m->Validate(), "");
       const auto r = m->Solve(l.problem, testing::OutcomeBudget(c), seed);
-      ASSERT_EQ(r.status, geometry::Status::kExact) << name << " seed " << seed << ": " << r.note;
+      ASSERT_EQ(r.status, method::Status::kExact) << name << " seed " << seed << ": " << r.note;
       EXPECT_NE(r.note.find("ddpg hop controller"), std::string::npos) << r.note;
       ASSERT_FALSE(r.path.empty());
       EXPECT_TRUE(l.problem.InGoal(r.path.back()));

@@ -23,7 +23,7 @@ void ExpectConvergesOn(const char* scene_name,
   const auto scene =
       maps::LoadScene(std::string(PLANBENCH_SHARED_DIR) + "/scenes/" + scene_name + ".yaml");
   const auto problem = scene.MakeProblem(scene.BuildWorld());
-  geometry::Budget budget;
+  method::Budget budget;
   budget.time_limit_s = 600;
   budget.max_episodes = 5000;
   for (const uint64_t seed : seeds) {
@@ -31,8 +31,7 @@ void ExpectConvergesOn(const char* scene_name,
     for (const auto& [k, v] : set) ASSERT_EQ(method.params().Set(k, v), "") << k;
     ASSERT_EQ(method.Validate(), "");
     const auto r = method.Solve(problem, budget, seed);
-    EXPECT_EQ(r.status, geometry::Status::kExact)
-        << scene_name << " seed " << seed << ": " << r.note;
+    EXPECT_EQ(r.status, method::Status::kExact) << scene_name << " seed " << seed << ": " << r.note;
     if (r.path.empty()) continue;
     EXPECT_TRUE(problem.InGoal(r.path.back())) << scene_name << " seed " << seed;
     EXPECT_EQ(
@@ -67,12 +66,12 @@ TEST(HrlDdpgSlow, TrainOnTwoGeneratedScenesGivesAControllerThatReachesTheGoalOnP
   for (const uint64_t seed : {1, 2}) scenes.push_back(maps::GenerateRandomScene(seed, {}));
   for (const auto& scene : scenes) problems.push_back(scene.MakeProblem(scene.BuildWorld()));
   const std::string file = ::testing::TempDir() + "/hrl_slow_trained.controller";
-  geometry::Budget budget;
+  method::Budget budget;
   budget.time_limit_s = 600;
   budget.max_episodes = 30000;
   HrlDdpgMethod trainer;
   const auto trained = trainer.Train({&problems[0], &problems[1]}, budget, 1, file);
-  ASSERT_EQ(trained.status, geometry::Status::kExact) << trained.note;
+  ASSERT_EQ(trained.status, method::Status::kExact) << trained.note;
   EXPECT_GE(trained.extra.at("held_out_success"), 0.99);
   std::printf("[ train    ] %ld hops, %.1f s, held-out %.3f\n", trained.episodes.value_or(-1),
               trained.train_s, trained.extra.at("held_out_success"));
@@ -97,11 +96,11 @@ TEST(HrlDdpgSlow, ControllerTrainTrainsOneInTheRunAndCountsItsTime) {
   HrlDdpgMethod method;
   ASSERT_EQ(method.params().Set("controller", "train"), "");
   ASSERT_EQ(method.Validate(), "");
-  geometry::Budget budget;
+  method::Budget budget;
   budget.time_limit_s = 600;
   budget.max_episodes = 2000;
   const auto r = method.Solve(problem, budget, 1);
-  EXPECT_EQ(r.status, geometry::Status::kExact) << r.note;
+  EXPECT_EQ(r.status, method::Status::kExact) << r.note;
   EXPECT_NE(r.note.find("controller trained in this run"), std::string::npos) << r.note;
   EXPECT_GT(r.extra.at("controller_train_s"), 0.0);
   EXPECT_GE(r.planning_time_s, r.extra.at("controller_train_s"));

@@ -6,7 +6,6 @@
 #include <nlohmann/json.hpp>
 #include <string>
 
-#include "geometry/errors.h"
 #include "geometry/world.h"
 #include "learners/ddpg/hop_controller.h"
 #include "learners/hrl/high_level.h"
@@ -16,6 +15,7 @@
 #include "learners/registry.h"
 #include "maps/generator.h"
 #include "maps/scene.h"
+#include "method/errors.h"
 #include "outcome_cases.h"
 #include "support/exact_geometry.h"
 #include "support/run_command.h"
@@ -28,7 +28,7 @@ using Loaded = testing::SharedScene;
 
 Loaded Load(const std::string& scene) { return testing::LoadSharedScene(scene); }
 
-std::unique_ptr<geometry::Method> MakeHrl(
+std::unique_ptr<method::Method> MakeHrl(
     const std::vector<std::pair<std::string, std::string>>& set = {}) {
   for (const auto& info : LearnerMethods()) {
     if (info.name != "hrl-ddpg") continue;
@@ -40,8 +40,8 @@ std::unique_ptr<geometry::Method> MakeHrl(
   return nullptr;
 }
 
-geometry::Budget Episodes(long episodes) {
-  geometry::Budget b;
+method::Budget Episodes(long episodes) {
+  method::Budget b;
   b.time_limit_s = 600;  // far away: the outcome depends on the seed, not on the load
   b.max_episodes = episodes;
   return b;
@@ -169,7 +169,7 @@ TEST(HrlDdpgOutcome, TheBuiltinDdpgControllerDrivesTheHighLevelsWaypointsToTheGo
   const auto problem = scene.MakeProblem(scene.BuildWorld());
   const auto r =
       testing::MakeOutcomeMethod(c)->Solve(problem, testing::OutcomeBudget(c), c.seeds.at(0));
-  ASSERT_EQ(r.status, geometry::Status::kExact) << r.note;
+  ASSERT_EQ(r.status, method::Status::kExact) << r.note;
   EXPECT_NE(r.note.find("ddpg hop controller"), std::string::npos) << r.note;
   ASSERT_FALSE(r.path.empty());
   EXPECT_TRUE(problem.InGoal(r.path.back()));
@@ -183,7 +183,7 @@ TEST(HrlDdpgOutcome, TheBuiltinDdpgControllerDrivesTheHighLevelsWaypointsToTheGo
 void ExpectScriptedRunOnP1(const Loaded& l, const testing::OutcomeCase& c, uint64_t seed) {
   SCOPED_TRACE("seed " + std::to_string(seed));
   const auto r = testing::MakeOutcomeMethod(c)->Solve(l.problem, testing::OutcomeBudget(c), seed);
-  ASSERT_EQ(r.status, geometry::Status::kExact) << r.note;
+  ASSERT_EQ(r.status, method::Status::kExact) << r.note;
   ASSERT_FALSE(r.path.empty());
   EXPECT_DOUBLE_EQ(r.path.front().x, l.problem.start.x);
   EXPECT_DOUBLE_EQ(r.path.front().y, l.problem.start.y);
@@ -218,11 +218,11 @@ TEST(HrlDdpgPolicy, ASavedHighLevelTablePlansWithoutTrainingAndIsRefusedElsewher
   const std::string file = ::testing::TempDir() + "/hrl_table.txt";
   const auto trained = testing::MakeOutcomeMethod(c, {{"save", file}})
                            ->Solve(p1.problem, testing::OutcomeBudget(c), c.seeds.back());
-  ASSERT_EQ(trained.status, geometry::Status::kExact) << trained.note;
+  ASSERT_EQ(trained.status, method::Status::kExact) << trained.note;
   auto replay = MakeHrl({{"low_level", "scripted"}, {"policy", file}});
   ASSERT_EQ(replay->Validate(), "");
   const auto r = replay->Solve(p1.problem, Episodes(3000), 9);
-  EXPECT_EQ(r.status, geometry::Status::kExact) << r.note;
+  EXPECT_EQ(r.status, method::Status::kExact) << r.note;
   EXPECT_EQ(r.extra.at("episodes"), 0.0);
   EXPECT_EQ(r.extra.at("options"), 0.0);
   EXPECT_NE(r.note.find("no training"), std::string::npos) << r.note;
@@ -233,7 +233,7 @@ TEST(HrlDdpgPolicy, ASavedHighLevelTablePlansWithoutTrainingAndIsRefusedElsewher
   try {
     replay->Solve(p2.problem, Episodes(10), 1);
     ADD_FAILURE() << "no ConfigError for another scene";
-  } catch (const geometry::ConfigError& e) {
+  } catch (const method::ConfigError& e) {
     const std::string what = e.what();
     EXPECT_NE(what.find("'P1'"), std::string::npos) << what;
     EXPECT_NE(what.find("'P2'"), std::string::npos) << what;
@@ -243,7 +243,7 @@ TEST(HrlDdpgPolicy, ASavedHighLevelTablePlansWithoutTrainingAndIsRefusedElsewher
     MakeHrl({{"low_level", "scripted"}, {"policy", file}, {"step", "1"}})
         ->Solve(p1.problem, Episodes(10), 1);
     ADD_FAILURE() << "no ConfigError for another shape";
-  } catch (const geometry::ConfigError& e) {
+  } catch (const method::ConfigError& e) {
     const std::string what = e.what();
     EXPECT_NE(what.find("step=3"), std::string::npos) << what;
     EXPECT_NE(what.find("step=1"), std::string::npos) << what;
@@ -267,7 +267,7 @@ TEST(HrlDdpgTrain, SavesWhatABudgetOfHopsTrainedAsAControllerFileThatControllerF
   const std::string file = ::testing::TempDir() + "/hrl_trained.controller";
   const long kHops = 1000;
   const auto trained = trainer->Train({&problems[0], &problems[1]}, Episodes(kHops), 1, file);
-  ASSERT_EQ(trained.status, geometry::Status::kTimeout) << trained.note;
+  ASSERT_EQ(trained.status, method::Status::kTimeout) << trained.note;
   EXPECT_EQ(trained.episodes, kHops);
   EXPECT_GT(trained.train_s, 0.0);
   EXPECT_EQ(trained.extra.at("evaluations"), 2.0);  // every 500 hops
@@ -301,7 +301,7 @@ TEST(HrlDdpgTrain, SavesWhatABudgetOfHopsTrainedAsAControllerFileThatControllerF
   auto scripted = MakeHrl({{"low_level", "scripted"}});
   EXPECT_FALSE(scripted->capabilities().transfers);
   const auto refused = scripted->Train({&problems[0]}, Episodes(10), 1, file);
-  EXPECT_EQ(refused.status, geometry::Status::kInfeasible);
+  EXPECT_EQ(refused.status, method::Status::kInfeasible);
   EXPECT_NE(refused.note.find("nothing saved"), std::string::npos) << refused.note;
   EXPECT_FALSE(std::ifstream(file).good());
 }

@@ -37,16 +37,16 @@ TEST(LatticeBudget, TheForecastCoversEveryCellOfTheLattice) {
 TEST(LatticeBudget, EveryLatticeLearnerReturnsATimeoutAtOnceWhenItsMdpWouldOverrun) {
   std::shared_ptr<const geometry::World> world;
   const geometry::Problem problem = FineP1(&world);
-  geometry::Budget budget;
+  method::Budget budget;
   budget.time_limit_s = 0.05;
   QLearningMethod q;
   DqnMethod dqn(DqnVariant::kDqn), pdqn(DqnVariant::kPdqn);
-  for (geometry::Method* m : std::initializer_list<geometry::Method*>{&q, &dqn, &pdqn}) {
+  for (method::Method* m : std::initializer_list<method::Method*>{&q, &dqn, &pdqn}) {
     const auto t0 = std::chrono::steady_clock::now();
     const auto r = m->Solve(problem, budget, 1);
     const double wall_s =
         std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
-    EXPECT_EQ(r.status, geometry::Status::kTimeout) << m->name();
+    EXPECT_EQ(r.status, method::Status::kTimeout) << m->name();
     EXPECT_TRUE(r.path.empty()) << m->name();
     EXPECT_NE(r.note.find("would take about"), std::string::npos) << m->name() << ": " << r.note;
     EXPECT_LE(wall_s, budget.time_limit_s + 0.1) << m->name();
@@ -57,9 +57,9 @@ TEST(LatticeBudget, ThePaperScenesAreNotRefused) {
   const maps::Scene scene = maps::LoadScene(maps::ResolveScenePath("P1"));
   const auto world = scene.BuildWorld();
   const geometry::Problem problem = scene.MakeProblem(world);
-  geometry::Budget budget;
+  method::Budget budget;
   budget.time_limit_s = 0.5;
-  geometry::MethodResult result;
+  method::MethodResult result;
   EXPECT_FALSE(RefuseSetupOverBudget(problem, {}, budget, Clock::now(), &result));
   EXPECT_LT(result.extra["setup_forecast_s"], 0.1);
 }

@@ -20,7 +20,7 @@ TEST(LatticeLearning, EveryLearningCurveSampleCarriesTheGreedyPathLength) {
   const testing::OutcomeCase& c = testing::FindOutcomeCase("q-learning/defaults/P1");
   const auto r =
       testing::MakeOutcomeMethod(c)->Solve(problem, testing::OutcomeBudget(c), c.seeds.at(0));
-  ASSERT_EQ(r.status, geometry::Status::kExact) << r.note;
+  ASSERT_EQ(r.status, method::Status::kExact) << r.note;
   ASSERT_FALSE(r.learning_curve.empty());
   EXPECT_FALSE(r.learning_curve.front().greedy_length.has_value())
       << "an untrained greedy policy does not find P1's goal";

@@ -9,7 +9,7 @@ namespace {
 
 struct Declared {
   LatticeLearnerOptions options;
-  geometry::ParamSet params;
+  method::ParamSet params;
   Declared() { options.Declare(params); }
 };
 

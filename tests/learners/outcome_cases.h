@@ -17,11 +17,11 @@
 #include <utility>
 #include <vector>
 
-#include "geometry/method.h"
 #include "geometry/problem.h"
 #include "learners/registry.h"
 #include "maps/generator.h"
 #include "maps/scene.h"
+#include "method/method.h"
 #include "test_world.h"
 
 namespace planbench::testing {
@@ -175,16 +175,16 @@ inline const OutcomeCase& FindOutcomeCase(const std::string& name) {
 
 /// The case's budget: its episodes, and a wall-clock safety net that no run of it approaches
 /// (the outcome is decided by episodes, not by the machine's speed).
-inline geometry::Budget OutcomeBudget(const OutcomeCase& c, long max_episodes = 0) {
-  geometry::Budget b;
+inline method::Budget OutcomeBudget(const OutcomeCase& c, long max_episodes = 0) {
+  method::Budget b;
   b.time_limit_s = 600;
   b.max_episodes = max_episodes > 0 ? max_episodes : c.max_episodes;
   return b;
 }
 
 /// The case's method, made by the learners' registry with the case's settings and `extra`.
-inline std::unique_ptr<geometry::Method> MakeOutcomeMethod(const OutcomeCase& c,
-                                                           const Settings& extra = {}) {
+inline std::unique_ptr<method::Method> MakeOutcomeMethod(const OutcomeCase& c,
+                                                         const Settings& extra = {}) {
   for (const auto& info : learners::LearnerMethods()) {
     if (info.name != c.method) continue;
     auto m = info.make();

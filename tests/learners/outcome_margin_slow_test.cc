@@ -46,7 +46,7 @@ TEST_P(OutcomeMargin, EverySeedOfThirtyConvergesWithinHalfTheBudget) {
     auto m = MakeOutcomeMethod(c);
     ASSERT_EQ(m->Validate(), "") << c.name;
     const auto r = m->Solve(problem, OutcomeBudget(c, 2 * c.max_episodes), seed);
-    if (r.status != geometry::Status::kExact || !r.convergence_episodes) {
+    if (r.status != method::Status::kExact || !r.convergence_episodes) {
       failed.push_back(seed);
       ADD_FAILURE() << c.name << " seed " << seed << ": " << r.note;
       continue;

@@ -6,7 +6,7 @@
 #include <fstream>
 #include <string>
 
-#include "geometry/errors.h"
+#include "method/errors.h"
 
 namespace planbench::learners {
 namespace {
@@ -45,7 +45,7 @@ TEST(PolicyFile, AMalformedHeaderIsRefusedWithItsFileAndLine) {
   const auto refused_at = [](const std::string& path) {
     try {
       ReadPolicyHeader(path, kFormat);
-    } catch (const geometry::ConfigError& e) {
+    } catch (const method::ConfigError& e) {
       std::remove(path.c_str());
       return e.line();
     }
@@ -73,7 +73,7 @@ TEST(PolicyFile, NumbersMustFillTheirLinesAndStayFinite) {
     try {
       ReadPolicyNumbers<float>(in, path, h, 2, &at);
       ADD_FAILURE() << "accepted: " << body;
-    } catch (const geometry::ConfigError& e) {
+    } catch (const method::ConfigError& e) {
       EXPECT_EQ(e.line(), line) << body;
     }
     std::remove(path.c_str());

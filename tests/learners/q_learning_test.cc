@@ -7,11 +7,11 @@
 #include <fstream>
 #include <string>
 
-#include "geometry/errors.h"
 #include "geometry/world.h"
 #include "learners/registry.h"
 #include "learners/tabular/q_table.h"
 #include "maps/scene.h"
+#include "method/errors.h"
 #include "outcome_cases.h"
 #include "support/exact_geometry.h"
 #include "support/run_command.h"
@@ -40,8 +40,8 @@ std::unique_ptr<QLearningMethod> Make(const std::vector<std::pair<std::string, s
   return m;
 }
 
-geometry::Budget Budget(long episodes = 5000) {
-  geometry::Budget b;
+method::Budget Budget(long episodes = 5000) {
+  method::Budget b;
   b.time_limit_s = 30;
   b.max_episodes = episodes;
   return b;
@@ -90,7 +90,7 @@ TEST(QLearningOutcome, EveryTable1ConditionConvergesOnP1) {
     for (const uint64_t seed : c.seeds) {
       const auto r =
           testing::MakeOutcomeMethod(c)->Solve(l.problem, testing::OutcomeBudget(c), seed);
-      ASSERT_EQ(r.status, geometry::Status::kExact) << row << " seed " << seed << ": " << r.note;
+      ASSERT_EQ(r.status, method::Status::kExact) << row << " seed " << seed << ": " << r.note;
       ExpectValidPath(l, r.path);
       ASSERT_TRUE(r.convergence_episodes.has_value());
       EXPECT_GE(*r.convergence_episodes, 1);
@@ -105,7 +105,7 @@ TEST(QLearningOutcome, EveryTable1ConditionConvergesOnP1) {
 void ExpectCaseConverges(const testing::OutcomeCase& c, const Loaded& l) {
   for (const uint64_t seed : c.seeds) {
     const auto r = testing::MakeOutcomeMethod(c)->Solve(l.problem, testing::OutcomeBudget(c), seed);
-    ASSERT_EQ(r.status, geometry::Status::kExact) << c.name << " seed " << seed << ": " << r.note;
+    ASSERT_EQ(r.status, method::Status::kExact) << c.name << " seed " << seed << ": " << r.note;
     ExpectValidPath(l, r.path);
   }
 }
@@ -128,7 +128,7 @@ TEST(QLearningOutcome, ACorridorOffTheStepThreeSubLatticeIsProvedInfeasible) {
     const testing::Settings set = testing::TableRow(row);
     if (set[1].second == "3") {
       const auto r = Make(set)->Solve(l.problem, Budget(), 3);
-      EXPECT_EQ(r.status, geometry::Status::kInfeasible) << row;
+      EXPECT_EQ(r.status, method::Status::kInfeasible) << row;
       EXPECT_TRUE(r.path.empty());
       continue;
     }
@@ -159,7 +159,7 @@ TEST(QLearning, AnExhaustedBudgetIsATimeoutThatSaysHowFarItGot) {
   const Loaded l = Load("P1");
   auto m = Make(testing::TableRow("M1"));
   const auto r = m->Solve(l.problem, Budget(10), 1);
-  EXPECT_EQ(r.status, geometry::Status::kTimeout);
+  EXPECT_EQ(r.status, method::Status::kTimeout);
   EXPECT_FALSE(r.convergence_episodes.has_value());
   EXPECT_EQ(r.learning_curve.size(), 10u);
   EXPECT_NE(r.note.find("not converged after 10 episodes"), std::string::npos) << r.note;
@@ -173,7 +173,7 @@ TEST(QLearning, AWalledOffGoalIsInfeasible) {
   const auto problem = testing::SmallProblem(0.0, {geometry::Box{0, 30, 50, 35}});
   auto m = Make({});
   const auto r = m->Solve(problem, Budget(), 1);
-  EXPECT_EQ(r.status, geometry::Status::kInfeasible);
+  EXPECT_EQ(r.status, method::Status::kInfeasible);
   EXPECT_TRUE(r.path.empty());
 }
 
@@ -202,7 +202,7 @@ TEST(QTable, AWrongShapeIsRefusedNamingBothShapes) {
   try {
     LoadQTable(file, PolicyShape{2, 1, 8, 4, 1});
     FAIL() << "a wrong shape was accepted";
-  } catch (const geometry::ConfigError& e) {
+  } catch (const method::ConfigError& e) {
     const std::string what = e.what();
     EXPECT_NE(what.find("headings=1"), std::string::npos) << what;
     EXPECT_NE(what.find("headings=8"), std::string::npos) << what;
@@ -219,15 +219,15 @@ TEST(QTable, MalformedFilesAreRefusedWithTheLine) {
   try {
     LoadQTable(file);
     FAIL();
-  } catch (const geometry::ConfigError& e) {
+  } catch (const method::ConfigError& e) {
     EXPECT_EQ(e.line(), 4);
   }
   {
     std::ofstream out(file);
     out << "hello\n";
   }
-  EXPECT_THROW(LoadQTable(file), geometry::ConfigError);
-  EXPECT_THROW(LoadQTable(file + ".missing"), geometry::ConfigError);
+  EXPECT_THROW(LoadQTable(file), method::ConfigError);
+  EXPECT_THROW(LoadQTable(file + ".missing"), method::ConfigError);
   std::remove(file.c_str());
 }
 
@@ -237,9 +237,9 @@ TEST(QLearning, ASavedPolicyReplaysItsPathWithoutTraining) {
   const testing::OutcomeCase& c = Case("M6/P1");
   const auto a = testing::MakeOutcomeMethod(c, {{"save", file}})
                      ->Solve(l.problem, testing::OutcomeBudget(c), c.seeds.at(0));
-  ASSERT_EQ(a.status, geometry::Status::kExact) << a.note;
+  ASSERT_EQ(a.status, method::Status::kExact) << a.note;
   const auto b = testing::MakeOutcomeMethod(c, {{"policy", file}})->Solve(l.problem, Budget(), 2);
-  ASSERT_EQ(b.status, geometry::Status::kExact) << b.note;
+  ASSERT_EQ(b.status, method::Status::kExact) << b.note;
   EXPECT_TRUE(b.learning_curve.empty());
   EXPECT_NE(b.note.find("policy loaded"), std::string::npos);
   ASSERT_EQ(a.path.size(), b.path.size());
@@ -249,7 +249,7 @@ TEST(QLearning, ASavedPolicyReplaysItsPathWithoutTraining) {
   }
   // The same table under another action set has another shape: refused.
   auto wrong = Make({{"step", "3"}, {"headings", "1"}, {"policy", file}});
-  EXPECT_THROW(wrong->Solve(l.problem, Budget(), 1), geometry::ConfigError);
+  EXPECT_THROW(wrong->Solve(l.problem, Budget(), 1), method::ConfigError);
   std::remove(file.c_str());
 }
 

@@ -5,8 +5,8 @@
 #include <cstdio>
 #include <fstream>
 
-#include "geometry/errors.h"
 #include "learners/registry.h"
+#include "method/errors.h"
 #include "outcome_cases.h"
 #include "test_world.h"
 
@@ -45,17 +45,17 @@ TEST(QNetworkFile, AnotherShapeNetworkOrFeatureSetIsRefusedNamingBoth) {
   try {
     LoadQNetwork(path, wrong);
     FAIL() << "another network was accepted";
-  } catch (const geometry::ConfigError& e) {
+  } catch (const method::ConfigError& e) {
     const std::string what = e.what();
     EXPECT_NE(what.find("3-2-1"), std::string::npos) << what;
     EXPECT_NE(what.find("3-4-1"), std::string::npos) << what;
   }
   wrong = Example();
   wrong.shape.headings = 1;
-  EXPECT_THROW(LoadQNetwork(path, wrong), geometry::ConfigError);
+  EXPECT_THROW(LoadQNetwork(path, wrong), method::ConfigError);
   wrong = Example();
   wrong.features = "x,y";
-  EXPECT_THROW(LoadQNetwork(path, wrong), geometry::ConfigError);
+  EXPECT_THROW(LoadQNetwork(path, wrong), method::ConfigError);
   std::remove(path.c_str());
 }
 
@@ -68,20 +68,20 @@ TEST(QNetworkFile, MalformedFilesAreRefusedWithTheLine) {
   try {
     LoadQNetwork(path);
     FAIL();
-  } catch (const geometry::ConfigError& e) {
+  } catch (const method::ConfigError& e) {
     EXPECT_EQ(e.line(), 5);  // the end of file after it
   }
   {
     std::ofstream out(path);
     out << "planbench-qtable/1\n";
   }
-  EXPECT_THROW(LoadQNetwork(path), geometry::ConfigError);
-  EXPECT_THROW(LoadQNetwork(path + ".missing"), geometry::ConfigError);
+  EXPECT_THROW(LoadQNetwork(path), method::ConfigError);
+  EXPECT_THROW(LoadQNetwork(path + ".missing"), method::ConfigError);
   std::remove(path.c_str());
 }
 
-std::unique_ptr<geometry::Method> Make(
-    const std::string& name, const std::vector<std::pair<std::string, std::string>>& set) {
+std::unique_ptr<method::Method> Make(const std::string& name,
+                                     const std::vector<std::pair<std::string, std::string>>& set) {
   for (const auto& info : LearnerMethods()) {
     if (info.name != name) continue;
     auto m = info.make();
@@ -99,11 +99,11 @@ TEST(QNetworkFile, ASavedNetworkReplaysItsPathWithoutTraining) {
   const std::string path = ::testing::TempDir() + "/qnet_policy.txt";
   const auto a = testing::MakeOutcomeMethod(c, {{"save", path}})
                      ->Solve(problem, testing::OutcomeBudget(c), c.seeds.at(0));
-  ASSERT_EQ(a.status, geometry::Status::kExact) << a.note;
-  geometry::Budget budget;
+  ASSERT_EQ(a.status, method::Status::kExact) << a.note;
+  method::Budget budget;
   budget.time_limit_s = 30;
   const auto b = testing::MakeOutcomeMethod(c, {{"policy", path}})->Solve(problem, budget, 4);
-  ASSERT_EQ(b.status, geometry::Status::kExact) << b.note;
+  ASSERT_EQ(b.status, method::Status::kExact) << b.note;
   EXPECT_TRUE(b.learning_curve.empty());
   EXPECT_NE(b.note.find("policy loaded"), std::string::npos) << b.note;
   ASSERT_EQ(a.path.size(), b.path.size());
@@ -112,7 +112,7 @@ TEST(QNetworkFile, ASavedNetworkReplaysItsPathWithoutTraining) {
     EXPECT_EQ(a.path[i].y, b.path[i].y);
   }
   auto wrong = Make("ddqn", {{"step", "1"}, {"headings", "8"}, {"policy", path}});
-  EXPECT_THROW(wrong->Solve(problem, budget, 1), geometry::ConfigError);
+  EXPECT_THROW(wrong->Solve(problem, budget, 1), method::ConfigError);
   std::remove(path.c_str());
 }
 

@@ -3,12 +3,12 @@
 
 #include <fstream>
 
-#include "geometry/errors.h"
 #include "geometry/world.h"
 #include "maps/grid.h"
 #include "maps/movingai.h"
 #include "maps/ros_map.h"
 #include "maps/scene.h"
+#include "method/errors.h"
 
 namespace planbench::maps {
 namespace {
@@ -79,7 +79,7 @@ TEST(MovingAi, SceneTakesItsQueryFromTheScenario) {
   EXPECT_DOUBLE_EQ(s.start.y, 256 - 1 - 86 + 0.5);
   EXPECT_DOUBLE_EQ(s.goal.x, 156.5);
   o.scenario_index = 5000;
-  EXPECT_THROW(LoadScene(kBerlin, o), geometry::ConfigError);
+  EXPECT_THROW(LoadScene(kBerlin, o), method::ConfigError);
 }
 
 TEST(RosMap, TurtleBot3LoadsWithItsGeometry) {
@@ -120,7 +120,7 @@ TEST(RosMap, QueryFromOptionsIsChecked) {
   const Scene s = LoadScene(kTurtle, o);
   EXPECT_TRUE(s.has_query);
   o.goal = geometry::Vec2{-6.0, 0.0};
-  EXPECT_THROW(LoadScene(kTurtle, o), geometry::ConfigError);
+  EXPECT_THROW(LoadScene(kTurtle, o), method::ConfigError);
 }
 
 TEST(Grid, MergingCoversExactlyTheOccupiedCells) {

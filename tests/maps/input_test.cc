@@ -9,7 +9,7 @@
 #include <fstream>
 #include <string>
 
-#include "geometry/errors.h"
+#include "method/errors.h"
 
 namespace planbench::maps {
 namespace {
@@ -17,7 +17,7 @@ namespace {
 int RefusedAt(const std::string& text) {
   try {
     LoadYamlDocument(text, "t.yaml");
-  } catch (const geometry::ConfigError& e) {
+  } catch (const method::ConfigError& e) {
     return e.line();
   }
   return -1;
@@ -59,7 +59,7 @@ TEST(Input, ACommaAfterACompleteTopLevelNodeIsRefusedBeforeYamlCppLoopsOnIt) {
   try {
     LoadYamlDocument("# x\n{x: &a [1]} ,", "t.yaml");
     FAIL() << "accepted";
-  } catch (const geometry::ConfigError& e) {
+  } catch (const method::ConfigError& e) {
     EXPECT_STREQ(e.what(), "t.yaml:2: malformed YAML: a ',' outside any [ ] or { }");
   }
 }
@@ -69,7 +69,7 @@ TEST(Input, ANulByteIsRefusedAtItsOffset) {
   try {
     LoadYamlDocument(std::string("a: 1\nb: \0,,", 11), "t.yaml");
     FAIL() << "accepted";
-  } catch (const geometry::ConfigError& e) {
+  } catch (const method::ConfigError& e) {
     EXPECT_STREQ(e.what(), "t.yaml:2: a NUL byte at byte offset 8: not a YAML text file (UTF-8)");
   }
 }
@@ -88,7 +88,7 @@ TEST(Input, ASecondNodeWithNoDocumentStartIsRefusedAsMalformed) {
   try {
     LoadYamlDocument("\"a\"\n  \"b\"", "t.yaml");
     FAIL() << "accepted";
-  } catch (const geometry::ConfigError& e) {
+  } catch (const method::ConfigError& e) {
     EXPECT_NE(std::string(e.what()).find("t.yaml:2: malformed YAML: a second node"),
               std::string::npos)
         << e.what();
@@ -115,16 +115,16 @@ TEST(Input, AMissingKeysLineIsTheFallbackNotAnException) {
 }
 
 TEST(Input, OnlyRegularFilesOfBoundedSizeAreRead) {
-  EXPECT_THROW(ReadInputFile("/dev/zero", "scene file"), geometry::ConfigError);
-  EXPECT_THROW(ReadInputFile("/", "scene file"), geometry::ConfigError);
-  EXPECT_THROW(ReadInputFile("/no/such/file", "scene file"), geometry::ConfigError);
+  EXPECT_THROW(ReadInputFile("/dev/zero", "scene file"), method::ConfigError);
+  EXPECT_THROW(ReadInputFile("/", "scene file"), method::ConfigError);
+  EXPECT_THROW(ReadInputFile("/no/such/file", "scene file"), method::ConfigError);
   const std::string path = ::testing::TempDir() + "/input_test.txt";
   std::ofstream(path) << "0123456789";
   EXPECT_EQ(ReadInputFile(path, "scene file"), "0123456789");
   try {
     ReadInputFile(path, "scene file", 5);
     FAIL() << "a file over the limit was read";
-  } catch (const geometry::ConfigError& e) {
+  } catch (const method::ConfigError& e) {
     EXPECT_NE(std::string(e.what()).find("is 10 bytes; the largest scene file read is 5 bytes"),
               std::string::npos)
         << e.what();

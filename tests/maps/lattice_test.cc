@@ -2,10 +2,10 @@
 
 #include <gtest/gtest.h>
 
-#include "geometry/errors.h"
 #include "geometry/world.h"
 #include "maps/generator.h"
 #include "maps/scene.h"
+#include "method/errors.h"
 #include "support/exact_geometry.h"
 
 namespace planbench::maps {
@@ -110,7 +110,7 @@ TEST(Generator, SameSeedSameSceneAndConnected) {
   }
   RandomSceneOptions bad;
   bad.min_size = -1;
-  EXPECT_THROW(GenerateRandomScene(1, bad), geometry::ConfigError);
+  EXPECT_THROW(GenerateRandomScene(1, bad), method::ConfigError);
 }
 
 }  // namespace

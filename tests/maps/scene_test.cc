@@ -2,8 +2,8 @@
 
 #include <gtest/gtest.h>
 
-#include "geometry/errors.h"
 #include "geometry/world.h"
+#include "method/errors.h"
 
 namespace planbench::maps {
 namespace {
@@ -65,7 +65,7 @@ TEST(Scene, ErrorsNameFileAndLine) {
         "goal: {x: 8, y: 8}\nobstacles:\n  - box: [1, 2]\n",
         "f.yaml");
     FAIL() << "accepted a box with two numbers";
-  } catch (const geometry::ConfigError& e) {
+  } catch (const method::ConfigError& e) {
     EXPECT_EQ(e.line(), 8);
     EXPECT_NE(std::string(e.what()).find("f.yaml:8: obstacle 1 box"), std::string::npos)
         << e.what();

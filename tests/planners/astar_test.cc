@@ -69,7 +69,7 @@ TEST(AStarMethod, SolvesThePaperScenesWithExactlyCollisionFreeLatticePaths) {
       AStarMethod astar;
       ASSERT_EQ(astar.params().Set("neighbours", k), "");
       const auto r = astar.Solve(s.problem, {}, 1);
-      ASSERT_EQ(r.status, geometry::Status::kExact) << name;
+      ASSERT_EQ(r.status, method::Status::kExact) << name;
       EXPECT_TRUE(ExactlyCollisionFree(s.problem, r.path)) << name;
       // Every segment is one lattice move: 5 or 5 sqrt(2) long, axis-aligned with 4 neighbours.
       for (size_t i = 1; i < r.path.size(); ++i) {
@@ -94,8 +94,8 @@ TEST(AStarMethod, RejectsOtherNeighbourCounts) {
 TEST(AStarMethod, EnclosedGoalIsInfeasibleWithNoPath) {
   const auto s = testing::LoadEnclosed();
   AStarMethod astar;
-  const auto r = astar.Solve(s.problem, geometry::Budget{10.0}, 1);  // room to exhaust the lattice
-  EXPECT_EQ(r.status, geometry::Status::kInfeasible);
+  const auto r = astar.Solve(s.problem, method::Budget{10.0}, 1);  // room to exhaust the lattice
+  EXPECT_EQ(r.status, method::Status::kInfeasible);
   EXPECT_TRUE(r.path.empty());
 }
 

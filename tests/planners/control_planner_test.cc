@@ -48,10 +48,10 @@ TEST(OmplControl, TrajectoriesFollowTheDiffDriveArcsDenselyAndCollisionFree) {
       if (planner == ControlPlanner::kSst) {
         ASSERT_EQ(method.params().Set("stop_on_first_solution", "true"), "");
       }
-      geometry::Budget budget;
+      method::Budget budget;
       budget.time_limit_s = 5.0;  // room for a loaded machine; it stops at the first solution
       const auto r = method.Solve(s.problem, budget, 5);
-      ASSERT_EQ(r.status, geometry::Status::kExact) << method.name() << " on " << scene;
+      ASSERT_EQ(r.status, method::Status::kExact) << method.name() << " on " << scene;
       EXPECT_TRUE(ExactlyCollisionFree(s.problem, r.path)) << method.name();
       EXPECT_TRUE(IsDiffDriveTrajectory(r.path, 1.0)) << method.name() << " on " << scene;
       EXPECT_DOUBLE_EQ(r.path.front().theta, s.problem.start.theta);
@@ -64,10 +64,10 @@ TEST(OmplControl, TrajectoriesFollowTheDiffDriveArcsDenselyAndCollisionFree) {
 TEST(OmplControl, SstCostIsTheTrajectorysArcLength) {
   const auto s = Load("P1");
   OmplControlMethod sst(ControlPlanner::kSst);
-  geometry::Budget budget;
+  method::Budget budget;
   budget.time_limit_s = 2.0 * testing::kWallClockScale;
   const auto r = sst.Solve(s.problem, budget, 2);
-  ASSERT_EQ(r.status, geometry::Status::kExact);
+  ASSERT_EQ(r.status, method::Status::kExact);
   ASSERT_FALSE(r.progress.empty());
   // The dense polyline's chords (at most a world unit of arc each) fall short of the arcs by
   // their sagittas only.
@@ -103,11 +103,11 @@ TEST(OmplControl, ControlsHeldForAVeryLargeMaxStepsStillEndWithinTheBudget) {
     OmplControlMethod method(planner);
     ASSERT_EQ(method.params().Set("max_steps", "100000000"), "");
     ASSERT_EQ(method.Validate(), "");
-    geometry::Budget budget;
+    method::Budget budget;
     budget.time_limit_s = 0.2;
     const auto r = method.Solve(s.problem, budget, 3);
     EXPECT_LE(r.planning_time_s, budget.time_limit_s + 0.3) << method.name();
-    EXPECT_NE(r.status, geometry::Status::kCrash) << method.name() << ": " << r.note;
+    EXPECT_NE(r.status, method::Status::kCrash) << method.name() << ": " << r.note;
   }
 }
 
@@ -116,7 +116,7 @@ TEST(OmplControl, KinodynamicRrtIsReproduciblePerSeed) {
   OmplControlMethod krrt(ControlPlanner::kRrt);
   const auto a = krrt.Solve(s.problem, {}, 21);
   const auto b = krrt.Solve(s.problem, {}, 21);
-  ASSERT_EQ(a.status, geometry::Status::kExact);
+  ASSERT_EQ(a.status, method::Status::kExact);
   ASSERT_EQ(a.path.size(), b.path.size());
   for (size_t i = 0; i < a.path.size(); ++i) {
     EXPECT_EQ(a.path[i].x, b.path[i].x);

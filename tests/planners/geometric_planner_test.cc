@@ -27,7 +27,7 @@ TEST(OmplGeometric, TheSameSeedGivesTheSamePathEvenAfterOtherRuns) {
     const auto first = method.Solve(s.problem, {}, 11);
     const auto other = method.Solve(s.problem, {}, 12);
     const auto again = method.Solve(s.problem, {}, 11);
-    ASSERT_EQ(first.status, geometry::Status::kExact) << method.name();
+    ASSERT_EQ(first.status, method::Status::kExact) << method.name();
     EXPECT_TRUE(SamePath(first.path, again.path)) << method.name();
     EXPECT_FALSE(SamePath(first.path, other.path)) << method.name();
     EXPECT_EQ(first.extra.at("ompl_seed"), 12.0);  // the run seed, made non-zero
@@ -36,7 +36,7 @@ TEST(OmplGeometric, TheSameSeedGivesTheSamePathEvenAfterOtherRuns) {
 
 TEST(OmplGeometric, OptimizingPlannersBeatRrtOnLength) {
   const auto s = Load("P1");
-  geometry::Budget budget;
+  method::Budget budget;
   budget.time_limit_s = 1.0;
   OmplGeometricMethod rrt(GeometricPlanner::kRrt);
   OmplGeometricMethod bit(GeometricPlanner::kBitStar);
@@ -55,7 +55,7 @@ TEST(OmplGeometric, SimplifiedPathsAreShorterAndStillCollisionFree) {
   ASSERT_EQ(rrt.params().Set("simplify", "true"), "");
   for (uint64_t seed = 1; seed <= 3; ++seed) {
     const auto r = rrt.Solve(s.problem, {}, seed);
-    ASSERT_EQ(r.status, geometry::Status::kExact);
+    ASSERT_EQ(r.status, method::Status::kExact);
     EXPECT_TRUE(ExactlyCollisionFree(s.problem, r.path));
     EXPECT_LE(geometry::PathLength(r.path), r.extra.at("unsimplified_length") + 1e-9);
   }

@@ -6,7 +6,7 @@
 #include <vector>
 
 #include "bench/registry.h"
-#include "geometry/method.h"
+#include "method/method.h"
 #include "planner_test_util.h"
 
 namespace planbench::planners {
@@ -65,7 +65,7 @@ TEST(GridGap, EveryGridSearchPassesAGapAlignedWithTheSceneLattice) {
     auto method = bench::MakeMethod(c.method, c.settings, &error);
     ASSERT_TRUE(method) << error;
     const auto r = method->Solve(s.problem, {}, 1);
-    EXPECT_EQ(r.status, geometry::Status::kExact) << Describe(c) << ": " << r.note;
+    EXPECT_EQ(r.status, method::Status::kExact) << Describe(c) << ": " << r.note;
     EXPECT_TRUE(ExactlyCollisionFree(s.problem, r.path)) << Describe(c);
   }
 }
@@ -77,7 +77,7 @@ TEST(GridGap, AnUnreachableGoalIsNoPathAtThisResolutionNotAProof) {
     auto method = bench::MakeMethod(c.method, c.settings, &error);
     ASSERT_TRUE(method) << error;
     const auto r = method->Solve(s.problem, {}, 1);
-    EXPECT_EQ(r.status, geometry::Status::kInfeasible) << Describe(c);
+    EXPECT_EQ(r.status, method::Status::kInfeasible) << Describe(c);
     EXPECT_NE(r.note.find("no path at this resolution"), std::string::npos)
         << Describe(c) << ": " << r.note;
   }
@@ -90,13 +90,13 @@ TEST(GridGap, TheLatticeLearnersDoNotCallTheGapInfeasible) {
     std::string error;
     auto method = bench::MakeMethod(name, {}, &error);
     ASSERT_TRUE(method) << error;
-    geometry::Budget budget;
+    method::Budget budget;
     budget.time_limit_s = 0.05;
     budget.max_episodes = 5;
     const auto r = method->Solve(s.problem, budget, 1);
-    EXPECT_NE(r.status, geometry::Status::kInfeasible) << name << ": " << r.note;
-    EXPECT_NE(r.status, geometry::Status::kInvalidStart) << name << ": " << r.note;
-    EXPECT_NE(r.status, geometry::Status::kInvalidGoal) << name << ": " << r.note;
+    EXPECT_NE(r.status, method::Status::kInfeasible) << name << ": " << r.note;
+    EXPECT_NE(r.status, method::Status::kInvalidStart) << name << ": " << r.note;
+    EXPECT_NE(r.status, method::Status::kInvalidGoal) << name << ": " << r.note;
   }
 }
 

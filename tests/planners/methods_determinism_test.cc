@@ -58,7 +58,7 @@ TEST(MethodDeterminism, EveryMethodGivesTheSameRecordTwiceWithTheSameSeed) {
   for (const auto& info : bench::AllMethods()) {
     if (NondeterministicByDesign(info.name)) continue;
     std::vector<std::string> settings;
-    geometry::Budget budget;
+    method::Budget budget;
     // Generous: a deterministic run must end by its own rule, never by the clock.
     budget.time_limit_s = 30.0;
     {
@@ -85,7 +85,7 @@ TEST(MethodDeterminism, EveryMethodGivesTheSameRecordTwiceWithTheSameSeed) {
         WithoutTimings(bench::SolveAndRecord(*method, s.problem, spec, false));
     EXPECT_EQ(first, second) << info.name << ": "
                              << nlohmann::json::diff(first, second).dump().substr(0, 800);
-    if (budget.max_episodes < geometry::Budget().max_episodes) {
+    if (budget.max_episodes < method::Budget().max_episodes) {
       // A learner: its episode budget, not the clock, ended the training.
       EXPECT_EQ(first["extra"].value("episodes", -1.0), budget.max_episodes) << info.name;
     } else {

@@ -18,7 +18,7 @@ TEST(PlainOmpl, FindsTheSameFirstPathsAsPlanbench) {
       const auto r = rrt_star.Solve(s.problem, {}, seed);
       const geometry::Path plain =
           PlainOmplFirstSolution(s.problem, GeometricPlanner::kRrtStar, {}, seed, 1.0);
-      ASSERT_EQ(r.status, geometry::Status::kExact) << scene << " seed " << seed;
+      ASSERT_EQ(r.status, method::Status::kExact) << scene << " seed " << seed;
       ASSERT_EQ(r.path.size(), plain.size()) << scene << " seed " << seed;
       for (size_t i = 0; i < plain.size(); ++i) {
         EXPECT_EQ(r.path[i].x, plain[i].x) << scene << " seed " << seed << " pose " << i;

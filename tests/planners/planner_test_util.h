@@ -9,10 +9,10 @@
 #include <string>
 #include <vector>
 
-#include "geometry/method.h"
 #include "geometry/problem.h"
 #include "geometry/world.h"
 #include "maps/scene.h"
+#include "method/method.h"
 #include "support/exact_geometry.h"
 
 namespace planbench::testing {

@@ -44,7 +44,7 @@ bool Deterministic(const std::string& name) { return name == "astar" || name == 
 // solution a 1 s run starts from. That they solve within 1 s, and how well, is checked by
 // PlannersSlow.LengthRatiosOverThirtySeedsWithAOneSecondBudget (ctest -L slow).
 TEST(Planners, EverySeedOfEveryMethodSolvesThePaperScenesCollisionFree) {
-  geometry::Budget budget;
+  method::Budget budget;
   budget.time_limit_s = 5.0;
   for (const char* scene : {"P1", "P2", "P3"}) {
     const auto s = Load(scene);
@@ -55,7 +55,7 @@ TEST(Planners, EverySeedOfEveryMethodSolvesThePaperScenesCollisionFree) {
           ASSERT_EQ(method->params().Set("stop_on_first_solution", "true"), "");
         }
         const auto r = method->Solve(s.problem, budget, seed);
-        ASSERT_EQ(r.status, geometry::Status::kExact)
+        ASSERT_EQ(r.status, method::Status::kExact)
             << info.name << " on " << scene << " seed " << seed << ": " << r.note;
         EXPECT_TRUE(ExactlyCollisionFree(s.problem, r.path))
             << info.name << " on " << scene << " seed " << seed;
@@ -74,11 +74,11 @@ TEST(Planners, AnytimePlannersImproveOverTheBudgetAndReportTheirProgress) {
       if (!method->capabilities().anytime) continue;
       // Control-based planning finds its first solution later (P3: up to ~0.9 s on a loaded
       // machine).
-      geometry::Budget budget;
+      method::Budget budget;
       budget.time_limit_s =
           (method->capabilities().kinematic ? 2.0 : 0.6) * testing::kWallClockScale;
       const auto r = method->Solve(s.problem, budget, 7);
-      ASSERT_EQ(r.status, geometry::Status::kExact) << info.name << " on " << scene;
+      ASSERT_EQ(r.status, method::Status::kExact) << info.name << " on " << scene;
       EXPECT_TRUE(ExactlyCollisionFree(s.problem, r.path)) << info.name << " on " << scene;
       EXPECT_GE(r.planning_time_s, budget.time_limit_s) << info.name << " stops early";
       EXPECT_LE(r.planning_time_s, budget.time_limit_s + 0.1 * testing::kWallClockScale)
@@ -100,14 +100,14 @@ TEST(Planners, AnytimePlannersImproveOverTheBudgetAndReportTheirProgress) {
 
 TEST(Planners, EnclosedGoalGivesNoPathAndANonExactStatusForEveryMethod) {
   const auto s = testing::LoadEnclosed();
-  geometry::Budget budget;
+  method::Budget budget;
   budget.time_limit_s = 0.2;
   for (const auto& info : PlannerMethods()) {
     auto method = info.make();
     const auto r = method->Solve(s.problem, budget, 3);
     // The contract: an unreachable goal is infeasible (proven) or a timeout, never a solution.
-    EXPECT_TRUE(r.status == geometry::Status::kInfeasible || r.status == geometry::Status::kTimeout)
-        << info.name << ": " << geometry::ToString(r.status);
+    EXPECT_TRUE(r.status == method::Status::kInfeasible || r.status == method::Status::kTimeout)
+        << info.name << ": " << method::ToString(r.status);
     EXPECT_TRUE(r.path.empty()) << info.name << ": " << r.path.size() << " poses";
     EXPECT_LE(r.planning_time_s, budget.time_limit_s + 0.1) << info.name;
   }
@@ -119,7 +119,7 @@ TEST(Planners, InvalidStartIsReportedAsSuch) {
   for (const auto& info : PlannerMethods()) {
     auto method = info.make();
     const auto r = method->Solve(s.problem, {}, 1);
-    EXPECT_EQ(r.status, geometry::Status::kInvalidStart) << info.name;
+    EXPECT_EQ(r.status, method::Status::kInvalidStart) << info.name;
     EXPECT_TRUE(r.path.empty()) << info.name;
   }
 }

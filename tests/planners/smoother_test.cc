@@ -89,13 +89,13 @@ TEST(Smoother, NeverReturnsACollidingPathAndSaysWhyItFellBack) {
 TEST(Smoother, SmoothResultNotesTheOutcomeAndLeavesFailuresAlone) {
   std::shared_ptr<const geometry::World> world;
   const auto problem = OpenProblem(&world);
-  geometry::MethodResult failed;
-  failed.status = geometry::Status::kTimeout;
+  method::MethodResult failed;
+  failed.status = method::Status::kTimeout;
   SmoothResult(problem, {}, &failed);
   EXPECT_TRUE(failed.path.empty());
   EXPECT_NE(failed.note.find("no exact path"), std::string::npos);
-  geometry::MethodResult ok;
-  ok.status = geometry::Status::kExact;
+  method::MethodResult ok;
+  ok.status = method::Status::kExact;
   ok.path = {{10, 50, 0}, {50, 60, 0}, {90, 50, 0}};
   ok.planning_time_s = 1.0;
   SmoothResult(problem, {}, &ok);
@@ -117,12 +117,12 @@ struct SmoothingFigures {
 SmoothingFigures SmoothMany(GeometricPlanner planner, const testing::LoadedScene& s,
                             double budget_s, int seeds) {
   SmoothingFigures f;
-  geometry::Budget budget;
+  method::Budget budget;
   budget.time_limit_s = budget_s;
   for (int seed = 1; seed <= seeds; ++seed) {
     OmplGeometricMethod method(planner);
     const auto r = method.Solve(s.problem, budget, seed);
-    EXPECT_EQ(r.status, geometry::Status::kExact);
+    EXPECT_EQ(r.status, method::Status::kExact);
     if (r.path.empty()) continue;
     SmootherSummary summary;
     const auto out = SmoothPath(s.problem, r.path, {}, &summary);

@@ -18,7 +18,7 @@ TEST(ThetaStar, ComesWithinTwoPercentOfTheShortestPathOnThePaperScenes) {
     const auto s = Load(name);
     ThetaStarMethod theta;
     const auto r = theta.Solve(s.problem, {}, 1);
-    ASSERT_EQ(r.status, geometry::Status::kExact) << name;
+    ASSERT_EQ(r.status, method::Status::kExact) << name;
     EXPECT_TRUE(ExactlyCollisionFree(s.problem, r.path)) << name;
     const double ratio = geometry::PathLength(r.path) / ReferenceLength(name);
     EXPECT_LT(ratio, 1.02) << name;
@@ -33,8 +33,8 @@ TEST(ThetaStar, IsShorterAndStraighterThanLatticeAStar) {
   AStarMethod astar;
   const auto t = theta.Solve(s.problem, {}, 1);
   const auto a = astar.Solve(s.problem, {}, 1);
-  ASSERT_EQ(t.status, geometry::Status::kExact);
-  ASSERT_EQ(a.status, geometry::Status::kExact);
+  ASSERT_EQ(t.status, method::Status::kExact);
+  ASSERT_EQ(a.status, method::Status::kExact);
   EXPECT_LT(geometry::PathLength(t.path), geometry::PathLength(a.path));
   EXPECT_LT(t.path.size(), a.path.size());
 }
@@ -44,7 +44,7 @@ TEST(ThetaStar, OnTheScenesOwnLatticeItIsStillCollisionFree) {
   ThetaStarMethod theta;
   ASSERT_EQ(theta.params().Set("resolution", "1"), "");
   const auto r = theta.Solve(s.problem, {}, 1);
-  ASSERT_EQ(r.status, geometry::Status::kExact);
+  ASSERT_EQ(r.status, method::Status::kExact);
   EXPECT_TRUE(ExactlyCollisionFree(s.problem, r.path));
 }
 
@@ -60,8 +60,8 @@ TEST(ThetaStar, ResolutionOutsideOneToSixteenIsRefusedByNameAndKeepsTheDefault) 
 TEST(ThetaStar, EnclosedGoalIsInfeasibleWithNoPath) {
   const auto s = testing::LoadEnclosed();
   ThetaStarMethod theta;
-  const auto r = theta.Solve(s.problem, geometry::Budget{10.0}, 1);  // room to exhaust the lattice
-  EXPECT_EQ(r.status, geometry::Status::kInfeasible);
+  const auto r = theta.Solve(s.problem, method::Budget{10.0}, 1);  // room to exhaust the lattice
+  EXPECT_EQ(r.status, method::Status::kInfeasible);
   EXPECT_TRUE(r.path.empty());
 }
 

@@ -30,7 +30,7 @@ TEST(MethodBudgets, EveryMethodReturnsWithinItsBudgetPlusSlackOnBerlin) {
     const maps::Scene scene = maps::LoadMovingAiScene(map, options);
     const auto world = scene.BuildWorld();
     const geometry::Problem problem = scene.MakeProblem(world);
-    geometry::Budget budget;
+    method::Budget budget;
     budget.time_limit_s = kBudgetS;
     for (const auto& info : bench::AllMethods()) {
       auto method = info.make();
@@ -40,7 +40,7 @@ TEST(MethodBudgets, EveryMethodReturnsWithinItsBudgetPlusSlackOnBerlin) {
           std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
       longest_s[info.name] = std::max(longest_s[info.name], wall_s);
       EXPECT_LE(wall_s, kBudgetS + kSlackS) << info.name << " on scenario " << scenario << ": "
-                                            << geometry::ToString(r.status) << ", " << r.note;
+                                            << method::ToString(r.status) << ", " << r.note;
       EXPECT_LE(r.planning_time_s, kBudgetS + kSlackS) << info.name << " on scenario " << scenario;
     }
   }

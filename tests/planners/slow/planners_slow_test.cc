@@ -25,7 +25,7 @@ struct Cell {
 };
 
 TEST(PlannersSlow, LengthRatiosOverThirtySeedsWithAOneSecondBudget) {
-  geometry::Budget budget;
+  method::Budget budget;
   budget.time_limit_s = 1.0;
   const std::vector<std::string> scenes = {"P1", "P2", "P3"};
   std::map<std::string, std::map<std::string, Cell>> table;  // label -> scene -> cell
@@ -41,12 +41,12 @@ TEST(PlannersSlow, LengthRatiosOverThirtySeedsWithAOneSecondBudget) {
       const double reference = testing::ReferenceLength(scene);
       for (int seed = 1; seed <= (deterministic ? 1 : kSeeds); ++seed) {
         auto method = info.make();
-        geometry::MethodResult r = method->Solve(s.problem, budget, seed);
+        method::MethodResult r = method->Solve(s.problem, budget, seed);
         Cell& cell = table[info.name][scene];
         ++cell.runs;
-        if (r.status != geometry::Status::kExact) {
+        if (r.status != method::Status::kExact) {
           ADD_FAILURE() << info.name << " on " << scene << " seed " << seed << ": "
-                        << geometry::ToString(r.status) << " " << r.note;
+                        << method::ToString(r.status) << " " << r.note;
           continue;
         }
         EXPECT_TRUE(ExactlyCollisionFree(s.problem, r.path))

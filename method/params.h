@@ -9,7 +9,7 @@
 #include <utility>
 #include <vector>
 
-namespace planbench::geometry {
+namespace planbench::method {
 
 /// The shortest text (15 or 17 significant digits) that reads back as the same double.
 std::string FormatNumber(double v);
@@ -104,4 +104,4 @@ class ParamSet {
   std::map<std::string, Entry> entries_;
 };
 
-}  // namespace planbench::geometry
+}  // namespace planbench::method

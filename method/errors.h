@@ -7,7 +7,7 @@
 #include <stdexcept>
 #include <string>
 
-namespace planbench::geometry {
+namespace planbench::method {
 
 /// A configuration or input error; what() reads `FILE:LINE: what is wrong` (line when known;
 /// just `what is wrong` when there is no file, as for a method's parameters).
@@ -34,4 +34,4 @@ class SystemError : public std::runtime_error {
   using std::runtime_error::runtime_error;
 };
 
-}  // namespace planbench::geometry
+}  // namespace planbench::method

@@ -1,10 +1,10 @@
-#include "geometry/method.h"
+#include "method/method.h"
 
-#include "geometry/errors.h"
+#include "method/errors.h"
 
-namespace planbench::geometry {
+namespace planbench::method {
 
-TrainingResult Method::Train(const std::vector<const Problem*>& /*problems*/,
+TrainingResult Method::Train(const std::vector<const geometry::Problem*>& /*problems*/,
                              const Budget& /*budget*/, uint64_t /*seed*/,
                              const std::string& /*save_path*/) {
   throw ConfigError("", 0,
@@ -13,4 +13,4 @@ TrainingResult Method::Train(const std::vector<const Problem*>& /*problems*/,
                         "capabilities include transfers)");
 }
 
-}  // namespace planbench::geometry
+}  // namespace planbench::method

@@ -9,11 +9,12 @@
 #include <string>
 #include <vector>
 
-#include "geometry/params.h"
 #include "geometry/pose.h"
 #include "geometry/problem.h"
+#include "method/budget.h"
+#include "method/params.h"
 
-namespace planbench::geometry {
+namespace planbench::method {
 
 /// What a method can do, after OMPL's PlannerSpecs.
 struct Capabilities {
@@ -48,7 +49,7 @@ struct EpisodeSample {
 /// What one Solve returns. The metrics of the run record are computed from `path` by the caller.
 struct MethodResult {
   Status status = Status::kCrash;
-  Path path;                     ///< start to goal region, every segment collision-free
+  geometry::Path path;           ///< start to goal region, every segment collision-free
   double planning_time_s = 0.0;  ///< query to returned path (learners: training + rollout)
   std::optional<double> convergence_time_s;   ///< planners: first solution; learners: rule held
   std::optional<long> convergence_episodes;   ///< learners: first episode of the K-run
@@ -94,13 +95,14 @@ class Method {
   /// what is wrong, naming the parameters. Called by the registry once they are set.
   virtual std::string Validate() const { return ""; }
   /// Plans (and, for learners, trains) within the budget; the seed fixes every random stream.
-  virtual MethodResult Solve(const Problem& problem, const Budget& budget, uint64_t seed) = 0;
+  virtual MethodResult Solve(const geometry::Problem& problem, const Budget& budget,
+                             uint64_t seed) = 0;
   /// Learns on `problems` (the train scenes' queries) within `budget` and writes what it
   /// learned to `save_path`, a file that the parameter named by policy_parameter() reads back
   /// so that Solve runs it unchanged on other problems. Only for capabilities().transfers; the
-  /// default throws geometry::ConfigError (the method does not train across scenes).
-  virtual TrainingResult Train(const std::vector<const Problem*>& problems, const Budget& budget,
-                               uint64_t seed, const std::string& save_path);
+  /// default throws method::ConfigError (the method does not train across scenes).
+  virtual TrainingResult Train(const std::vector<const geometry::Problem*>& problems,
+                               const Budget& budget, uint64_t seed, const std::string& save_path);
   /// The parameter that loads what Train saved ("policy" for ddpg, "controller" for hrl-ddpg).
   virtual std::string policy_parameter() const { return "policy"; }
 
@@ -111,9 +113,9 @@ class Method {
   ParamSet params_;
 };
 
-}  // namespace planbench::geometry
+}  // namespace planbench::method
 
-namespace planbench::geometry {
+namespace planbench::method {
 
 /// How a registry names and builds a method.
 struct MethodInfo {
@@ -127,4 +129,4 @@ struct MethodInfo {
   double default_time_limit_s = Budget().time_limit_s;
 };
 
-}  // namespace planbench::geometry
+}  // namespace planbench::method

@@ -1,11 +1,11 @@
-#include "geometry/params.h"
+#include "method/params.h"
 
 #include <algorithm>
 #include <cmath>
 #include <sstream>
 #include <type_traits>
 
-namespace planbench::geometry {
+namespace planbench::method {
 namespace {
 template <class T>
 bool ParseWhole(const std::string& text, T* out) {
@@ -211,4 +211,4 @@ std::string ParamSet::Names() const {
   return out.empty() ? "none" : out;
 }
 
-}  // namespace planbench::geometry
+}  // namespace planbench::method
