@@ -9,6 +9,7 @@
 #include <cerrno>
 #include <cmath>
 #include <fstream>
+#include <map>
 #include <optional>
 #include <set>
 #include <sstream>
@@ -590,12 +591,37 @@ class Builder {
       }
       for (size_t s : scene_ids) {
         for (size_t m : method_ids) {
+          CheckMethodTakesScene(m, s);
           for (uint64_t seed : seeds)
             AddRun(m, s, seed, x_.methods[m].train_set >= 0 ? AddTraining(m, seed) : -1);
         }
       }
     }
     stack.pop_back();
+  }
+
+  /// A configuration that loads a policy file (not one that a training of this experiment makes)
+  /// must fit the scene: Method::CheckProblem, asked once per configuration and scene.
+  void CheckMethodTakesScene(size_t m, size_t s) {
+    const MethodEntry& entry = x_.methods[m];
+    if (entry.train_set >= 0 || entry.policy_parameter.empty()) return;
+    const auto policy = entry.params.find(entry.policy_parameter);
+    if (policy == entry.params.end() || policy->second.empty()) return;
+    if (!checked_.insert({m, s}).second) return;
+    std::string error;
+    const auto method = MakeMethod(entry.method, entry.settings, &error);
+    if (!method) return;  // AddMethod made it with these settings
+    auto problem = problems_.find(s);
+    if (problem == problems_.end()) {
+      const maps::Scene& scene = x_.scenes[s].scene;
+      problem = problems_.emplace(s, scene.MakeProblem(scene.BuildWorld())).first;
+    }
+    const std::string why = method->CheckProblem(problem->second);
+    if (why.empty()) return;
+    const auto colon = entry.where.rfind(':');
+    throw ConfigError(entry.where.substr(0, colon), std::stoi(entry.where.substr(colon + 1)),
+                      entry.label + " cannot run on scene '" + x_.scenes[s].scene.name + "' (" +
+                          x_.scenes[s].where + "): " + why);
   }
 
   Experiment Finish() {
@@ -626,6 +652,8 @@ class Builder {
   ExperimentLoadOptions options_;
   Experiment x_;
   std::set<std::tuple<size_t, size_t, uint64_t>> seen_;
+  std::set<std::pair<size_t, size_t>> checked_;   ///< (method, scene) CheckProblem asked
+  std::map<size_t, geometry::Problem> problems_;  ///< by scene, built for CheckProblem
   std::set<std::string> missing_labels_;
   std::vector<std::string> unknown_;
   std::string unknown_file_;

@@ -105,6 +105,13 @@ class Method {
                                const Budget& budget, uint64_t seed, const std::string& save_path);
   /// The parameter that loads what Train saved ("policy" for ddpg, "controller" for hrl-ddpg).
   virtual std::string policy_parameter() const { return "policy"; }
+  /// "" when the method, as configured and validated, can take `problem` on; otherwise why it
+  /// cannot, whatever the budget and seed: a policy file saved for another lattice, another
+  /// observation or another robot. `run` asks it of every scene an entry runs on before the
+  /// first run and refuses the experiment (exit 2, FILE:LINE of the entry), as it refuses every
+  /// other bad combination. Cheap (reads a file's header, no training); Solve must still
+  /// refuse what this refuses (by a ConfigError: `plan` exits 2, a run's record is a crash).
+  virtual std::string CheckProblem(const geometry::Problem& /*problem*/) const { return ""; }
 
   ParamSet& params() { return params_; }
   const ParamSet& params() const { return params_; }
