@@ -1,7 +1,6 @@
 #pragma once
 /// The planbench sub-commands.
 
-#include <nlohmann/json_fwd.hpp>
 #include <string>
 
 namespace CLI {
@@ -14,6 +13,12 @@ namespace planbench::bench {
 /// Adds every sub-command to the application; the chosen one runs from its parse callback.
 void RegisterCommands(CLI::App* app);
 
+/// `planbench list [--params]`: every method and built-in scene (bench/list_command.cc).
+void AddListCommand(CLI::App* app);
+/// `planbench check SCENE`: a scene's one-line summary (bench/check_command.cc).
+void AddCheckCommand(CLI::App* app);
+/// `planbench plan SCENE --method M`: one run of one method (bench/plan_command.cc).
+void AddPlanCommand(CLI::App* app);
 /// `planbench run EXPERIMENT.yaml --out DIR` (bench/run_command.cc).
 void AddRunCommand(CLI::App* app);
 /// `planbench report DIR`: the report of a run directory, again (bench/run_command.cc).
@@ -38,10 +43,6 @@ void AddTrainControllerCommand(CLI::App* app);
 /// CLI11's check of a --time-limit flag: a finite number of seconds > 0, at most
 /// method::kMaxTimeLimitS, checked on the text before CLI11 converts it.
 CLI::Validator PositiveSeconds();
-
-/// A hash of a resolved experiment (DIR/experiment.json without the file's path): 16 hex digits,
-/// equal for the shards of one experiment on any machine.
-std::string ExperimentHash(const nlohmann::json& experiment);
 
 /// Exit status of the command that ran (0 done/solved, 1 not solved, 2 bad input, 3 a failure
 /// of the machine or an internal error).

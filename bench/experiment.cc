@@ -470,6 +470,63 @@ class Builder {
     return static_cast<long>(x_.train_sets.size()) - 1;
   }
 
+  /// A file's scenes (or test_scenes, with its train_scenes) and methods: every combination
+  /// is a run of each seed.
+  void AddScenesAndMethods(const Reader& r, const YAML::Node& root, const std::string& name,
+                           const char* scenes_key, const std::vector<uint64_t>& seeds,
+                           const method::Budget& budget) {
+    const long train_set = root["train_scenes"] ? AddTrainSet(r, root["train_scenes"], name) : -1;
+    const YAML::Node scenes = root[scenes_key];
+    if (!scenes.IsSequence() || scenes.size() == 0)
+      r.Fail(scenes, std::string(scenes_key) + " must be a non-empty list");
+    std::vector<size_t> scene_ids;
+    std::set<std::string> names;
+    for (const auto& item : scenes) {
+      SceneEntry e = ReadScene(r, item);  // a name, a file, generate: or file: with a query
+      if (!names.insert(e.scene.name).second)
+        r.Fail(item, "scene '" + e.scene.name + "' is listed twice");
+      if (train_set >= 0) {
+        for (const auto& t : x_.train_sets[train_set].scenes) {
+          if (t.identity == e.identity) {
+            r.Fail(item, "test scene '" + e.scene.name + "' is also a train scene (" + t.where +
+                             "): a test scene must be held out");
+          }
+        }
+      }
+      scene_ids.push_back(*AddScene(std::move(e), r, item));
+    }
+    const YAML::Node methods = root["methods"];
+    if (!methods.IsSequence() || methods.size() == 0)
+      r.Fail(methods, "methods must be a non-empty list");
+    std::vector<size_t> method_ids;
+    std::set<std::string> labels;
+    for (const auto& item : methods) {
+      const std::string label = item.IsMap() && item["label"] && item["label"].IsScalar()
+                                    ? item["label"].Scalar()
+                                    : (item.IsMap() && item["method"] && item["method"].IsScalar()
+                                           ? item["method"].Scalar()
+                                           : "");
+      if (!label.empty() && !labels.insert(label).second) {
+        r.Fail(item, "label '" + label +
+                         "' is listed twice in this file: give each configuration its own label");
+      }
+      const bool gives_time_limit = root["budget"] && root["budget"]["time_limit_s"];
+      if (const auto id = AddMethod(r, item, budget, gives_time_limit, train_set))
+        method_ids.push_back(*id);
+    }
+    for (size_t m : method_ids) {
+      if (x_.methods[m].train_set < 0) continue;
+      for (uint64_t seed : seeds) AddTraining(m, seed);
+    }
+    for (size_t s : scene_ids) {
+      for (size_t m : method_ids) {
+        CheckMethodTakesScene(m, s);
+        for (uint64_t seed : seeds)
+          AddRun(m, s, seed, x_.methods[m].train_set >= 0 ? AddTraining(m, seed) : -1);
+      }
+    }
+  }
+
   /// Reads one file (and what it includes); `seeds_override` comes from an including file.
   void ReadFile(const std::string& path, const std::optional<std::vector<uint64_t>>& seeds_override,
                 std::vector<std::string>& stack, const Reader* includer,
@@ -545,58 +602,7 @@ class Builder {
         ReadFile(Relative(path, file), seeds, stack, &r, &item);
       }
     }
-    if (has_scenes) {
-      const long train_set = root["train_scenes"] ? AddTrainSet(r, root["train_scenes"], name) : -1;
-      const YAML::Node scenes = root[scenes_key];
-      if (!scenes.IsSequence() || scenes.size() == 0)
-        r.Fail(scenes, std::string(scenes_key) + " must be a non-empty list");
-      std::vector<size_t> scene_ids;
-      std::set<std::string> names;
-      for (const auto& item : scenes) {
-        SceneEntry e = ReadScene(r, item);  // a name, a file, generate: or file: with a query
-        if (!names.insert(e.scene.name).second)
-          r.Fail(item, "scene '" + e.scene.name + "' is listed twice");
-        if (train_set >= 0) {
-          for (const auto& t : x_.train_sets[train_set].scenes) {
-            if (t.identity == e.identity) {
-              r.Fail(item, "test scene '" + e.scene.name + "' is also a train scene (" + t.where +
-                               "): a test scene must be held out");
-            }
-          }
-        }
-        scene_ids.push_back(*AddScene(std::move(e), r, item));
-      }
-      const YAML::Node methods = root["methods"];
-      if (!methods.IsSequence() || methods.size() == 0)
-        r.Fail(methods, "methods must be a non-empty list");
-      std::vector<size_t> method_ids;
-      std::set<std::string> labels;
-      for (const auto& item : methods) {
-        const std::string label = item.IsMap() && item["label"] && item["label"].IsScalar()
-                                      ? item["label"].Scalar()
-                                      : (item.IsMap() && item["method"] && item["method"].IsScalar()
-                                             ? item["method"].Scalar()
-                                             : "");
-        if (!label.empty() && !labels.insert(label).second) {
-          r.Fail(item, "label '" + label +
-                           "' is listed twice in this file: give each configuration its own label");
-        }
-        const bool gives_time_limit = root["budget"] && root["budget"]["time_limit_s"];
-        if (const auto id = AddMethod(r, item, budget, gives_time_limit, train_set))
-          method_ids.push_back(*id);
-      }
-      for (size_t m : method_ids) {
-        if (x_.methods[m].train_set < 0) continue;
-        for (uint64_t seed : seeds) AddTraining(m, seed);
-      }
-      for (size_t s : scene_ids) {
-        for (size_t m : method_ids) {
-          CheckMethodTakesScene(m, s);
-          for (uint64_t seed : seeds)
-            AddRun(m, s, seed, x_.methods[m].train_set >= 0 ? AddTraining(m, seed) : -1);
-        }
-      }
-    }
+    if (has_scenes) AddScenesAndMethods(r, root, name, scenes_key, seeds, budget);
     stack.pop_back();
   }
 

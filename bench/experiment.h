@@ -136,8 +136,9 @@ struct ExperimentLoadOptions {
 /// Reads, resolves and validates an experiment file. Throws method::ConfigError.
 Experiment LoadExperiment(const std::string& path, const ExperimentLoadOptions& options = {});
 
-/// "grid", "sampling", "learner" or "test": how the report groups a method.
-std::string MethodFamily(const std::string& method, const method::Capabilities& capabilities);
+/// "grid", "sampling", "learner" or "test", from the method's capabilities: how the report
+/// groups a method.
+std::string MethodFamily(const method::Capabilities& capabilities);
 
 /// Where a training saves its policy: OUT/policies/LABEL/seed-N.EXT, EXT the method's
 /// policy_parameter() ("policy", "controller").

@@ -6,10 +6,10 @@
 
 namespace planbench::bench {
 
-std::string MethodFamily(const std::string& method, const method::Capabilities& capabilities) {
-  if (method.rfind("test-", 0) == 0) return "test";
+std::string MethodFamily(const method::Capabilities& capabilities) {
+  if (capabilities.test_double) return "test";
   if (capabilities.learns) return "learner";
-  if (method == "astar" || method == "theta-star") return "grid";
+  if (capabilities.grid_search) return "grid";
   return "sampling";
 }
 
@@ -26,7 +26,7 @@ results::ExperimentInfo MakeExperimentInfo(const Experiment& x) {
     results::ConfigInfo c;
     c.label = m.label;
     c.method = m.method;
-    c.family = MethodFamily(m.method, m.capabilities);
+    c.family = MethodFamily(m.capabilities);
     c.anytime = m.capabilities.anytime;
     c.kinematic = m.capabilities.kinematic;
     for (const auto& kv : m.settings) {

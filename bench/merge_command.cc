@@ -25,6 +25,24 @@ namespace {
 
 using method::ConfigError;
 using nlohmann::json;
+
+/// A hash of a resolved experiment (DIR/experiment.json without the file's path): 16 hex digits,
+/// equal for the shards of one experiment on any machine.
+std::string ExperimentHash(const json& experiment) {
+  json j = experiment;
+  // Where the file was read from is no part of what it resolved to: shards started from two
+  // checkouts of one repository still merge.
+  if (j.is_object()) j.erase("file");
+  uint64_t h = 1469598103934665603ull;  // FNV-1a, 64 bits: the same on every machine and build
+  for (const unsigned char c : j.dump()) {
+    h ^= c;
+    h *= 1099511628211ull;
+  }
+  char buf[17];
+  std::snprintf(buf, sizeof buf, "%016llx", static_cast<unsigned long long>(h));
+  return buf;
+}
+
 using Key = std::tuple<std::string, std::string, uint64_t>;
 
 struct MergeArgs {
@@ -152,21 +170,6 @@ int Merge(const MergeArgs& args) {
 }
 
 }  // namespace
-
-std::string ExperimentHash(const json& experiment) {
-  json j = experiment;
-  // Where the file was read from is no part of what it resolved to: shards started from two
-  // checkouts of one repository still merge.
-  if (j.is_object()) j.erase("file");
-  uint64_t h = 1469598103934665603ull;  // FNV-1a, 64 bits: the same on every machine and build
-  for (const unsigned char c : j.dump()) {
-    h ^= c;
-    h *= 1099511628211ull;
-  }
-  char buf[17];
-  std::snprintf(buf, sizeof buf, "%016llx", static_cast<unsigned long long>(h));
-  return buf;
-}
 
 void AddMergeCommand(CLI::App* app) {
   auto args = std::make_shared<MergeArgs>();

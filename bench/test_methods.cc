@@ -42,7 +42,11 @@ class StraightLine : public method::Method {
                      method::IntWithin(0, 1000000));
   }
   std::string name() const override { return "test-straight"; }
-  method::Capabilities capabilities() const override { return {}; }
+  method::Capabilities capabilities() const override {
+    method::Capabilities c;
+    c.test_double = true;
+    return c;
+  }
   method::MethodResult Solve(const geometry::Problem& problem, const method::Budget&,
                              uint64_t seed) override {
     const auto t0 = Clock::now();
@@ -94,7 +98,11 @@ class Crash : public method::Method {
                                   {"exit", Mode::kExit}});
   }
   std::string name() const override { return "test-crash"; }
-  method::Capabilities capabilities() const override { return {}; }
+  method::Capabilities capabilities() const override {
+    method::Capabilities c;
+    c.test_double = true;
+    return c;
+  }
   method::MethodResult Solve(const geometry::Problem&, const method::Budget&, uint64_t) override {
     if (options_.mode == Mode::kAbort) {
       std::fputs("test-crash: aborting on purpose\n", stderr);
@@ -114,7 +122,11 @@ class Crash : public method::Method {
 class Hang : public method::Method {
  public:
   std::string name() const override { return "test-hang"; }
-  method::Capabilities capabilities() const override { return {}; }
+  method::Capabilities capabilities() const override {
+    method::Capabilities c;
+    c.test_double = true;
+    return c;
+  }
   method::MethodResult Solve(const geometry::Problem&, const method::Budget&, uint64_t) override {
     for (;;) std::this_thread::sleep_for(std::chrono::milliseconds(20));
   }
@@ -125,7 +137,11 @@ class Hang : public method::Method {
 class Hog : public method::Method {
  public:
   std::string name() const override { return "test-hog"; }
-  method::Capabilities capabilities() const override { return {}; }
+  method::Capabilities capabilities() const override {
+    method::Capabilities c;
+    c.test_double = true;
+    return c;
+  }
   method::MethodResult Solve(const geometry::Problem&, const method::Budget&, uint64_t) override {
     std::vector<std::unique_ptr<char[]>> blocks;
     constexpr size_t kBlock = size_t{8} << 20;
@@ -160,6 +176,7 @@ class Transfer : public method::Method {
     method::Capabilities c;
     c.learns = true;
     c.transfers = true;
+    c.test_double = true;
     return c;
   }
   std::string Validate() const override {

@@ -82,8 +82,25 @@ struct Verifier {
 
   void Run(const std::vector<std::string>& required) {
     const results::ExperimentInfo info = ReadExperimentInfo(dir);
+    CheckRecords(info);
+    CheckReport(info, required);
+    for (const char* csv :
+         {"summary.csv", "statuses.csv", "table1.csv", "table2.csv", "table1_hrl.csv",
+          "table2_hrl.csv", "learners.csv", "families.csv", "claims.csv"}) {
+      if (!std::ifstream(dir + "/" + csv)) Fail(dir + "/" + csv, "missing");
+    }
+    for (const auto& s : info.scenes) {
+      const std::string log = dir + "/ompl/" + results::SafeFileName(s.name) + ".log";
+      if (!std::ifstream(log)) Fail(log, "missing");
+    }
+  }
+
+ private:
+  std::map<std::string, double> optimum_cache_;  ///< by scene/directions
+
+  // Every planned run recorded once, and each record's path against its scene.
+  void CheckRecords(const results::ExperimentInfo& info) {
     std::map<std::string, geometry::Problem> scene_problems;
-    std::map<std::string, double> optimum_cache;
     for (const auto& s : info.scenes) {
       const maps::Scene scene{s};
       scene_problems[s.name] = scene.MakeProblem(scene.BuildWorld());
@@ -108,43 +125,7 @@ struct Verifier {
       if (!seen.insert({label, scene, seed}).second) Fail(where, what + ": recorded twice");
       const auto sp = scene_problems.find(scene);
       if (sp == scene_problems.end()) continue;
-      const geometry::Problem& problem = sp->second;
-      geometry::Path path;
-      for (const auto& p : r.value("path", json::array()))
-        path.push_back({p.at(0), p.at(1), p.at(2)});
-      const bool solved = r.value("solved", false);
-      const std::string status = r.value("status", "");
-      if (r.contains("path_valid") && r["path_valid"].is_boolean() &&
-          !r["path_valid"].get<bool>()) {
-        Fail(where,
-             what + ": path_valid is false (the path collides or does not start at the start)");
-      }
-      if (!path.empty() && !geometry::IsCollisionFree(*problem.world, path)) {
-        Fail(where, what + ": the path collides (re-checked against the scene)");
-      }
-      if (solved && path.empty()) Fail(where, what + ": solved without a path");
-      if (solved && !path.empty() && !problem.InGoal(path.back())) {
-        Fail(where, what + ": solved, but the path ends outside the goal region");
-      }
-      if (status == "exact" && !solved) {
-        Fail(where, what + ": status exact, but the path was rejected (" +
-                        (path.empty() ? std::string("no path") : "collides or misses the goal") +
-                        ")");
-      }
-      if (r.value("method", "") == "astar" && solved) {
-        const int dirs = Directions(r.value("params", json::object()));
-        const std::string key = scene + "/" + std::to_string(dirs);
-        if (!optimum_cache.count(key)) optimum_cache[key] = LatticeOptimum(problem, dirs);
-        const double optimum = optimum_cache[key];
-        const double length = geometry::PathLength(path);
-        if (std::isfinite(optimum) && std::abs(length - optimum) > 1e-6 * std::max(1.0, optimum)) {
-          std::ostringstream msg;
-          msg.precision(10);
-          msg << what << ": A* path length " << length << " is off the " << dirs
-              << "-connected lattice optimum " << optimum;
-          Fail(where, msg.str());
-        }
-      }
+      CheckRecord(r, sp->second, where, what);
     }
     for (const auto& r : info.runs) {
       if (!seen.count({r.label, r.scene, r.seed})) {
@@ -152,8 +133,50 @@ struct Verifier {
              r.label + " on " + r.scene + " seed " + std::to_string(r.seed) + ": not recorded");
       }
     }
+  }
 
-    // The report and its tables.
+  // A record's path: collision-free, to the goal when solved, A*'s on the lattice optimum.
+  void CheckRecord(const json& r, const geometry::Problem& problem, const std::string& where,
+                   const std::string& what) {
+    geometry::Path path;
+    for (const auto& p : r.value("path", json::array()))
+      path.push_back({p.at(0), p.at(1), p.at(2)});
+    const bool solved = r.value("solved", false);
+    const std::string status = r.value("status", "");
+    if (r.contains("path_valid") && r["path_valid"].is_boolean() && !r["path_valid"].get<bool>()) {
+      Fail(where,
+           what + ": path_valid is false (the path collides or does not start at the start)");
+    }
+    if (!path.empty() && !geometry::IsCollisionFree(*problem.world, path)) {
+      Fail(where, what + ": the path collides (re-checked against the scene)");
+    }
+    if (solved && path.empty()) Fail(where, what + ": solved without a path");
+    if (solved && !path.empty() && !problem.InGoal(path.back())) {
+      Fail(where, what + ": solved, but the path ends outside the goal region");
+    }
+    if (status == "exact" && !solved) {
+      Fail(where, what + ": status exact, but the path was rejected (" +
+                      (path.empty() ? std::string("no path") : "collides or misses the goal") +
+                      ")");
+    }
+    if (r.value("method", "") == "astar" && solved) {
+      const int dirs = Directions(r.value("params", json::object()));
+      const std::string key = r.value("scene", "") + "/" + std::to_string(dirs);
+      if (!optimum_cache_.count(key)) optimum_cache_[key] = LatticeOptimum(problem, dirs);
+      const double optimum = optimum_cache_[key];
+      const double length = geometry::PathLength(path);
+      if (std::isfinite(optimum) && std::abs(length - optimum) > 1e-6 * std::max(1.0, optimum)) {
+        std::ostringstream msg;
+        msg.precision(10);
+        msg << what << ": A* path length " << length << " is off the " << dirs
+            << "-connected lattice optimum " << optimum;
+        Fail(where, msg.str());
+      }
+    }
+  }
+
+  // The report and its tables.
+  void CheckReport(const results::ExperimentInfo& info, const std::vector<std::string>& required) {
     std::ifstream in(dir + "/report.md");
     std::stringstream buffer;
     buffer << in.rdbuf();
@@ -195,15 +218,6 @@ struct Verifier {
             report_path,
             "no Table 1 with hrl-ddpg (heading '## Table 1 with hrl-ddpg'), though hrl-M rows ran");
     }
-    for (const char* csv :
-         {"summary.csv", "statuses.csv", "table1.csv", "table2.csv", "table1_hrl.csv",
-          "table2_hrl.csv", "learners.csv", "families.csv", "claims.csv"}) {
-      if (!std::ifstream(dir + "/" + csv)) Fail(dir + "/" + csv, "missing");
-    }
-    for (const auto& s : info.scenes) {
-      const std::string log = dir + "/ompl/" + results::SafeFileName(s.name) + ".log";
-      if (!std::ifstream(log)) Fail(log, "missing");
-    }
   }
 };
 
@@ -223,7 +237,8 @@ void AddVerifyCommand(CLI::App* app) {
       ->check(CLI::IsMember({"table1", "table2"}));
   cmd->callback([dir, required] {
     try {
-      Verifier v{*dir, {}};
+      Verifier v;
+      v.dir = *dir;
       v.Run(*required);
       for (const auto& p : v.problems) std::cout << p << "\n";
       std::cout << "planbench verify: " << *dir << ": "

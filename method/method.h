@@ -25,6 +25,12 @@ struct Capabilities {
   /// Learns on some problems (Method::Train) and then solves others unchanged (an experiment's
   /// `train_scenes:` / `test_scenes:`).
   bool transfers = false;
+  /// Searches the lattice's graph (A*, Theta*): the report's `grid` family. A planner that is
+  /// neither this nor a learner is a sampling planner's peer (the `sampling` family).
+  bool grid_search = false;
+  /// A stand-in that the test suite registers (bench/test_methods.cc): the `test` family, left
+  /// out of the report's comparisons.
+  bool test_double = false;
 };
 
 /// One sample of an anytime method's best cost over time.

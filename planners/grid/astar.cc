@@ -127,6 +127,7 @@ AStarMethod::AStarMethod() {
 method::Capabilities AStarMethod::capabilities() const {
   method::Capabilities c;
   c.optimizing = true;  // optimal over the lattice's move graph
+  c.grid_search = true;
   return c;
 }
 

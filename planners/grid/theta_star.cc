@@ -37,6 +37,7 @@ ThetaStarMethod::ThetaStarMethod() {
 method::Capabilities ThetaStarMethod::capabilities() const {
   method::Capabilities c;
   c.optimizing = true;  // minimises length over any-angle paths between lattice points
+  c.grid_search = true;
   return c;
 }
 
