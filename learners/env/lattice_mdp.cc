@@ -23,6 +23,58 @@ const LatticeMdpOptions& Checked(const LatticeMdpOptions& options) {
   return options;
 }
 
+// The field at each valid cell's intended move in each direction, whether or not it collides
+// (the field knows the map only through its repulsive term): the attractive term at the intended
+// landing point, the repulsive term at its worst along the move's unit points (walked until the
+// goal region, as Lattice::Move does). Indexed cell * kDirections + direction.
+std::vector<double> IntendedMoveField(const maps::Lattice& lattice, const PotentialField& field,
+                                      int step, const geometry::Problem& problem) {
+  const int cells = lattice.num_cells();
+  const double spacing = lattice.spacing();
+  std::vector<double> intended_u(static_cast<size_t>(cells) * maps::Lattice::kDirections, 0.0);
+  for (int c = 0; c < cells; ++c) {
+    if (!lattice.IsState(c)) continue;
+    const auto p0 = lattice.Point(c);
+    for (int d = 0; d < maps::Lattice::kDirections; ++d) {
+      geometry::Vec2 p = p0;
+      double repulsive = 0.0;
+      for (int m = 1; m <= step; ++m) {
+        p = {p0.x + m * spacing * maps::Lattice::kDx[d],
+             p0.y + m * spacing * maps::Lattice::kDy[d]};
+        repulsive = std::max(repulsive, field.Repulsive(p));
+        if (geometry::Distance(p, problem.goal) <= problem.goal_tolerance) break;
+      }
+      intended_u[static_cast<size_t>(c) * maps::Lattice::kDirections + d] =
+          field.Attractive(p) + repulsive;
+    }
+  }
+  return intended_u;
+}
+
+// Adds the base reward of a move (Eq. 16 progress, Eq. 17 discrete rank, or none) to *r, given
+// its progress and the best and worst progress of the state's actions.
+void AddBaseReward(const RewardOptions& rw, bool blocked, double progress, double best,
+                   double worst, double* r) {
+  switch (rw.base) {
+    case BaseReward::kSparse:
+      break;
+    case BaseReward::kProgress:
+      if (!blocked) *r += rw.progress_gain * progress;
+      break;
+    case BaseReward::kDiscrete: {
+      // Ties share the rank; a state whose actions all progress alike gets no signal.
+      constexpr double kTie = 1e-9;
+      if (best - worst > kTie) {
+        if (progress >= best - kTie)
+          *r += rw.discrete_gain;
+        else if (progress <= worst + kTie)
+          *r -= rw.discrete_gain;
+      }
+      break;
+    }
+  }
+}
+
 }  // namespace
 
 const char* ToString(BaseReward reward) {
@@ -150,30 +202,10 @@ void LatticeMdp::BuildTables(const geometry::Problem& problem) {
   std::vector<double> progress(A);
   std::vector<int32_t> landing(A);
 
-  // Field-seeded initial values look at the intended move, whether or not it collides (the
-  // field knows the map only through its repulsive term): the attractive term at the intended
-  // landing point, the repulsive term at its worst along the move's unit points (walked until
-  // the goal region, as Lattice::Move does).
-  std::vector<double> intended_u;
-  if (use.init) {
-    intended_u.assign(static_cast<size_t>(cells) * maps::Lattice::kDirections, 0.0);
-    for (int c = 0; c < cells; ++c) {
-      if (!lattice_.IsState(c)) continue;
-      const auto p0 = lattice_.Point(c);
-      for (int d = 0; d < maps::Lattice::kDirections; ++d) {
-        geometry::Vec2 p = p0;
-        double repulsive = 0.0;
-        for (int m = 1; m <= options_.step; ++m) {
-          p = {p0.x + m * spacing * maps::Lattice::kDx[d],
-               p0.y + m * spacing * maps::Lattice::kDy[d]};
-          repulsive = std::max(repulsive, field_.Repulsive(p));
-          if (geometry::Distance(p, problem.goal) <= problem.goal_tolerance) break;
-        }
-        intended_u[static_cast<size_t>(c) * maps::Lattice::kDirections + d] =
-            field_.Attractive(p) + repulsive;
-      }
-    }
-  }
+  // Field-seeded initial values look at the intended move, whether or not it collides.
+  const std::vector<double> intended_u =
+      use.init ? IntendedMoveField(lattice_, field_, options_.step, problem)
+               : std::vector<double>{};
   // Progress and distance are measured in longest moves, one scale for every action set: with
   // progress_gain <= distance_cost the Euclidean progress never promises more than the moves
   // still to make cost, so zero initial Q-values stay optimistic.
@@ -221,24 +253,7 @@ void LatticeMdp::BuildTables(const geometry::Problem& problem) {
         double r = -rw.step_cost - rw.distance_cost * length / move_length;
         if (t.outcome == kGoal) r += rw.goal_reward;
         if (t.outcome == kCollision) r -= rw.collision_penalty;
-        switch (rw.base) {
-          case BaseReward::kSparse:
-            break;
-          case BaseReward::kProgress:
-            if (!blocked) r += rw.progress_gain * progress[a];
-            break;
-          case BaseReward::kDiscrete: {
-            // Ties share the rank; a state whose actions all progress alike gets no signal.
-            constexpr double kTie = 1e-9;
-            if (best - worst > kTie) {
-              if (progress[a] >= best - kTie)
-                r += rw.discrete_gain;
-              else if (progress[a] <= worst + kTie)
-                r -= rw.discrete_gain;
-            }
-            break;
-          }
-        }
+        AddBaseReward(rw, blocked, progress[a], best, worst, &r);
         if (use.reward) r += options_.field_reward_gain * cell_potential_[next_cell];
         if (use.shaping) {
           // Terminal states have Phi = 0, which keeps shaping policy-invariant in episodic tasks.
