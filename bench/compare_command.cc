@@ -17,6 +17,7 @@
 #include "bench/commands.h"
 #include "bench/record.h"
 #include "bench/record_file.h"
+#include "bench/registry.h"
 #include "method/errors.h"
 #include "results/run.h"
 #include "results/stats.h"
@@ -125,6 +126,32 @@ int Solved(const Group& g) {
       std::count_if(g.begin(), g.end(), [](const auto& r) { return r.solved; }));
 }
 
+/// Whether what a configuration finds depends on the iterations its wall-clock budget allowed:
+/// an anytime planner (its method's capabilities, or records that improved their cost) or a
+/// control planner (kinematic, not a learner: it propagates controls for as long as it may).
+bool Iterates(const Group& a, const Group& b) {
+  const auto improves = [](const results::Run& r) { return r.progress.size() > 1; };
+  if (std::any_of(a.begin(), a.end(), improves) || std::any_of(b.begin(), b.end(), improves))
+    return true;
+  const results::Run& any = a.empty() ? b.front() : a.front();
+  const method::MethodInfo* info = FindMethod(any.method);
+  if (!info) return true;  // a method this build lacks: nothing says its clock does not matter
+  const method::Capabilities c = info->make()->capabilities();
+  return c.anytime || (c.kinematic && !c.learns);
+}
+
+/// Whether a run that stopped at its time limit may have lost its seed to the clock: a run of a
+/// configuration that iterates (Iterates), or a learner that the clock stopped before its
+/// budget of episodes. A planner that does not iterate (astar, theta-star, rrt-connect) or a
+/// learner that spent its episodes has failed whatever the machine: its timeout is the
+/// method's.
+bool LostToTheClock(const results::Run& r, bool iterates) {
+  if (r.status != "timeout") return false;
+  if (iterates) return true;
+  const auto episodes = r.extra.find("episodes");
+  return episodes != r.extra.end() && r.max_episodes && episodes->second < *r.max_episodes;
+}
+
 /// The success-rate row of configuration `label` on `scene`: base runs `a`, new runs `b`.
 Row SuccessRow(const std::string& scene, const std::string& label, const Group& a, const Group& b,
                const CompareOptions& o) {
@@ -144,22 +171,30 @@ Row SuccessRow(const std::string& scene, const std::string& label, const Group& 
   success.p = NAN;                                        // counts, not a sample: no rank test
   success.delta = NAN;
   if (success.new_mean < success.base_mean - o.max_success_drop - 1e-12) {
-    // Seed by seed: a run that now stops at its time limit lost to the clock (a loaded
-    // machine gives an anytime or control planner fewer iterations); any other loss
-    // (infeasible, approximate, crash, a seed missing) is the method's.
-    int lost_to_time = 0, lost_otherwise = 0;
+    // Seed by seed: a run that now stops at its time limit lost to the clock when a loaded
+    // machine could have caused it (LostToTheClock); any other loss (infeasible, approximate,
+    // crash, a seed missing, a grid search that timed out) is the method's.
+    const bool iterates = Iterates(a, b);
+    int lost_to_time = 0, lost_otherwise = 0, timed_out = 0;
     for (const auto& ra : a) {
       if (!ra.solved) continue;
       const auto rb =
           std::find_if(b.begin(), b.end(), [&](const auto& r) { return r.seed == ra.seed; });
       if (rb != b.end() && rb->solved) continue;
-      ++(rb != b.end() && rb->status == "timeout" ? lost_to_time : lost_otherwise);
+      const bool clock = rb != b.end() && LostToTheClock(*rb, iterates);
+      ++(clock ? lost_to_time : lost_otherwise);
+      timed_out += !clock && rb != b.end() && rb->status == "timeout";
     }
     const bool clock = lost_otherwise == 0 && lost_to_time > 0;
     success.flag = clock ? "timing regression" : "regression";
-    success.why =
-        "success rate fell" +
-        (clock ? " (" + std::to_string(lost_to_time) + " seeds now stop at their time limit)" : "");
+    success.why = "success rate fell";
+    if (clock) {
+      success.why += " (" + std::to_string(lost_to_time) + " seeds now stop at their time limit)";
+    } else if (timed_out > 0) {
+      success.why += " (" + std::to_string(timed_out) +
+                     " seeds now time out, which a method that does not iterate, or a learner "
+                     "that spent its episodes, does not do for want of time)";
+    }
   } else if (success.new_mean > success.base_mean + 1e-12) {
     success.flag = "improvement";
   }

@@ -67,6 +67,7 @@ Run RunFromJson(const json& r) {
   if (r.contains("kind") && r["kind"].is_string()) run.kind = r["kind"].get<std::string>();
   run.train_s = Number(r, "train_s");
   run.episodes = Number(r, "episodes");
+  run.max_episodes = Number(r, "max_episodes");
   if (!r.contains("seed") || !r["seed"].is_number_integer() || r["seed"].get<long long>() < 0) {
     throw std::runtime_error("'seed' is missing or not a non-negative integer");
   }

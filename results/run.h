@@ -35,6 +35,7 @@ struct Run {
   std::string kind;
   std::optional<double> train_s;
   std::optional<double> episodes;
+  std::optional<double> max_episodes;  ///< the budget's training episodes (every record has it)
   uint64_t seed = 0;
   bool solved = false;
   std::optional<bool> path_valid;  ///< null when the run returned no path

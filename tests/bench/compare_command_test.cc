@@ -2,6 +2,7 @@
 // regression (exit 1), an unchanged rerun is not (exit 0), and a timing only fails with --timings.
 #include <gtest/gtest.h>
 
+#include <filesystem>
 #include <nlohmann/json.hpp>
 #include <sstream>
 #include <string>
@@ -71,25 +72,112 @@ TEST(Compare, ASuccessRateDropIsARegressionUnlessWithinTheAllowedDrop) {
   EXPECT_EQ(Planbench({"compare", base, fewer, "--max-success-drop", "0.2"}).status, 0);
 }
 
-TEST(Compare, SeedsLostToTheTimeLimitAreATimingRegressionNotAFailure) {
-  TempDir dir;
-  const std::string base = RunWith(dir, "base", "");
-  // The same configuration on a machine too slow for its time limit: killed as timeouts.
+/// Rewrites every record of `label` in DIR/records.jsonl with `edit`.
+template <class Edit>
+void EditRecords(const std::string& dir, const std::string& label, Edit edit) {
+  std::istringstream in(ReadText(dir + "/records.jsonl"));
+  std::string line, out;
+  while (std::getline(in, line)) {
+    auto j = nlohmann::json::parse(line);
+    if (j["label"] == label) edit(j);
+    out += j.dump() + "\n";
+  }
+  WriteText(dir + "/records.jsonl", out);
+}
+
+/// Gives every record of `label` two progress samples, as an anytime planner's records have.
+void MarkAnytime(const std::string& dir, const std::string& label) {
+  EditRecords(dir, label, [](nlohmann::json& j) {
+    j["progress"] = {{0.01, 500.0}, {0.02, 400.0}};
+  });
+}
+
+/// A copy of `base` into DIR/NAME whose records of `label` stopped at their time limit unsolved.
+std::string TimedOutCopy(const TempDir& dir, const std::string& base, const std::string& name,
+                         const std::string& label) {
+  const std::string out = dir.File(name);
+  std::filesystem::create_directories(out);
+  std::filesystem::copy(
+      base, out,
+      std::filesystem::copy_options::recursive | std::filesystem::copy_options::overwrite_existing);
+  EditRecords(out, label, [](nlohmann::json& j) {
+    j["status"] = "timeout";
+    j["solved"] = false;
+    j["path"] = nlohmann::json::array();
+  });
+  return out;
+}
+
+/// Runs the line with a delay past its time limit into DIR/late: every seed a timeout.
+std::string RunLate(const TempDir& dir) {
   const std::string file = dir.File("late.yaml");
   WriteText(file,
             "format: planbench-experiment/1\nname: c\nseeds: 6\nscenes: [{generate: {seed: 1, "
             "num_boxes: 0, num_circles: 0}, name: empty}]\nbudget: {time_limit_s: 0.05}\n"
             "methods:\n  - {method: test-straight, label: line, set: {delay_s: 0.5}}\n"
             "  - {method: astar}\n");
-  ASSERT_EQ(
+  EXPECT_EQ(
       Planbench({"run", file, "--out", dir.File("late"), "--no-report", "--grace", "0"}).status, 0);
-  const auto r = Planbench({"compare", base, dir.File("late")});
+  return dir.File("late");
+}
+
+TEST(Compare, SeedsAnIteratingPlannerLostToTheTimeLimitAreATimingRegressionNotAFailure) {
+  TempDir dir;
+  const std::string base = RunWith(dir, "base", "");
+  // An anytime planner on a machine too slow for its time limit: killed as timeouts.
+  const std::string late = RunLate(dir);
+  MarkAnytime(base, "line");
+  MarkAnytime(late, "line");
+  const auto r = Planbench({"compare", base, late});
   EXPECT_EQ(r.status, 0) << r.out;
   EXPECT_NE(r.out.find("**timing regression**: success rate fell (6 seeds now stop at their time "
                        "limit)"),
             std::string::npos)
       << r.out;
-  EXPECT_EQ(Planbench({"compare", base, dir.File("late"), "--timings"}).status, 1);
+  EXPECT_EQ(Planbench({"compare", base, late, "--timings"}).status, 1);
+}
+
+TEST(Compare, AMethodThatDoesNotIterateAndNowTimesOutHasRegressed) {
+  TempDir dir;
+  const std::string base = RunWith(dir, "base", "");
+  // test-straight answers at once, as a grid search or rrt-connect would: its timeouts are not
+  // the machine's doing.
+  const auto r = Planbench({"compare", base, RunLate(dir)});
+  EXPECT_EQ(r.status, 1) << r.out;
+  EXPECT_NE(r.out.find("**regression**: success rate fell (6 seeds now time out"),
+            std::string::npos)
+      << r.out;
+  // astar timing out on every seed (a search that loops for ever) fails too.
+  const auto astar = Planbench({"compare", base, TimedOutCopy(dir, base, "astar-late", "astar")});
+  EXPECT_EQ(astar.status, 1) << astar.out;
+  EXPECT_NE(astar.out.find("| empty | astar | success rate |"), std::string::npos) << astar.out;
+}
+
+TEST(Compare, ALearnerThatSpentItsEpisodesHasRegressedButNotOneTheClockStopped) {
+  TempDir dir;
+  const std::string base = RunWith(dir, "base", "");
+  const auto as_learner = [](long episodes) {
+    return [episodes](nlohmann::json& j) {
+      j["method"] = "q-learning";
+      j["max_episodes"] = 5000;
+      j["extra"]["episodes"] = episodes;
+    };
+  };
+  EditRecords(base, "line", as_learner(200));
+  const std::string spent = TimedOutCopy(dir, base, "spent", "line");
+  EditRecords(spent, "line", as_learner(5000));
+  const auto r = Planbench({"compare", base, spent});
+  EXPECT_EQ(r.status, 1) << r.out;
+  EXPECT_NE(r.out.find("**regression**: success rate fell (6 seeds now time out"),
+            std::string::npos)
+      << r.out;
+  const std::string stopped = TimedOutCopy(dir, base, "stopped", "line");
+  EditRecords(stopped, "line", as_learner(1200));
+  const auto c = Planbench({"compare", base, stopped});
+  EXPECT_EQ(c.status, 0) << c.out;
+  EXPECT_NE(c.out.find("**timing regression**: success rate fell (6 seeds now stop"),
+            std::string::npos)
+      << c.out;
 }
 
 TEST(Compare, ATimingRegressionIsFlaggedButFailsOnlyWithTimings) {
@@ -104,19 +192,6 @@ TEST(Compare, ATimingRegressionIsFlaggedButFailsOnlyWithTimings) {
   EXPECT_NE(line.find("**timing regression**"), std::string::npos) << line;
   EXPECT_NE(r.out.find("**PASS**: 0 regressions"), std::string::npos) << r.out;
   EXPECT_EQ(Planbench({"compare", base, slow, "--timings"}).status, 1);
-}
-
-/// Gives every record of `label` in DIR/records.jsonl two progress samples, as an anytime
-/// planner's records have.
-void MarkAnytime(const std::string& dir, const std::string& label) {
-  std::istringstream in(ReadText(dir + "/records.jsonl"));
-  std::string line, out;
-  while (std::getline(in, line)) {
-    auto j = nlohmann::json::parse(line);
-    if (j["label"] == label) j["progress"] = {{0.01, 500.0}, {0.02, 400.0}};
-    out += j.dump() + "\n";
-  }
-  WriteText(dir + "/records.jsonl", out);
 }
 
 TEST(Compare, AnAnytimePlannersLongerPathIsATimingRegressionNotAFailure) {
