@@ -138,11 +138,13 @@ bool SafeLabel(const std::string& label) {
 
 method::Budget ReadBudget(const Reader& r, const YAML::Node& node, method::Budget budget,
                           const std::string& where) {
-  r.ExpectMap(node, where, {}, {"time_limit_s", "max_episodes", "memory_limit_mb"});
+  r.ExpectMap(node, where, {}, {"time_limit_s", "max_episodes", "memory_limit_mb", "iterations"});
   if (node["time_limit_s"])
     budget.time_limit_s = r.Positive(node["time_limit_s"], where + ".time_limit_s");
   if (node["max_episodes"])
     budget.max_episodes = r.Integer(node["max_episodes"], where + ".max_episodes", 1);
+  if (node["iterations"])
+    budget.iterations = r.Integer(node["iterations"], where + ".iterations", 1);
   if (node["memory_limit_mb"]) {
     budget.memory_limit_mb = r.Positive(node["memory_limit_mb"], where + ".memory_limit_mb");
     if (budget.memory_limit_mb < 16)
@@ -410,7 +412,7 @@ class Builder {
                         o.smooth == m.smooth && o.budget.time_limit_s == m.budget.time_limit_s &&
                         o.budget.max_episodes == m.budget.max_episodes &&
                         o.budget.memory_limit_mb == m.budget.memory_limit_mb &&
-                        o.train_set == m.train_set;
+                        o.budget.iterations == m.budget.iterations && o.train_set == m.train_set;
       if (!same) {
         r.Fail(node, "label '" + m.label + "' already names a different configuration (" + o.where +
                          "): give this one another label");

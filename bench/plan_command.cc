@@ -49,6 +49,7 @@ struct PlanArgs {
   uint64_t seed = 1;
   double time_limit = 0.0;  ///< 0: the method's default (MethodInfo::default_time_limit_s)
   long episodes = 0;
+  long iterations = 0;
   bool smooth = false;
 };
 
@@ -74,6 +75,11 @@ void AddPlanCommand(CLI::App* app) {
   cmd->add_option("--episodes,--max-episodes", args->episodes,
                   "learners: training episode budget, >= 1 (experiment key max_episodes; "
                   "default 5000)")
+      ->check(PositiveInteger());
+  cmd->add_option("--iterations", args->iterations,
+                  "planners: a budget of work, >= 1: iterations of the planner's loop (a grid "
+                  "search's expansions), the time limit staying the safety net (experiment key "
+                  "iterations)")
       ->check(PositiveInteger());
   cmd->add_flag("--smooth", args->smooth, "smooth the method's path with the Ceres smoother");
   cmd->add_option("--json", args->json_file, "write the run record to FILE (- for stdout)");
@@ -102,6 +108,7 @@ void AddPlanCommand(CLI::App* app) {
       const bool time_limit_default = !(args->time_limit > 0.0);
       budget.time_limit_s = time_limit_default ? DefaultTimeLimit(args->method) : args->time_limit;
       if (args->episodes > 0) budget.max_episodes = args->episodes;
+      budget.iterations = args->iterations;
       const std::string bad = budget.Validate();
       if (!bad.empty()) throw method::ConfigError("budget", 0, bad);
       const auto world = scene.BuildWorld();

@@ -38,6 +38,7 @@ json Base(const RunSpec& spec) {
   r["time_limit_s"] = spec.budget.time_limit_s;
   r["time_limit_source"] = spec.time_limit_default ? "method default" : "budget";
   r["max_episodes"] = spec.budget.max_episodes;
+  if (spec.budget.iterations > 0) r["iterations"] = spec.budget.iterations;
   r["params"] = spec.params;
   return r;
 }
@@ -58,6 +59,7 @@ json MakeRecord(const RunSpec& spec, const method::MethodResult& result,
   r["convergence_time_s"] = Optional(result.convergence_time_s);
   r["convergence_episodes"] =
       result.convergence_episodes ? json(*result.convergence_episodes) : json();
+  if (!result.stopped_by.empty()) r["stopped_by"] = result.stopped_by;
   r["last_improvement_s"] = Optional(result.last_improvement_s);
   json p = json::array();
   for (const auto& pose : path) p.push_back({pose.x, pose.y, pose.theta});

@@ -11,6 +11,7 @@ std::string Budget::Validate() const {
            "much longer deadlines)";
   }
   if (max_episodes <= 0) return "max_episodes must be > 0";
+  if (iterations < 0) return "iterations must be >= 0";
   if (!(memory_limit_mb > 0.0)) return "memory_limit_mb must be > 0";
   if (memory_limit_mb > kMaxMemoryLimitMb) return "memory_limit_mb must be at most 1e6 (1 TB)";
   return "";

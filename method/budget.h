@@ -18,6 +18,12 @@ struct Budget {
   double time_limit_s = 1.0;      ///< wall time for the whole query (learners: training + rollout)
   long max_episodes = 5000;       ///< learners: training episodes
   double memory_limit_mb = 4096;  ///< enforced by the runner, recorded by everyone
+  /// A budget of work for the planners (0: none, the time limit alone): the iterations of the
+  /// planner's own loop, counted as OMPL's IterationTerminationCondition counts them (calls of
+  /// the termination condition), or a grid search's expansions. A loaded machine cannot change
+  /// it: with a fixed seed the same iterations run and the same path comes back. The time limit
+  /// stays the safety net, and a run it ends says so (MethodResult::stopped_by).
+  long iterations = 0;
 
   /// Returns an empty string when valid, else the name of the bad field and why.
   std::string Validate() const;

@@ -65,6 +65,10 @@ struct MethodResult {
   std::vector<EpisodeSample> learning_curve;  ///< learners
   std::map<std::string, double> extra;        ///< method-specific numbers (graph states, ...)
   std::string note;                           ///< anything the record should say (fallbacks)
+  /// Which budget ended the search: "iterations" (Budget::iterations spent), "time_limit" (the
+  /// clock ended a run on a budget of iterations: the safety net, not the work budget), or ""
+  /// (the method ended on its own, or ran on the time limit alone).
+  std::string stopped_by;
 };
 
 /// What Method::Train returns: the training run's account (its record is written like a run's).

@@ -40,9 +40,11 @@ geometry::Obstacle ObstacleFromJson(const json& j) {
 }
 
 json BudgetToJson(const method::Budget& b) {
-  return {{"time_limit_s", b.time_limit_s},
-          {"max_episodes", b.max_episodes},
-          {"memory_limit_mb", b.memory_limit_mb}};
+  json j = {{"time_limit_s", b.time_limit_s},
+            {"max_episodes", b.max_episodes},
+            {"memory_limit_mb", b.memory_limit_mb}};
+  if (b.iterations > 0) j["iterations"] = b.iterations;  // absent: none (older files too)
+  return j;
 }
 
 method::Budget BudgetFromJson(const json& j) {
@@ -50,6 +52,7 @@ method::Budget BudgetFromJson(const json& j) {
   b.time_limit_s = j.at("time_limit_s");
   b.max_episodes = j.at("max_episodes");
   b.memory_limit_mb = j.at("memory_limit_mb");
+  b.iterations = j.value("iterations", 0L);
   return b;
 }
 

@@ -32,8 +32,8 @@ namespace {
 // box (gi0, gj0)-(gi1, gj1).
 template <class Lattice>
 LatticeSearchResult Search(const Lattice& lattice, int start_cell, const AStarOptions& options,
-                           std::chrono::steady_clock::time_point start, double deadline_s, int gi0,
-                           int gj0, int gi1, int gj1) {
+                           std::chrono::steady_clock::time_point start, double deadline_s,
+                           long max_expansions, int gi0, int gj0, int gi1, int gj1) {
   LatticeSearchResult result;
   const int n = lattice.num_cells();
   if (start_cell < 0 || start_cell >= n || !lattice.IsState(start_cell) || gi1 < 0) return result;
@@ -65,6 +65,11 @@ LatticeSearchResult Search(const Lattice& lattice, int start_cell, const AStarOp
       result.timed_out = true;
       return result;
     }
+    if (max_expansions > 0 && result.expanded > max_expansions) {
+      result.expanded = max_expansions;
+      result.out_of_work = true;
+      return result;
+    }
     if (lattice.IsGoal(top.vertex)) {
       result.found = true;
       result.cost = g[top.vertex];
@@ -92,7 +97,7 @@ LatticeSearchResult Search(const Lattice& lattice, int start_cell, const AStarOp
 LatticeSearchResult LatticeAStarSearch(const maps::Lattice& lattice, int start_cell,
                                        const AStarOptions& options,
                                        std::chrono::steady_clock::time_point start,
-                                       double deadline_s) {
+                                       double deadline_s, long max_expansions) {
   int gi0 = lattice.nx(), gj0 = lattice.ny(), gi1 = -1, gj1 = -1;
   for (int c = 0; c < lattice.num_cells(); ++c) {
     if (!lattice.IsGoal(c)) continue;
@@ -101,13 +106,14 @@ LatticeSearchResult LatticeAStarSearch(const maps::Lattice& lattice, int start_c
     gi1 = std::max(gi1, lattice.I(c));
     gj1 = std::max(gj1, lattice.J(c));
   }
-  return Search(lattice, start_cell, options, start, deadline_s, gi0, gj0, gi1, gj1);
+  return Search(lattice, start_cell, options, start, deadline_s, max_expansions, gi0, gj0, gi1,
+                gj1);
 }
 
 LatticeSearchResult LatticeAStarSearch(const grid::LazyLattice& lattice, int start_cell,
                                        const AStarOptions& options,
                                        std::chrono::steady_clock::time_point start,
-                                       double deadline_s) {
+                                       double deadline_s, long max_expansions) {
   int gi0 = lattice.nx(), gj0 = lattice.ny(), gi1 = -1, gj1 = -1;
   for (int c : lattice.goal_cells()) {
     gi0 = std::min(gi0, lattice.I(c));
@@ -115,7 +121,8 @@ LatticeSearchResult LatticeAStarSearch(const grid::LazyLattice& lattice, int sta
     gi1 = std::max(gi1, lattice.I(c));
     gj1 = std::max(gj1, lattice.J(c));
   }
-  return Search(lattice, start_cell, options, start, deadline_s, gi0, gj0, gi1, gj1);
+  return Search(lattice, start_cell, options, start, deadline_s, max_expansions, gi0, gj0, gi1,
+                gj1);
 }
 
 AStarMethod::AStarMethod() {
@@ -141,14 +148,18 @@ method::MethodResult AStarMethod::Solve(const geometry::Problem& problem,
     ends.failure->planning_time_s = clock.Seconds();
     return *ends.failure;
   }
-  const LatticeSearchResult search =
-      LatticeAStarSearch(lattice, ends.start_cell, options_, clock.start(), budget.time_limit_s);
+  const LatticeSearchResult search = LatticeAStarSearch(
+      lattice, ends.start_cell, options_, clock.start(), budget.time_limit_s, budget.iterations);
   method::MethodResult result;
   result.extra["expanded"] = static_cast<double>(search.expanded);
   result.extra["lattice_checks"] = static_cast<double>(lattice.checks());
-  if (search.timed_out) {
+  if (budget.iterations > 0 && (search.timed_out || search.out_of_work))
+    result.stopped_by = search.out_of_work ? "iterations" : "time_limit";
+  if (search.timed_out || search.out_of_work) {
     result.status = method::Status::kTimeout;
-    result.note = "the budget ended before the search did";
+    result.note = search.out_of_work ? "the budget of " + std::to_string(budget.iterations) +
+                                           " expansions ended before the search did"
+                                     : "the budget ended before the search did";
   } else if (!search.found) {
     result.status = method::Status::kInfeasible;
     result.note =

@@ -156,7 +156,7 @@ method::MethodResult ThetaStarMethod::Solve(const geometry::Problem& problem,
   };
   long expanded = 0;
   int reached = -1;
-  bool timed_out = false;
+  bool timed_out = false, out_of_work = false;
   while (!open.empty()) {
     const grid::OpenEntry top = open.top();
     open.pop();
@@ -167,6 +167,11 @@ method::MethodResult ThetaStarMethod::Solve(const geometry::Problem& problem,
     ++expanded;
     if (clock.Seconds() > budget.time_limit_s) {
       timed_out = true;
+      break;
+    }
+    if (budget.iterations > 0 && expanded > budget.iterations) {
+      expanded = budget.iterations;
+      out_of_work = true;
       break;
     }
     if (is_goal(s)) {
@@ -185,7 +190,13 @@ method::MethodResult ThetaStarMethod::Solve(const geometry::Problem& problem,
   result.extra["expanded"] = static_cast<double>(expanded);
   result.extra["line_of_sight_checks"] = static_cast<double>(line_of_sight_checks);
   result.extra["lattice_spacing"] = spacing;
-  if (reached < 0) {
+  if (budget.iterations > 0 && (timed_out || out_of_work))
+    result.stopped_by = out_of_work ? "iterations" : "time_limit";
+  if (out_of_work) {
+    result.status = method::Status::kTimeout;
+    result.note = "the budget of " + std::to_string(budget.iterations) +
+                  " expansions ended before the search did";
+  } else if (reached < 0) {
     result.status = timed_out ? method::Status::kTimeout : method::Status::kInfeasible;
     result.note = timed_out ? "the budget ended before the search did"
                             : "no path at this resolution: no path through the refined "

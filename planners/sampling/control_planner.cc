@@ -306,6 +306,7 @@ method::MethodResult OmplControlMethod::Solve(const geometry::Problem& problem,
         ob::Cost(std::numeric_limits<double>::infinity()));
   }
   sampling::AnytimeMonitor monitor(clock.start(), budget.time_limit_s, nullptr);
+  monitor.LimitIterations(budget.iterations);
   auto cost_of = [&](const oc::PathControl& path) {
     double cost = 0.0;
     for (std::size_t i = 0; i + 1 < path.getStateCount(); ++i) {
@@ -345,12 +346,19 @@ method::MethodResult OmplControlMethod::Solve(const geometry::Problem& problem,
     } else {
       // OMPL 1.5's SST neither exposes its best cost nor calls back on improvements, and it
       // publishes its solution only when solve() returns. It keeps its tree between calls, so
-      // it runs in short slices and the best exact solution is read after each one.
+      // it runs in short slices and the best exact solution is read after each one. On a
+      // budget of iterations a slice is a count of them, so that the same solutions are
+      // published whatever the machine's speed.
       constexpr double kSlice = 0.005;
-      while (!monitor.ShouldStop()) {
+      constexpr long kSliceIterations = 500;
+      while (!monitor.ShouldStop(false)) {
         const double slice_end = monitor.Elapsed() + kSlice;
-        status = planner->solve(ob::PlannerTerminationCondition(
-            [&] { return monitor.ShouldStop() || monitor.Elapsed() >= slice_end; }));
+        const long slice_calls = monitor.calls() + kSliceIterations;
+        const bool by_work = budget.iterations > 0;
+        status = planner->solve(ob::PlannerTerminationCondition([&] {
+          return monitor.ShouldStop() ||
+                 (by_work ? monitor.calls() >= slice_calls : monitor.Elapsed() >= slice_end);
+        }));
         if (pdef->hasExactSolution()) monitor.Report(solution_cost());
       }
       if (pdef->hasExactSolution()) status = ob::PlannerStatus::EXACT_SOLUTION;

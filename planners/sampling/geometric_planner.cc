@@ -352,6 +352,7 @@ method::MethodResult OmplGeometricMethod::Solve(const geometry::Problem& problem
         ob::Cost(std::numeric_limits<double>::infinity()));
   }
   sampling::AnytimeMonitor monitor(clock.start(), budget.time_limit_s, best_cost);
+  monitor.LimitIterations(budget.iterations);
   const ob::PlannerTerminationCondition deadline([&monitor] { return monitor.ShouldStop(); });
   const ob::PlannerTerminationCondition ptc =
       stop_on_first ? ob::plannerOrTerminationCondition(

@@ -112,9 +112,21 @@ void AnytimeMonitor::Report(double cost) {
     progress_.push_back({Elapsed(), cost});
 }
 
-bool AnytimeMonitor::ShouldStop() {
+void AnytimeMonitor::Stopped(const char* why) {
+  std::lock_guard<std::mutex> lock(gap_mutex_);
+  if (stopped_by_.empty()) stopped_by_ = why;
+}
+
+bool AnytimeMonitor::ShouldStop(bool counts) {
+  if (max_iterations_ > 0 && (counts ? ++calls_ : calls_.load()) > max_iterations_) {
+    Stopped("iterations");
+    return true;
+  }
   const Clock::time_point now = Clock::now();
-  if (now >= deadline_) return true;
+  if (now >= deadline_) {
+    Stopped("time_limit");
+    return true;
+  }
   {
     // Stop when the planner's next look at its condition would come well after the deadline:
     // BIT* and ABIT* start a batch, PRM* a roadmap step, without looking (30-60 ms of ABIT* on
@@ -135,7 +147,10 @@ bool AnytimeMonitor::ShouldStop() {
       }
     }
     last_call_ = now;
-    if (now + second_gap_ >= deadline_ + overrun_) return true;
+    if (now + second_gap_ >= deadline_ + overrun_) {
+      if (stopped_by_.empty()) stopped_by_ = "time_limit";
+      return true;
+    }
   }
   if (!best_cost_) return false;
   std::unique_lock<std::mutex> lock(mutex_, std::try_to_lock);
@@ -149,6 +164,12 @@ bool AnytimeMonitor::ShouldStop() {
 }
 
 void AnytimeMonitor::Finish(double final_cost, double time_s, method::MethodResult* result) {
+  if (max_iterations_ > 0) {
+    std::lock_guard<std::mutex> lock(gap_mutex_);
+    result->stopped_by = stopped_by_;
+    result->extra["condition_calls"] =
+        static_cast<double>(std::min(calls_.load(), max_iterations_));
+  }
   std::lock_guard<std::mutex> lock(mutex_);
   if (std::isfinite(final_cost)) {
     // Planners print their best cost with a few digits; the returned path's exact cost then

@@ -3,10 +3,12 @@
 /// random number generation for one run, watching an anytime planner's best cost, and reading
 /// how a run ended.
 
+#include <atomic>
 #include <chrono>
 #include <cstdint>
 #include <functional>
 #include <mutex>
+#include <string>
 #include <vector>
 
 #include "method/method.h"
@@ -86,7 +88,16 @@ class AnytimeMonitor {
   /// second longest wait between two calls so far, would come after it by more than 20 ms or a
   /// tenth of the budget, whichever is more. (A first solution is not watched here: OMPL stops
   /// there itself, see stop_on_first_solution in the adapters.)
-  bool ShouldStop();
+  /// With a budget of iterations (LimitIterations), true from the call after the last
+  /// iteration's, each call counting one (`counts` false: a look that is not an iteration).
+  bool ShouldStop(bool counts = true);
+
+  /// A budget of work: the planner stops after `iterations` calls of its condition, as OMPL's
+  /// IterationTerminationCondition counts them; the time limit stays the safety net. Before the
+  /// planner runs.
+  void LimitIterations(long iterations) { max_iterations_ = iterations; }
+  /// Calls of the condition so far that counted.
+  long calls() const { return calls_.load(); }
 
   /// Reports a new best cost now (for planners that call back on each improvement instead of
   /// exposing a best-cost property). Thread-safe.
@@ -96,11 +107,14 @@ class AnytimeMonitor {
   double Elapsed() const;
 
   /// Records the final cost of the returned path at `time_s` (an improvement the last poll
-  /// missed) and fills progress, convergence_time_s and last_improvement_s of `result`.
+  /// missed) and fills progress, convergence_time_s and last_improvement_s of `result`, and,
+  /// on a budget of iterations, stopped_by and extra["condition_calls"].
   void Finish(double final_cost, double time_s, method::MethodResult* result);
 
  private:
   void Poll(double now_s);
+  // Notes why the condition first said stop ("iterations" or "time_limit").
+  void Stopped(const char* why);
 
   Clock::time_point start_;
   Clock::time_point deadline_;
@@ -115,6 +129,9 @@ class AnytimeMonitor {
   std::mutex mutex_;
   double last_poll_s_ = -1.0;
   std::vector<method::ProgressSample> progress_;
+  long max_iterations_ = 0;
+  std::atomic<long> calls_{0};
+  std::string stopped_by_;  // guarded by gap_mutex_
 };
 
 }  // namespace planbench::planners::sampling

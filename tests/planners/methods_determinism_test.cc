@@ -94,5 +94,57 @@ TEST(MethodDeterminism, EveryMethodGivesTheSameRecordTwiceWithTheSameSeed) {
   }
 }
 
+// Issue 22's budget of work: every planner but PRM* (two threads), run on a budget of iterations
+// with a short and a long time limit, gives the same record, timings aside, stopped by the
+// iterations; the anytime planners run on (stop_on_first_solution off), so the path is what
+// those iterations found, not the first solution.
+TEST(MethodDeterminism, APlannerOnABudgetOfIterationsGivesTheSamePathWhateverItsTimeLimit) {
+  const auto s = testing::Load("P1");
+  for (const auto& info : bench::AllMethods()) {
+    if (NondeterministicByDesign(info.name) || info.make()->capabilities().learns) continue;
+    const bool grid = info.make()->capabilities().grid_search;
+    std::string error;
+    auto method = bench::MakeMethod(info.name, {}, &error);
+    ASSERT_TRUE(method) << error;
+    bench::RunSpec spec;
+    spec.method = spec.label = info.name;
+    spec.scene = "P1";
+    spec.seed = 3;
+    // Enough for a grid search to finish (P1: a few hundred expansions), and a few thousand
+    // iterations of a sampling planner (about 0.1 s of RRT*).
+    spec.budget.iterations = grid ? 100000 : 2000;
+    std::vector<nlohmann::json> records;
+    for (double limit : {20.0, 60.0}) {
+      spec.budget.time_limit_s = limit;
+      records.push_back(WithoutTimings(bench::SolveAndRecord(*method, s.problem, spec, false)));
+    }
+    EXPECT_EQ(records[0], records[1])
+        << info.name << ": " << nlohmann::json::diff(records[0], records[1]).dump().substr(0, 800);
+    EXPECT_EQ(records[0].value("iterations", 0L), spec.budget.iterations) << info.name;
+    if (grid) {
+      EXPECT_FALSE(records[0].contains("stopped_by")) << info.name << ": it finished its search";
+      EXPECT_EQ(records[0].value("status", ""), "exact") << info.name;
+    } else if (info.make()->capabilities().anytime) {
+      EXPECT_EQ(records[0].value("stopped_by", ""), "iterations") << info.name;
+    }
+  }
+  // A grid search out of expansions says so; so does a planner whose clock ended it first.
+  std::string error;
+  auto astar = bench::MakeMethod("astar", {}, &error);
+  bench::RunSpec spec;
+  spec.method = spec.label = "astar";
+  spec.scene = "P1";
+  spec.budget.iterations = 10;
+  const auto short_of_work = bench::SolveAndRecord(*astar, s.problem, spec, false);
+  EXPECT_EQ(short_of_work.value("status", ""), "timeout");
+  EXPECT_EQ(short_of_work.value("stopped_by", ""), "iterations");
+  auto rrt_star = bench::MakeMethod("rrt-star", {}, &error);
+  spec.method = spec.label = "rrt-star";
+  spec.budget.iterations = 1000000000;
+  spec.budget.time_limit_s = 0.05;
+  const auto by_clock = bench::SolveAndRecord(*rrt_star, s.problem, spec, false);
+  EXPECT_EQ(by_clock.value("stopped_by", ""), "time_limit") << by_clock.dump().substr(0, 400);
+}
+
 }  // namespace
 }  // namespace planbench::planners
