@@ -1,15 +1,16 @@
 add_library(planbench_learners
   registry.cc
   common/convergence.cc common/exploration.cc common/schedule.cc
-  common/lattice_learning.cc common/lattice_options.cc common/policy_file.cc
-  env/lattice_mdp.cc env/potential_field.cc
+  common/lattice_driver.cc common/lattice_learning.cc common/lattice_options.cc
+  common/policy_file.cc common/q_network_file.cc
+  env/lattice_features.cc env/lattice_mdp.cc env/potential_field.cc
   tabular/q_learning.cc tabular/q_table.cc)
 add_library(planbench::learners ALIAS planbench_learners)
 target_link_libraries(planbench_learners PUBLIC planbench::maps)
 # Small Eigen networks (nn/) and the DQN family (dqn/).
 target_sources(planbench_learners PRIVATE nn/mlp.cc nn/loss.cc nn/optimizer.cc)
 target_sources(planbench_learners PRIVATE
-  dqn/dqn_agent.cc dqn/dqn_method.cc dqn/lattice_features.cc dqn/q_network_file.cc
+  dqn/dqn_agent.cc dqn/dqn_method.cc
   dqn/replay_buffer.cc)
 # The continuous differential-drive environment and DDPG / TD3 (env/drive_env, ddpg/).
 target_sources(planbench_learners PRIVATE env/distance_field.cc env/drive_env.cc

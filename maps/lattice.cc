@@ -16,13 +16,21 @@ std::string LatticeOptions::Validate() const {
   return "";
 }
 
+Lattice::Extent Lattice::ExtentOf(const geometry::Problem& problem) {
+  const auto& b = problem.world->bounds();
+  const double s = problem.lattice_spacing;
+  const geometry::Vec2 o = problem.lattice_origin;
+  // Points strictly below the far bound: 0 <= i < (x_max - origin) / spacing.
+  return {std::max(0, static_cast<int>(std::ceil((b.x_max - o.x) / s - 1e-9))),
+          std::max(0, static_cast<int>(std::ceil((b.y_max - o.y) / s - 1e-9)))};
+}
+
 Lattice::Lattice(const geometry::Problem& problem, LatticeOptions options)
     : spacing_(problem.lattice_spacing), origin_(problem.lattice_origin), options_(options) {
   const geometry::World& world = *problem.world;
-  const auto& b = world.bounds();
-  // Points strictly below the far bound: 0 <= i < (x_max - origin) / spacing.
-  nx_ = std::max(0, static_cast<int>(std::ceil((b.x_max - origin_.x) / spacing_ - 1e-9)));
-  ny_ = std::max(0, static_cast<int>(std::ceil((b.y_max - origin_.y) / spacing_ - 1e-9)));
+  const Extent extent = ExtentOf(problem);
+  nx_ = extent.nx;
+  ny_ = extent.ny;
   const int n = num_cells();
   valid_.assign(n, 0);
   goal_.assign(n, 0);

@@ -33,6 +33,13 @@ class Lattice {
   static const int kDx[kDirections];
   static const int kDy[kDirections];
 
+  /// The lattice's points along x and y: those strictly below the far bounds,
+  /// 0 <= i < (x_max - origin) / spacing (what the constructor builds, without building it).
+  struct Extent {
+    int nx = 0, ny = 0;
+  };
+  static Extent ExtentOf(const geometry::Problem& problem);
+
   /// Builds the tables for `problem` (its world, lattice spacing and origin, goal).
   Lattice(const geometry::Problem& problem, LatticeOptions options = {});
 

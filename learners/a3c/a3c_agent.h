@@ -39,7 +39,7 @@
 #include "learners/a3c/shared_network.h"
 #include "learners/common/lattice_learning.h"
 #include "learners/common/lattice_options.h"
-#include "learners/dqn/lattice_features.h"
+#include "learners/env/lattice_features.h"
 #include "learners/env/lattice_mdp.h"
 #include "learners/nn/mlp.h"
 #include "learners/nn/optimizer.h"
@@ -78,7 +78,7 @@ double PolicyLoss(const double* logits, int num_actions, int action, double adva
                   double* d_logits);
 
 /// The agent: the shared actor and critic, their shared Adam statistics, and the workers.
-class A3cAgent {
+class A3cAgent : public LatticeAgent {
  public:
   using Real = LatticeFeatures::Real;
   using Matrix = nn::MatrixT<Real>;
@@ -92,9 +92,9 @@ class A3cAgent {
   /// budget or the time limit); each finished episode is recorded in `log` with the greedy
   /// rollout of the shared policy at that moment, one worker at a time, in the order they end.
   /// An episode cut short by the stop is not recorded. Rethrows a worker's exception.
-  void Train(TrainingLog* log);
+  void Train(TrainingLog* log) override;
   /// The greedy (argmax, lowest index among ties) rollout of the shared actor. Not during Train.
-  const Rollout& GreedyRollout();
+  const Rollout& GreedyRollout() override;
 
   /// What one worker did in the last Train: for the benchmark's CPU-normalised figures.
   struct WorkerStats {
@@ -115,11 +115,13 @@ class A3cAgent {
   const Network& actor() const { return actor_; }
   const Network& critic() const { return critic_; }
   const LatticeFeatures& features() const { return features_; }
-  long max_episode_steps() const { return max_steps_; }
+  long max_episode_steps() const override { return max_steps_; }
   long env_steps() const { return env_steps_.load(); }
   long updates() const { return updates_.load(); }
   /// The mean entropy of the shared policy along the last recorded greedy rollout.
   double greedy_entropy() const { return greedy_entropy_; }
+  /// The record's final_exploration: greedy_entropy() (a3c explores by sampling its policy).
+  double exploration_value() const override { return greedy_entropy_; }
 
  private:
   void RunWorker(int index, TrainingLog* log);

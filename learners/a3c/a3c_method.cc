@@ -1,27 +1,26 @@
 #include "learners/a3c/a3c_method.h"
 
 #include <memory>
+#include <optional>
+#include <vector>
 
-#include "learners/dqn/q_network_file.h"
+#include "learners/common/lattice_driver.h"
+#include "learners/common/q_network_file.h"
 #include "method/errors.h"
 
 namespace planbench::learners {
 
 A3cMethodOptions A3cDefaults() {
   A3cMethodOptions o;
-  LatticeMdpOptions& mdp = o.lattice.mdp;
-  mdp.actions = 4;
-  mdp.step = 3;
-  mdp.headings = 8;
-  mdp.discount = 0.95;
-  mdp.reward.collision_penalty = 30.0;
-  o.lattice.episodes.max_episode_steps = 200;
+  o.lattice = NetworkLearnerPreset(Condition::kM4);
   return o;
 }
 
 A3cMethod::A3cMethod() : options_(A3cDefaults()) {
   auto& p = params();
-  options_.lattice.Declare(p);
+  // a3c explores by sampling its own policy (entropy_beta) and has no Q-values to seed: the
+  // exploration parameters, q_init and field_init_gain are not its.
+  options_.lattice.Declare(p, {/*exploration=*/false, /*q_values=*/false});
   A3cOptions& a = options_.agent;
   DeclareHiddenLayers(p, &a.hidden,
                       "hidden layer widths of the actor and of the critic, comma-separated (tanh)");
@@ -55,16 +54,9 @@ std::string A3cMethod::Validate() const {
   std::string bad = options_.lattice.Validate();
   if (bad.empty()) bad = options_.agent.Validate();
   if (!bad.empty()) return bad;
-  const ExplorationOptions& e = options_.lattice.episodes.exploration;
-  if (e.kind != ExplorationOptions::Kind::kEpsilonGreedy || e.epsilon.start != 0.0 ||
-      e.epsilon.end != 0.0) {
-    return "a3c explores by sampling its own policy (entropy_beta): exploration=boltzmann and "
-           "epsilon_start/epsilon_end other than 0 do not apply to it";
-  }
-  const LatticeMdpOptions& mdp = options_.lattice.mdp;
-  if (mdp.field_use.init || mdp.q_init != 0.0) {
-    return "a3c has no Q-values to seed: potential_field init (or on = reward+init) and q_init "
-           "do not apply to it (use potential_field=reward or shaping)";
+  if (options_.lattice.mdp.field_use.init) {
+    return "a3c has no Q-values to seed: potential_field init (or on = reward+init) does not "
+           "apply to it (use potential_field=reward or shaping)";
   }
   if (!options_.save.empty() && !options_.policy.empty()) {
     return "save and policy together: a loaded network is not trained, so there is nothing new "
@@ -73,60 +65,54 @@ std::string A3cMethod::Validate() const {
   return CheckPolicyParameter(options_.policy, ReadQNetworkHeader, name());
 }
 
+std::string A3cMethod::CheckProblem(const geometry::Problem& problem) const {
+  return CheckPolicyShape(options_.policy, ReadQNetworkHeader, problem, options_.lattice.mdp);
+}
+
+namespace {
+
+/// One Solve of a3c: the agent and its network file (actor and critic).
+class A3cParts : public NetworkSolveParts {
+ public:
+  A3cParts(const geometry::Problem& problem, const A3cMethodOptions& options,
+           const std::string& method, uint64_t seed)
+      : NetworkSolveParts(method), problem_(problem), options_(options), seed_(seed) {}
+  LatticeAgent* MakeAgent(const LatticeMdp& mdp, Clock::time_point /*t0*/,
+                          method::MethodResult* /*result*/) override {
+    A3cAgent& agent = a3c_.emplace(problem_, mdp, options_.lattice.episodes, options_.agent, seed_);
+    file_.Bind({agent.NetworkShapes(), agent.features().names(),
+                [&agent](const std::vector<float>& theta) { agent.LoadParameters(theta); },
+                [&agent] { return agent.Parameters(); }});
+    return agent_ = &agent;
+  }
+  void RecordSetup(Clock::time_point /*t0*/, method::MethodResult* result) override {
+    result->extra["features"] = a3c_->features().size();
+    result->extra["network_parameters"] = static_cast<double>(a3c_->Parameters().size());
+    result->extra["workers"] = options_.agent.workers;
+  }
+  bool BeforeTraining(const method::Budget& /*budget*/, Clock::time_point t0,
+                      method::MethodResult* result) override {
+    result->extra["setup_s"] = SecondsSince(t0);
+    return true;
+  }
+  void AfterTraining(method::MethodResult* result) override {
+    result->extra["env_steps"] = static_cast<double>(a3c_->env_steps());
+    result->extra["updates"] = static_cast<double>(a3c_->updates());
+  }
+
+ private:
+  const geometry::Problem& problem_;
+  const A3cMethodOptions& options_;
+  uint64_t seed_;
+  std::optional<A3cAgent> a3c_;
+};
+
+}  // namespace
+
 method::MethodResult A3cMethod::Solve(const geometry::Problem& problem,
                                       const method::Budget& budget, uint64_t seed) {
-  const auto t0 = Clock::now();
-  method::MethodResult result;
-  const LatticeLearnerOptions& lattice_options = options_.lattice;
-  if (RefuseSetupOverBudget(problem, lattice_options.mdp, budget, t0, &result)) return result;
-  const LatticeMdp mdp(problem, lattice_options.mdp);
-  if (OutOfTime("while the lattice MDP was built", budget, t0, &result)) return result;
-  if (RefuseUnlearnable(problem, mdp, t0, &result)) return result;
-  A3cAgent agent(problem, mdp, lattice_options.episodes, options_.agent, seed);
-  if (OutOfTime("while the state features and networks were made", budget, t0, &result)) {
-    return result;
-  }
-  result.extra["features"] = agent.features().size();
-  result.extra["network_parameters"] = static_cast<double>(agent.Parameters().size());
-  result.extra["max_episode_steps"] = static_cast<double>(agent.max_episode_steps());
-  result.extra["workers"] = options_.agent.workers;
-  const maps::Lattice& lattice = mdp.lattice();
-  QNetworkFile file;
-  file.method = name();
-  file.scene = problem.scene_name;
-  file.shape = {lattice.nx(), lattice.ny(), mdp.headings(), mdp.num_actions(), lattice.step()};
-  file.network = agent.NetworkShapes();
-  for (const std::string& f : agent.features().names()) {
-    file.features += (file.features.empty() ? "" : ",") + f;
-  }
-
-  if (!options_.policy.empty()) {
-    const QNetworkFile loaded = LoadQNetwork(options_.policy, file);
-    agent.LoadParameters(loaded.parameters);
-    NoteLoadedPolicy(options_.policy, loaded.scene, problem, &result);
-    const Rollout& rollout = agent.GreedyRollout();
-    AttachGreedyPath(problem, mdp, rollout, &result);
-    FinishLoadedResult(rollout, t0, &result);
-    return result;
-  }
-  result.extra["setup_s"] = SecondsSince(t0);
-
-  TrainingLog log(mdp, lattice_options.convergence, budget, t0);
-  agent.Train(&log);
-  // final_exploration: the policy's mean entropy (nats) along the last greedy rollout.
-  log.Finish(agent.greedy_entropy(), &result);
-  result.extra["env_steps"] = static_cast<double>(agent.env_steps());
-  result.extra["updates"] = static_cast<double>(agent.updates());
-
-  const Rollout& rollout = agent.GreedyRollout();
-  AttachGreedyPath(problem, mdp, rollout, &result);
-  if (!options_.save.empty()) {
-    file.settings = PolicySettings(params().Values());
-    file.parameters = agent.Parameters();
-    SaveQNetwork(options_.save, file);
-  }
-  FinishTrainedResult(log.converged(), rollout, t0, &result);
-  return result;
+  A3cParts parts(problem, options_, name(), seed);
+  return SolveOnLattice(problem, budget, SolveConfig(options_, params()), parts);
 }
 
 namespace {

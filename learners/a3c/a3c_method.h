@@ -20,8 +20,9 @@ struct A3cMethodOptions {
   std::string policy;             ///< replay the actor saved here instead of training
 };
 
-/// a3c's defaults, in one place: the DQN family's MDP (M4: step 3, 8 headings; gamma 0.95,
-/// collision penalty 30, episodes cut at 200 moves), so that learners.yaml compares learners,
+/// a3c's defaults, in one place: the DQN family's preset (NetworkLearnerPreset under M4: step 3,
+/// 8 headings; gamma 0.95, collision penalty 30, episodes cut at 200 moves), so that
+/// learners.yaml compares learners,
 /// not set-ups; no epsilon (the policy explores by sampling itself). The agent's own defaults
 /// are A3cOptions'.
 A3cMethodOptions A3cDefaults();
@@ -34,10 +35,12 @@ class A3cMethod : public method::Method {
   A3cMethod();
   std::string name() const override { return "a3c"; }
   method::Capabilities capabilities() const override;
-  /// The lattice options' and the agent's checks; refuses what a3c cannot use (epsilon or
-  /// Boltzmann exploration on top of its own sampling, the potential field's seeded Q-values),
-  /// save with policy, and an unreadable `policy` header.
+  /// The lattice options' and the agent's checks; refuses what a3c cannot use (the potential
+  /// field's seeded Q-values), save with policy, and an unreadable `policy` header. (It
+  /// declares no exploration parameter, q_init or field_init_gain: LatticeLearnerOptions::Uses.)
   std::string Validate() const override;
+  /// "" unless a `policy` file was saved for another lattice shape than the problem's.
+  std::string CheckProblem(const geometry::Problem& problem) const override;
   /// Expects a valid configuration. Throws method::ConfigError when the `policy` file does not
   /// fit the problem (another shape, networks or features).
   method::MethodResult Solve(const geometry::Problem& problem, const method::Budget& budget,

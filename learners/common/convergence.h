@@ -49,7 +49,6 @@ class ConvergenceMonitor {
   int longest_run() const { return longest_run_; }
   /// First episode whose greedy rollout reached the goal.
   std::optional<long> first_goal_episode() const { return first_goal_episode_; }
-  long episodes_observed() const { return episodes_; }
   const ConvergenceOptions& options() const { return options_; }
 
   /// One line for a run record: where it converged, or how far it got.
@@ -62,7 +61,7 @@ class ConvergenceMonitor {
   int longest_run_ = 0;
   long run_start_episode_ = 0;
   double run_start_time_s_ = 0.0;
-  long episodes_ = 0;
+  long episodes_ = 0;  ///< episodes observed (the summary says how many)
   std::optional<long> first_goal_episode_;
   bool converged_ = false;
 };

@@ -40,12 +40,10 @@ std::optional<Refusal> CheckLatticeProblem(const geometry::Problem& problem,
 SetupForecast ForecastLatticeMdpSetup(const geometry::Problem& problem,
                                       const LatticeMdpOptions& options) {
   const geometry::World& world = *problem.world;
-  const auto& b = world.bounds();
   const double s = problem.lattice_spacing;
   const geometry::Vec2 o = problem.lattice_origin;
-  // maps::Lattice's extent.
-  const double nx = std::max(0.0, std::ceil((b.x_max - o.x) / s - 1e-9));
-  const double ny = std::max(0.0, std::ceil((b.y_max - o.y) / s - 1e-9));
+  const maps::Lattice::Extent extent = maps::Lattice::ExtentOf(problem);
+  const double nx = extent.nx, ny = extent.ny;
   SetupForecast forecast;
   forecast.cells = static_cast<long>(nx * ny);
   if (forecast.cells <= 0) return forecast;
@@ -154,13 +152,17 @@ bool TrainingLog::Done() const {
 }
 
 bool TrainingLog::Record(const EpisodeStats& stats, double t, const Rollout& rollout) {
+  return Record(stats, t, rollout, learners::GreedyLength(mdp_, rollout));
+}
+
+bool TrainingLog::Record(const EpisodeStats& stats, double t, const Rollout& rollout,
+                         std::optional<double> greedy_length) {
   if (converged_) return true;
   ++episode_;
   total_steps_ += stats.steps;
   collisions_ += stats.collided;
   goals_ += stats.reached_goal;
-  curve_.push_back(
-      {episode_, t, stats.return_, stats.steps, stats.reached_goal, GreedyLength(mdp_, rollout)});
+  curve_.push_back({episode_, t, stats.return_, stats.steps, stats.reached_goal, greedy_length});
   signature_.assign(rollout.states.begin(), rollout.states.end());
   converged_ = monitor_.Observe(episode_, t, rollout.reached_goal, signature_);
   return converged_;
@@ -189,15 +191,26 @@ void TrainingLog::Finish(double final_exploration, method::MethodResult* result)
   if (!start_in_goal_) result->note = monitor_.Summary();
 }
 
-bool TrainUntilConverged(LatticeLearner& learner, const LatticeMdp& mdp,
+std::optional<double> LatticeLearner::GreedyLength(const LatticeMdp& mdp,
+                                                   const Rollout& rollout) const {
+  return learners::GreedyLength(mdp, rollout);
+}
+
+void LatticeLearner::Train(TrainingLog* log) {
+  while (!log->Done()) {
+    const EpisodeStats stats = TrainEpisode(log->episodes());
+    if (stats.cut) break;
+    const double t = log->Elapsed();
+    const Rollout& rollout = GreedyRollout();
+    log->Record(stats, t, rollout, GreedyLength(log->mdp(), rollout));
+  }
+}
+
+bool TrainUntilConverged(LatticeAgent& learner, const LatticeMdp& mdp,
                          const ConvergenceOptions& convergence, const method::Budget& budget,
                          Clock::time_point t0, method::MethodResult* result) {
   TrainingLog log(mdp, convergence, budget, t0);
-  while (!log.Done()) {
-    const EpisodeStats stats = learner.TrainEpisode(log.episodes());
-    const double t = log.Elapsed();
-    log.Record(stats, t, learner.GreedyRollout());
-  }
+  learner.Train(&log);
   log.Finish(learner.exploration_value(), result);
   return log.converged();
 }

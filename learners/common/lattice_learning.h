@@ -39,6 +39,7 @@ struct EpisodeStats {
   int steps = 0;
   bool reached_goal = false;
   bool collided = false;
+  bool cut = false;  ///< cut short by the deadline: not recorded (the training loop then ends)
 };
 
 /// Rolls a deterministic policy out from the start: it stops at the goal, at a collision, or at
@@ -94,16 +95,35 @@ class GreedyRoller {
   uint32_t stamp_ = 0;
 };
 
-/// What the shared episode loop needs from a learner on the lattice MDP.
-class LatticeLearner {
+class TrainingLog;
+
+/// What the lattice learners' Solve (lattice_driver.h) needs from an agent: training recorded
+/// in a TrainingLog, the greedy rollout, and what the record says of it.
+class LatticeAgent {
  public:
-  virtual ~LatticeLearner() = default;
-  /// Runs training episode `episode` (0-based: it sets the exploration schedule) from the start.
-  virtual EpisodeStats TrainEpisode(long episode) = 0;
+  virtual ~LatticeAgent() = default;
+  /// Trains until `log` is done (the convergence rule, the episode budget or the time limit),
+  /// recording each episode with the greedy rollout after it.
+  virtual void Train(TrainingLog* log) = 0;
   /// The greedy policy's rollout from the start (no exploration, no learning).
   virtual const Rollout& GreedyRollout() = 0;
-  /// The current epsilon or temperature, for the record.
+  /// The current epsilon or temperature (a3c: its policy's entropy), for the record.
   virtual double exploration_value() const = 0;
+  /// Moves (options) before an episode is cut.
+  virtual long max_episode_steps() const = 0;
+};
+
+/// An agent that learns one episode at a time: its Train is the one episode loop.
+class LatticeLearner : public LatticeAgent {
+ public:
+  /// Runs training episode `episode` (0-based: it sets the exploration schedule) from the start.
+  virtual EpisodeStats TrainEpisode(long episode) = 0;
+  /// The learning curve's greedy_length of a rollout: by default the lattice path's
+  /// (learners::GreedyLength); a learner that drives its rollouts gives what it drove.
+  virtual std::optional<double> GreedyLength(const LatticeMdp& mdp, const Rollout& rollout) const;
+  /// Episode after episode until `log` is done; an episode cut by the deadline ends it
+  /// unrecorded.
+  void Train(TrainingLog* log) override;
 };
 
 /// Why a lattice learner cannot train on a problem.
@@ -176,6 +196,10 @@ class TrainingLog {
   /// ended `time_s` into training (Elapsed() then; the greedy rollout is not training time), and
   /// the greedy rollout after it; returns whether the rule holds.
   bool Record(const EpisodeStats& stats, double time_s, const Rollout& rollout);
+  /// As Record, with the learning curve's greedy_length given (none: not reached).
+  bool Record(const EpisodeStats& stats, double time_s, const Rollout& rollout,
+              std::optional<double> greedy_length);
+  const LatticeMdp& mdp() const { return mdp_; }
   bool converged() const { return converged_; }
   /// Episodes recorded so far.
   long episodes() const { return episode_; }
@@ -200,7 +224,7 @@ class TrainingLog {
 /// the loop's start), note (the rule's summary) and extra (episodes, train_s, total_steps,
 /// collision_episodes, goal_episodes, longest_stable_run, final_exploration, first_goal_episode).
 /// Returns whether the rule held. A start inside the goal region converges at episode 0.
-bool TrainUntilConverged(LatticeLearner& learner, const LatticeMdp& mdp,
+bool TrainUntilConverged(LatticeAgent& learner, const LatticeMdp& mdp,
                          const ConvergenceOptions& convergence, const method::Budget& budget,
                          Clock::time_point t0, method::MethodResult* result);
 

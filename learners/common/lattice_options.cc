@@ -57,6 +57,24 @@ void DeclareScheduleShape(method::ParamSet& p, ExplorationOptions* exploration) 
       [exploration] { return std::string(ToString(exploration->epsilon.shape)); });
 }
 
+// The exploration policy and its schedules.
+void DeclareExploration(method::ParamSet& p, ExplorationOptions* exploration) {
+  ExplorationOptions& x = *exploration;
+  p.DeclareChoice<ExplorationOptions::Kind>(
+      "exploration", &x.kind, "epsilon-greedy | boltzmann (Eq. 22)",
+      {{"epsilon-greedy", ExplorationOptions::Kind::kEpsilonGreedy},
+       {"boltzmann", ExplorationOptions::Kind::kBoltzmann}});
+  DeclareScheduleShape(p, &x);
+  p.Declare("epsilon_start", &x.epsilon.start, "epsilon at the first episode", Within(0.0, 1.0));
+  p.Declare("epsilon_end", &x.epsilon.end, "epsilon's limit", Within(0.0, 1.0));
+  p.Declare("epsilon_decay", &x.epsilon.episodes, "episodes of epsilon's schedule", Above(0.0));
+  p.Declare("temperature_start", &x.temperature.start, "Boltzmann temperature at the first episode",
+            AtLeast(0.0));
+  p.Declare("temperature_end", &x.temperature.end, "temperature's limit", AtLeast(0.0));
+  p.Declare("temperature_decay", &x.temperature.episodes, "episodes of the temperature's schedule",
+            Above(0.0));
+}
+
 }  // namespace
 
 std::function<std::string(double)> AboveAtMost(double lo, double hi) {
@@ -122,12 +140,42 @@ std::string FieldUseName(const FieldUse& use) {
   return name;
 }
 
+void ApplyCondition(Condition condition, LatticeMdpOptions* mdp) {
+  struct Row {
+    int actions, step, headings;
+    bool field;
+  };
+  // Table 1's rows, M1 to M6.
+  static constexpr Row kRows[] = {{4, 1, 1, false}, {8, 1, 1, false}, {8, 3, 1, false},
+                                  {4, 3, 8, false}, {4, 1, 1, true},  {4, 3, 8, true}};
+  const Row& row = kRows[static_cast<int>(condition)];
+  mdp->actions = row.actions;
+  mdp->step = row.step;
+  mdp->headings = row.headings;
+  mdp->field_use = FieldUse{};
+  mdp->field_use.reward = mdp->field_use.init = row.field;
+}
+
+LatticeLearnerOptions ConditionPreset(Condition condition) {
+  LatticeLearnerOptions o;
+  ApplyCondition(condition, &o.mdp);
+  return o;
+}
+
+LatticeLearnerOptions NetworkLearnerPreset(Condition condition) {
+  LatticeLearnerOptions o = ConditionPreset(condition);
+  o.mdp.discount = 0.95;
+  o.mdp.reward.collision_penalty = 30.0;
+  o.episodes.max_episode_steps = 200;
+  return o;
+}
+
 std::string EpisodeOptions::Validate() const {
   if (max_episode_steps < 0) return "max_episode_steps must be >= 0";
   return exploration.Validate();
 }
 
-void LatticeLearnerOptions::Declare(method::ParamSet& p) {
+void LatticeLearnerOptions::Declare(method::ParamSet& p, Uses uses) {
   // The M-conditions of Table 1.
   p.Declare("actions", &mdp.actions,
             "4 or 8 actions: compass E,N,W,S / all 8 (headings=1); with headings=8 relative "
@@ -167,23 +215,11 @@ void LatticeLearnerOptions::Declare(method::ParamSet& p) {
   p.Declare("field_reward_gain", &mdp.field_reward_gain,
             "j of Eq. 25: r += j U(X') (negative attracts)");
   p.Declare("field_shaping_gain", &mdp.shaping_gain, "shaping potential Phi = -gain U");
-  p.Declare("field_init_gain", &mdp.init_gain, "initial Q(s,a) = q_init - gain U(landing point)");
-  p.Declare("q_init", &mdp.q_init, "constant initial Q-value");
-  // Exploration.
-  ExplorationOptions& x = episodes.exploration;
-  p.DeclareChoice<ExplorationOptions::Kind>(
-      "exploration", &x.kind, "epsilon-greedy | boltzmann (Eq. 22)",
-      {{"epsilon-greedy", ExplorationOptions::Kind::kEpsilonGreedy},
-       {"boltzmann", ExplorationOptions::Kind::kBoltzmann}});
-  DeclareScheduleShape(p, &x);
-  p.Declare("epsilon_start", &x.epsilon.start, "epsilon at the first episode", Within(0.0, 1.0));
-  p.Declare("epsilon_end", &x.epsilon.end, "epsilon's limit", Within(0.0, 1.0));
-  p.Declare("epsilon_decay", &x.epsilon.episodes, "episodes of epsilon's schedule", Above(0.0));
-  p.Declare("temperature_start", &x.temperature.start, "Boltzmann temperature at the first episode",
-            AtLeast(0.0));
-  p.Declare("temperature_end", &x.temperature.end, "temperature's limit", AtLeast(0.0));
-  p.Declare("temperature_decay", &x.temperature.episodes, "episodes of the temperature's schedule",
-            Above(0.0));
+  if (uses.q_values) {
+    p.Declare("field_init_gain", &mdp.init_gain, "initial Q(s,a) = q_init - gain U(landing point)");
+    p.Declare("q_init", &mdp.q_init, "constant initial Q-value");
+  }
+  if (uses.exploration) DeclareExploration(p, &episodes.exploration);
   // The learning problem.
   p.Declare("discount", &mdp.discount, "gamma in [0, 1]", Within(0.0, 1.0));
   p.Declare("max_episode_steps", &episodes.max_episode_steps,

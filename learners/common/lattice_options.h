@@ -45,22 +45,53 @@ struct EpisodeOptions {
 };
 
 /// Everything a lattice learner shares with the others. Its defaults are q-learning's tuned
-/// setting (learners/README.md); a learner with other defaults sets them in the one function
-/// that builds its options (e.g. DqnDefaults).
+/// setting (learners/README.md); a learner with other defaults starts from a preset
+/// (ConditionPreset, NetworkLearnerPreset) in the one function that builds its options (e.g.
+/// DqnDefaults).
 struct LatticeLearnerOptions {
   LatticeMdpOptions mdp;
   EpisodeOptions episodes;
   ConvergenceOptions convergence;
 
-  /// Declares every shared parameter onto the fields above (the names of learners/README.md).
-  /// ParamSet keeps pointers to the fields: the struct must not move afterwards (it lives in a
-  /// non-copyable Method).
-  void Declare(method::ParamSet& params);
+  /// Which of the shared parameters a learner uses: it declares only those (as the geometric
+  /// planners declare `range` or `batch_size` only where they apply).
+  struct Uses {
+    /// exploration, schedule, epsilon_* and temperature_* (a3c samples its own policy).
+    bool exploration = true;
+    /// q_init and field_init_gain (a3c has no Q-values to seed).
+    bool q_values = true;
+  };
+  /// Declares the shared parameters that `uses` names onto the fields above (the names of
+  /// learners/README.md). ParamSet keeps pointers to the fields: the struct must not move
+  /// afterwards (it lives in a non-copyable Method).
+  void Declare(method::ParamSet& params, Uses uses);
+  void Declare(method::ParamSet& params) { Declare(params, Uses{}); }
   /// "" when the options, together, describe a run; otherwise what is wrong, naming the
   /// parameters (the structs' own checks, and uses of the potential field that would do
   /// nothing).
   std::string Validate() const;
 };
+
+/// The conditions of Table 1 (PAPER.md, learners/README.md): the MDP a lattice learner learns
+/// on, by its actions, step, headings and potential field.
+///   M1: 40x40, 4 actions, step 1      M2: 40x40, 8 actions, step 1
+///   M3: 40x40, 8 actions, step 3      M4: 40x40x8 (headings 8), 4 actions, step 3
+///   M5: M1 with the potential field   M6: M4 with the potential field (potential_field=on)
+enum class Condition { kM1, kM2, kM3, kM4, kM5, kM6 };
+
+/// Sets `mdp`'s actions, step, headings and field uses (off, or on = reward+init) to
+/// `condition`'s; the rest of `mdp` is left as it is.
+void ApplyCondition(Condition condition, LatticeMdpOptions* mdp);
+
+/// The lattice options of a learner under `condition`: the shared defaults (q-learning's tuned
+/// setting, whose MDP is M1) with the condition's MDP. q-learning takes M1; hrl-ddpg M4.
+LatticeLearnerOptions ConditionPreset(Condition condition);
+
+/// The preset of the learners with a network (dqn, ddqn, pdqn, a3c) under `condition` (M4; M6
+/// for pdqn): ConditionPreset with gamma 0.95 and a collision penalty of 30 (twice the
+/// discounted cost of wandering for ever, as q-learning's 200 is at gamma 0.99), which keeps
+/// the values in a range a small network fits, and episodes cut at 200 moves.
+LatticeLearnerOptions NetworkLearnerPreset(Condition condition);
 
 /// Declares `hidden`, the widths of a network's tanh hidden layers ("64,64"; "" = none), onto
 /// `hidden` (the DQN family's Q-network, a3c's actor and critic).

@@ -20,8 +20,8 @@
 #include "learners/common/exploration.h"
 #include "learners/common/lattice_learning.h"
 #include "learners/common/lattice_options.h"
-#include "learners/dqn/lattice_features.h"
 #include "learners/dqn/replay_buffer.h"
+#include "learners/env/lattice_features.h"
 #include "learners/env/lattice_mdp.h"
 #include "learners/nn/loss.h"
 #include "learners/nn/mlp.h"
@@ -168,7 +168,7 @@ class DqnAgent : public LatticeLearner {
     return counts_[static_cast<size_t>(state) * mdp_.num_actions() + action];
   }
   long gradient_steps() const { return gradient_steps_; }
-  long max_episode_steps() const { return max_steps_; }
+  long max_episode_steps() const override { return max_steps_; }
   /// Mean loss of the last 100 gradient steps (0 before any).
   double recent_loss() const;
   const DqnOptions& options() const { return options_; }

@@ -1,23 +1,18 @@
 #include "learners/dqn/dqn_method.h"
 
+#include <optional>
 #include <vector>
 
-#include "learners/dqn/q_network_file.h"
+#include "learners/common/lattice_driver.h"
+#include "learners/common/q_network_file.h"
 #include "method/errors.h"
 
 namespace planbench::learners {
 
 DqnMethodOptions DqnDefaults(DqnVariant variant) {
   DqnMethodOptions o;
-  LatticeMdpOptions& mdp = o.lattice.mdp;
-  mdp.actions = 4;
-  mdp.step = 3;
-  mdp.headings = 8;
-  if (variant == DqnVariant::kPdqn) mdp.field_use.reward = mdp.field_use.init = true;
-  mdp.discount = 0.95;
-  mdp.reward.collision_penalty = 30.0;
+  o.lattice = NetworkLearnerPreset(variant == DqnVariant::kPdqn ? Condition::kM6 : Condition::kM4);
   o.lattice.episodes.exploration.epsilon = {Schedule::Shape::kExponential, 0.1, 0.0, 100.0};
-  o.lattice.episodes.max_episode_steps = 200;
   o.agent.double_q = variant == DqnVariant::kDdqn;
   return o;
 }
@@ -138,74 +133,72 @@ std::string DqnMethod::Validate() const {
   return CheckPolicyParameter(options_.policy, ReadQNetworkHeader, name());
 }
 
+namespace {
+
+/// One Solve of a deep Q-learner: the agent, its network file and its pre-training.
+class DqnParts : public NetworkSolveParts {
+ public:
+  DqnParts(const geometry::Problem& problem, const DqnMethodOptions& options,
+           const std::string& method, uint64_t seed)
+      : NetworkSolveParts(method), problem_(problem), options_(options), seed_(seed) {}
+  LatticeAgent* MakeAgent(const LatticeMdp& mdp, Clock::time_point /*t0*/,
+                          method::MethodResult* /*result*/) override {
+    DqnAgent& agent = dqn_.emplace(problem_, mdp, options_.lattice.episodes, options_.agent, seed_);
+    file_.Bind({agent.online().shape().ToString(), agent.features().names(),
+                [&agent](const std::vector<float>& theta) {
+                  agent.LoadParameters(Eigen::Map<const nn::VectorT<float>>(
+                      theta.data(), static_cast<Eigen::Index>(theta.size())));
+                },
+                [&agent] {
+                  const auto& theta = agent.greedy_network().parameters();
+                  return std::vector<float>(theta.data(), theta.data() + theta.size());
+                }});
+    return agent_ = &agent;
+  }
+  void RecordSetup(Clock::time_point /*t0*/, method::MethodResult* result) override {
+    result->extra["features"] = dqn_->features().size();
+    result->extra["network_parameters"] = static_cast<double>(dqn_->online().parameters().size());
+  }
+  bool BeforeTraining(const method::Budget& budget, Clock::time_point t0,
+                      method::MethodResult* result) override {
+    // The initial Q-values are the potential field's (or a constant q_init): the network is
+    // fitted to them before training, as q-learning's table starts from them (the optimism rule
+    // uses them either way).
+    const LatticeMdpOptions& mdp_options = options_.lattice.mdp;
+    const DqnOptions& agent_options = options_.agent;
+    if ((mdp_options.field_use.init || mdp_options.q_init != 0.0) &&
+        agent_options.pretrain_epochs > 0) {
+      result->extra["pretrain_mse"] =
+          dqn_->Pretrain(agent_options.pretrain_epochs, agent_options.pretrain_goal,
+                         DeadlineAfter(t0, budget.time_limit_s));
+      if (OutOfTime("during pre-training", budget, t0, result)) return false;
+    }
+    result->extra["setup_s"] = SecondsSince(t0);
+    return true;
+  }
+  void AfterTraining(method::MethodResult* result) override {
+    result->extra["env_steps"] = static_cast<double>(dqn_->env_steps());
+    result->extra["gradient_steps"] = static_cast<double>(dqn_->gradient_steps());
+    result->extra["recent_loss"] = dqn_->recent_loss();
+  }
+
+ private:
+  const geometry::Problem& problem_;
+  const DqnMethodOptions& options_;
+  uint64_t seed_;
+  std::optional<DqnAgent> dqn_;
+};
+
+}  // namespace
+
+std::string DqnMethod::CheckProblem(const geometry::Problem& problem) const {
+  return CheckPolicyShape(options_.policy, ReadQNetworkHeader, problem, options_.lattice.mdp);
+}
+
 method::MethodResult DqnMethod::Solve(const geometry::Problem& problem,
                                       const method::Budget& budget, uint64_t seed) {
-  const auto t0 = Clock::now();
-  method::MethodResult result;
-  const LatticeLearnerOptions& lattice_options = options_.lattice;
-  const LatticeMdpOptions& mdp_options = lattice_options.mdp;
-  if (RefuseSetupOverBudget(problem, mdp_options, budget, t0, &result)) return result;
-  const LatticeMdp mdp(problem, mdp_options);
-  if (OutOfTime("while the lattice MDP was built", budget, t0, &result)) return result;
-  if (RefuseUnlearnable(problem, mdp, t0, &result)) return result;
-  DqnAgent agent(problem, mdp, lattice_options.episodes, options_.agent, seed);
-  if (OutOfTime("while the state features and networks were made", budget, t0, &result)) {
-    return result;
-  }
-  result.extra["features"] = agent.features().size();
-  result.extra["network_parameters"] = static_cast<double>(agent.online().parameters().size());
-  result.extra["max_episode_steps"] = static_cast<double>(agent.max_episode_steps());
-  const maps::Lattice& lattice = mdp.lattice();
-  QNetworkFile file;
-  file.method = name();
-  file.scene = problem.scene_name;
-  file.shape = {lattice.nx(), lattice.ny(), mdp.headings(), mdp.num_actions(), lattice.step()};
-  file.network = agent.online().shape().ToString();
-  for (const std::string& f : agent.features().names()) {
-    file.features += (file.features.empty() ? "" : ",") + f;
-  }
-
-  const std::string& policy = options_.policy;
-  if (!policy.empty()) {
-    const QNetworkFile loaded = LoadQNetwork(policy, file);
-    agent.LoadParameters(Eigen::Map<const nn::VectorT<float>>(
-        loaded.parameters.data(), static_cast<Eigen::Index>(loaded.parameters.size())));
-    NoteLoadedPolicy(policy, loaded.scene, problem, &result);
-    const Rollout& rollout = agent.GreedyRollout();
-    AttachGreedyPath(problem, mdp, rollout, &result);
-    FinishLoadedResult(rollout, t0, &result);
-    return result;
-  }
-
-  // The initial Q-values are the potential field's (or a constant q_init): the network is
-  // fitted to them before training, as q-learning's table starts from them (the optimism rule
-  // uses them either way).
-  const DqnOptions& agent_options = options_.agent;
-  if ((mdp_options.field_use.init || mdp_options.q_init != 0.0) &&
-      agent_options.pretrain_epochs > 0) {
-    result.extra["pretrain_mse"] =
-        agent.Pretrain(agent_options.pretrain_epochs, agent_options.pretrain_goal,
-                       DeadlineAfter(t0, budget.time_limit_s));
-    if (OutOfTime("during pre-training", budget, t0, &result)) return result;
-  }
-  result.extra["setup_s"] = SecondsSince(t0);
-
-  const bool converged =
-      TrainUntilConverged(agent, mdp, lattice_options.convergence, budget, t0, &result);
-  result.extra["env_steps"] = static_cast<double>(agent.env_steps());
-  result.extra["gradient_steps"] = static_cast<double>(agent.gradient_steps());
-  result.extra["recent_loss"] = agent.recent_loss();
-
-  const Rollout& rollout = agent.GreedyRollout();
-  AttachGreedyPath(problem, mdp, rollout, &result);
-  if (!options_.save.empty()) {
-    file.settings = PolicySettings(params().Values());
-    const auto& theta = agent.greedy_network().parameters();
-    file.parameters.assign(theta.data(), theta.data() + theta.size());
-    SaveQNetwork(options_.save, file);
-  }
-  FinishTrainedResult(converged, rollout, t0, &result);
-  return result;
+  DqnParts parts(problem, options_, name(), seed);
+  return SolveOnLattice(problem, budget, SolveConfig(options_, params()), parts);
 }
 
 namespace {

@@ -26,12 +26,11 @@ struct DqnMethodOptions {
   std::string policy;             ///< replay the network saved here instead of training
 };
 
-/// The defaults of each variant, in one place (learners/README.md says why): the M4 conditions
-/// (step 3, 8 headings) for dqn and ddqn, M6 (M4 plus the field, potential_field=on) for pdqn;
-/// gamma 0.95 and a collision penalty of 30 (twice the discounted cost of wandering for ever,
-/// as q-learning's 200 is at gamma 0.99), which keeps the values in a range a small network
-/// fits; epsilon 0.1 -> 0 on top of the optimism; episodes cut at 200 moves; ddqn sets
-/// double_q. The agent's own defaults are DqnOptions'.
+/// The defaults of each variant, in one place (learners/README.md says why): the network
+/// learners' preset (NetworkLearnerPreset: gamma 0.95, collision penalty 30, episodes cut at
+/// 200 moves) under M4 for dqn and ddqn, M6 (M4 plus the field, potential_field=on) for pdqn;
+/// epsilon 0.1 -> 0 on top of the optimism; ddqn sets double_q. The agent's own defaults are
+/// DqnOptions'.
 DqnMethodOptions DqnDefaults(DqnVariant variant);
 
 /// A deep Q-learner as a planbench Method: builds the lattice MDP from the shared lattice
@@ -49,6 +48,8 @@ class DqnMethod : public method::Method {
   /// sgd, an optimism margin without optimism, save with policy), and a readable `policy`
   /// header.
   std::string Validate() const override;
+  /// "" unless a `policy` network was saved for another lattice shape than the problem's.
+  std::string CheckProblem(const geometry::Problem& problem) const override;
   /// Expects a valid configuration (Validate). Throws method::ConfigError when the `policy`
   /// network does not fit the problem (another shape, layers or features) or cannot be read
   /// after all.

@@ -6,8 +6,8 @@
 namespace planbench::learners {
 
 std::string HighLevelOptions::Validate() const {
-  if (!(learning_rate > 0.0 && learning_rate <= 1.0)) return "learning_rate must be in (0, 1]";
-  if (replay_sweeps < 0) return "replay_sweeps must be >= 0";
+  const std::string bad = backup.Validate();
+  if (!bad.empty()) return bad;
   if (!(waypoint_tolerance > 0.0)) return "waypoint_tolerance must be > 0";
   if (option_max_steps < 1) return "option_max_steps must be >= 1";
   return "";
@@ -88,8 +88,8 @@ void HighLevelLearner::Update(const OptionStep& step) {
   const int n = mdp_.num_actions();
   double& value = q_[static_cast<size_t>(step.state) * n + step.option];
   const double* next = step.terminal() ? nullptr : q_.data() + static_cast<size_t>(step.next) * n;
-  value = SmdpBackup(value, options_.learning_rate, step.reward, discount_, step.tau, next, n,
-                     step.terminal());
+  value = SmdpBackup(value, options_.backup.learning_rate, step.reward, discount_, step.tau, next,
+                     n, step.terminal());
 }
 
 EpisodeStats HighLevelLearner::TrainEpisode(long episode) {
@@ -103,7 +103,7 @@ EpisodeStats HighLevelLearner::TrainEpisode(long episode) {
     const int o = exploration_.Select(q_.data() + static_cast<size_t>(s) * n, n, rng_);
     const OptionStep step = Execute(s, o, pose, nullptr);
     Update(step);
-    if (options_.replay_sweeps > 0) episode_.push_back(step);
+    if (options_.backup.replay_sweeps > 0) episode_.push_back(step);
     ++options_run_;
     control_steps_ += step.hop.steps;
     stats.return_ += step.reward;
@@ -119,10 +119,17 @@ EpisodeStats HighLevelLearner::TrainEpisode(long episode) {
     s = step.next;
     pose = step.hop.end;
   }
-  for (int sweep = 0; sweep < options_.replay_sweeps; ++sweep) {
+  for (int sweep = 0; sweep < options_.backup.replay_sweeps; ++sweep) {
     for (auto it = episode_.rbegin(); it != episode_.rend(); ++it) Update(*it);
   }
+  stats.cut = Clock::now() >= deadline_;
   return stats;
+}
+
+std::optional<double> HighLevelLearner::GreedyLength(const LatticeMdp& /*mdp*/,
+                                                     const Rollout& rollout) const {
+  if (!rollout.reached_goal) return std::nullopt;
+  return rollout_.length;
 }
 
 const Rollout& HighLevelLearner::GreedyRollout() { return Drive(false).rollout; }

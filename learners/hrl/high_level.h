@@ -22,15 +22,16 @@
 #include "learners/common/lattice_options.h"
 #include "learners/env/lattice_mdp.h"
 #include "learners/hrl/waypoint_controller.h"
+#include "learners/tabular/q_learning.h"
 
 namespace planbench::learners {
 
 /// The high level's own options (the MDP, exploration and episode cap are the lattice ones).
 struct HighLevelOptions {
-  double learning_rate = 1.0;  ///< alpha of the SMDP backup
-  /// Backward replays of each episode's recorded option transitions at its end (Lin 1992), as
-  /// q-learning's replay_sweeps; the transitions are replayed, not driven again.
-  int replay_sweeps = 1;
+  /// alpha of the SMDP backup and the backward replays of each episode's recorded option
+  /// transitions at its end (Lin 1992), as q-learning's; the transitions are replayed, not
+  /// driven again.
+  QLearningOptions backup;
   /// World units: an option has arrived within this of its waypoint (the ddpg controller's
   /// training tolerance, HopTrainingOptions::tolerance).
   double waypoint_tolerance = 1.25;
@@ -84,6 +85,7 @@ class HighLevelLearner : public LatticeLearner {
                    const EpisodeOptions& episodes, HighLevelOptions options,
                    const WaypointController& controller, uint64_t seed, Clock::time_point deadline);
 
+  /// An episode cut by the deadline says so (EpisodeStats::cut): it is not recorded.
   EpisodeStats TrainEpisode(long episode) override;
   /// The greedy rollout, driven, without the trajectory (the convergence rule's).
   const Rollout& GreedyRollout() override;
@@ -97,11 +99,12 @@ class HighLevelLearner : public LatticeLearner {
   /// Executes option `option` from lattice state `state`, the robot at `pose`.
   OptionStep Execute(int state, int option, const geometry::Pose2& pose, geometry::Path* trace);
 
+  /// The learning curve's greedy_length: the driven length of the last greedy rollout.
+  std::optional<double> GreedyLength(const LatticeMdp& mdp, const Rollout& rollout) const override;
+
   std::vector<double>& q() { return q_; }
   const std::vector<double>& q() const { return q_; }
-  long max_episode_steps() const { return max_steps_; }
-  /// Seconds of one straight full-speed lattice move: tau's unit.
-  double move_seconds() const { return move_seconds_; }
+  long max_episode_steps() const override { return max_steps_; }
 
   /// Training counters (greedy rollouts excluded).
   long options() const { return options_run_; }
@@ -117,7 +120,7 @@ class HighLevelLearner : public LatticeLearner {
   HighLevelOptions options_;
   const WaypointController& controller_;
   double discount_;
-  double move_seconds_;
+  double move_seconds_;  ///< seconds of one straight full-speed lattice move: tau's unit
   Rng rng_;
   ExplorationPolicy exploration_;
   std::vector<double> q_;

@@ -1,8 +1,11 @@
 #include "learners/hrl/hrl_method.h"
 
+#include <map>
 #include <optional>
+#include <utility>
 #include <vector>
 
+#include "learners/common/lattice_driver.h"
 #include "learners/common/lattice_learning.h"
 #include "learners/ddpg/hop_controller.h"
 #include "learners/hrl/option_table.h"
@@ -14,16 +17,13 @@ namespace planbench::learners {
 HrlDdpgMethodOptions HrlDdpgDefaults() {
   HrlDdpgMethodOptions o;
   o.low_level = LowLevel::kDdpg;
-  LatticeMdpOptions& mdp = o.lattice.mdp;
-  mdp.actions = 4;
-  mdp.step = 3;
-  mdp.headings = 8;
+  o.lattice = ConditionPreset(Condition::kM4);
   // gamma per unit of tau (one straight full-speed lattice move). A hop that turns first lasts
   // longer: with step 1 and dt 0.5 s a quarter turn costs 2 control steps where the move is 1,
   // so a turning hop is tau = 3. 0.997 a unit is about q-learning's 0.99 a move over such hops;
   // with 0.99 a unit (0.97 a turning hop) M1 never reached P1's goal in 5000 episodes (seed 1):
   // too short a horizon to fill P1's local minima, as gamma 0.9 is for q-learning.
-  mdp.discount = 0.997;
+  o.lattice.mdp.discount = 0.997;
   o.lattice.episodes.max_episode_steps = 200;
   return o;
 }
@@ -32,9 +32,9 @@ HrlDdpgMethod::HrlDdpgMethod() : options_(HrlDdpgDefaults()) {
   auto& p = params();
   options_.lattice.Declare(p);
   HighLevelOptions& h = options_.high;
-  p.Declare("learning_rate", &h.learning_rate, "alpha of the high level's SMDP backup, in (0, 1]",
-            AboveAtMost(0.0, 1.0));
-  p.Declare("replay_sweeps", &h.replay_sweeps,
+  p.Declare("learning_rate", &h.backup.learning_rate,
+            "alpha of the high level's SMDP backup, in (0, 1]", AboveAtMost(0.0, 1.0));
+  p.Declare("replay_sweeps", &h.backup.replay_sweeps,
             "backward replays of each episode's option transitions at its end (0 = none)",
             IntWithin(0, 100));
   p.Declare("waypoint_tolerance", &h.waypoint_tolerance,
@@ -48,9 +48,26 @@ HrlDdpgMethod::HrlDdpgMethod() : options_(HrlDdpgDefaults()) {
                             "what executes the options: ddpg (the goal-conditioned controller) | "
                             "scripted (turn in place, then drive straight: the ablation)",
                             {{"ddpg", LowLevel::kDdpg}, {"scripted", LowLevel::kScripted}});
-  p.Declare("controller", &options_.controller,
-            "low_level=ddpg: builtin (embedded at build time) | train (train one first, in the "
-            "run's time) | a controller FILE");
+  // A controller FILE is read when the parameter is set (and kept for the runs), so that a bad
+  // one is refused before any run, naming the file and line.
+  p.DeclareText(
+      "controller",
+      "low_level=ddpg: builtin (embedded at build time) | train (train one first, in the "
+      "run's time) | a controller FILE",
+      [this](const std::string& text) -> std::string {
+        std::shared_ptr<const WaypointController> loaded;
+        if (!text.empty() && text != "builtin" && text != "train") {
+          try {
+            loaded = LoadHopController(text);
+          } catch (const method::ConfigError& e) {
+            return std::string("cannot be loaded (controller: ") + e.what() + ")";
+          }
+        }
+        options_.controller = text;
+        controller_ = std::move(loaded);
+        return "";
+      },
+      [this] { return options_.controller; });
   p.Declare("scripted_dt", &options_.scripted_dt, "low_level=scripted: seconds of one control step",
             Within(1e-3, 10.0));
   p.Declare("save", &options_.save,
@@ -79,23 +96,13 @@ std::string HrlDdpgMethod::Validate() const {
     return "controller applies to low_level=ddpg only (low_level=scripted has nothing to load "
            "or train)";
   }
-  if (options_.low_level == LowLevel::kDdpg && options_.controller != "builtin" &&
-      options_.controller != "train") {
-    // A controller FILE: read (and kept for the runs) now, so that a bad one is refused before
-    // any run, naming the file and line.
-    try {
-      loaded_controller_ = LoadHopController(options_.controller);
-    } catch (const method::ConfigError& e) {
-      return std::string("controller: ") + e.what();
-    }
-  }
   return CheckPolicyParameter(options_.policy, ReadOptionTableHeader, name());
 }
 
 std::shared_ptr<const WaypointController> HrlDdpgMethod::MakeController(uint64_t seed,
                                                                         Clock::time_point deadline,
                                                                         double* train_s,
-                                                                        std::string* note) const {
+                                                                        std::string* note) {
   *train_s = 0.0;
   if (options_.low_level == LowLevel::kScripted) {
     return std::make_shared<ScriptedWaypointController>(options_.scripted_dt);
@@ -111,112 +118,135 @@ std::shared_ptr<const WaypointController> HrlDdpgMethod::MakeController(uint64_t
     if (!trained.note.empty()) *note += ": " + trained.note;
     return std::shared_ptr<const WaypointController>(std::move(trained.controller));
   }
-  if (options_.controller == "builtin") {
-    // Parsed once per method: a controller holds no episode state (WaypointController).
-    if (!loaded_controller_) loaded_controller_ = BuiltinHopController();
-    return loaded_controller_;
+  // builtin: parsed once per method, at its first run (a controller holds no episode state,
+  // WaypointController); a FILE was loaded when the parameter was set.
+  if (!controller_) controller_ = BuiltinHopController();
+  return controller_;
+}
+
+namespace {
+
+/// hrl-ddpg's policy file: the high level's option table (option_table.h), for its scene and
+/// goal.
+class OptionTablePolicy : public TablePolicyFile {
+ public:
+  explicit OptionTablePolicy(std::string method) : method_(std::move(method)) {}
+  void Read(const std::string& path, const geometry::Problem& problem,
+            const PolicyShape& shape) override {
+    OptionTableFile file = LoadOptionTable(path, problem, shape, method_);
+    scene_ = std::move(file.scene);
+    values_ = std::move(file.values);
   }
-  if (!loaded_controller_) loaded_controller_ = LoadHopController(options_.controller);
-  return loaded_controller_;
+  void Save(const std::string& path, const geometry::Problem& problem, const PolicyShape& shape,
+            const std::map<std::string, std::string>& settings) override {
+    OptionTableFile file;
+    file.method = method_;
+    file.scene = problem.scene_name;
+    file.shape = shape;
+    file.goal = GoalKey(problem);
+    file.settings = settings;
+    file.values = *table_;
+    SaveOptionTable(path, file);
+  }
+
+ private:
+  std::string method_;
+};
+
+}  // namespace
+
+/// One Solve of hrl-ddpg: the low level, the high level's agent and its table.
+class HrlDdpgMethod::Parts : public LatticeSolveParts {
+ public:
+  Parts(HrlDdpgMethod& method, const geometry::Problem& problem, const method::Budget& budget,
+        uint64_t seed)
+      : method_(method), problem_(problem), budget_(budget), seed_(seed), file_(method.name()) {}
+
+  LatticeAgent* MakeAgent(const LatticeMdp& mdp, Clock::time_point t0,
+                          method::MethodResult* result) override {
+    const auto deadline = DeadlineAfter(t0, budget_.time_limit_s);
+    double train_s = 0.0;
+    controller_ = method_.MakeController(seed_, deadline, &train_s, &controller_note_);
+    result->extra["controller_train_s"] = train_s;
+    if (!controller_) {
+      result->status = method::Status::kTimeout;
+      AppendNote(controller_note_, result);
+      result->planning_time_s = SecondsSince(t0);
+      return nullptr;
+    }
+    const HrlDdpgMethodOptions& o = method_.options_;
+    HighLevelLearner& agent =
+        high_.emplace(problem_, mdp, o.lattice.episodes, o.high, *controller_, seed_, deadline);
+    file_.Bind(&agent.q());
+    return agent_ = &agent;
+  }
+  PolicyFileAdapter& policy_file() override { return file_; }
+  void RecordSetup(Clock::time_point t0, method::MethodResult* result) override {
+    result->extra["setup_s"] = SecondsSince(t0);
+  }
+  bool BeforeTraining(const method::Budget& budget, Clock::time_point t0,
+                      method::MethodResult* result) override {
+    return !OutOfTime("while the controller was trained", budget, t0, result);
+  }
+  void AfterLoading(method::MethodResult* result) override { result->extra["episodes"] = 0.0; }
+  /// The greedy rollout driven once more, with its trajectory: the returned path.
+  const Rollout& FinalRollout(const geometry::Problem& /*problem*/, const LatticeMdp& /*mdp*/,
+                              method::MethodResult* result) override {
+    auto& extra = result->extra;
+    extra["options"] = static_cast<double>(high_->options());
+    extra["option_collisions"] = static_cast<double>(high_->option_collisions());
+    extra["option_timeouts"] = static_cast<double>(high_->option_timeouts());
+    extra["train_control_steps"] = static_cast<double>(high_->control_steps());
+    const DrivenRollout& final = high_->Drive(/*trace=*/true);
+    timed_out_ = final.timed_out;
+    const Rollout& rollout = final.rollout;
+    result->cumulative_reward = rollout.return_;
+    extra["path_steps"] = static_cast<double>(rollout.states.size() - 1);
+    extra["greedy_moves"] = static_cast<double>(rollout.states.size() - 1);
+    extra["control_steps"] = static_cast<double>(final.control_steps);
+    if (rollout.reached_goal) result->path = final.path;
+    AppendNote(controller_->Describe(), result);
+    AppendNote(controller_note_, result);
+    return rollout;
+  }
+  void Conclude(method::MethodResult* result) override {
+    if (timed_out_) AppendNote("the greedy rollout's last option timed out", result);
+  }
+
+ private:
+  HrlDdpgMethod& method_;
+  const geometry::Problem& problem_;
+  const method::Budget& budget_;
+  uint64_t seed_;
+  OptionTablePolicy file_;
+  std::shared_ptr<const WaypointController> controller_;
+  std::string controller_note_;
+  std::optional<HighLevelLearner> high_;
+  bool timed_out_ = false;
+};
+
+std::string HrlDdpgMethod::CheckProblem(const geometry::Problem& problem) const {
+  PolicyHeader header;
+  const std::string bad = CheckPolicyShape(options_.policy, ReadOptionTableHeader, problem,
+                                           options_.lattice.mdp, &header);
+  if (!bad.empty() || options_.policy.empty()) return bad;
+  // A high-level table serves its own scene and goal only (LoadOptionTable's checks).
+  if (header.scene != problem.scene_name) {
+    return "policy: " + options_.policy + " was learned on scene '" + header.scene +
+           "' (a high-level table is reused only for its own scene and goal)";
+  }
+  const auto goal = header.keys.find("goal");
+  if (goal == header.keys.end() || goal->second != GoalKey(problem)) {
+    return "policy: " + options_.policy + " leads to another goal than this scene's " +
+           GoalKey(problem);
+  }
+  return "";
 }
 
 method::MethodResult HrlDdpgMethod::Solve(const geometry::Problem& problem,
                                           const method::Budget& budget, uint64_t seed) {
-  const auto t0 = Clock::now();
-  const auto deadline = DeadlineAfter(t0, budget.time_limit_s);
-  method::MethodResult result;
-  const LatticeLearnerOptions& lattice_options = options_.lattice;
-  if (RefuseSetupOverBudget(problem, lattice_options.mdp, budget, t0, &result)) return result;
-  const LatticeMdp mdp(problem, lattice_options.mdp);
-  if (OutOfTime("while the lattice MDP was built", budget, t0, &result)) return result;
-  if (RefuseUnlearnable(problem, mdp, t0, &result)) return result;
-  const maps::Lattice& lattice = mdp.lattice();
-  const PolicyShape shape{lattice.nx(), lattice.ny(), mdp.headings(), mdp.num_actions(),
-                          lattice.step()};
-  // The table is checked before a controller is trained for it.
-  std::optional<OptionTableFile> loaded;
-  if (!options_.policy.empty()) {
-    loaded = LoadOptionTable(options_.policy, problem, shape, name());
-  }
-  double controller_train_s = 0.0;
-  std::string controller_note;
-  const std::shared_ptr<const WaypointController> controller =
-      MakeController(seed, deadline, &controller_train_s, &controller_note);
-  auto& extra = result.extra;
-  extra["controller_train_s"] = controller_train_s;
-  if (!controller) {
-    result.status = method::Status::kTimeout;
-    AppendNote(controller_note, &result);
-    result.planning_time_s = SecondsSince(t0);
-    return result;
-  }
-  HighLevelLearner agent(problem, mdp, lattice_options.episodes, options_.high, *controller, seed,
-                         deadline);
-  extra["setup_s"] = SecondsSince(t0);
-  extra["max_episode_steps"] = static_cast<double>(agent.max_episode_steps());
-
-  bool converged = false;
-  if (loaded) {
-    agent.q() = std::move(loaded->values);
-    NoteLoadedPolicy(options_.policy, loaded->scene, problem, &result);
-    extra["episodes"] = 0.0;
-  } else if (OutOfTime("while the controller was trained", budget, t0, &result)) {
-    return result;
-  } else {
-    // The episode loop of TrainUntilConverged, with the driven length of each greedy rollout
-    // kept for the learning curve (TrainingLog's would be the waypoints' polyline).
-    TrainingLog log(mdp, lattice_options.convergence, budget, t0);
-    std::vector<std::optional<double>> driven_lengths;
-    while (!log.Done()) {
-      const EpisodeStats stats = agent.TrainEpisode(log.episodes());
-      if (log.OutOfTime()) break;  // an episode cut by the deadline is not recorded
-      const double t = log.Elapsed();
-      const Rollout& rollout = agent.GreedyRollout();
-      driven_lengths.push_back(
-          rollout.reached_goal ? std::optional<double>(agent.last_rollout().length) : std::nullopt);
-      log.Record(stats, t, rollout);
-    }
-    log.Finish(agent.exploration_value(), &result);
-    converged = log.converged();
-    if (result.learning_curve.size() == driven_lengths.size()) {
-      for (size_t i = 0; i < driven_lengths.size(); ++i) {
-        result.learning_curve[i].greedy_length = driven_lengths[i];
-      }
-    }
-  }
-  extra["options"] = static_cast<double>(agent.options());
-  extra["option_collisions"] = static_cast<double>(agent.option_collisions());
-  extra["option_timeouts"] = static_cast<double>(agent.option_timeouts());
-  extra["train_control_steps"] = static_cast<double>(agent.control_steps());
-
-  // The returned path: the greedy rollout driven once more, with its trajectory.
-  const DrivenRollout& final = agent.Drive(/*trace=*/true);
-  const Rollout& rollout = final.rollout;
-  result.cumulative_reward = rollout.return_;
-  extra["path_steps"] = static_cast<double>(rollout.states.size() - 1);
-  extra["greedy_moves"] = static_cast<double>(rollout.states.size() - 1);
-  extra["control_steps"] = static_cast<double>(final.control_steps);
-  if (rollout.reached_goal) result.path = final.path;
-  AppendNote(controller->Describe(), &result);
-  AppendNote(controller_note, &result);
-
-  if (!options_.save.empty()) {
-    OptionTableFile file;
-    file.method = name();
-    file.scene = problem.scene_name;
-    file.shape = shape;
-    file.goal = GoalKey(problem);
-    file.settings = PolicySettings(params().Values());
-    file.values = agent.q();
-    SaveOptionTable(options_.save, file);
-  }
-  if (loaded) {
-    FinishLoadedResult(rollout, t0, &result);
-  } else {
-    FinishTrainedResult(converged, rollout, t0, &result);
-  }
-  if (final.timed_out) AppendNote("the greedy rollout's last option timed out", &result);
-  return result;
+  Parts parts(*this, problem, budget, seed);
+  return SolveOnLattice(problem, budget, SolveConfig(options_, params()), parts);
 }
 
 method::TrainingResult HrlDdpgMethod::Train(const std::vector<const geometry::Problem*>& problems,

@@ -26,7 +26,7 @@ enum class LowLevel {
 /// The whole configuration of `hrl-ddpg`: the one place its parameters and defaults live.
 struct HrlDdpgMethodOptions {
   /// The lattice learners' shared parameters: the M-conditions, rewards, potential field,
-  /// exploration, episode cap, convergence window (HrlDdpgDefaults sets dqn's M4).
+  /// exploration, episode cap, convergence window (HrlDdpgDefaults: M4, as dqn).
   LatticeLearnerOptions lattice;
   HighLevelOptions high;  ///< the SMDP backup, replay, option tolerance and time-out
   LowLevel low_level = LowLevel::kDdpg;
@@ -38,11 +38,11 @@ struct HrlDdpgMethodOptions {
   std::string policy;        ///< load the high level's Q-table from here instead of training
 };
 
-/// hrl-ddpg's defaults, in one place: dqn's M-conditions (M4: actions 4, step 3, headings 8,
-/// no potential field); q-learning's tuned rewards and exploration (the high level is a table);
-/// gamma 0.997 per unit of an option's duration (about q-learning's 0.99 per move over the
-/// hops that turn first, learners/README.md); episodes cut at 200 options, because every
-/// option is driven.
+/// hrl-ddpg's defaults, in one place: dqn's M-conditions (ConditionPreset under M4: actions 4,
+/// step 3, headings 8, no potential field); q-learning's tuned rewards and exploration (the high
+/// level is a table); gamma 0.997 per unit of an option's duration (about q-learning's 0.99 per
+/// move over the hops that turn first, learners/README.md); episodes cut at 200 options, because
+/// every option is driven.
 HrlDdpgMethodOptions HrlDdpgDefaults();
 
 /// hrl-ddpg as a planbench Method.
@@ -52,8 +52,12 @@ class HrlDdpgMethod : public method::Method {
   std::string name() const override { return "hrl-ddpg"; }
   method::Capabilities capabilities() const override;
   /// The lattice options' and the high level's checks; `controller` other than builtin with
-  /// the scripted low level; an unreadable `policy` table.
+  /// the scripted low level; an unreadable `policy` table. No side effects (a controller FILE
+  /// is read when the parameter is set).
   std::string Validate() const override;
+  /// "" unless a `policy` table was saved for another lattice shape, scene or goal than the
+  /// problem's (the controller is checked when `controller` is set).
+  std::string CheckProblem(const geometry::Problem& problem) const override;
   /// Expects a valid configuration. Throws method::ConfigError when the `policy` table was
   /// saved for another scene, goal or shape.
   method::MethodResult Solve(const geometry::Problem& problem, const method::Budget& budget,
@@ -75,17 +79,18 @@ class HrlDdpgMethod : public method::Method {
   const HrlDdpgMethodOptions& options() const { return options_; }
 
  private:
+  class Parts;  // one Solve's agent, controller and table (lattice_driver.h)
+
   /// The low level of a run, and the seconds spent training it (0 unless controller=train);
   /// none when training it failed (`note` says why).
   std::shared_ptr<const WaypointController> MakeController(uint64_t seed,
                                                            Clock::time_point deadline,
-                                                           double* train_s,
-                                                           std::string* note) const;
+                                                           double* train_s, std::string* note);
 
   HrlDdpgMethodOptions options_;
-  /// The builtin or FILE controller, read once (by Validate or the first run) and shared by the
-  /// runs: Drive is const and keeps no state.
-  mutable std::shared_ptr<const WaypointController> loaded_controller_;
+  /// The FILE controller, read when `controller` is set, or the builtin one, read at the first
+  /// run; shared by the runs: Drive is const and keeps no state.
+  std::shared_ptr<const WaypointController> controller_;
 };
 
 /// Registry entry of `hrl-ddpg`.

@@ -1,7 +1,11 @@
 #include "learners/tabular/q_learning.h"
 
 #include <algorithm>
+#include <map>
+#include <optional>
+#include <utility>
 
+#include "learners/common/lattice_driver.h"
 #include "learners/tabular/q_table.h"
 #include "method/errors.h"
 
@@ -78,6 +82,7 @@ const Rollout& QLearner::GreedyRollout() {
 }
 
 QLearningMethod::QLearningMethod() {
+  options_.lattice = ConditionPreset(Condition::kM1);
   auto& p = params();
   // The shared parameters keep their defaults: they are this learner's tuned setting.
   options_.lattice.Declare(p);
@@ -106,51 +111,66 @@ std::string QLearningMethod::Validate() const {
   return CheckPolicyParameter(options_.policy, ReadQTableHeader, name());
 }
 
-method::MethodResult QLearningMethod::Solve(const geometry::Problem& problem,
-                                            const method::Budget& budget, uint64_t seed) {
-  const auto t0 = Clock::now();
-  method::MethodResult result;
-  const LatticeLearnerOptions& lattice_options = options_.lattice;
-  if (RefuseSetupOverBudget(problem, lattice_options.mdp, budget, t0, &result)) return result;
-  const LatticeMdp mdp(problem, lattice_options.mdp);
-  if (OutOfTime("while the lattice MDP was built", budget, t0, &result)) return result;
-  if (RefuseUnlearnable(problem, mdp, t0, &result)) return result;
-  const maps::Lattice& lattice = mdp.lattice();
-  QLearner agent(mdp, lattice_options.episodes, options_.learner, seed);
-  const PolicyShape shape{lattice.nx(), lattice.ny(), mdp.headings(), mdp.num_actions(),
-                          lattice.step()};
-  result.extra["setup_s"] = SecondsSince(t0);
-  result.extra["max_episode_steps"] = static_cast<double>(agent.max_episode_steps());
+namespace {
 
-  bool converged = false;
-  const std::string& policy = options_.policy;
-  if (!policy.empty()) {
-    QTableFile file = LoadQTable(policy, shape, name());
-    agent.q() = std::move(file.values);
-    NoteLoadedPolicy(policy, file.scene, problem, &result);
-  } else {
-    converged = TrainUntilConverged(agent, mdp, lattice_options.convergence, budget, t0, &result);
+/// q-learning's policy file: the Q-table (q_table.h).
+class QTablePolicy : public TablePolicyFile {
+ public:
+  explicit QTablePolicy(std::string method) : method_(std::move(method)) {}
+  void Read(const std::string& path, const geometry::Problem& /*problem*/,
+            const PolicyShape& shape) override {
+    QTableFile file = LoadQTable(path, shape, method_);
+    scene_ = std::move(file.scene);
+    values_ = std::move(file.values);
   }
-
-  const Rollout& rollout = agent.GreedyRollout();
-  AttachGreedyPath(problem, mdp, rollout, &result);
-
-  if (!options_.save.empty()) {
+  void Save(const std::string& path, const geometry::Problem& problem, const PolicyShape& shape,
+            const std::map<std::string, std::string>& settings) override {
     QTableFile file;
-    file.method = name();
+    file.method = method_;
     file.scene = problem.scene_name;
     file.shape = shape;
-    file.settings = PolicySettings(params().Values());
-    file.values = agent.q();
-    SaveQTable(options_.save, file);
+    file.settings = settings;
+    file.values = *table_;
+    SaveQTable(path, file);
   }
 
-  if (policy.empty()) {
-    FinishTrainedResult(converged, rollout, t0, &result);
-    return result;
+ private:
+  std::string method_;
+};
+
+/// One Solve of q-learning: the agent and its table.
+class QLearningParts : public LatticeSolveParts {
+ public:
+  QLearningParts(const QLearningMethodOptions& options, const std::string& method, uint64_t seed)
+      : options_(options), file_(method), seed_(seed) {}
+  LatticeAgent* MakeAgent(const LatticeMdp& mdp, Clock::time_point /*t0*/,
+                          method::MethodResult* /*result*/) override {
+    agent_ = &learner_.emplace(mdp, options_.lattice.episodes, options_.learner, seed_);
+    file_.Bind(&learner_->q());
+    return agent_;
   }
-  FinishLoadedResult(rollout, t0, &result);
-  return result;
+  PolicyFileAdapter& policy_file() override { return file_; }
+  void RecordSetup(Clock::time_point t0, method::MethodResult* result) override {
+    result->extra["setup_s"] = SecondsSince(t0);
+  }
+
+ private:
+  const QLearningMethodOptions& options_;
+  QTablePolicy file_;
+  uint64_t seed_;
+  std::optional<QLearner> learner_;
+};
+
+}  // namespace
+
+std::string QLearningMethod::CheckProblem(const geometry::Problem& problem) const {
+  return CheckPolicyShape(options_.policy, ReadQTableHeader, problem, options_.lattice.mdp);
+}
+
+method::MethodResult QLearningMethod::Solve(const geometry::Problem& problem,
+                                            const method::Budget& budget, uint64_t seed) {
+  QLearningParts parts(options_, name(), seed);
+  return SolveOnLattice(problem, budget, SolveConfig(options_, params()), parts);
 }
 
 method::MethodInfo QLearningInfo() {

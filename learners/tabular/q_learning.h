@@ -46,7 +46,7 @@ class QLearner : public LatticeLearner {
 
   std::vector<double>& q() { return q_; }
   const std::vector<double>& q() const { return q_; }
-  long max_episode_steps() const { return max_steps_; }
+  long max_episode_steps() const override { return max_steps_; }
   double exploration_value() const override { return exploration_.value(); }
 
  private:
@@ -82,6 +82,8 @@ class QLearningMethod : public method::Method {
   method::Capabilities capabilities() const override;
   /// The lattice options' checks, Q-learning's, and a readable `policy` table header.
   std::string Validate() const override;
+  /// "" unless a `policy` table was saved for another lattice shape than the problem's.
+  std::string CheckProblem(const geometry::Problem& problem) const override;
   /// Expects a valid configuration (Validate). Throws method::ConfigError when the `policy`
   /// table does not fit the problem (another shape) or cannot be read after all.
   method::MethodResult Solve(const geometry::Problem& problem, const method::Budget& budget,

@@ -47,7 +47,7 @@ const std::map<std::string, Misconfiguration>& Misconfigurations() {
       {"ddqn", {{{"optimism_margin", "1"}, {"optimism_visits", "0"}}, "optimism_visits"}},
       {"pdqn", {{{"hidden", "64,,3"}}, "hidden"}},
       {"ddpg", {{{"batch_size", "64"}, {"buffer_size", "32"}}, "buffer_size"}},
-      {"a3c", {{{"exploration", "boltzmann"}}, "exploration"}},
+      {"a3c", {{{"potential_field", "init"}}, "potential_field"}},
       {"hrl-ddpg", {{{"low_level", "scripted"}, {"controller", "train"}}, "controller"}},
   };
   return kBad;
@@ -83,6 +83,40 @@ TEST(MisconfiguredRun, EveryMethodsBadCombinationIsRefusedWithFileAndLineBeforeA
     EXPECT_TRUE(ReadText(dir.File("out/records.jsonl")).empty()) << info.name;
   }
   EXPECT_GE(covered.size(), 17u);
+}
+
+// A policy file saved for another lattice (Method::CheckProblem): q-learning's table of P1
+// (40 x 40) loaded on a generated 300 x 300 scene (60 x 60) is refused by `run` with FILE:LINE
+// of the entry, before any run, where it used to be a crash record from Solve.
+TEST(MisconfiguredRun, APolicyFileOfAnotherLatticeIsRefusedWithFileAndLineBeforeAnyRun) {
+  TempDir dir;
+  const std::string policy = dir.File("p1.qtable");
+  const auto saved = Planbench({"plan", "P1", "--method", "q-learning", "--save", policy});
+  ASSERT_EQ(saved.status, 0) << saved.err;
+  const std::string file = dir.File("x.yaml");
+  WriteText(file,
+            "format: planbench-experiment/1\n"                      // 1
+            "name: other-lattice\n"                                 // 2
+            "seeds: 1\n"                                            // 3
+            "scenes:\n"                                             // 4
+            "  - {generate: {seed: 1, width: 300, height: 300}}\n"  // 5
+            "methods:\n"                                            // 6
+            "  - {method: astar}\n"                                 // 7
+            "  - {method: q-learning, label: loaded, set: {policy: \"" +
+                policy + "\"}}\n");  // 8
+  const auto r = Planbench({"run", file, "--out", dir.File("out")});
+  EXPECT_EQ(r.status, 2) << r.err;
+  EXPECT_NE(r.err.find(file + ":8: "), std::string::npos) << r.err;
+  EXPECT_NE(r.err.find("nx=40 ny=40"), std::string::npos) << r.err;
+  EXPECT_NE(r.err.find("nx=60 ny=60"), std::string::npos) << r.err;
+  EXPECT_TRUE(ReadText(dir.File("out/records.jsonl")).empty());
+  // The same entry on P1 itself runs.
+  WriteText(file,
+            "format: planbench-experiment/1\nname: same-lattice\nseeds: 1\nscenes: [P1]\n"
+            "methods:\n  - {method: q-learning, label: loaded, set: {policy: \"" +
+                policy + "\"}}\n");
+  const auto ok = Planbench({"run", file, "--out", dir.File("out2")});
+  EXPECT_EQ(ok.status, 0) << ok.err;
 }
 
 }  // namespace

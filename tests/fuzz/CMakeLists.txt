@@ -14,5 +14,5 @@ target_link_libraries(fuzz_experiment PRIVATE planbench::bench)
 # The policy readers alone, not the whole learners library (its agents are not needed here).
 target_sources(fuzz_policy PRIVATE ${PLANBENCH_INCLUDE_ROOT}/learners/common/policy_file.cc
   ${PLANBENCH_INCLUDE_ROOT}/learners/tabular/q_table.cc
-  ${PLANBENCH_INCLUDE_ROOT}/learners/dqn/q_network_file.cc)
+  ${PLANBENCH_INCLUDE_ROOT}/learners/common/q_network_file.cc)
 target_link_libraries(fuzz_policy PRIVATE planbench::maps Eigen3::Eigen)

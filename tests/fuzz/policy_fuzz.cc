@@ -1,6 +1,6 @@
 // libFuzzer target: the saved-policy readers, the Q-table (planbench-qtable/1) and the
 // Q-network (planbench-qnet/1), headers and bodies.
-#include "learners/dqn/q_network_file.h"
+#include "learners/common/q_network_file.h"
 #include "learners/tabular/q_table.h"
 #include "method/errors.h"
 #include "tests/fuzz/fuzz_util.h"

@@ -142,14 +142,23 @@ TEST(A3c, IsRegisteredWithTheLatticeLearnersParameterNames) {
   EXPECT_EQ(m->Validate(), "");
 }
 
+TEST(A3c, DeclaresNoParameterItDoesNotUse) {
+  // a3c explores by sampling its own policy and has no Q-values to seed.
+  auto m = MakeA3c();
+  for (const char* p :
+       {"exploration", "schedule", "epsilon_start", "epsilon_end", "epsilon_decay",
+        "temperature_start", "temperature_end", "temperature_decay", "q_init", "field_init_gain"}) {
+    EXPECT_FALSE(m->params().Has(p)) << p;
+  }
+  EXPECT_NE(m->params().Set("epsilon_start", "0.1").find("unknown parameter"), std::string::npos);
+}
+
 TEST(A3c, WhatA3cCannotUseIsRefusedByValidateNamingTheParameter) {
   struct Case {
     std::vector<std::pair<std::string, std::string>> set;
     std::string says;
   };
   const std::vector<Case> cases = {
-      {{{"exploration", "boltzmann"}}, "exploration"},
-      {{{"epsilon_start", "0.1"}}, "epsilon_start"},
       {{{"potential_field", "on"}}, "potential_field"},
       {{{"save", "a.txt"}, {"policy", "b.txt"}}, "save and policy"},
   };

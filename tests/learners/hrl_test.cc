@@ -152,9 +152,10 @@ TEST(HrlDdpgMethod, RefusesACombinationThatCannotRunNamingTheParameter) {
       MakeHrl({{"low_level", "scripted"}, {"policy", ::testing::TempDir() + "/no_such_hrl.txt"}})
           ->Validate();
   EXPECT_NE(missing.find("policy"), std::string::npos) << missing;
-  // A controller FILE is read by Validate: a missing one is refused before any run.
+  // A controller FILE is read when the parameter is set (Validate has no side effects): a
+  // missing one is refused before any run.
   const std::string no_controller =
-      MakeHrl({{"controller", ::testing::TempDir() + "/no_such.controller"}})->Validate();
+      MakeHrl()->params().Set("controller", ::testing::TempDir() + "/no_such.controller");
   EXPECT_NE(no_controller.find("controller: "), std::string::npos) << no_controller;
   EXPECT_NE(no_controller.find("no_such.controller"), std::string::npos) << no_controller;
 }

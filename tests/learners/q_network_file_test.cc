@@ -1,4 +1,4 @@
-#include "learners/dqn/q_network_file.h"
+#include "learners/common/q_network_file.h"
 
 #include <gtest/gtest.h>
 

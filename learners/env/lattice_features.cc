@@ -1,4 +1,4 @@
-#include "learners/dqn/lattice_features.h"
+#include "learners/env/lattice_features.h"
 
 #include <algorithm>
 

@@ -1,4 +1,4 @@
-#include "learners/dqn/q_network_file.h"
+#include "learners/common/q_network_file.h"
 
 #include <algorithm>
 #include <fstream>
@@ -100,6 +100,11 @@ QNetworkFile LoadQNetwork(const std::string& path) {
 
 QNetworkFile LoadQNetwork(const std::string& path, const QNetworkFile& expected) {
   QNetworkFile f = LoadQNetwork(path);
+  CheckQNetwork(path, f, expected);
+  return f;
+}
+
+void CheckQNetwork(const std::string& path, const QNetworkFile& f, const QNetworkFile& expected) {
   PolicyHeader h;
   h.method = f.method;
   h.shape = f.shape;
@@ -114,7 +119,6 @@ QNetworkFile LoadQNetwork(const std::string& path, const QNetworkFile& expected)
   if (f.shape != expected.shape) refuse("shape", f.shape.ToString(), expected.shape.ToString());
   if (f.network != expected.network) refuse("layers", f.network, expected.network);
   if (f.features != expected.features) refuse("features", f.features, expected.features);
-  return f;
 }
 
 }  // namespace planbench::learners

@@ -24,9 +24,9 @@
 
 namespace planbench::learners {
 
-/// The header of the network file at `path` (what DqnMethod::Validate checks of `policy`);
-/// reads the numbers too, and throws method::ConfigError(path, line, ...) on a missing file or
-/// a malformed header or body.
+/// The header of the network file at `path` (what the network learners' Validate checks of
+/// `policy`); reads the numbers too, and throws method::ConfigError(path, line, ...) on a missing
+/// file or a malformed header or body.
 PolicyHeader ReadQNetworkHeader(const std::string& path);
 
 /// A saved network with what it was trained on.
@@ -49,5 +49,7 @@ QNetworkFile LoadQNetwork(const std::string& path);
 /// Reads a file and checks its shape, network and features against `expected`'s; a mismatch
 /// throws method::ConfigError naming both.
 QNetworkFile LoadQNetwork(const std::string& path, const QNetworkFile& expected);
+/// The check of LoadQNetwork(path, expected) on the file `f` read from `path`.
+void CheckQNetwork(const std::string& path, const QNetworkFile& f, const QNetworkFile& expected);
 
 }  // namespace planbench::learners
