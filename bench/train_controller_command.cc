@@ -1,6 +1,6 @@
 // `planbench train-controller --out FILE [--seed N] [--time-limit S]`: trains hrl-ddpg's
 // goal-conditioned ddpg hop controller on random short hops in generated scenes
-// (learners/ddpg/hop_controller.h) and writes it; experiments/controllers/hrl-ddpg.controller,
+// (learners/hrl/hop_controller.h) and writes it; experiments/controllers/hrl-ddpg.controller,
 // the controller embedded in the binary, is this command's output with its defaults.
 #include <CLI/CLI.hpp>
 #include <cstdio>
@@ -8,7 +8,7 @@
 #include <memory>
 
 #include "bench/commands.h"
-#include "learners/ddpg/hop_controller.h"
+#include "learners/hrl/hop_controller.h"
 #include "method/errors.h"
 
 namespace planbench::bench {

@@ -13,7 +13,7 @@ target_sources(planbench_learners PRIVATE
   dqn/replay_buffer.cc)
 # The continuous differential-drive environment and DDPG / TD3 (env/drive_env, ddpg/).
 target_sources(planbench_learners PRIVATE env/distance_field.cc env/drive_env.cc
-  ddpg/ddpg_agent.cc ddpg/ddpg_file.cc ddpg/ddpg_method.cc ddpg/hop_controller.cc)
+  ddpg/ddpg_agent.cc ddpg/ddpg_file.cc ddpg/ddpg_method.cc)
 # hrl-ddpg's hop controller, embedded at build time (BuiltinHopController), as the scenes are.
 set(PLANBENCH_HOP_CONTROLLER ${PLANBENCH_INCLUDE_ROOT}/experiments/controllers/hrl-ddpg.controller)
 set(PLANBENCH_EMBEDDED_CONTROLLER ${CMAKE_CURRENT_BINARY_DIR}/embedded_hop_controller.cc)
@@ -33,4 +33,4 @@ target_sources(planbench_learners PRIVATE a3c/a3c_agent.cc a3c/a3c_method.cc a3c
 target_link_libraries(planbench_learners PUBLIC Threads::Threads)
 # hrl-ddpg: the SMDP high level, its waypoint controllers, its table file (hrl/).
 target_sources(planbench_learners PRIVATE hrl/high_level.cc hrl/hrl_method.cc hrl/option_table.cc
-  hrl/scripted_controller.cc)
+  hrl/scripted_controller.cc hrl/hop_controller.cc)

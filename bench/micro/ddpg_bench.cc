@@ -9,7 +9,7 @@
 
 #include "geometry/world.h"
 #include "learners/ddpg/ddpg_agent.h"
-#include "learners/ddpg/hop_controller.h"
+#include "learners/hrl/hop_controller.h"
 #include "learners/env/drive_env.h"
 #include "maps/scene.h"
 

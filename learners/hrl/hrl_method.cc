@@ -4,7 +4,7 @@
 #include <vector>
 
 #include "learners/common/lattice_learning.h"
-#include "learners/ddpg/hop_controller.h"
+#include "learners/hrl/hop_controller.h"
 #include "learners/hrl/option_table.h"
 #include "learners/hrl/scripted_controller.h"
 #include "method/errors.h"

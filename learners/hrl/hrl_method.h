@@ -19,7 +19,7 @@ namespace planbench::learners {
 
 /// Which low level executes the options.
 enum class LowLevel {
-  kDdpg,      ///< the goal-conditioned ddpg controller (learners/ddpg/hop_controller.h)
+  kDdpg,      ///< the goal-conditioned ddpg controller (learners/hrl/hop_controller.h)
   kScripted,  ///< turn in place, then drive straight (scripted_controller.h): the ablation
 };
 

@@ -2,7 +2,8 @@
 /// The low level of `hrl-ddpg` (issue 11): what drives the robot from its pose to the waypoint
 /// that the high level chose, with wheel speeds through the exact arcs of geometry/diff_drive.h.
 /// The high level (learners/hrl) sees only this interface; the goal-conditioned ddpg controller
-/// (learners/ddpg) and any other low level implement it.
+/// (learners/hrl/hop_controller.h, built on learners/ddpg's agent) and any other low level
+/// implement it.
 
 #include <string>
 

@@ -3,7 +3,7 @@
 // reached (exit 0) or not (exit 1), and refuses bad options with exit 2.
 #include <gtest/gtest.h>
 
-#include "learners/ddpg/hop_controller.h"
+#include "learners/hrl/hop_controller.h"
 #include "test_support.h"
 
 namespace planbench::bench {

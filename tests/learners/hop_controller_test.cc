@@ -1,4 +1,4 @@
-#include "learners/ddpg/hop_controller.h"
+#include "learners/hrl/hop_controller.h"
 
 #include <gtest/gtest.h>
 

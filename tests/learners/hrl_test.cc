@@ -7,7 +7,7 @@
 #include <string>
 
 #include "geometry/world.h"
-#include "learners/ddpg/hop_controller.h"
+#include "learners/hrl/hop_controller.h"
 #include "learners/hrl/high_level.h"
 #include "learners/hrl/hrl_method.h"
 #include "learners/hrl/option_table.h"

@@ -11,6 +11,9 @@
 /// diagonal; Euclidean bearing and heading error, no distance field). The file committed at
 /// experiments/controllers/hrl-ddpg.controller is embedded in the binary at build time
 /// (BuiltinHopController).
+///
+/// It lives in learners/hrl with the high level it serves: hrl uses ddpg's agent
+/// (learners/ddpg) one way, and nothing of learners/ddpg includes hrl.
 
 #include <cstdint>
 #include <memory>
