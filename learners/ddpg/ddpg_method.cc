@@ -122,7 +122,7 @@ DdpgFile DdpgMethod::ExpectedFile(const std::string& scene) const {
   DdpgFile f;
   f.scene = scene;
   f.observation = options_.env.ObservationLayout();
-  const int obs = 7 + options_.env.rays;
+  const int obs = options_.env.ObservationSize();
   f.actor = nn::MlpShape{obs, options_.hidden, 2}.ToString();
   f.critic = nn::MlpShape{obs + 2, options_.hidden, 1}.ToString();
   f.critics = options_.twin_critics ? 2 : 1;

@@ -235,7 +235,8 @@ void DriveEnv::Observe(float* out) const {
   for (int k = 0; k < options_.rays; ++k) angles_[k] = pose_.theta + ray_offsets_[k];
   problem_.world->RayFan(p, angles_.data(), options_.rays, options_.ray_range, ranges_.data());
   for (int k = 0; k < options_.rays; ++k) {
-    out[7 + k] = static_cast<float>(ranges_[k] / options_.ray_range);
+    out[DriveEnvOptions::kObservationHead + k] =
+        static_cast<float>(ranges_[k] / options_.ray_range);
   }
 }
 

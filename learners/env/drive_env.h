@@ -67,6 +67,12 @@ struct DriveEnvOptions {
   std::string Validate() const;
   /// The observation layout these options give (DriveEnv::ObservationLayout).
   std::string ObservationLayout() const;
+  /// Observation entries before the rays: distance, bearing (sin, cos), heading error (sin,
+  /// cos), the last wheel speeds (left, right).
+  static constexpr int kObservationHead = 7;
+  /// The observation's size: kObservationHead + rays. The one place it is computed: the
+  /// environment, the networks' input widths and the file checks all ask it.
+  int ObservationSize() const { return kObservationHead + rays; }
 };
 
 /// How a step ended.
@@ -107,8 +113,8 @@ class DriveEnv {
   /// step's end pose last (nothing on a collision: the arc is not driven).
   DriveStep Step(const double action[2], geometry::Path* trace = nullptr);
 
-  /// Observation size: 7 + rays.
-  int observation_size() const { return 7 + options_.rays; }
+  /// Observation size (DriveEnvOptions::ObservationSize).
+  int observation_size() const { return options_.ObservationSize(); }
   /// The observation of the current state: D / bounds diagonal (or / distance_scale); sin, cos
   /// of the goal's bearing
   /// in the robot frame; sin, cos of the heading error (descent direction of D minus heading);

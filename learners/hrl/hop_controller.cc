@@ -105,7 +105,7 @@ std::string JoinSeeds(const std::vector<uint64_t>& seeds, const char* sep) {
 }
 
 nn::MlpShape ActorShape(const DriveEnvOptions& env, const std::vector<int>& hidden) {
-  return {7 + env.rays, hidden, 2};
+  return {env.ObservationSize(), hidden, 2};
 }
 
 // The controller file's text: "key value" lines, then the actor's parameters.
@@ -334,7 +334,7 @@ DdpgWaypointController::DdpgWaypointController(HopControllerFile file, std::stri
     throw std::invalid_argument("hop controller: bad actor shape '" + file_.actor + "'");
   }
   const nn::MlpShape shape{sizes.front(), {sizes.begin() + 1, sizes.end() - 1}, sizes.back()};
-  if (shape.inputs != 7 + env_.rays || shape.outputs != 2 ||
+  if (shape.inputs != env_.ObservationSize() || shape.outputs != 2 ||
       static_cast<long>(file_.actor_parameters.size()) != shape.num_parameters()) {
     throw std::invalid_argument("hop controller: actor " + file_.actor + " does not fit " +
                                 std::to_string(file_.actor_parameters.size()) + " parameters and " +

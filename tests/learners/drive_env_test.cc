@@ -138,6 +138,18 @@ TEST(DriveEnv, TheObservationHoldsDistanceBearingHeadingErrorWheelsAndRays) {
             "distance:euclidean,bearing:2,heading_error:2,wheels:2,rays:16@50");
 }
 
+// The options own the observation's size; the environment and every network and file check ask
+// them.
+TEST(DriveEnv, TheOptionsOwnTheObservationSize) {
+  DriveEnvOptions options;
+  EXPECT_EQ(options.ObservationSize(), DriveEnvOptions::kObservationHead + 16);
+  EXPECT_EQ(DriveEnvOptions::kObservationHead, 7);
+  options.rays = 5;
+  const auto problem = testing::SmallProblem();
+  options.distance = DistanceKind::kEuclidean;
+  EXPECT_EQ(DriveEnv(problem, options).observation_size(), 12);
+}
+
 TEST(DriveEnv, TheProgressRewardTelescopes) {
   // Potential-based: the rewards of a collision-free trajectory sum to the decrease of D
   // (in lattice spacings) minus the step costs, whatever the route (the smoothness terms off).

@@ -33,7 +33,7 @@ Loaded Load(const std::string& scene) { return testing::LoadSharedScene(scene); 
 std::unique_ptr<DdpgWaypointController> ConstantController(float bias) {
   const HopTrainingOptions defaults;
   const DriveEnvOptions env = defaults.EnvOptions();
-  const nn::MlpShape shape{7 + env.rays, defaults.ddpg.hidden, 2};
+  const nn::MlpShape shape{env.ObservationSize(), defaults.ddpg.hidden, 2};
   HopControllerFile f;
   f.observation = env.ObservationLayout();
   f.actor = shape.ToString();
