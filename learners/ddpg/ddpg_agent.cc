@@ -77,7 +77,8 @@ DdpgAgent::DdpgAgent(DriveEnv& env, const DdpgOptions& options, uint64_t seed)
       critic1_({obs_ + 2, options.hidden, 1}),
       critic1_target_({obs_ + 2, options.hidden, 1}),
       critic2_({obs_ + 2, options.hidden, 1}),
-      critic2_target_({obs_ + 2, options.hidden, 1}) {
+      critic2_target_({obs_ + 2, options.hidden, 1}),
+      replay_(obs_, 2, options.buffer_size) {
   actor_.Initialize(rng_);
   critic1_.Initialize(rng_);
   critic2_.Initialize(rng_);
@@ -94,12 +95,6 @@ DdpgAgent::DdpgAgent(DriveEnv& env, const DdpgOptions& options, uint64_t seed)
                                           AdamWith(options.critic_learning_rate));
   critic2_opt_ = nn::MakeOptimizer<float>(critic2_.parameters().size(),
                                           AdamWith(options.critic_learning_rate));
-  const long cap = options.buffer_size;
-  buf_obs_.resize(obs_, cap);
-  buf_next_.resize(obs_, cap);
-  buf_act_.resize(2, cap);
-  buf_rew_.resize(cap);
-  buf_term_.resize(cap);
   obs_now_.resize(obs_);
   obs_next_.resize(obs_);
 }
@@ -125,32 +120,12 @@ void DdpgAgent::ActWith(nn::Mlp<float>& actor, const float* obs, double action[2
 
 void DdpgAgent::Store(const float* obs, const double action[2], double reward, const float* next,
                       bool terminal) {
-  buf_obs_.col(head_) = Eigen::Map<const Vector>(obs, obs_);
-  buf_next_.col(head_) = Eigen::Map<const Vector>(next, obs_);
-  buf_act_(0, head_) = static_cast<float>(action[0]);
-  buf_act_(1, head_) = static_cast<float>(action[1]);
-  buf_rew_[head_] = static_cast<float>(reward);
-  buf_term_[head_] = terminal ? 1.0f : 0.0f;
-  head_ = (head_ + 1) % options_.buffer_size;
-  size_ = std::min(size_ + 1, options_.buffer_size);
+  replay_.Add(obs, action, reward, next, terminal);
 }
 
 void DdpgAgent::Update() {
   const int n = options_.batch_size;
-  s_.resize(obs_, n);
-  s2_.resize(obs_, n);
-  a_.resize(2, n);
-  r_.resize(n);
-  term_.resize(n);
-  for (int j = 0; j < n; ++j) {
-    const long i = static_cast<long>(
-        (static_cast<unsigned __int128>(rng_()) * static_cast<uint64_t>(size_)) >> 64);
-    s_.col(j) = buf_obs_.col(i);
-    s2_.col(j) = buf_next_.col(i);
-    a_.col(j) = buf_act_.col(i);
-    r_[j] = buf_rew_[i];
-    term_[j] = buf_term_[i];
-  }
+  replay_.SampleBatch(n, rng_, &s_, &a_, &r_, &s2_, &term_);
   // Target: y = r + gamma (1 - terminal) Q'(s', a'), a' = tanh(actor'(s')) [+ clipped noise],
   // Q' the target critic, or the smaller of the two (TD3).
   s2a2_.resize(obs_ + 2, n);
@@ -228,7 +203,7 @@ DriveEpisode DdpgAgent::TrainEpisode(long episode, std::chrono::steady_clock::ti
     stats.return_ += step.reward;
     env_->Observe(obs_next_.data());
     Store(obs_now_.data(), action, step.reward, obs_next_.data(), step.terminal());
-    if (env_steps_ >= options_.warmup_steps && size_ >= options_.batch_size) {
+    if (env_steps_ >= options_.warmup_steps && replay_.size() >= options_.batch_size) {
       update_credit_ += options_.updates_per_step;
       while (update_credit_ >= 1.0) {
         Update();

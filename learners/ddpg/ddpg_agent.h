@@ -15,6 +15,7 @@
 #include "geometry/pose.h"
 #include "learners/common/convergence.h"
 #include "learners/common/exploration.h"
+#include "learners/common/replay_ring.h"
 #include "learners/common/schedule.h"
 #include "learners/env/drive_env.h"
 #include "learners/nn/mlp.h"
@@ -138,7 +139,7 @@ class DdpgAgent {
   void LoadParameters(const Vector& actor, const Vector& critic1, const Vector& critic2);
   long env_steps() const { return env_steps_; }
   long gradient_steps() const { return gradient_steps_; }
-  long stored() const { return size_; }
+  long stored() const { return replay_.size(); }
   double recent_critic_loss() const { return critic_loss_; }
   double noise_sigma() const { return sigma_; }
 
@@ -152,10 +153,7 @@ class DdpgAgent {
   Rng rng_;
   nn::Mlp<float> actor_, actor_target_, critic1_, critic1_target_, critic2_, critic2_target_;
   std::unique_ptr<nn::Optimizer<float>> actor_opt_, critic1_opt_, critic2_opt_;
-  // The replay ring, one column a transition.
-  Matrix buf_obs_, buf_next_, buf_act_;
-  Vector buf_rew_, buf_term_;
-  long size_ = 0, head_ = 0;
+  ContinuousReplay replay_;
   long env_steps_ = 0, gradient_steps_ = 0, critic_updates_ = 0;
   double update_credit_ = 0.0;
   double sigma_ = 0.0;

@@ -1,12 +1,14 @@
 #pragma once
 /// Experience replay (Lin 1992; Mnih et al. 2015): a ring buffer of transitions, sampled
 /// uniformly with replacement from the run's random stream (the "replay" role of mlpack's RL
-/// layout). States are indices into the lattice MDP, so an entry is 16 bytes.
+/// layout). States are indices into the lattice MDP, so an entry is 16 bytes; where it goes and
+/// which one a draw picks is the ring every replay shares (common/replay_ring.h).
 
 #include <cstdint>
 #include <vector>
 
 #include "learners/common/exploration.h"
+#include "learners/common/replay_ring.h"
 
 namespace planbench::learners {
 
@@ -36,7 +38,7 @@ class ReplayBuffer {
   /// Stores e; in distinct mode only when its (state, action) is not stored yet. Returns
   /// whether it was stored.
   bool Add(const Experience& e);
-  size_t size() const { return size_; }
+  size_t size() const { return static_cast<size_t>(ring_.size()); }
   size_t capacity() const { return data_.size(); }
   bool distinct() const { return !slot_of_pair_.empty(); }
   /// Entry i in [0, size()) (storage order, not age).
@@ -51,8 +53,7 @@ class ReplayBuffer {
   std::vector<Experience> data_;
   int actions_;
   std::vector<int32_t> slot_of_pair_;  ///< distinct mode: where a pair is stored, or -1
-  size_t next_ = 0;
-  size_t size_ = 0;
+  ReplayRing ring_;
 };
 
 }  // namespace planbench::learners
