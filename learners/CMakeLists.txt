@@ -2,7 +2,7 @@ add_library(planbench_learners
   registry.cc
   common/convergence.cc common/exploration.cc common/schedule.cc
   common/lattice_learning.cc common/lattice_options.cc common/policy_file.cc
-  common/replay_ring.cc
+  common/continuous_log.cc common/replay_ring.cc
   env/lattice_mdp.cc env/potential_field.cc
   tabular/q_learning.cc tabular/q_table.cc)
 add_library(planbench::learners ALIAS planbench_learners)

@@ -13,6 +13,7 @@
 #include <vector>
 
 #include "geometry/pose.h"
+#include "learners/common/continuous_log.h"
 #include "learners/common/convergence.h"
 #include "learners/common/exploration.h"
 #include "learners/common/replay_ring.h"
@@ -72,14 +73,6 @@ struct DriveRollout {
   long steps = 0;
   double length = 0.0;  ///< sum of the path's segment lengths
   geometry::Pose2 end;  ///< where it ended (before the return to the start on a collision)
-};
-
-/// One training episode's account.
-struct DriveEpisode {
-  double return_ = 0.0;
-  long steps = 0;
-  bool reached_goal = false;
-  bool collided = false;
 };
 
 /// The policy-gradient objective J = -mean_j Q(s_j, tanh(actor(s_j))) of a batch of states

@@ -1,9 +1,9 @@
 #include "learners/ddpg/ddpg_method.h"
 
 #include <chrono>
-#include <optional>
 
 #include "geometry/world.h"
+#include "learners/common/continuous_log.h"
 #include "learners/common/lattice_learning.h"
 #include "method/errors.h"
 
@@ -141,6 +141,48 @@ std::string DdpgMethod::Validate() const {
   return "";
 }
 
+namespace {
+
+// The geodesic field is Dijkstra over maps::Lattice's step-1 8-connected moves, built in one
+// piece without a deadline: on a 256 x 256 MovingAI map that alone takes seconds. Forecasts it as
+// the lattice learners forecast their tables (issue 13; the forecast counts the clearance query
+// that wall_margin makes); when it cannot fit the budget's time left, fills `result` as a timeout
+// and returns true.
+bool RefuseGeodesicOverBudget(const geometry::Problem& problem, const method::Budget& budget,
+                              Clock::time_point t0, method::MethodResult* result) {
+  LatticeMdpOptions field_lattice;
+  field_lattice.actions = 8;
+  field_lattice.step = 1;
+  const SetupForecast forecast = ForecastLatticeMdpSetup(problem, field_lattice);
+  result->extra["setup_forecast_s"] = forecast.seconds;
+  const double left = budget.time_limit_s - SecondsSince(t0);
+  if (forecast.seconds >= left) {
+    result->status = method::Status::kTimeout;
+    result->extra["lattice_cells"] = static_cast<double>(forecast.cells);
+    AppendNote("the geodesic distance field (" + std::to_string(forecast.cells) +
+                   " lattice cells) would take about " + method::FormatNumber(forecast.seconds) +
+                   " s to build, more than the budget's " +
+                   method::FormatNumber(std::max(0.0, left)) +
+                   " s left: not built (distance=euclidean needs none)",
+               result);
+    result->planning_time_s = SecondsSince(t0);
+    return true;
+  }
+  return false;
+}
+
+// What a rollout gives the result: its return, its account and, when it reaches the goal, its
+// driven trajectory as the path.
+void AttachRollout(const DriveRollout& r, method::MethodResult* result) {
+  result->cumulative_reward = r.return_;
+  result->extra["rollout_steps"] = static_cast<double>(r.steps);
+  result->extra["rollout_end_x"] = r.end.x;
+  result->extra["rollout_end_y"] = r.end.y;
+  if (r.reached_goal) result->path = r.path;
+}
+
+}  // namespace
+
 method::MethodResult DdpgMethod::Solve(const geometry::Problem& problem,
                                        const method::Budget& budget, uint64_t seed) {
   const auto t0 = Clock::now();
@@ -162,29 +204,9 @@ method::MethodResult DdpgMethod::Solve(const geometry::Problem& problem,
     result.planning_time_s = SecondsSince(t0);
     return result;
   }
-  if (options_.env.distance == DistanceKind::kGeodesic) {
-    // The geodesic field is Dijkstra over maps::Lattice's step-1 8-connected moves, built in one
-    // piece without a deadline: on a 256 x 256 MovingAI map that alone takes seconds. Forecast
-    // it as the lattice learners forecast their tables (issue 13; the forecast counts the
-    // clearance query that wall_margin makes) and refuse what cannot fit.
-    LatticeMdpOptions field_lattice;
-    field_lattice.actions = 8;
-    field_lattice.step = 1;
-    const SetupForecast forecast = ForecastLatticeMdpSetup(problem, field_lattice);
-    result.extra["setup_forecast_s"] = forecast.seconds;
-    const double left = budget.time_limit_s - SecondsSince(t0);
-    if (forecast.seconds >= left) {
-      result.status = method::Status::kTimeout;
-      result.extra["lattice_cells"] = static_cast<double>(forecast.cells);
-      AppendNote("the geodesic distance field (" + std::to_string(forecast.cells) +
-                     " lattice cells) would take about " + method::FormatNumber(forecast.seconds) +
-                     " s to build, more than the budget's " +
-                     method::FormatNumber(std::max(0.0, left)) +
-                     " s left: not built (distance=euclidean needs none)",
-                 &result);
-      result.planning_time_s = SecondsSince(t0);
-      return result;
-    }
+  if (options_.env.distance == DistanceKind::kGeodesic &&
+      RefuseGeodesicOverBudget(problem, budget, t0, &result)) {
+    return result;
   }
   DriveEnv env(problem, options_.env);
   if (options_.env.distance == DistanceKind::kGeodesic && !env.GoalReachable()) {
@@ -197,13 +219,6 @@ method::MethodResult DdpgMethod::Solve(const geometry::Problem& problem,
   result.extra["observation_size"] = env.observation_size();
   result.extra["actor_parameters"] = static_cast<double>(agent.actor().parameters().size());
   DdpgFile file = ExpectedFile(problem.scene_name);
-  auto attach = [&](const DriveRollout& r) {
-    result.cumulative_reward = r.return_;
-    result.extra["rollout_steps"] = static_cast<double>(r.steps);
-    result.extra["rollout_end_x"] = r.end.x;
-    result.extra["rollout_end_y"] = r.end.y;
-    if (r.reached_goal) result.path = r.path;
-  };
 
   if (!options_.policy.empty()) {
     const DdpgFile loaded = LoadDdpgFile(options_.policy, file);
@@ -219,7 +234,7 @@ method::MethodResult DdpgMethod::Solve(const geometry::Problem& problem,
       result.note += " (trained on scene '" + loaded.scene + "')";
     }
     const DriveRollout r = agent.Rollout();
-    attach(r);
+    AttachRollout(r, &result);
     result.status = r.reached_goal ? method::Status::kExact : method::Status::kApproximate;
     if (!r.reached_goal) {
       AppendNote(std::string("the loaded actor's rollout ") +
@@ -230,54 +245,29 @@ method::MethodResult DdpgMethod::Solve(const geometry::Problem& problem,
     return result;
   }
 
-  TrajectoryConvergenceMonitor monitor(options_.convergence);
-  const auto t_train = Clock::now();
-  long episode = 0, goals = 0, collisions = 0;
+  ContinuousTrainingLog log(options_.convergence, budget.max_episodes, deadline);
   DriveRollout last;
   bool have_last = false;
-  std::optional<double> greedy_length;
-  while (episode < budget.max_episodes && Clock::now() < deadline) {
-    const DriveEpisode stats = agent.TrainEpisode(episode, deadline);
-    ++episode;
-    goals += stats.reached_goal;
-    collisions += stats.collided;
-    const double t = SecondsSince(t_train);
-    // The greedy length of a sample is the latest noise-free rollout's (every eval_interval
-    // episodes; none before the first or when it misses the goal).
-    result.learning_curve.push_back({episode, t, stats.return_, static_cast<int>(stats.steps),
-                                     stats.reached_goal, greedy_length});
-    if (episode % options_.convergence.eval_interval == 0) {
-      last = agent.Rollout();
-      have_last = true;
-      greedy_length = last.reached_goal ? std::optional<double>(last.length) : std::nullopt;
-      result.learning_curve.back().greedy_length = greedy_length;
-      if (monitor.Observe(episode, t, last.reached_goal, last.length)) break;
-    }
+  while (!log.Done()) {
+    const DriveEpisode stats = agent.TrainEpisode(log.episodes(), deadline);
+    // Every eval_interval episodes a noise-free rollout, whose length the following samples
+    // carry as their greedy length.
+    if (!log.Record(stats, log.Elapsed())) continue;
+    last = agent.Rollout();
+    have_last = true;
+    log.Evaluate(last.reached_goal, last.length);
   }
-  const bool converged = monitor.converged();
-  if (converged) {
-    result.convergence_episodes = *monitor.convergence_episode();
-    result.convergence_time_s = *monitor.convergence_time_s();
-  }
+  const bool converged = log.converged();
+  log.Finish(&result);
   auto& extra = result.extra;
-  extra["episodes"] = static_cast<double>(episode);
-  extra["train_s"] = SecondsSince(t_train);
   extra["env_steps"] = static_cast<double>(agent.env_steps());
   extra["gradient_steps"] = static_cast<double>(agent.gradient_steps());
-  extra["goal_episodes"] = static_cast<double>(goals);
-  extra["collision_episodes"] = static_cast<double>(collisions);
-  extra["evaluations"] = static_cast<double>(monitor.evaluations());
-  extra["longest_stable_run"] = monitor.longest_run();
   extra["final_noise_sigma"] = agent.noise_sigma();
   extra["recent_critic_loss"] = agent.recent_critic_loss();
-  if (monitor.first_goal_episode()) {
-    extra["first_goal_episode"] = static_cast<double>(*monitor.first_goal_episode());
-  }
-  result.note = monitor.Summary();
   // The returned path: the last evaluation's when it converged there, else a fresh rollout
   // of the final actor.
   if (!converged || !have_last) last = agent.Rollout();
-  attach(last);
+  AttachRollout(last, &result);
   if (!options_.save.empty()) SavePolicy(agent, file, options_.save);
   result.status = converged ? method::Status::kExact : method::Status::kTimeout;
   if (!converged && !last.reached_goal) {
@@ -326,23 +316,19 @@ method::TrainingResult DdpgMethod::Train(const std::vector<const geometry::Probl
   std::vector<TrajectoryConvergenceMonitor> monitors(
       problems.size(), TrajectoryConvergenceMonitor(options_.convergence));
   const long n = static_cast<long>(envs.size());
-  long episode = 0, goals = 0, collisions = 0;
+  // The log's own rule is not asked: the rule must hold on every problem, each its monitor.
+  ContinuousTrainingLog log(options_.convergence, budget.max_episodes, deadline);
   bool converged = false;
-  while (episode < budget.max_episodes && Clock::now() < deadline && !converged) {
-    agent.set_env(*envs[episode % n]);
-    const DriveEpisode stats = agent.TrainEpisode(episode, deadline);
-    ++episode;
-    goals += stats.reached_goal;
-    collisions += stats.collided;
-    const double t = SecondsSince(t0);
-    result.learning_curve.push_back({episode, t, stats.return_, static_cast<int>(stats.steps),
-                                     stats.reached_goal, std::nullopt});
-    if (episode % options_.convergence.eval_interval != 0) continue;
+  while (!log.Done() && !converged) {
+    agent.set_env(*envs[log.episodes() % n]);
+    const DriveEpisode stats = agent.TrainEpisode(log.episodes(), deadline);
+    const double t = log.Elapsed();
+    if (!log.Record(stats, t)) continue;
     converged = true;
     for (long k = 0; k < n; ++k) {
       agent.set_env(*envs[k]);
       const DriveRollout r = agent.Rollout();
-      converged = monitors[k].Observe(episode, t, r.reached_goal, r.length) && converged;
+      converged = monitors[k].Observe(log.episodes(), t, r.reached_goal, r.length) && converged;
     }
   }
   // The final actor on each problem: how many of them it solves.
@@ -351,11 +337,9 @@ method::TrainingResult DdpgMethod::Train(const std::vector<const geometry::Probl
     agent.set_env(*envs[k]);
     solved += agent.Rollout().reached_goal;
   }
-  result.episodes = episode;
+  log.Finish(&result);
   result.extra["problems"] = static_cast<double>(n);
   result.extra["problems_solved"] = static_cast<double>(solved);
-  result.extra["goal_episodes"] = static_cast<double>(goals);
-  result.extra["collision_episodes"] = static_cast<double>(collisions);
   result.extra["env_steps"] = static_cast<double>(agent.env_steps());
   result.extra["gradient_steps"] = static_cast<double>(agent.gradient_steps());
   result.status = converged ? method::Status::kExact : method::Status::kTimeout;

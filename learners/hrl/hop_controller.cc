@@ -4,11 +4,13 @@
 #include <cmath>
 #include <cstdio>
 #include <fstream>
+#include <limits>
 #include <map>
 #include <sstream>
 #include <utility>
 
 #include "geometry/world.h"
+#include "learners/common/continuous_log.h"
 #include "learners/common/exploration.h"
 #include "maps/lattice.h"
 #include "maps/scene.h"
@@ -242,6 +244,44 @@ double SuccessRate(const WaypointController& controller,
   return static_cast<double>(arrived) / static_cast<double>(hops.size());
 }
 
+// The fixed held-out hops: per_scene of each of options.held_out_scene_seeds' generated scenes
+// (kept in `scenes`), options.held_out_hops in all. They are fixed by the held-out scenes'
+// seeds alone, so that every training seed is judged on the same hops.
+std::vector<std::pair<const geometry::Problem*, HopTask>> HeldOutHops(
+    const HopTrainingOptions& options, std::vector<std::unique_ptr<GeneratedProblem>>* scenes) {
+  std::vector<std::pair<const geometry::Problem*, HopTask>> hops;
+  const int per_scene =
+      (options.held_out_hops + static_cast<int>(options.held_out_scene_seeds.size()) - 1) /
+      static_cast<int>(options.held_out_scene_seeds.size());
+  for (const uint64_t s : options.held_out_scene_seeds) {
+    scenes->push_back(std::make_unique<GeneratedProblem>(s, options.scenes));
+    for (const HopTask& hop : SampleHops(scenes->back()->problem, options, per_scene, s)) {
+      if (static_cast<int>(hops.size()) < options.held_out_hops) {
+        hops.emplace_back(&scenes->back()->problem, hop);
+      }
+    }
+  }
+  return hops;
+}
+
+// The header of the file a training with `options` on the scenes `names` writes.
+HopControllerFile NewControllerFile(const HopTrainingOptions& options, const std::string& names,
+                                    int held_out_hops) {
+  const DriveEnvOptions env_options = options.EnvOptions();
+  HopControllerFile file;
+  file.observation = env_options.ObservationLayout();
+  file.actor = ActorShape(env_options, options.ddpg.hidden).ToString();
+  file.dt = env_options.dt;
+  file.rays = env_options.rays;
+  file.ray_range = env_options.ray_range;
+  file.hop_scale = options.hop_scale;
+  file.tolerance = options.tolerance;
+  file.train_scenes = names;
+  file.held_out_scene_seeds = options.held_out_scene_seeds;
+  file.held_out_hops = held_out_hops;
+  return file;
+}
+
 }  // namespace
 
 DdpgOptions HopAgentDefaults() {
@@ -287,6 +327,9 @@ std::string HopTrainingOptions::Validate() const {
   if (max_steps_slack < 0) return "max_steps_slack must be >= 0";
   if (held_out_hops < 1) return "held_out_hops must be >= 1";
   if (eval_interval < 1) return "eval_interval must be >= 1";
+  if (eval_interval > std::numeric_limits<int>::max()) {
+    return "eval_interval must be <= " + std::to_string(std::numeric_limits<int>::max());
+  }
   if (!(success_threshold > 0 && success_threshold <= 1)) {
     return "success_threshold must be in (0, 1]";
   }
@@ -439,7 +482,6 @@ HopTrainingResult TrainHopController(const std::vector<const geometry::Problem*>
   HopTrainingResult result;
   const DriveEnvOptions env_options = options.EnvOptions();
 
-  std::vector<std::unique_ptr<GeneratedProblem>> held_out;
   std::vector<std::unique_ptr<HopSampler>> samplers;
   std::vector<std::unique_ptr<DriveEnv>> envs;
   std::string names;
@@ -448,37 +490,17 @@ HopTrainingResult TrainHopController(const std::vector<const geometry::Problem*>
     envs.push_back(std::make_unique<DriveEnv>(*p, env_options));
     names += (names.empty() ? "" : "+") + (p->scene_name.empty() ? "?" : p->scene_name);
   }
-  // The held-out hops are fixed by the held-out scenes' seeds alone, so that every training
-  // seed is judged on the same hops.
-  std::vector<std::pair<const geometry::Problem*, HopTask>> held_out_hops;
-  const int per_scene =
-      (options.held_out_hops + static_cast<int>(options.held_out_scene_seeds.size()) - 1) /
-      static_cast<int>(options.held_out_scene_seeds.size());
-  for (const uint64_t s : options.held_out_scene_seeds) {
-    held_out.push_back(std::make_unique<GeneratedProblem>(s, options.scenes));
-    for (const HopTask& hop : SampleHops(held_out.back()->problem, options, per_scene, s)) {
-      if (static_cast<int>(held_out_hops.size()) < options.held_out_hops) {
-        held_out_hops.emplace_back(&held_out.back()->problem, hop);
-      }
-    }
-  }
+  std::vector<std::unique_ptr<GeneratedProblem>> held_out;
+  const std::vector<std::pair<const geometry::Problem*, HopTask>> held_out_hops =
+      HeldOutHops(options, &held_out);
 
   DdpgOptions agent_options = options.ddpg;
   agent_options.env = env_options;
   DdpgAgent agent(*envs.front(), agent_options, seed);
   Rng rng(seed ^ 0x9e3779b97f4a7c15ULL);  // the hops' stream, apart from the agent's
 
-  HopControllerFile file;
-  file.observation = env_options.ObservationLayout();
-  file.actor = ActorShape(env_options, options.ddpg.hidden).ToString();
-  file.dt = env_options.dt;
-  file.rays = env_options.rays;
-  file.ray_range = env_options.ray_range;
-  file.hop_scale = options.hop_scale;
-  file.tolerance = options.tolerance;
-  file.train_scenes = names;
-  file.held_out_scene_seeds = options.held_out_scene_seeds;
-  file.held_out_hops = static_cast<int>(held_out_hops.size());
+  HopControllerFile file =
+      NewControllerFile(options, names, static_cast<int>(held_out_hops.size()));
   auto snapshot = [&file](const DdpgAgent& a) {
     const auto& p = a.evaluation_actor().parameters();
     file.actor_parameters.assign(p.data(), p.data() + p.size());
@@ -497,10 +519,14 @@ HopTrainingResult TrainHopController(const std::vector<const geometry::Problem*>
     return rate;
   };
 
+  // The held-out success rate decides, not the log's rule (which is never asked); no curve.
+  TrajectoryConvergenceOptions every;
+  every.eval_interval = static_cast<int>(options.eval_interval);
+  ContinuousTrainingLog log(every, options.max_episodes, deadline, /*record_curve=*/false);
   bool reached = false;
   long failed_draws = 0;
   HopTask hop;
-  while (result.episodes < options.max_episodes && Clock::now() < deadline) {
+  while (!log.Done()) {
     const int k = UniformInt(rng, static_cast<int>(envs.size()));
     if (!samplers[k]->Draw(rng, &hop)) {
       if (++failed_draws > 1000) break;
@@ -508,13 +534,13 @@ HopTrainingResult TrainHopController(const std::vector<const geometry::Problem*>
     }
     envs[k]->SetEpisode(hop.from, hop.waypoint, options.tolerance, hop.max_steps);
     agent.set_env(*envs[k]);
-    agent.TrainEpisode(result.episodes, deadline);
-    ++result.episodes;
-    if (result.episodes % options.eval_interval == 0 && evaluate() >= options.success_threshold) {
+    const DriveEpisode stats = agent.TrainEpisode(log.episodes(), deadline);
+    if (log.Record(stats, 0.0) && evaluate() >= options.success_threshold) {
       reached = true;
       break;
     }
   }
+  result.episodes = log.episodes();
   if (result.evaluations == 0) evaluate();
   result.env_steps = agent.env_steps();
   result.train_s = SecondsSince(t0);
