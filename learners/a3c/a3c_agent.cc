@@ -151,6 +151,30 @@ void A3cAgent::Train(TrainingLog* log) {
   }
 }
 
+void A3cAgent::SegmentGradients(int t, bool terminal, int last_state, Network* actor,
+                                Network* critic, Segment* seg) const {
+  const int num_actions = mdp_.num_actions();
+  double z[kMaxActions], dz[kMaxActions];
+  const double bootstrap =
+      terminal ? 0.0 : static_cast<double>(critic->Predict(features_.Of(last_state))(0, 0));
+  NStepReturns(seg->rewards.data(), t, bootstrap, mdp_.options().discount, seg->returns.data());
+  const Matrix& v = critic->Forward(seg->x.leftCols(t));
+  for (int j = 0; j < t; ++j) {
+    seg->advantage[j] = seg->returns[j] - v(0, j);
+    seg->d_value(0, j) = static_cast<Real>(-seg->advantage[j]);
+  }
+  const Matrix& logits = actor->Forward(seg->x.leftCols(t));
+  for (int j = 0; j < t; ++j) {
+    for (int i = 0; i < num_actions; ++i) z[i] = logits(i, j);
+    PolicyLoss(z, num_actions, seg->actions[j], seg->advantage[j], options_.entropy_beta, dz);
+    for (int i = 0; i < num_actions; ++i) seg->d_logits(i, j) = static_cast<Real>(dz[i]);
+  }
+  actor->Backward(seg->d_logits.leftCols(t));
+  critic->Backward(seg->d_value.leftCols(t));
+  nn::ClipGradientNorm(actor->gradients(), options_.max_grad_norm);
+  nn::ClipGradientNorm(critic->gradients(), options_.max_grad_norm);
+}
+
 void A3cAgent::RunWorker(int index, TrainingLog* log) {
   // This thread's CPU time and sleeps, and its moves and updates, counted locally and written
   // to worker_stats_[index] however the worker ends (Train reads them after the join).
@@ -179,11 +203,9 @@ void A3cAgent::RunWorker(int index, TrainingLog* log) {
   const int first_actor = shared_actor_.FirstStripe(index, options_.workers);
   const int first_critic = shared_critic_.FirstStripe(index, options_.workers);
   const int num_actions = mdp_.num_actions(), n = options_.n_steps;
-  const double gamma = mdp_.options().discount;
-  Matrix x(features_.size(), n), d_logits(num_actions, n), d_value(1, n);
-  std::vector<int> actions(n);
-  std::vector<double> rewards(n), returns(n), advantage(n);
-  double z[kMaxActions], p[kMaxActions], dz[kMaxActions];
+  Segment seg(features_.size(), num_actions, n);
+  std::vector<double>& rewards = seg.rewards;
+  double z[kMaxActions], p[kMaxActions];
 
   while (!stop_) {
     // A fresh copy as the episode starts; within it, each update leaves the copy for the next
@@ -202,7 +224,7 @@ void A3cAgent::RunWorker(int index, TrainingLog* log) {
       int t = 0;
       bool terminal = false;
       for (; t < n && !episode_over; ++t) {
-        x.col(t) = features_.Of(s);
+        seg.x.col(t) = features_.Of(s);
         Logits(actor, features_, s, z);
         Softmax(z, num_actions, p);
         const double u = Uniform01(rng);
@@ -210,7 +232,7 @@ void A3cAgent::RunWorker(int index, TrainingLog* log) {
         for (double c = p[0]; a + 1 < num_actions && u >= c; c += p[++a]) {
         }
         const LatticeMdp::Transition& tr = mdp_.Step(s, a);
-        actions[t] = a;
+        seg.actions[t] = a;
         rewards[t] = tr.reward;
         stats.return_ += tr.reward;
         ++stats.steps;
@@ -227,25 +249,7 @@ void A3cAgent::RunWorker(int index, TrainingLog* log) {
           episode_over = stats.steps >= max_steps_;
         }
       }
-      const double bootstrap =
-          terminal ? 0.0 : static_cast<double>(critic.Predict(features_.Of(s))(0, 0));
-      NStepReturns(rewards.data(), t, bootstrap, gamma, returns.data());
-      // The gradients of the segment's summed losses, on the local copies.
-      const Matrix& v = critic.Forward(x.leftCols(t));
-      for (int j = 0; j < t; ++j) {
-        advantage[j] = returns[j] - v(0, j);
-        d_value(0, j) = static_cast<Real>(-advantage[j]);
-      }
-      const Matrix& logits = actor.Forward(x.leftCols(t));
-      for (int j = 0; j < t; ++j) {
-        for (int i = 0; i < num_actions; ++i) z[i] = logits(i, j);
-        PolicyLoss(z, num_actions, actions[j], advantage[j], options_.entropy_beta, dz);
-        for (int i = 0; i < num_actions; ++i) d_logits(i, j) = static_cast<Real>(dz[i]);
-      }
-      actor.Backward(d_logits.leftCols(t));
-      critic.Backward(d_value.leftCols(t));
-      nn::ClipGradientNorm(actor.gradients(), options_.max_grad_norm);
-      nn::ClipGradientNorm(critic.gradients(), options_.max_grad_norm);
+      SegmentGradients(t, terminal, s, &actor, &critic, &seg);
       shared_actor_.StepAndCopyTo(actor.gradients(), &actor.parameters(), &actor_scratch,
                                   first_actor);
       shared_critic_.StepAndCopyTo(critic.gradients(), &critic.parameters(), &critic_scratch,

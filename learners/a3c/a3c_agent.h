@@ -124,7 +124,26 @@ class A3cAgent : public LatticeAgent {
   double exploration_value() const override { return greedy_entropy_; }
 
  private:
+  /// A worker's buffers for one segment of up to n_steps moves.
+  struct Segment {
+    Segment(int features, int actions, int n)
+        : x(features, n),
+          d_logits(actions, n),
+          d_value(1, n),
+          actions(n),
+          rewards(n),
+          returns(n),
+          advantage(n) {}
+    Matrix x, d_logits, d_value;
+    std::vector<int> actions;
+    std::vector<double> rewards, returns, advantage;
+  };
   void RunWorker(int index, TrainingLog* log);
+  /// The gradients of the summed losses of a segment's first `t` moves (features, actions and
+  /// rewards in `seg`) on a worker's copies, bootstrapped from V(last_state) unless `terminal`,
+  /// clipped to max_grad_norm.
+  void SegmentGradients(int t, bool terminal, int last_state, Network* actor, Network* critic,
+                        Segment* seg) const;
 
   const LatticeMdp& mdp_;
   LatticeFeatures features_;

@@ -67,6 +67,46 @@ const PolicyHeader& RequireTableSize(const std::string& path, const PolicyHeader
   return h;
 }
 
+namespace {
+
+// The header's `shape NX NY HEADINGS ACTIONS STEP` (the rest of its line in `ss`), checked
+// against the largest lattice the suite builds.
+PolicyShape ReadShape(std::istringstream& ss, const std::string& path, int line) {
+  PolicyShape s;
+  if (!(ss >> s.nx >> s.ny >> s.headings >> s.actions >> s.step) || !AtEnd(ss) || s.nx <= 0 ||
+      s.ny <= 0 || s.headings <= 0 || s.actions <= 0 || s.step <= 0) {
+    throw method::ConfigError(path, line,
+                              "shape expects five positive integers: NX NY HEADINGS ACTIONS STEP");
+  }
+  if (static_cast<long>(s.nx) * s.ny > maps::kMaxLatticePoints || s.headings > kMaxShapeField ||
+      s.actions > kMaxShapeField || s.step > kMaxStep) {
+    throw method::ConfigError(
+        path, line,
+        "shape " + s.ToString() + " is beyond the largest the suite builds (NX x NY <= " +
+            std::to_string(maps::kMaxLatticePoints) + ", headings and actions <= " +
+            std::to_string(kMaxShapeField) + ", step <= " + std::to_string(kMaxStep) + ")");
+  }
+  return s;
+}
+
+// The header's count of numbers (the rest of the `count_key` line in `ss`).
+long ReadCount(std::istringstream& ss, const std::string& path, int line,
+               const std::string& count_key) {
+  long count = 0;
+  if (!(ss >> count) || !AtEnd(ss) || count <= 0) {
+    throw method::ConfigError(path, line, count_key + " expects a positive count");
+  }
+  if (count > kMaxPolicyNumbers) {
+    throw method::ConfigError(path, line,
+                              count_key + " " + std::to_string(count) +
+                                  " is more than the largest policy read (" +
+                                  std::to_string(kMaxPolicyNumbers) + " numbers)");
+  }
+  return count;
+}
+
+}  // namespace
+
 PolicyHeader OpenPolicyFile(const std::string& path, const PolicyFormat& format,
                             std::ifstream* file, int* line) {
   // A device or a FIFO is refused before it is opened (opening a FIFO would block).
@@ -119,20 +159,7 @@ PolicyHeader OpenPolicyFile(const std::string& path, const PolicyFormat& format,
       one_word(&h.scene);
       if (h.scene == "-") h.scene.clear();
     } else if (key == "shape") {
-      auto& s = h.shape;
-      if (!(ss >> s.nx >> s.ny >> s.headings >> s.actions >> s.step) || !AtEnd(ss) || s.nx <= 0 ||
-          s.ny <= 0 || s.headings <= 0 || s.actions <= 0 || s.step <= 0) {
-        throw method::ConfigError(
-            path, *line, "shape expects five positive integers: NX NY HEADINGS ACTIONS STEP");
-      }
-      if (static_cast<long>(s.nx) * s.ny > maps::kMaxLatticePoints || s.headings > kMaxShapeField ||
-          s.actions > kMaxShapeField || s.step > kMaxStep) {
-        throw method::ConfigError(
-            path, *line,
-            "shape " + s.ToString() + " is beyond the largest the suite builds (NX x NY <= " +
-                std::to_string(maps::kMaxLatticePoints) + ", headings and actions <= " +
-                std::to_string(kMaxShapeField) + ", step <= " + std::to_string(kMaxStep) + ")");
-      }
+      h.shape = ReadShape(ss, path, *line);
       have_shape = true;
     } else if (Has(format.keys, key)) {
       one_word(&h.keys[key]);
@@ -150,15 +177,7 @@ PolicyHeader OpenPolicyFile(const std::string& path, const PolicyFormat& format,
       if (!before.empty()) {
         throw method::ConfigError(path, *line, "'" + format.count_key + "' before " + before);
       }
-      if (!(ss >> h.count) || !AtEnd(ss) || h.count <= 0) {
-        throw method::ConfigError(path, *line, format.count_key + " expects a positive count");
-      }
-      if (h.count > kMaxPolicyNumbers) {
-        throw method::ConfigError(path, *line,
-                                  format.count_key + " " + std::to_string(h.count) +
-                                      " is more than the largest policy read (" +
-                                      std::to_string(kMaxPolicyNumbers) + " numbers)");
-      }
+      h.count = ReadCount(ss, path, *line, format.count_key);
       h.count_line = *line;
     } else {
       throw method::ConfigError(path, *line, "unknown key '" + key + "'");
