@@ -28,6 +28,33 @@ struct ConvergenceOptions {
   std::string Validate() const;
 };
 
+/// What both forms of the rule keep of the stream of rollouts: the run under way of goal-reaching
+/// rollouts that agree with its first one (where it started, in episodes and training time),
+/// the longest run, and the first rollout that reached the goal.
+class StableRun {
+ public:
+  /// Records the rollout after `episode`, `time_s` into training: whether it reached the goal
+  /// and whether it agrees with the run under way (`same`, read only when one is). Returns true
+  /// when it starts a new run: later rollouts must agree with this one.
+  bool Observe(long episode, double time_s, bool reached_goal, bool same, int window);
+  bool converged() const { return converged_; }
+  /// The first episode of the run, and the training time at its end, once `window` agree.
+  std::optional<long> convergence_episode() const;
+  std::optional<double> convergence_time_s() const;
+  int current() const { return run_; }
+  int longest() const { return longest_run_; }
+  long start_episode() const { return run_start_episode_; }
+  std::optional<long> first_goal_episode() const { return first_goal_episode_; }
+
+ private:
+  int run_ = 0;
+  int longest_run_ = 0;
+  long run_start_episode_ = 0;
+  double run_start_time_s_ = 0.0;
+  std::optional<long> first_goal_episode_;
+  bool converged_ = false;
+};
+
 /// Applies the rule to the stream of greedy rollouts, one per training episode.
 class ConvergenceMonitor {
  public:
@@ -38,17 +65,17 @@ class ConvergenceMonitor {
   bool Observe(long episode, double time_s, bool reached_goal,
                const std::vector<int64_t>& signature);
 
-  bool converged() const { return converged_; }
+  bool converged() const { return run_.converged(); }
   /// The first episode of the K-run, once converged.
-  std::optional<long> convergence_episode() const;
+  std::optional<long> convergence_episode() const { return run_.convergence_episode(); }
   /// Training time at the end of the convergence episode, once converged.
-  std::optional<double> convergence_time_s() const;
+  std::optional<double> convergence_time_s() const { return run_.convergence_time_s(); }
   /// Length of the current run of identical goal-reaching rollouts.
-  int current_run() const { return run_; }
+  int current_run() const { return run_.current(); }
   /// Longest such run seen.
-  int longest_run() const { return longest_run_; }
+  int longest_run() const { return run_.longest(); }
   /// First episode whose greedy rollout reached the goal.
-  std::optional<long> first_goal_episode() const { return first_goal_episode_; }
+  std::optional<long> first_goal_episode() const { return run_.first_goal_episode(); }
   const ConvergenceOptions& options() const { return options_; }
 
   /// One line for a run record: where it converged, or how far it got.
@@ -56,14 +83,9 @@ class ConvergenceMonitor {
 
  private:
   ConvergenceOptions options_;
-  std::vector<int64_t> signature_;
-  int run_ = 0;
-  int longest_run_ = 0;
-  long run_start_episode_ = 0;
-  double run_start_time_s_ = 0.0;
+  std::vector<int64_t> signature_;  ///< the run's first rollout's
+  StableRun run_;
   long episodes_ = 0;  ///< episodes observed (the summary says how many)
-  std::optional<long> first_goal_episode_;
-  bool converged_ = false;
 };
 
 /// The continuous form of the rule, for learners whose greedy path is a driven trajectory (no
@@ -88,27 +110,22 @@ class TrajectoryConvergenceMonitor {
   /// Records the evaluation after training episode `episode` (1-based), `time_s` into training.
   /// Returns true once the rule holds (and from then on).
   bool Observe(long episode, double time_s, bool reached_goal, double length);
-  bool converged() const { return converged_; }
-  std::optional<long> convergence_episode() const;
-  std::optional<double> convergence_time_s() const;
-  int current_run() const { return run_; }
-  int longest_run() const { return longest_run_; }
-  std::optional<long> first_goal_episode() const { return first_goal_episode_; }
+  bool converged() const { return run_.converged(); }
+  std::optional<long> convergence_episode() const { return run_.convergence_episode(); }
+  std::optional<double> convergence_time_s() const { return run_.convergence_time_s(); }
+  int current_run() const { return run_.current(); }
+  int longest_run() const { return run_.longest(); }
+  std::optional<long> first_goal_episode() const { return run_.first_goal_episode(); }
   long evaluations() const { return evaluations_; }
   /// One line for a run record: where it converged, or how far it got.
   std::string Summary() const;
 
  private:
   TrajectoryConvergenceOptions options_;
-  double run_length_ = 0.0;
-  int run_ = 0;
-  int longest_run_ = 0;
-  long run_start_episode_ = 0;
-  double run_start_time_s_ = 0.0;
+  double run_length_ = 0.0;  ///< the run's first evaluation's
+  StableRun run_;
   long evaluations_ = 0;
   long last_episode_ = 0;
-  std::optional<long> first_goal_episode_;
-  bool converged_ = false;
 };
 
 }  // namespace planbench::learners
