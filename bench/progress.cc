@@ -63,9 +63,7 @@ void Progress::End() {
   if (style_ == ProgressStyle::kBar) std::cerr << "\n";
 }
 
-double Progress::Elapsed() const {
-  return std::chrono::duration<double>(Clock::now() - start_).count();
-}
+double Progress::Elapsed() const { return method::SecondsSince(start_); }
 
 double Progress::Eta() const {
   if (remaining_.empty()) return 0.0;

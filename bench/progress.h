@@ -9,6 +9,8 @@
 #include <utility>
 #include <vector>
 
+#include "method/stopwatch.h"
+
 namespace planbench::bench {
 
 /// How the runner reports progress.
@@ -38,7 +40,7 @@ class Progress {
   void End();
 
  private:
-  using Clock = std::chrono::steady_clock;
+  using Clock = method::Clock;
 
   double Elapsed() const;
   double Eta() const;

@@ -18,12 +18,13 @@
 #include "bench/run_pool.h"
 #include "bench/shard.h"
 #include "method/errors.h"
+#include "method/stopwatch.h"
 #include "results/experiment_info.h"
 
 namespace planbench::bench {
 namespace {
 
-using Clock = std::chrono::steady_clock;
+using method::Clock;
 using method::ConfigError;
 using nlohmann::json;
 
@@ -196,7 +197,7 @@ RunnerSummary RunExperiment(const Experiment& x, const RunnerOptions& options) {
     if (!InterruptRequested()) pool.RunAll(todo, /*training=*/false);
   }
   progress.End();
-  summary.wall_s = std::chrono::duration<double>(Clock::now() - t0).count();
+  summary.wall_s = method::SecondsSince(t0);
   return summary;
 }
 

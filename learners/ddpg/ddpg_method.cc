@@ -186,8 +186,7 @@ void AttachRollout(const DriveRollout& r, method::MethodResult* result) {
 method::MethodResult DdpgMethod::Solve(const geometry::Problem& problem,
                                        const method::Budget& budget, uint64_t seed) {
   const auto t0 = Clock::now();
-  const auto deadline = t0 + std::chrono::duration_cast<Clock::duration>(
-                                 std::chrono::duration<double>(budget.time_limit_s));
+  const auto deadline = DeadlineAfter(t0, budget.time_limit_s);
   method::MethodResult result;
   if (!problem.world->IsValid(problem.start)) {
     result.status = method::Status::kInvalidStart;

@@ -87,10 +87,8 @@ OmplRun::OmplRun(uint64_t seed) : lock_(OmplMutex()), ompl_seed_(OmplSeed(seed))
 AnytimeMonitor::AnytimeMonitor(Clock::time_point start, double time_limit_s,
                                std::function<double()> best_cost, double poll_interval_s)
     : start_(start),
-      // A budget beyond a year is a year: the clock's 64-bit nanoseconds overflow near 292
-      // years, and an overflowed deadline would end every run at once.
-      deadline_(start + std::chrono::duration_cast<Clock::duration>(std::chrono::duration<double>(
-                            std::min(time_limit_s, 365.0 * 24 * 3600)))),
+      // A budget beyond a year is a year (method::DeadlineAfter).
+      deadline_(method::DeadlineAfter(start, time_limit_s)),
       overrun_(std::chrono::duration_cast<Clock::duration>(
           std::chrono::duration<double>(std::clamp(0.1 * time_limit_s, 0.02, 3600.0)))),
       best_cost_(std::move(best_cost)),
