@@ -126,10 +126,22 @@ int Solved(const Group& g) {
       std::count_if(g.begin(), g.end(), [](const auto& r) { return r.solved; }));
 }
 
+/// Whether every run of both groups had the same budget of work (Budget::iterations) and none of
+/// them was ended by the clock (its safety net): what they found is then the machine's no more.
+bool OnOneWorkBudget(const Group& a, const Group& b) {
+  if (a.empty() || b.empty()) return false;
+  const long work = a.front().iterations;
+  const auto same = [work](const results::Run& r) {
+    return r.iterations == work && r.stopped_by != "time_limit";
+  };
+  return work > 0 && std::all_of(a.begin(), a.end(), same) && std::all_of(b.begin(), b.end(), same);
+}
+
 /// Whether what a configuration finds depends on the iterations its wall-clock budget allowed:
 /// an anytime planner (its method's capabilities, or records that improved their cost) or a
 /// control planner (kinematic, not a learner: it propagates controls for as long as it may).
 bool Iterates(const Group& a, const Group& b) {
+  if (OnOneWorkBudget(a, b)) return false;  // the same iterations whatever the machine
   const auto improves = [](const results::Run& r) { return r.progress.size() > 1; };
   if (std::any_of(a.begin(), a.end(), improves) || std::any_of(b.begin(), b.end(), improves))
     return true;
@@ -209,8 +221,8 @@ void AddMetricRows(const Row& success, const Group& a, const Group& b, const Com
   // fitted in it: on a slower or busier machine it is longer, so its path metrics measure
   // the machine as its timings do (flagged, failing only with --timings).
   const auto improves = [](const results::Run& r) { return r.progress.size() > 1; };
-  const bool anytime =
-      std::any_of(a.begin(), a.end(), improves) || std::any_of(b.begin(), b.end(), improves);
+  const bool anytime = !OnOneWorkBudget(a, b) && (std::any_of(a.begin(), a.end(), improves) ||
+                                                  std::any_of(b.begin(), b.end(), improves));
   for (const auto& m : results::Metrics()) {
     std::vector<double> va, vb;
     for (const auto& r : a)

@@ -68,6 +68,10 @@ Run RunFromJson(const json& r) {
   run.train_s = Number(r, "train_s");
   run.episodes = Number(r, "episodes");
   run.max_episodes = Number(r, "max_episodes");
+  if (r.contains("iterations") && r["iterations"].is_number_integer())
+    run.iterations = r["iterations"].get<long>();
+  if (r.contains("stopped_by") && r["stopped_by"].is_string())
+    run.stopped_by = r["stopped_by"].get<std::string>();
   if (!r.contains("seed") || !r["seed"].is_number_integer() || r["seed"].get<long long>() < 0) {
     throw std::runtime_error("'seed' is missing or not a non-negative integer");
   }

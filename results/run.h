@@ -36,6 +36,8 @@ struct Run {
   std::optional<double> train_s;
   std::optional<double> episodes;
   std::optional<double> max_episodes;  ///< the budget's training episodes (every record has it)
+  long iterations = 0;                 ///< the budget of work (Budget::iterations; 0: none)
+  std::string stopped_by;              ///< which budget ended it: "iterations", "time_limit" or ""
   uint64_t seed = 0;
   bool solved = false;
   std::optional<bool> path_valid;  ///< null when the run returned no path

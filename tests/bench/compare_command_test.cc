@@ -211,6 +211,33 @@ TEST(Compare, AnAnytimePlannersLongerPathIsATimingRegressionNotAFailure) {
   EXPECT_EQ(Planbench({"compare", base, worse, "--timings"}).status, 1);
 }
 
+TEST(Compare, OnOneBudgetOfWorkAnAnytimePlannersLongerPathIsARegression) {
+  TempDir dir;
+  const std::string base = RunWith(dir, "base", "");
+  const std::string worse = RunWith(dir, "worse", "detour: 30");
+  const auto on_work = [](const char* stopped_by) {
+    return [stopped_by](nlohmann::json& j) {
+      j["progress"] = {{0.01, 500.0}, {0.02, 400.0}};
+      j["iterations"] = 2000;
+      j["stopped_by"] = stopped_by;
+    };
+  };
+  EditRecords(base, "line", on_work("iterations"));
+  EditRecords(worse, "line", on_work("iterations"));
+  // The same iterations on any machine: a longer path is the planner's, not the load's.
+  const auto r = Planbench({"compare", base, worse});
+  EXPECT_EQ(r.status, 1) << r.out << r.err;
+  const size_t row = r.out.find("| empty | line | path_length |");
+  ASSERT_NE(row, std::string::npos) << r.out;
+  EXPECT_NE(
+      r.out.substr(row, r.out.find('\n', row) - row).find("**regression**: significantly higher"),
+      std::string::npos)
+      << r.out;
+  // A run that its safety net, the clock, ended is the machine's again.
+  EditRecords(worse, "line", on_work("time_limit"));
+  EXPECT_EQ(Planbench({"compare", base, worse}).status, 0);
+}
+
 TEST(Compare, BadInputExitsTwo) {
   TempDir dir;
   const std::string base = RunWith(dir, "base", "");
