@@ -9,8 +9,8 @@
 
 #include "geometry/world.h"
 #include "learners/ddpg/ddpg_agent.h"
-#include "learners/hrl/hop_controller.h"
 #include "learners/env/drive_env.h"
+#include "learners/hrl/hop_controller.h"
 #include "maps/scene.h"
 
 namespace {

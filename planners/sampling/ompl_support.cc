@@ -125,6 +125,7 @@ bool AnytimeMonitor::ShouldStop(bool counts) {
     Stopped("time_limit");
     return true;
   }
+  bool overruns = false;
   {
     // Stop when the planner's next look at its condition would come well after the deadline:
     // BIT* and ABIT* start a batch, PRM* a roadmap step, without looking (30-60 ms of ABIT* on
@@ -145,10 +146,11 @@ bool AnytimeMonitor::ShouldStop(bool counts) {
       }
     }
     last_call_ = now;
-    if (now + second_gap_ >= deadline_ + overrun_) {
-      if (stopped_by_.empty()) stopped_by_ = "time_limit";
-      return true;
-    }
+    overruns = now + second_gap_ >= deadline_ + overrun_;
+  }
+  if (overruns) {
+    Stopped("time_limit");
+    return true;
   }
   if (!best_cost_) return false;
   std::unique_lock<std::mutex> lock(mutex_, std::try_to_lock);

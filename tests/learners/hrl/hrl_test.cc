@@ -7,8 +7,8 @@
 #include <string>
 
 #include "geometry/world.h"
-#include "learners/hrl/hop_controller.h"
 #include "learners/hrl/high_level.h"
+#include "learners/hrl/hop_controller.h"
 #include "learners/hrl/hrl_method.h"
 #include "learners/hrl/option_table.h"
 #include "learners/hrl/scripted_controller.h"
