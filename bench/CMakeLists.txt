@@ -25,4 +25,8 @@ target_sources(planbench-micro PRIVATE micro/ddpg_bench.cc)
 target_sources(planbench-micro PRIVATE micro/a3c_bench.cc)
 # `cmake --install build --prefix DIR`: DIR/bin/planbench knows P1-P3 (compiled in) and finds
 # DIR/share/planbench/figures.py.
+# The plain OMPL program, one query a process, that scripts/cold-overhead runs beside `planbench
+# run` to measure the adapter's cost on a cold query (issue 22).
+add_executable(planbench-plain-ompl micro/plain_ompl_main.cc)
+target_link_libraries(planbench-plain-ompl PRIVATE planbench::planners)
 install(TARGETS planbench planbench-micro RUNTIME DESTINATION bin)

@@ -128,8 +128,12 @@ int Solved(const Group& g) {
 
 /// Whether every run of both groups had the same budget of work (Budget::iterations) and none of
 /// them was ended by the clock (its safety net): what they found is then the machine's no more.
+/// Not for a method whose threads race (Capabilities::scheduler_dependent, prm-star): its budget
+/// of work is shared out by the scheduler.
 bool OnOneWorkBudget(const Group& a, const Group& b) {
   if (a.empty() || b.empty()) return false;
+  const method::MethodInfo* info = FindMethod(a.front().method);
+  if (!info || info->make()->capabilities().scheduler_dependent) return false;
   const long work = a.front().iterations;
   const auto same = [work](const results::Run& r) {
     return r.iterations == work && r.stopped_by != "time_limit";

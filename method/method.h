@@ -31,6 +31,10 @@ struct Capabilities {
   /// A stand-in that the test suite registers (bench/test_methods.cc): the `test` family, left
   /// out of the report's comparisons.
   bool test_double = false;
+  /// More than one thread grows its solution (OMPL's PRM* grows its roadmap on one while another
+  /// looks for a path), so that even a budget of work does not fix what it finds: where it stops
+  /// depends on the scheduler. `compare` keeps the wall-clock rule for it on a work budget.
+  bool scheduler_dependent = false;
 };
 
 /// One sample of an anytime method's best cost over time.

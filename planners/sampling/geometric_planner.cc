@@ -22,6 +22,7 @@
 #include <cmath>
 #include <cstdlib>
 #include <limits>
+#include <optional>
 
 #include "geometry/metrics.h"
 #include "geometry/world.h"
@@ -147,6 +148,18 @@ bool HasBatches(GeometricPlanner p) {
   return p == GeometricPlanner::kBitStar || p == GeometricPlanner::kAbitStar;
 }
 
+/// The range the planner used (its default is set in setup()), for those that have one. Read
+/// through the typed getter, not OMPL's ParamSet: getParam formats the value with a
+/// std::stringstream in the classic locale (ompl::toString), whose first use in a process cost
+/// 0.2-0.5 ms of every cold query's planning time (a third of rrt-connect's first solution on
+/// P1; scripts/cold-overhead).
+std::optional<double> RangeOf(const ob::Planner& planner) {
+  if (const auto* p = dynamic_cast<const og::RRT*>(&planner)) return p->getRange();
+  if (const auto* p = dynamic_cast<const og::RRTConnect*>(&planner)) return p->getRange();
+  if (const auto* p = dynamic_cast<const og::RRTstar*>(&planner)) return p->getRange();
+  return std::nullopt;
+}
+
 geometry::Path ToPath(const og::PathGeometric& p, const geometry::Problem& problem) {
   geometry::Path path;
   for (std::size_t i = 0; i < p.getStateCount(); ++i) path.push_back(PoseOf(p.getState(i)));
@@ -231,6 +244,7 @@ method::Capabilities OmplGeometricMethod::capabilities() const {
   method::Capabilities c;
   c.anytime = IsAnytime(planner_);
   c.optimizing = c.anytime || planner_ == GeometricPlanner::kFmt;
+  c.scheduler_dependent = planner_ == GeometricPlanner::kPrmStar;
   return c;
 }
 
@@ -366,9 +380,7 @@ method::MethodResult OmplGeometricMethod::Solve(const geometry::Problem& problem
     result.note = std::string("OMPL: ") + e.what();
   }
   const double solve_s = clock.Seconds();
-  if (std::string range; planner->params().getParam("range", range)) {
-    result.extra["range"] = std::strtod(range.c_str(), nullptr);
-  }
+  if (const auto range = RangeOf(*planner)) result.extra["range"] = *range;
   for (const auto& [key, fn] : properties) {
     if (key.rfind("iterations", 0) == 0)
       result.extra["iterations"] = std::strtod(fn().c_str(), nullptr);

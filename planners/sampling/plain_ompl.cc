@@ -9,6 +9,7 @@
 #include <ompl/base/spaces/RealVectorStateSpace.h>
 #include <ompl/geometric/PathGeometric.h>
 #include <ompl/geometric/planners/rrt/InformedRRTstar.h>
+#include <ompl/geometric/planners/rrt/RRTConnect.h>
 #include <ompl/geometric/planners/rrt/RRTstar.h>
 
 #include <limits>
@@ -79,15 +80,23 @@ geometry::Path PlainOmplFirstSolution(const geometry::Problem& problem, Geometri
   auto objective = std::make_shared<ob::PathLengthOptimizationObjective>(si);
   objective->setCostThreshold(ob::Cost(std::numeric_limits<double>::infinity()));
   pdef->setOptimizationObjective(objective);
-  std::shared_ptr<og::RRTstar> p;
-  if (planner == GeometricPlanner::kInformedRrtStar) {
-    p = std::make_shared<og::InformedRRTstar>(si);
+  ob::PlannerPtr p;
+  if (planner == GeometricPlanner::kRrtConnect) {
+    auto connect = std::make_shared<og::RRTConnect>(si);
+    if (options.range > 0.0) connect->setRange(options.range);
+    p = connect;
   } else {
-    p = std::make_shared<og::RRTstar>(si);
+    std::shared_ptr<og::RRTstar> star;
+    if (planner == GeometricPlanner::kInformedRrtStar) {
+      star = std::make_shared<og::InformedRRTstar>(si);
+    } else {
+      star = std::make_shared<og::RRTstar>(si);
+    }
+    if (options.range > 0.0) star->setRange(options.range);
+    star->setGoalBias(options.goal_bias);
+    star->setRewireFactor(options.rewire_factor);
+    p = star;
   }
-  if (options.range > 0.0) p->setRange(options.range);
-  p->setGoalBias(options.goal_bias);
-  p->setRewireFactor(options.rewire_factor);
   p->setProblemDefinition(pdef);
   p->setup();
   geometry::Path path;

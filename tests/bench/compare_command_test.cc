@@ -233,7 +233,15 @@ TEST(Compare, OnOneBudgetOfWorkAnAnytimePlannersLongerPathIsARegression) {
       r.out.substr(row, r.out.find('\n', row) - row).find("**regression**: significantly higher"),
       std::string::npos)
       << r.out;
+  // So is what a planner whose threads race finds on its budget of work (prm-star's roadmap
+  // grows on one thread while another looks for a path).
+  const auto as_prm_star = [](nlohmann::json& j) { j["method"] = "prm-star"; };
+  EditRecords(base, "line", as_prm_star);
+  EditRecords(worse, "line", as_prm_star);
+  EXPECT_EQ(Planbench({"compare", base, worse}).status, 0);
   // A run that its safety net, the clock, ended is the machine's again.
+  EditRecords(base, "line", [](nlohmann::json& j) { j["method"] = "line"; });
+  EditRecords(worse, "line", [](nlohmann::json& j) { j["method"] = "line"; });
   EditRecords(worse, "line", on_work("time_limit"));
   EXPECT_EQ(Planbench({"compare", base, worse}).status, 0);
 }
