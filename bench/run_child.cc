@@ -1,6 +1,7 @@
 #include "bench/run_child.h"
 
 #include <fcntl.h>
+#include <sys/mman.h>
 #include <sys/prctl.h>
 #include <sys/resource.h>
 #include <unistd.h>
@@ -13,6 +14,7 @@
 #include <new>
 #include <nlohmann/json.hpp>
 #include <stdexcept>
+#include <string>
 
 #include "bench/record_file.h"
 #include "bench/registry.h"
@@ -35,8 +37,39 @@ rlim_t MappedBytes() {
   return static_cast<rlim_t>(pages) * static_cast<rlim_t>(::sysconf(_SC_PAGESIZE));
 }
 
+/// Makes the pages that fork shares with the runner the child's own now, before the method's
+/// clock starts: its heap, stack and the data segments of the program and its libraries, the
+/// tables that lazy binding writes included (MADV_POPULATE_WRITE). Without it the first write
+/// to each was a copy-on-write fault inside the timed region: at 10-16 us a fault on this
+/// machine (a VM), they made a child's cold first solution of rrt-connect on P1 about twice a
+/// plain OMPL program's (scripts/cold-overhead; README, "Budgets and determinism"); the heap and
+/// stack alone were half of it. It takes about 2 ms a run, outside the clock, and adds about
+/// 1 MB to a run's peak memory (`memory_mb`: data pages that the run would not have touched).
+/// The code of the libraries is left to fault in as in a fresh process: mapping it all ahead
+/// would add its 30 MB to every run's peak memory. Anonymous mappings (large allocations, the
+/// scenes' worlds, thread stacks) are left alone too: populating them would copy what the run
+/// only reads. A kernel without this advice (before Linux 5.14) refuses it, and the run goes on
+/// as before.
+void OwnWrittenPages() {
+#ifdef MADV_POPULATE_WRITE
+  std::ifstream maps("/proc/self/maps");
+  std::string line;
+  while (std::getline(maps, line)) {
+    unsigned long begin = 0, end = 0;
+    char perms[5] = {0};
+    if (std::sscanf(line.c_str(), "%lx-%lx %4s", &begin, &end, perms) != 3) continue;
+    const bool file = line.find('/') != std::string::npos;
+    const bool own =
+        line.find("[heap]") != std::string::npos || line.find("[stack]") != std::string::npos;
+    if (perms[0] == 'r' && perms[1] == 'w' && perms[3] == 'p' && (file || own)) {
+      ::madvise(reinterpret_cast<void*>(begin), end - begin, MADV_POPULATE_WRITE);
+    }
+  }
+#endif
+}
+
 /// What a child does first: dies with the runner, sends its output to the runner, limits its
-/// memory to the budget.
+/// memory to the budget, makes the pages it shares with the runner its own (OwnWrittenPages).
 void ChildPrologue(const MethodEntry& m, int output_fd, pid_t parent) {
   ::prctl(PR_SET_PDEATHSIG, SIGKILL);  // a killed runner leaves no orphan behind
   if (::getppid() != parent) ::_exit(111);
@@ -57,6 +90,7 @@ void ChildPrologue(const MethodEntry& m, int output_fd, pid_t parent) {
   if (BuiltWithAddressSanitizer()) bytes += MappedBytes();
   struct rlimit as = {bytes, bytes};
   ::setrlimit(RLIMIT_AS, &as);
+  OwnWrittenPages();
 }
 
 /// Flushes what the child printed and sends its record, leaving without running any of the
