@@ -13,12 +13,13 @@ using nlohmann::json;
 json Optional(const std::optional<double>& v) { return v && std::isfinite(*v) ? json(*v) : json(); }
 json Finite(double v) { return std::isfinite(v) ? json(v) : json(); }
 
-/// [episode, time_s, return, steps, reached_goal, greedy_length (null: does not reach)] each.
+/// [episode, time_s, return, steps, reached_goal, greedy_length (null: does not reach),
+/// checks (collision checks since the query began; null: not counted)] each.
 json Curve(const std::vector<method::EpisodeSample>& samples) {
   json curve = json::array();
   for (const auto& e : samples) {
-    curve.push_back(
-        {e.episode, e.time_s, e.return_, e.steps, e.reached_goal, Optional(e.greedy_length)});
+    curve.push_back({e.episode, e.time_s, e.return_, e.steps, e.reached_goal,
+                     Optional(e.greedy_length), Optional(e.checks)});
   }
   return curve;
 }
@@ -76,9 +77,16 @@ json MakeRecord(const RunSpec& spec, const method::MethodResult& result,
   r["total_corner_rad"] = has_path ? json(geometry::TotalCorner(path)) : json();
   r["min_clearance"] = has_path ? Finite(geometry::MinClearance(*problem.world, path)) : json();
   r["cumulative_reward"] = Optional(result.cumulative_reward);
+  if (result.collision_checks) r["collision_checks"] = *result.collision_checks;
   if (!result.progress.empty()) {
     json prog = json::array();
-    for (const auto& s : result.progress) prog.push_back({s.time_s, Finite(s.best_cost)});
+    // [time_s, best_cost, checks]: checks, the collision checks since the query began, where
+    // counted.
+    for (const auto& s : result.progress) {
+      json sample = {s.time_s, Finite(s.best_cost)};
+      if (s.checks) sample.push_back(*s.checks);
+      prog.push_back(sample);
+    }
     r["progress"] = prog;
   }
   if (!result.learning_curve.empty()) r["learning_curve"] = Curve(result.learning_curve);

@@ -20,6 +20,7 @@
 #include "bench/registry.h"
 #include "bench/runner.h"
 #include "bench/solve.h"
+#include "geometry/check_count.h"
 #include "method/errors.h"
 #include "method/stopwatch.h"
 
@@ -156,7 +157,10 @@ void TrainChild(const Experiment& x, const PlannedTraining& t,
     std::vector<const geometry::Problem*> pointers;
     for (const auto& p : problems) pointers.push_back(&p);
     std::remove(path.c_str());  // a file left by an earlier, killed training is not this one's
-    const method::TrainingResult result = method->Train(pointers, m.budget, t.seed, path);
+    const double checks_at_start = static_cast<double>(geometry::CollisionChecks());
+    method::TrainingResult result = method->Train(pointers, m.budget, t.seed, path);
+    for (auto& e : result.learning_curve)  // counted from the training's start
+      if (e.checks) *e.checks -= checks_at_start;
     const bool saved =
         (result.status == method::Status::kExact || result.status == method::Status::kTimeout) &&
         ::access(path.c_str(), R_OK) == 0;

@@ -206,7 +206,8 @@ class Transfer : public method::Method {
     for (const geometry::Problem* p : problems) {
       sum += std::hypot(p->goal.x - p->start.x, p->goal.y - p->start.y);
       r.learning_curve.push_back({static_cast<long>(r.learning_curve.size()) + 1,
-                                  method::SecondsSince(t0), 0.0, 1, true, std::nullopt});
+                                  method::SecondsSince(t0), 0.0, 1, true, std::nullopt,
+                                  std::nullopt});
     }
     const double mean = problems.empty() ? 0.0 : sum / static_cast<double>(problems.size());
     std::ofstream out(save_path);

@@ -14,6 +14,8 @@
 #include <limits>
 #include <type_traits>
 
+#include "geometry/check_count.h"
+
 namespace planbench::geometry {
 namespace {
 
@@ -276,6 +278,11 @@ double World::BoundsClearance(const Vec2& p) const {
 }
 
 bool World::IsValid(const Vec2& p) const {
+  internal::CountCollisionCheck();
+  return Free(p);
+}
+
+bool World::Free(const Vec2& p) const {
   if (!(BoundsClearance(p) >= 0.0)) return false;  // also rejects NaN
   if (impl_->objects.empty()) return true;
   auto query = impl_->RobotAt(p);
@@ -347,8 +354,9 @@ bool World::SegmentClear(const Vec2& a, const Vec2& b, double radius) const {
 }
 
 bool World::IsMotionValid(const Pose2& a, const Pose2& b) const {
+  internal::CountCollisionCheck();
   // The bounds are convex: both discs inside means every disc between is inside.
-  if (!IsValid(a) || !IsValid(b)) return false;
+  if (!Free(a.position()) || !Free(b.position())) return false;
   return SegmentClear(a.position(), b.position(), robot_radius_);
 }
 
@@ -361,11 +369,12 @@ bool World::IsMotionValid(const Pose2& a, const Pose2& b) const {
 // convex along an arc, so the arc's extreme points are checked against them.
 bool World::IsArcValid(const Pose2& start, WheelSpeeds u, double dt,
                        const DiffDriveModel& model) const {
-  if (!IsValid(start)) return false;
+  internal::CountCollisionCheck();
+  if (!Free(start.position())) return false;
   const double speed = std::abs(DiffDriveModel::LinearSpeed(u));
   const double omega = model.AngularSpeed(u);
   const Pose2 end = model.Propagate(start, u, dt);
-  if (!IsValid(end)) return false;
+  if (!Free(end.position())) return false;
   if (speed * dt == 0.0) return true;  // rotation in place: the disc does not move
   // Extremes of x and y on the arc occur where the heading crosses a multiple of pi/2.
   if (omega != 0.0) {

@@ -59,6 +59,9 @@ class World {
 
  private:
   double BoundsClearance(const Vec2& p) const;
+  /// IsValid without counting a check (geometry/check_count.h): the end poses that a motion
+  /// check tests inside it.
+  bool Free(const Vec2& p) const;
   /// The segment ab keeps a distance greater than `radius` from every obstacle.
   bool SegmentClear(const Vec2& a, const Vec2& b, double radius) const;
 

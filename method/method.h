@@ -41,6 +41,10 @@ struct Capabilities {
 struct ProgressSample {
   double time_s = 0.0;
   double best_cost = 0.0;
+  /// Collision checks made since the query began (geometry/check_count.h), when counted: the
+  /// axis of the equal-work curves. A method samples geometry::CollisionChecks(), the process's
+  /// count; bench::SolveAndRecord makes it relative to the query's start.
+  std::optional<double> checks;
 };
 
 /// One training episode of a learner.
@@ -54,6 +58,10 @@ struct EpisodeSample {
   /// none when its rollout does not reach the goal: what the learner offers at this time, for
   /// the equal-budget curves that put learners and planners on one time axis.
   std::optional<double> greedy_length;
+  /// Collision checks made since the query began, at the episode's end (its greedy rollout
+  /// included), when counted: the axis of the equal-work curves. Sampled and made relative as
+  /// ProgressSample::checks.
+  std::optional<double> checks;
 };
 
 /// What one Solve returns. The metrics of the run record are computed from `path` by the caller.
@@ -69,6 +77,8 @@ struct MethodResult {
   std::vector<EpisodeSample> learning_curve;  ///< learners
   std::map<std::string, double> extra;        ///< method-specific numbers (graph states, ...)
   std::string note;                           ///< anything the record should say (fallbacks)
+  /// Collision checks the Solve made (geometry/check_count.h); set by bench::SolveAndRecord.
+  std::optional<double> collision_checks;
   /// Which budget ended the search: "iterations" (Budget::iterations spent), "time_limit" (the
   /// clock ended a run on a budget of iterations: the safety net, not the work budget), or ""
   /// (the method ended on its own, or ran on the time limit alone).

@@ -74,6 +74,24 @@ std::optional<double> BestLengthAt(const Run& run, double t) {
   return best;
 }
 
+std::optional<double> BestLengthAtWork(const Run& run, double checks) {
+  if (!run.collision_checks) return std::nullopt;
+  if (checks >= *run.collision_checks) return FinalLength(run);
+  std::optional<double> best;
+  if (!run.learning_curve.empty()) {
+    for (const auto& e : run.learning_curve) {
+      if (!e.checks || *e.checks > checks) break;
+      best = e.greedy_length;
+    }
+    return best;
+  }
+  for (const auto& s : run.progress) {
+    if (!s.checks || *s.checks > checks) break;
+    if (std::isfinite(s.best_cost)) best = best ? std::min(*best, s.best_cost) : s.best_cost;
+  }
+  return best;
+}
+
 std::vector<double> BudgetTimes(double budget_s, const BudgetCurveOptions& options) {
   std::vector<double> times;
   if (!(budget_s > 0)) return times;
@@ -128,6 +146,61 @@ std::vector<BudgetCurve> BudgetCurves(const ExperimentInfo& info, const std::vec
   return curves;
 }
 
+std::vector<BudgetCurve> WorkCurves(const ExperimentInfo& info, const std::vector<Run>& runs,
+                                    const BudgetCurveOptions& options) {
+  std::map<std::pair<std::string, std::string>, std::vector<const Run*>> groups;
+  double most = 0.0;
+  for (const auto& r : runs) {
+    groups[{r.scene, r.label}].push_back(&r);
+    if (r.collision_checks) most = std::max(most, *r.collision_checks);
+  }
+  // The grid of checks: 10 a decade from 10 (what one motion check and its ends cost is 1).
+  BudgetCurveOptions grid = options;
+  grid.start_s = 10.0;
+  // Checks come whole: each grid point rounded up, the repeats of the first decade dropped.
+  std::vector<double> counts;
+  for (const double n : BudgetTimes(std::max(most, 10.0), grid)) {
+    const double whole = std::ceil(n - 1e-9);
+    if (counts.empty() || whole > counts.back()) counts.push_back(whole);
+  }
+  std::vector<BudgetCurve> curves;
+  for (const auto& scene : info.scenes) {
+    for (const auto& c : info.configs) {
+      const auto it = groups.find({scene.name, c.label});
+      if (it == groups.end() || c.family == "test") continue;
+      double own_most = 0.0;
+      bool counted = true;
+      for (const Run* r : it->second) {
+        counted &= r->collision_checks.has_value();
+        if (r->collision_checks) own_most = std::max(own_most, *r->collision_checks);
+      }
+      if (!counted) continue;
+      BudgetCurve curve{scene.name, c.label, c.method, c.family, {}, true};
+      std::vector<double> own;
+      for (const double n : counts)
+        if (n < own_most * (1 - 1e-9)) own.push_back(n);
+      own.push_back(std::max(own_most, 1.0));
+      for (const double n : own) {
+        BudgetPoint p;
+        p.checks = n;
+        p.runs = static_cast<int>(it->second.size());
+        std::vector<double> lengths;
+        for (const Run* r : it->second) {
+          const auto l = BestLengthAtWork(*r, n);
+          lengths.push_back(l ? *l : kInf);
+          p.with_path += l.has_value();
+        }
+        p.success_rate = p.runs ? static_cast<double>(p.with_path) / p.runs : 0.0;
+        const double m = Median(lengths);
+        p.median_length = std::isfinite(m) && 2 * p.with_path > p.runs ? m : kNaN;
+        curve.points.push_back(p);
+      }
+      curves.push_back(std::move(curve));
+    }
+  }
+  return curves;
+}
+
 std::vector<FamilyReadOff> ReadOffFamilies(const std::vector<BudgetCurve>& curves,
                                            const BudgetCurveOptions& options) {
   std::vector<std::string> scenes, families;
@@ -164,8 +237,9 @@ std::vector<FamilyReadOff> ReadOffFamilies(const std::vector<BudgetCurve>& curve
                                std::isfinite(p.median_length) && std::isfinite(best) &&
                                p.median_length <= best * (1 + options.length_tolerance) + 1e-9;
           if (!reaches) continue;
-          if (!f.earliest_s || p.time_s < *f.earliest_s) {
-            f.earliest_s = p.time_s;
+          const double at = c.work ? p.checks : p.time_s;
+          if (!f.earliest_s || at < *f.earliest_s) {
+            f.earliest_s = at;
             f.label = c.label;
             f.median_length = p.median_length;
           }
@@ -258,6 +332,61 @@ std::string WriteBudgetSection(const std::string& dir, const ExperimentInfo& inf
     const std::string fig = "figures/budget_" + scene.name + ".png";
     if (std::find(figures.begin(), figures.end(), fig) != figures.end())
       md << "![equal-budget curves on " << scene.name << "](" << fig << ")\n\n";
+  }
+  return md.str();
+}
+
+std::string WriteWorkSection(const std::string& dir, const ExperimentInfo& info,
+                             const std::vector<Run>& runs, const std::vector<std::string>& figures,
+                             const BudgetCurveOptions& options) {
+  const auto curves = WorkCurves(info, runs, options);
+  {
+    std::ofstream csv(dir + "/budget_work_curves.csv");
+    csv << "scene,label,method,family,checks,runs,with_path,success_rate,median_length\n";
+    for (const auto& c : curves) {
+      for (const auto& p : c.points) {
+        csv << Field(c.scene) << "," << Field(c.label) << "," << c.method << "," << c.family << ","
+            << Num(p.checks) << "," << p.runs << "," << p.with_path << "," << Num(p.success_rate)
+            << "," << Num(p.median_length) << "\n";
+      }
+    }
+    if (!csv) throw std::runtime_error("cannot write " + dir + "/budget_work_curves.csv");
+  }
+  std::ostringstream md;
+  if (curves.empty()) return md.str();  // records from before the checks were counted
+  const auto readoff = ReadOffFamilies(curves, options);
+  md << "## Equal work: which gives a better path for the same collision checks?\n\n";
+  md << "The same curves against work instead of time (`budget_work_curves.csv`, "
+        "`figures/budget_work_SCENE.png`): collision checks since the query, which planners and "
+        "learners both spend (every validity query of a pose, a straight motion or an arc "
+        "counts one; clearance queries and a learner's range sensing do not). A planner's "
+        "checks are counted at its progress samples, a learner's at the end of each episode, "
+        "its greedy rollout included, and every run's returned path holds from its total on. "
+        "A learner that trains on a lattice checks the lattice's moves once, before its first "
+        "episode, and then learns without checking: on this axis its disadvantage, where it "
+        "has one, is its arithmetic, not its samples. The table reads off, per family, the "
+        "fewest checks (on a grid of "
+     << options.points_per_decade << " a decade from 10) at which one of its configurations has "
+     << Num(100 * options.success_target) << "% success and a median within "
+     << Num(100 * options.length_tolerance) << "% of the scene's best.\n\n";
+  for (const auto& scene : info.scenes) {
+    bool any = false;
+    for (const auto& f : readoff) any |= f.scene == scene.name;
+    if (!any) continue;
+    md << "### " << scene.name << " (equal work)\n\n";
+    md << "| family | fewest checks to " << Num(100 * options.success_target) << "% success within "
+       << Num(100 * options.length_tolerance)
+       << "% of the best | by | its median length |\n|---|---|---|---|\n";
+    for (const auto& f : readoff) {
+      if (f.scene != scene.name) continue;
+      md << "| " << f.family << " | " << (f.earliest_s ? Num(*f.earliest_s) : "not reached")
+         << " | " << (f.label.empty() ? "-" : "`" + f.label + "`") << " | "
+         << (std::isfinite(f.median_length) ? Num(f.median_length) : "-") << " |\n";
+    }
+    md << "\n";
+    const std::string fig = "figures/budget_work_" + scene.name + ".png";
+    if (std::find(figures.begin(), figures.end(), fig) != figures.end())
+      md << "![equal-work curves on " << scene.name << "](" << fig << ")\n\n";
   }
   return md.str();
 }

@@ -23,9 +23,11 @@ struct BudgetCurveOptions {
   double length_tolerance = 0.05;  ///< ... and a median path within this fraction of the best
 };
 
-/// One time of a configuration's curve.
+/// One time (or, on an equal-work curve, one count of collision checks) of a configuration's
+/// curve.
 struct BudgetPoint {
-  double time_s = 0.0;
+  double time_s = 0.0;  ///< the time; on an equal-work curve 0, and `checks` holds the axis
+  double checks = 0.0;  ///< on an equal-work curve: collision checks since the query
   int runs = 0;
   int with_path = 0;          ///< runs that hold a path to the goal at this time
   double success_rate = 0.0;  ///< with_path / runs
@@ -38,6 +40,7 @@ struct BudgetPoint {
 struct BudgetCurve {
   std::string scene, label, method, family;
   std::vector<BudgetPoint> points;
+  bool work = false;  ///< against collision checks (WorkCurves), not time
 };
 
 /// The length of the best path that `run` holds at `t` seconds after its query, or none.
@@ -46,6 +49,20 @@ struct BudgetCurve {
 /// the planning time on, every method's returned path (planners: when solved; learners: when
 /// it is valid and reaches the goal, converged or not).
 std::optional<double> BestLengthAt(const Run& run, double t);
+
+/// The length of the best path that `run` holds once it has made `checks` collision checks
+/// since its query (geometry/check_count.h): BestLengthAt on the axis of work, from the
+/// checks counted at each progress sample and each episode; from the run's total
+/// (Run::collision_checks) on, its returned path. None also for a run whose record has no
+/// counts (written before they were counted).
+std::optional<double> BestLengthAtWork(const Run& run, double checks);
+
+/// The equal-work curves: BudgetCurves against collision checks instead of time, on a grid of
+/// points_per_decade a decade from 10 checks to the most that any run made; each ends at the
+/// most that one of its own runs made (its returned paths hold from there on). Configurations
+/// with a run that has no counts are left out.
+std::vector<BudgetCurve> WorkCurves(const ExperimentInfo& info, const std::vector<Run>& runs,
+                                    const BudgetCurveOptions& options);
 
 /// The grid: start_s, then points_per_decade a decade, up to and including budget_s.
 std::vector<double> BudgetTimes(double budget_s, const BudgetCurveOptions& options);
@@ -68,7 +85,8 @@ struct FamilyReadOff {
   double median_at_budget = 0.0;   ///< the family's shortest median there (NaN when none)
 };
 
-/// Reads the earliest times off the curves.
+/// Reads the earliest times off the curves (off equal-work curves: the fewest checks, in
+/// earliest_s).
 std::vector<FamilyReadOff> ReadOffFamilies(const std::vector<BudgetCurve>& curves,
                                            const BudgetCurveOptions& options);
 
@@ -80,5 +98,13 @@ std::string WriteBudgetSection(const std::string& dir, const ExperimentInfo& inf
                                const std::vector<Run>& runs,
                                const std::vector<std::string>& figures,
                                const BudgetCurveOptions& options = {});
+
+/// Writes DIR/budget_work_curves.csv (WorkCurves' points) and returns the report's equal-work
+/// section with its read-off table per scene and the figures `figures/budget_work_SCENE.png`
+/// linked where they exist; "" (and a CSV with its header only) when no run counted its checks.
+/// Throws std::runtime_error when the file cannot be written.
+std::string WriteWorkSection(const std::string& dir, const ExperimentInfo& info,
+                             const std::vector<Run>& runs, const std::vector<std::string>& figures,
+                             const BudgetCurveOptions& options = {});
 
 }  // namespace planbench::results

@@ -17,6 +17,7 @@ DIR/records.jsonl (one run record a line) and the report's CSV tables, and write
                       paper's values
   budget_SCENE.png    equal-budget curves: success rate and median best path length against
                       time, every configuration on one log axis (from budget_curves.csv)
+  budget_work_SCENE.png  the same against collision checks (from budget_work_curves.csv)
 Every figure is drawn from the records; nothing is drawn for data that is not there.
 """
 
@@ -220,7 +221,7 @@ def anytime_figure(info, records, scene, out):
         medians, fractions = [], []
         for t in grid:
             # Each run's best cost at time t (none before its first solution).
-            at = [next((c for time, c in reversed(run) if time <= t and c is not None), None)
+            at = [next((c for time, c, *_ in reversed(run) if time <= t and c is not None), None)
                   for run in runs]
             have = sorted(c for c in at if c is not None)
             fractions.append(len(have) / len(runs))
@@ -407,10 +408,12 @@ def ours_beside_paper(series, key_field, keys, metrics, title, out, name, other_
 FAMILY_COLOURS = {"grid": "Blues", "sampling": "Oranges", "learner": "Greens"}
 
 
-def budget_figures(out_dir, out):
+def budget_figures(out_dir, out, work=False):
     """budget_SCENE.png from budget_curves.csv (results/budget_curves.cc): one step line per
-    configuration, coloured by family, on a log time axis from 1 ms to the budget."""
-    rows = read_csv(os.path.join(out_dir, "budget_curves.csv"))
+    configuration, coloured by family, on a log time axis from 1 ms to the budget; with `work`,
+    budget_work_SCENE.png from budget_work_curves.csv, on a log axis of collision checks."""
+    rows = read_csv(os.path.join(out_dir, "budget_work_curves.csv" if work else "budget_curves.csv"))
+    x_key = "checks" if work else "time_s"
     scenes = []
     for r in rows:
         if r["scene"] not in scenes:
@@ -429,7 +432,7 @@ def budget_figures(out_dir, out):
             cmap = plt.get_cmap(FAMILY_COLOURS.get(family, "Purples"))
             for i, label in enumerate(labels):
                 pts = curves[(family, label)]
-                t = [float(p["time_s"]) for p in pts]
+                t = [float(p[x_key]) for p in pts]
                 success = [100 * float(p["success_rate"]) for p in pts]
                 median = [number(p["median_length"]) for p in pts]
                 # Shades of the family's colour, and dash patterns, so that neighbours differ.
@@ -438,8 +441,9 @@ def budget_figures(out_dir, out):
                 name = "%s (%s)" % (label, family)
                 ax_s.step(t, success, where="post", color=colour, ls=style, lw=1.5, label=name)
                 ax_l.step(t, median, where="post", color=colour, ls=style, lw=1.5)
-                # A dot at each line's time limit: where it ends, and a median that only
-                # exists there (a single point draws no step).
+                # A dot at each line's time limit (on the work axis: its runs' most checks):
+                # where it ends, and a median that only exists there (a single point draws no
+                # step).
                 ax_s.plot(t[-1:], success[-1:], "o", color=colour, ms=3.5)
                 ax_l.plot(t[-1:], median[-1:], "o", color=colour, ms=3.5)
         ax_s.set_xscale("log")
@@ -447,17 +451,24 @@ def budget_figures(out_dir, out):
         ax_s.set_ylabel("runs holding a path to the goal (%)")
         ax_l.set_ylabel("median best path length (world units)")
         for ax in (ax_s, ax_l):
-            ax.set_xlabel("wall-clock time since the query (s, log)")
+            ax.set_xlabel("collision checks since the query (log)" if work
+                          else "wall-clock time since the query (s, log)")
             ax.grid(True, which="both", alpha=0.25)
-        ax_l.set_title("median over all runs, drawn once more than half hold a path; "
-                       "each line ends (dot) at its time limit", fontsize=9)
+        ax_l.set_title("median over all runs, drawn once more than half hold a path; each line "
+                       "ends (dot) at %s" % ("the most checks one of its runs made" if work
+                                             else "its time limit"), fontsize=9)
         ax_s.set_title("success rate", fontsize=9)
         handles, names = ax_s.get_legend_handles_labels()
         ax_l.legend(handles, names, loc="upper left", bbox_to_anchor=(1.02, 1.0), fontsize=7,
                     ncol=1 if len(names) <= 24 else 2)
-        fig.suptitle("Equal budgets on %s: planners from their progress and planning time, learners "
-                     "from the greedy path after each episode" % scene, fontsize=10)
-        name = "budget_%s.png" % safe(scene)
+        if work:
+            fig.suptitle("Equal work on %s: collision checks, planners at their progress samples, "
+                         "learners after each episode (greedy rollout included)" % scene,
+                         fontsize=10)
+        else:
+            fig.suptitle("Equal budgets on %s: planners from their progress and planning time, "
+                         "learners from the greedy path after each episode" % scene, fontsize=10)
+        name = ("budget_work_%s.png" if work else "budget_%s.png") % safe(scene)
         fig.savefig(os.path.join(out, name), dpi=110)
         plt.close(fig)
         made.append(name)
@@ -508,6 +519,8 @@ def main():
     if name:
         made.append(name)
     made += budget_figures(out_dir, out)
+    if os.path.exists(os.path.join(out_dir, "budget_work_curves.csv")):
+        made += budget_figures(out_dir, out, work=True)
     print("figures.py: %d figures in %s" % (len(made), out))
     return 0
 

@@ -66,6 +66,7 @@ Run RunFromJson(const json& r) {
   run.status = Text(r, "status");
   if (r.contains("kind") && r["kind"].is_string()) run.kind = r["kind"].get<std::string>();
   run.train_s = Number(r, "train_s");
+  run.collision_checks = Number(r, "collision_checks");
   run.episodes = Number(r, "episodes");
   run.max_episodes = Number(r, "max_episodes");
   if (r.contains("iterations") && r["iterations"].is_number_integer())
@@ -104,26 +105,31 @@ Run RunFromJson(const json& r) {
     }
   }
   if (r.contains("progress")) {
-    for (const auto& s : r["progress"]) {  // [time_s, best_cost]
-      if (!s.is_array() || s.size() != 2 || !s[0].is_number()) continue;
-      run.progress.push_back({s[0].get<double>(), s[1].is_number()
-                                                      ? s[1].get<double>()
-                                                      : std::numeric_limits<double>::quiet_NaN()});
+    // [time_s, best_cost] or, where collision checks were counted, [time_s, best_cost, checks].
+    for (const auto& s : r["progress"]) {
+      if (!s.is_array() || (s.size() != 2 && s.size() != 3) || !s[0].is_number()) continue;
+      method::ProgressSample p;
+      p.time_s = s[0].get<double>();
+      p.best_cost =
+          s[1].is_number() ? s[1].get<double>() : std::numeric_limits<double>::quiet_NaN();
+      if (s.size() == 3 && s[2].is_number()) p.checks = s[2].get<double>();
+      run.progress.push_back(p);
     }
   }
   if (r.contains("learning_curve")) {
-    // [episode, time_s, return, steps, reached_goal, greedy_length]; records written before the
-    // greedy length have 5 values, and no greedy length.
+    // [episode, time_s, return, steps, reached_goal, greedy_length, checks]; records written
+    // before the collision checks were counted have 6 values, before the greedy length 5.
     for (const auto& e : r["learning_curve"]) {
-      if (!e.is_array() || (e.size() != 5 && e.size() != 6))
-        throw std::runtime_error("a learning-curve entry needs 5 or 6 values");
+      if (!e.is_array() || e.size() < 5 || e.size() > 7)
+        throw std::runtime_error("a learning-curve entry needs 5 to 7 values");
       method::EpisodeSample s;
       s.episode = e[0].get<long>();
       s.time_s = e[1].get<double>();
       s.return_ = e[2].is_number() ? e[2].get<double>() : std::numeric_limits<double>::quiet_NaN();
       s.steps = e[3].get<int>();
       s.reached_goal = e[4].get<bool>();
-      if (e.size() == 6 && e[5].is_number()) s.greedy_length = e[5].get<double>();
+      if (e.size() >= 6 && e[5].is_number()) s.greedy_length = e[5].get<double>();
+      if (e.size() == 7 && e[6].is_number()) s.checks = e[6].get<double>();
       run.learning_curve.push_back(s);
     }
   }

@@ -38,6 +38,9 @@ struct Run {
   std::optional<double> max_episodes;  ///< the budget's training episodes (every record has it)
   long iterations = 0;                 ///< the budget of work (Budget::iterations; 0: none)
   std::string stopped_by;              ///< which budget ended it: "iterations", "time_limit" or ""
+  /// Collision checks the run's Solve made (geometry/check_count.h); none in records written
+  /// before they were counted.
+  std::optional<double> collision_checks;
   uint64_t seed = 0;
   bool solved = false;
   std::optional<bool> path_valid;  ///< null when the run returned no path

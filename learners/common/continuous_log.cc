@@ -1,5 +1,7 @@
 #include "learners/common/continuous_log.h"
 
+#include "geometry/check_count.h"
+
 namespace planbench::learners {
 
 ContinuousTrainingLog::ContinuousTrainingLog(const TrajectoryConvergenceOptions& convergence,
@@ -23,14 +25,18 @@ bool ContinuousTrainingLog::Record(const DriveEpisode& stats, double time_s) {
   last_time_s_ = time_s;
   if (record_curve_) {
     curve_.push_back({episodes_, time_s, stats.return_, static_cast<int>(stats.steps),
-                      stats.reached_goal, greedy_length_});
+                      stats.reached_goal, greedy_length_,
+                      static_cast<double>(geometry::CollisionChecks())});
   }
   return episodes_ % eval_interval_ == 0;
 }
 
 bool ContinuousTrainingLog::Evaluate(bool reached_goal, double length) {
   greedy_length_ = reached_goal ? std::optional<double>(length) : std::nullopt;
-  if (record_curve_ && !curve_.empty()) curve_.back().greedy_length = greedy_length_;
+  if (record_curve_ && !curve_.empty()) {
+    curve_.back().greedy_length = greedy_length_;
+    curve_.back().checks = static_cast<double>(geometry::CollisionChecks());  // its rollout's too
+  }
   return monitor_.Observe(episodes_, last_time_s_, reached_goal, length);
 }
 

@@ -4,6 +4,7 @@
 #include <cmath>
 #include <vector>
 
+#include "geometry/check_count.h"
 #include "geometry/world.h"
 #include "maps/lattice.h"
 
@@ -162,7 +163,8 @@ bool TrainingLog::Record(const EpisodeStats& stats, double t, const Rollout& rol
   total_steps_ += stats.steps;
   collisions_ += stats.collided;
   goals_ += stats.reached_goal;
-  curve_.push_back({episode_, t, stats.return_, stats.steps, stats.reached_goal, greedy_length});
+  curve_.push_back({episode_, t, stats.return_, stats.steps, stats.reached_goal, greedy_length,
+                    static_cast<double>(geometry::CollisionChecks())});
   signature_.assign(rollout.states.begin(), rollout.states.end());
   converged_ = monitor_.Observe(episode_, t, rollout.reached_goal, signature_);
   return converged_;

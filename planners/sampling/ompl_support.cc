@@ -11,6 +11,7 @@
 #include <limits>
 #include <string>
 
+#include "geometry/check_count.h"
 #include "geometry/world.h"
 
 namespace planbench::planners::sampling {
@@ -99,15 +100,18 @@ double AnytimeMonitor::Elapsed() const { return method::SecondsSince(start_); }
 void AnytimeMonitor::Poll(double now_s) {
   const double cost = best_cost_();
   if (!std::isfinite(cost)) return;
-  if (progress_.empty() || cost < progress_.back().best_cost) progress_.push_back({now_s, cost});
+  if (progress_.empty() || cost < progress_.back().best_cost)
+    progress_.push_back({now_s, cost, Checks()});
 }
+
+double AnytimeMonitor::Checks() const { return static_cast<double>(geometry::CollisionChecks()); }
 
 void AnytimeMonitor::Report(double cost) {
   std::lock_guard<std::mutex> lock(mutex_);
   reported_ = true;
   if (!std::isfinite(cost)) return;
   if (progress_.empty() || cost < progress_.back().best_cost)
-    progress_.push_back({Elapsed(), cost});
+    progress_.push_back({Elapsed(), cost, Checks()});
 }
 
 void AnytimeMonitor::Stopped(const char* why) {
@@ -176,9 +180,9 @@ void AnytimeMonitor::Finish(double final_cost, double time_s, method::MethodResu
     // replaces the last sample when they agree to that precision.
     if (!progress_.empty() &&
         std::abs(final_cost - progress_.back().best_cost) <= 1e-5 * final_cost) {
-      progress_.back().best_cost = final_cost;
+      progress_.back().best_cost = final_cost;  // its checks stay those of its time
     } else if (progress_.empty() || final_cost < progress_.back().best_cost) {
-      progress_.push_back({time_s, final_cost});
+      progress_.push_back({time_s, final_cost, Checks()});
     }
   }
   if (progress_.empty()) return;

@@ -113,6 +113,8 @@ class AnytimeMonitor {
 
  private:
   void Poll(double now_s);
+  // The process's collision checks (geometry/check_count.h): a sample's work.
+  double Checks() const;
   // Notes why the condition first said stop ("iterations" or "time_limit").
   void Stopped(const char* why);
 

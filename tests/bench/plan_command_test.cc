@@ -131,5 +131,54 @@ TEST(TimeLimitDefault, PlanAndRunGiveAMethodWithoutATimeLimitItsOwnAndTheRecordS
   EXPECT_EQ(records[0]["time_limit_source"], "budget");
 }
 
+// The equal-work axis (geometry/check_count.h): a run's checks, at its progress samples and at
+// the end of each episode, counted from its query's start, in a child of `run` as in `plan`.
+TEST(CollisionChecks, RecordsCountARunsChecksAtEverySampleFromItsQuerysStart) {
+  TempDir dir;
+  const std::string file = dir.File("x.yaml");
+  WriteText(file,
+            "format: planbench-experiment/1\nname: checks\nseeds: 2\nscenes: [P1]\n"
+            "budget: {time_limit_s: 10}\nmethods:\n"
+            "  - {method: rrt-star, budget: {iterations: 3000, time_limit_s: 10}}\n"
+            "  - {method: astar}\n"
+            "  - {method: q-learning, set: {actions: 8, step: 3}}\n");
+  const std::string out = dir.File("out");
+  ASSERT_EQ(Planbench({"run", file, "--out", out, "--no-report"}).status, 0);
+  const auto records = Records(out);
+  ASSERT_EQ(records.size(), 6u);
+  for (const auto& r : records) {
+    const std::string what = r["label"].get<std::string>() + " seed " + r["seed"].dump();
+    ASSERT_TRUE(r.contains("collision_checks")) << what;
+    const double total = r["collision_checks"].get<double>();
+    EXPECT_GT(total, 0.0) << what;
+    double last = 0.0;
+    for (const auto& s : r.value("progress", nlohmann::json::array())) {
+      ASSERT_EQ(s.size(), 3u) << what << ": [time, cost, checks]";
+      EXPECT_GE(s[2].get<double>(), last) << what;
+      last = s[2].get<double>();
+    }
+    for (const auto& e : r.value("learning_curve", nlohmann::json::array())) {
+      ASSERT_EQ(e.size(), 7u) << what;
+      EXPECT_GE(e[6].get<double>(), last) << what;
+      last = e[6].get<double>();
+    }
+    EXPECT_LE(last, total) << what << ": no sample counts more than the run";
+    if (r["label"] == "rrt-star") {
+      EXPECT_FALSE(r["progress"].empty());
+    }
+    if (r["label"] == "q-learning") {
+      EXPECT_FALSE(r["learning_curve"].empty());
+    }
+  }
+  // astar's checks are those of its lattice: the same on every seed and through `plan`.
+  const auto plan = Planbench({"plan", "P1", "--method", "astar", "--json", "-"});
+  const auto planned = nlohmann::json::parse(plan.out.substr(plan.out.find('{')));
+  for (const auto& r : records) {
+    if (r["label"] == "astar") {
+      EXPECT_EQ(r["collision_checks"], planned["collision_checks"]);
+    }
+  }
+}
+
 }  // namespace
 }  // namespace planbench::bench
