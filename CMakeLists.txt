@@ -66,6 +66,39 @@ foreach(folder planners learners results)
 endforeach()
 add_subdirectory(bench)
 
+# The Python module (`import planbench`, bench/python): on by default where pybind11 and
+# Debian's /usr/bin/python3 are found; -DPLANBENCH_PYTHON=OFF turns it off. It is off in every
+# sanitizer and fuzz build (PLANBENCH_SANITIZE, PLANBENCH_FUZZ, or -fsanitize in the flags, as
+# scripts/test --sanitize thread gives them): an extension built with ASan or TSan cannot be
+# loaded by an uninstrumented /usr/bin/python3 without LD_PRELOAD of the sanitizer's runtime,
+# so those builds have neither the module nor its ctest. The libraries it links are then
+# compiled as position-independent code (a shared module cannot link -fPIE objects).
+option(PLANBENCH_PYTHON "build the Python module of bench/python where pybind11 is found" ON)
+if(PLANBENCH_PYTHON AND (PLANBENCH_SANITIZE OR PLANBENCH_FUZZ OR CMAKE_CXX_FLAGS MATCHES
+                                                                 "-fsanitize"))
+  message(STATUS "planbench: the Python module is off in a sanitizer or fuzz build")
+  set(PLANBENCH_PYTHON OFF)
+endif()
+if(PLANBENCH_PYTHON)
+  # Debian's interpreter, the one with python3-numpy and python3-pytest (not the first on PATH).
+  if(EXISTS /usr/bin/python3 AND NOT Python3_EXECUTABLE)
+    set(Python3_EXECUTABLE /usr/bin/python3)
+  endif()
+  find_package(Python3 COMPONENTS Interpreter Development.Module)
+  set(PYBIND11_FINDPYTHON ON)
+  find_package(pybind11 CONFIG QUIET)
+  if(Python3_FOUND AND pybind11_FOUND)
+    # The package as it is imported: build/python/planbench (PYTHONPATH=build/python).
+    set(PLANBENCH_PYTHON_DIR ${CMAKE_BINARY_DIR}/python)
+    add_subdirectory(bench/python)
+  else()
+    # Not silently dropped: tests/python then registers a test that fails, saying this.
+    set(PLANBENCH_PYTHON_MISSING "pybind11 or the Python 3 headers not found (scripts/install-deps "
+                                 "installs pybind11-dev; -DPLANBENCH_PYTHON=OFF builds without)")
+    message(WARNING "planbench: ${PLANBENCH_PYTHON_MISSING}")
+  endif()
+endif()
+
 if(PLANBENCH_FUZZ)
   add_subdirectory(tests/fuzz)
 endif()

@@ -41,3 +41,8 @@ add_dependencies(cluster_tests planbench)
 add_test(NAME cluster_tests COMMAND cluster_tests)
 set_tests_properties(cluster_tests PROPERTIES LABELS cluster TIMEOUT 1800
   SKIP_REGULAR_EXPRESSION "\\[  SKIPPED \\]")
+
+# The Python module's pytest suite (label `python`), where the module is built.
+if(PLANBENCH_PYTHON)
+  add_subdirectory(python)
+endif()
