@@ -22,4 +22,6 @@ PYBIND11_MODULE(_core, m) {
   });
   planbench::python::BindScenes(m);
   planbench::python::BindMethods(m);
+  planbench::python::BindEnvs(m);
+  planbench::python::BindVecEnvs(m);
 }
