@@ -82,6 +82,59 @@ void WriteText(const std::string& path, const std::string& text) {
   if (!out) throw method::SystemError(path + ": cannot write the file");
 }
 
+/// The scenes of a resolved experiment without what each file said of itself (`source`: a
+/// built-in name, or the path it was read from): the same scenes, wherever they were read.
+json SceneGeometry(const json& experiment) {
+  json scenes = experiment.value("scenes", json::array());
+  for (auto& s : scenes) {
+    if (s.is_object()) s.erase("source");
+  }
+  return scenes;
+}
+
+/// Where the directories hold different experiments: joins them into one when they ran on the
+/// same scenes and share no label (an outside agent's planbench.evaluate beside a `planbench
+/// run`), so that one report compares them; `reference` and `info` become the joined
+/// experiment. Returns false when every directory is a shard of one experiment; throws the
+/// "another experiment" ConfigError when they cannot be joined.
+bool CombineExperiments(const std::vector<std::string>& dirs, json* reference,
+                        results::ExperimentInfo* info) {
+  std::set<std::string> hashes{ExperimentHash(*reference)};
+  std::set<std::string> labels;
+  for (const auto& c : info->configs) labels.insert(c.label);
+  bool combined = false;
+  for (const auto& dir : dirs) {
+    const json other = ReadExperimentJson(dir);
+    const std::string hash = ExperimentHash(other);
+    if (!hashes.insert(hash).second) continue;
+    auto refuse = [&](const std::string& why) {
+      return ConfigError(dir + "/experiment.json", 0,
+                         "a shard of another experiment: its resolved experiment hashes to " +
+                             hash + ", that of " + dirs.front() + " to " +
+                             ExperimentHash(ReadExperimentJson(dirs.front())) + ", and " + why +
+                             " (shards must come from the same experiment file, scenes and "
+                             "methods; different experiments join only on the same scenes "
+                             "with no label in common)");
+    };
+    if (SceneGeometry(other) != SceneGeometry(*reference)) {
+      throw refuse("its scenes differ");
+    }
+    const results::ExperimentInfo more = ReadExperimentInfo(dir);
+    for (const auto& c : more.configs) {
+      if (!labels.insert(c.label).second) throw refuse("both have label '" + c.label + "'");
+    }
+    info->name += "+" + more.name;
+    info->configs.insert(info->configs.end(), more.configs.begin(), more.configs.end());
+    info->missing.insert(info->missing.end(), more.missing.begin(), more.missing.end());
+    info->runs.insert(info->runs.end(), more.runs.begin(), more.runs.end());
+    info->train_sets.insert(info->train_sets.end(), more.train_sets.begin(), more.train_sets.end());
+    info->trainings.insert(info->trainings.end(), more.trainings.begin(), more.trainings.end());
+    combined = true;
+  }
+  if (combined) *reference = results::ToJson(*info);
+  return combined;
+}
+
 /// Joins the shards into `args.out`; returns the number of records merged.
 int Merge(const MergeArgs& args) {
   if (args.dirs.empty())
@@ -89,9 +142,10 @@ int Merge(const MergeArgs& args) {
   for (const auto& d : args.dirs) {
     if (d == args.out) throw ConfigError(d, 0, "--out must not be one of the shards it merges");
   }
-  const json reference = ReadExperimentJson(args.dirs.front());
+  json reference = ReadExperimentJson(args.dirs.front());
   const std::string reference_hash = ExperimentHash(reference);
-  const results::ExperimentInfo info = ReadExperimentInfo(args.dirs.front());
+  results::ExperimentInfo info = ReadExperimentInfo(args.dirs.front());
+  const bool combined = CombineExperiments(args.dirs, &reference, &info);
   std::set<Key> planned;
   for (const auto& r : info.runs) planned.insert({r.label, r.scene, r.seed});
 
@@ -100,7 +154,7 @@ int Merge(const MergeArgs& args) {
   std::string logs;
   for (const auto& dir : args.dirs) {
     const std::string hash = ExperimentHash(ReadExperimentJson(dir));
-    if (hash != reference_hash) {
+    if (!combined && hash != reference_hash) {
       throw ConfigError(dir + "/experiment.json", 0,
                         "a shard of another experiment: its resolved experiment hashes to " + hash +
                             ", that of " + args.dirs.front() + " to " + reference_hash +
@@ -176,8 +230,10 @@ void AddMergeCommand(CLI::App* app) {
   auto* cmd = app->add_subcommand(
       "merge",
       "merge the --out directories of `planbench run --shard` into one run directory and write "
-      "its report. Exit 0 merged, 2 when the shards are of different experiments, overlap, or "
-      "miss runs (without --allow-partial)");
+      "its report; directories of different experiments on the same scenes with no label in "
+      "common (planbench run, Python's planbench.evaluate) join into one. Exit 0 merged, 2 "
+      "when the shards are of different experiments that cannot join, overlap, or miss runs "
+      "(without --allow-partial)");
   cmd->add_option("dirs", args->dirs, "shard directories")->required();
   cmd->add_option("--out,-o", args->out, "output directory")->required();
   cmd->add_flag("--allow-partial", args->allow_partial,

@@ -24,4 +24,5 @@ PYBIND11_MODULE(_core, m) {
   planbench::python::BindMethods(m);
   planbench::python::BindEnvs(m);
   planbench::python::BindVecEnvs(m);
+  planbench::python::BindEvaluate(m);
 }

@@ -3,8 +3,9 @@ and run records (CONTRACTS.md, "Python module"). See README.md, "Python module".
 import json as _json
 
 from . import _core
-from ._core import Scene, World, builtin_scenes, load_scene, method_info, methods
+from ._core import Scene, TrainingLog, World, builtin_scenes, load_scene, method_info, methods
 from .envs import DriveEnv, LatticeEnv, make
+from .evaluate import evaluate, report
 from .spaces import GYMNASIUM
 from .vector import VecEnv, make_vec
 
@@ -24,6 +25,6 @@ def plan(scene, method, seed=1, time_limit_s=None, params=None, max_episodes=Non
     return _json.loads(text)
 
 
-__all__ = ["DriveEnv", "LatticeEnv", "Scene", "VecEnv", "World", "GYMNASIUM",
-           "builtin_scenes", "load_scene", "make", "make_vec", "method_info",
-           "methods", "plan"]
+__all__ = ["DriveEnv", "LatticeEnv", "Scene", "TrainingLog", "VecEnv", "World", "GYMNASIUM",
+           "builtin_scenes", "evaluate", "load_scene", "make", "make_vec", "method_info",
+           "methods", "plan", "report"]
