@@ -93,8 +93,8 @@ if(PLANBENCH_PYTHON)
     add_subdirectory(bench/python)
   else()
     # Not silently dropped: tests/python then registers a test that fails, saying this.
-    set(PLANBENCH_PYTHON_MISSING "pybind11 or the Python 3 headers not found (scripts/install-deps "
-                                 "installs pybind11-dev; -DPLANBENCH_PYTHON=OFF builds without)")
+    string(CONCAT PLANBENCH_PYTHON_MISSING "pybind11 or the Python 3 headers not found "
+           "(scripts/install-deps installs pybind11-dev; -DPLANBENCH_PYTHON=OFF builds without)")
     message(WARNING "planbench: ${PLANBENCH_PYTHON_MISSING}")
   endif()
 endif()
