@@ -1,5 +1,6 @@
 // `planbench merge DIR... --out DIR` (bench/merge_command.cc): shards of one experiment join into
-// the records a single run would have written; anything else is refused with exit 2.
+// the records a single run would have written; different experiments on the same scenes with no
+// label in common join into one; anything else is refused with exit 2.
 #include <gtest/gtest.h>
 
 #include <nlohmann/json.hpp>
@@ -81,6 +82,38 @@ TEST(Merge, ShardsOfDifferentExperimentsAreRefused) {
   EXPECT_EQ(r.status, 2);
   EXPECT_NE(r.err.find("a shard of another experiment"), std::string::npos) << r.err;
   EXPECT_TRUE(ReadText(dir.File("merged/records.jsonl")).empty()) << "nothing written";
+}
+
+// An outside agent's directory (planbench.evaluate) beside a `planbench run`: different
+// experiments on the same scenes with no label in common join into one, for one report.
+TEST(Merge, DifferentExperimentsOnTheSameScenesWithNoLabelInCommonJoinIntoOne) {
+  TempDir dir;
+  auto experiment = [&](const std::string& name, int seeds, int boxes, const std::string& method) {
+    const std::string file = dir.File(name + ".yaml");
+    WriteText(file, "format: planbench-experiment/1\nname: " + name +
+                        "\nseeds: " + std::to_string(seeds) +
+                        "\nscenes: [{generate: {seed: 1, num_boxes: " + std::to_string(boxes) +
+                        ", num_circles: 0}, name: empty}]\nmethods:\n  - " + method + "\n");
+    const std::string out = dir.File(name);
+    const auto r = Planbench({"run", file, "--out", out, "--no-report"});
+    EXPECT_EQ(r.status, 0) << r.err;
+    return out;
+  };
+  const std::string a = experiment("a", 2, 0, "{method: test-straight}");
+  const std::string b = experiment("b", 3, 0, "{method: test-straight, label: bent}");
+  const auto r = Planbench({"merge", a, b, "--out", dir.File("merged"), "--no-report"});
+  ASSERT_EQ(r.status, 0) << r.err;
+  const auto keys = Keys(dir.File("merged"));
+  EXPECT_EQ(keys.size(), 5u);
+  EXPECT_EQ(keys.count({"bent", "empty", 3}), 1u);
+  const json merged = json::parse(ReadText(dir.File("merged/experiment.json")));
+  EXPECT_EQ(merged["name"], "a+b");
+  EXPECT_EQ(merged["configs"].size(), 2u);
+  // Another scene under the same name does not join.
+  const std::string c = experiment("c", 2, 1, "{method: test-straight, label: other}");
+  const auto bad = Planbench({"merge", a, c, "--out", dir.File("bad")});
+  EXPECT_EQ(bad.status, 2);
+  EXPECT_NE(bad.err.find("its scenes differ"), std::string::npos) << bad.err;
 }
 
 TEST(Merge, OverlappingOrDuplicateRunsAreRefused) {
