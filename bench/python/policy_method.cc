@@ -3,6 +3,8 @@
 #include <pybind11/numpy.h>
 
 #include <cmath>
+#include <memory>
+#include <stdexcept>
 
 #include "geometry/world.h"
 #include "learners/common/continuous_log.h"
@@ -77,6 +79,7 @@ void Attach(const Rollout& r, method::MethodResult* result) {
 
 /// What `train` reports to: log.episode(return_, steps, reached_goal, collided=False) records a
 /// training episode and returns whether training must stop (the rule held, the budget ran out).
+/// Shared with Python, which may keep it: once its run has ended it refuses every call.
 struct TrainingLog {
   learners::ContinuousTrainingLog* log;
   DriveEnv* env;
@@ -84,8 +87,12 @@ struct TrainingLog {
   Rollout last;
   bool have_last = false;
 
+  const learners::ContinuousTrainingLog& Live() const {
+    if (log == nullptr) throw std::logic_error("this training log's run has ended");
+    return *log;
+  }
   bool Episode(double return_, long steps, bool reached_goal, bool collided) {
-    if (log->Done()) return true;
+    if (Live().Done()) return true;
     learners::DriveEpisode e{return_, steps, reached_goal, collided};
     if (log->Record(e, log->Elapsed())) {
       last = RollOut(*env, policy);
@@ -151,12 +158,18 @@ method::MethodResult PolicyMethod::Solve(const geometry::Problem& problem,
   } else {
     learners::ContinuousTrainingLog log(options_.convergence, budget.max_episodes,
                                         method::DeadlineAfter(t0, budget.time_limit_s));
-    TrainingLog tl{&log, &env, policy_, {}, false};
-    train_(problem.scene_name, seed, py::cast(&tl, py::return_value_policy::reference));
+    auto tl = std::make_shared<TrainingLog>(TrainingLog{&log, &env, policy_, {}, false});
+    try {
+      train_(problem.scene_name, seed, tl);
+    } catch (...) {
+      tl->log = nullptr;
+      throw;
+    }
+    tl->log = nullptr;  // the trainer may keep it: later calls raise instead of reading freed state
     const bool converged = log.converged();
     log.Finish(&result);
     // As ddpg: the last evaluation's path when it converged there, else a fresh rollout.
-    last = converged && tl.have_last ? tl.last : RollOut(env, policy_);
+    last = converged && tl->have_last ? tl->last : RollOut(env, policy_);
     result.status = converged ? method::Status::kExact : method::Status::kTimeout;
   }
   Attach(last, &result);
@@ -170,16 +183,17 @@ method::MethodResult PolicyMethod::Solve(const geometry::Problem& problem,
 }
 
 void BindTrainingLog(py::module_& m) {
-  py::class_<TrainingLog>(m, "TrainingLog",
-                          "what a trainer reports its episodes to (planbench.evaluate)")
+  py::class_<TrainingLog, std::shared_ptr<TrainingLog>>(
+      m, "TrainingLog", "what a trainer reports its episodes to (planbench.evaluate)")
       .def("episode", &TrainingLog::Episode, py::arg("return_"), py::arg("steps"),
            py::arg("reached_goal"), py::arg("collided") = false,
            "records one training episode; returns whether training must stop now (the "
            "convergence rule held, or the budget ran out)")
-      .def_property_readonly("done", [](const TrainingLog& t) { return t.log->Done(); })
-      .def_property_readonly("episodes", [](const TrainingLog& t) { return t.log->episodes(); })
-      .def_property_readonly("elapsed_s", [](const TrainingLog& t) { return t.log->Elapsed(); })
-      .def_property_readonly("converged", [](const TrainingLog& t) { return t.log->converged(); });
+      .def_property_readonly("done", [](const TrainingLog& t) { return t.Live().Done(); })
+      .def_property_readonly("episodes", [](const TrainingLog& t) { return t.Live().episodes(); })
+      .def_property_readonly("elapsed_s", [](const TrainingLog& t) { return t.Live().Elapsed(); })
+      .def_property_readonly("converged",
+                             [](const TrainingLog& t) { return t.Live().converged(); });
 }
 
 }  // namespace planbench::python

@@ -68,6 +68,21 @@ def test_a_trainer_that_never_converges_times_out_at_its_budget(tmp_path):
     assert r["extra"]["episodes"] == 40
 
 
+def test_a_training_log_kept_past_its_run_raises_instead_of_crashing(tmp_path):
+    kept = []
+
+    def train(scene, seed, log):
+        kept.append(log)
+        log.episode(0.0, 1, False)
+
+    planbench.evaluate(follow_descent, "P1", 1, out=tmp_path / "k", label="k", train=train,
+                       max_episodes=1, report=False)
+    with pytest.raises(RuntimeError, match="run has ended"):
+        kept[0].episode(0.0, 1, False)
+    with pytest.raises(RuntimeError, match="run has ended"):
+        kept[0].episodes
+
+
 def test_report_and_merge_put_the_label_beside_the_built_in_methods(tmp_path):
     exp = tmp_path / "planners.yaml"
     exp.write_text("format: planbench-experiment/1\nname: planners\nseeds: 2\n"
