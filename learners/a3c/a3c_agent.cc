@@ -61,6 +61,20 @@ A3cAgent::WorkerStats ThreadUsage() {
   return w;
 }
 
+// The shared optimiser of a network stepped at `rate`. Validates `o` first (the constructor's
+// members are made before its body can).
+SharedOptimizerOptions SharedOptions(const A3cOptions& o, double rate) {
+  const std::string bad = o.Validate();
+  if (!bad.empty()) throw std::invalid_argument("A3cOptions: " + bad);
+  SharedOptimizerOptions s;
+  s.kind = o.optimizer;
+  s.learning_rate = rate;
+  s.rmsprop_decay = o.rmsprop_decay;
+  s.rmsprop_epsilon = o.rmsprop_epsilon;
+  s.lock_free = o.lock_free;
+  return s;
+}
+
 }  // namespace
 
 std::string A3cOptions::Validate() const {
@@ -74,12 +88,25 @@ std::string A3cOptions::Validate() const {
   if (workers < 1) return "workers must be >= 1";
   if (!(max_grad_norm >= 0)) return "max_grad_norm must be >= 0";
   if (!(exploration_bonus >= 0)) return "exploration_bonus must be >= 0";
+  if (!(rmsprop_decay >= 0 && rmsprop_decay < 1)) return "rmsprop_decay must be in [0, 1)";
+  if (!(rmsprop_epsilon > 0 && std::isfinite(rmsprop_epsilon))) {
+    return "rmsprop_epsilon must be > 0";
+  }
   return features.Validate();
 }
 
 void NStepReturns(const double* rewards, int n, double bootstrap, double gamma, double* returns) {
   double r = bootstrap;
   for (int t = n - 1; t >= 0; --t) returns[t] = r = rewards[t] + gamma * r;
+}
+
+void SegmentReturns(const double* rewards, const char* ends, const double* end_values, int n,
+                    double bootstrap, double gamma, double* returns) {
+  double r = bootstrap;
+  for (int t = n - 1; t >= 0; --t) {
+    if (ends[t]) r = end_values[t];
+    returns[t] = r = rewards[t] + gamma * r;
+  }
 }
 
 double PolicyLoss(const double* logits, int num_actions, int action, double advantage, double beta,
@@ -104,10 +131,9 @@ A3cAgent::A3cAgent(const geometry::Problem& problem, const LatticeMdp& mdp,
       seed_(seed),
       actor_({features_.size(), options_.hidden, mdp.num_actions()}),
       critic_({features_.size(), options_.hidden, 1}),
-      shared_actor_(actor_.parameters().size(),
-                    {nn::OptimizerOptions::Kind::kAdam, options_.learning_rate}),
+      shared_actor_(actor_.parameters().size(), SharedOptions(options_, options_.learning_rate)),
       shared_critic_(critic_.parameters().size(),
-                     {nn::OptimizerOptions::Kind::kAdam, options_.critic_learning_rate}),
+                     SharedOptions(options_, options_.critic_learning_rate)),
       visits_(new std::atomic<uint32_t>[mdp.num_states()]),
       roller_(mdp) {
   for (int i = 0; i < mdp.num_states(); ++i) visits_[i].store(0, std::memory_order_relaxed);
@@ -151,13 +177,14 @@ void A3cAgent::Train(TrainingLog* log) {
   }
 }
 
-void A3cAgent::SegmentGradients(int t, bool terminal, int last_state, Network* actor,
-                                Network* critic, Segment* seg) const {
+void A3cAgent::SegmentGradients(int t, int last_state, Network* actor, Network* critic,
+                                Segment* seg) const {
   const int num_actions = mdp_.num_actions();
   double z[kMaxActions], dz[kMaxActions];
   const double bootstrap =
-      terminal ? 0.0 : static_cast<double>(critic->Predict(features_.Of(last_state))(0, 0));
-  NStepReturns(seg->rewards.data(), t, bootstrap, mdp_.options().discount, seg->returns.data());
+      seg->ends[t - 1] ? 0.0 : static_cast<double>(critic->Predict(features_.Of(last_state))(0, 0));
+  SegmentReturns(seg->rewards.data(), seg->ends.data(), seg->end_values.data(), t, bootstrap,
+                 mdp_.options().discount, seg->returns.data());
   const Matrix& v = critic->Forward(seg->x.leftCols(t));
   for (int j = 0; j < t; ++j) {
     seg->advantage[j] = seg->returns[j] - v(0, j);
@@ -207,72 +234,84 @@ void A3cAgent::RunWorker(int index, TrainingLog* log) {
   std::vector<double>& rewards = seg.rewards;
   double z[kMaxActions], p[kMaxActions];
 
-  while (!stop_) {
-    // A fresh copy as the episode starts; within it, each update leaves the copy for the next
-    // segment (StepAndCopyTo).
-    shared_actor_.CopyTo(&actor.parameters(), first_actor);
-    shared_critic_.CopyTo(&critic.parameters(), first_critic);
-    int s = mdp_.start_state();
-    EpisodeStats stats;
-    bool episode_over = false;
-    while (!episode_over) {
+  // A fresh copy as training starts; each update leaves the copy for the next segment
+  // (StepAndCopyTo).
+  shared_actor_.CopyTo(&actor.parameters(), first_actor);
+  shared_critic_.CopyTo(&critic.parameters(), first_critic);
+  int s = mdp_.start_state();
+  EpisodeStats stats;
+  while (true) {
+    // A segment of n moves, sampled from the local copy of the policy, across episode ends.
+    for (int t = 0; t < n; ++t) {
       if (stop_ || log->OutOfTime()) {
         stop_ = true;  // the episode is cut short: not recorded
         return;
       }
-      // A segment of up to n moves, sampled from the local copy of the policy.
-      int t = 0;
-      bool terminal = false;
-      for (; t < n && !episode_over; ++t) {
-        seg.x.col(t) = features_.Of(s);
-        Logits(actor, features_, s, z);
-        Softmax(z, num_actions, p);
-        const double u = Uniform01(rng);
-        int a = 0;
-        for (double c = p[0]; a + 1 < num_actions && u >= c; c += p[++a]) {
+      if (moves_per_worker_ > 0 && counters.env_steps >= moves_per_worker_) return;
+      seg.x.col(t) = features_.Of(s);
+      Logits(actor, features_, s, z);
+      Softmax(z, num_actions, p);
+      const double u = Uniform01(rng);
+      int a = 0;
+      for (double c = p[0]; a + 1 < num_actions && u >= c; c += p[++a]) {
+      }
+      const LatticeMdp::Transition& tr = mdp_.Step(s, a);
+      ++counters.env_steps;
+      seg.actions[t] = a;
+      rewards[t] = tr.reward;
+      stats.return_ += tr.reward;
+      ++stats.steps;
+      seg.ends[t] = 0;
+      if (tr.outcome == LatticeMdp::kCollision || tr.outcome == LatticeMdp::kGoal) {
+        (tr.outcome == LatticeMdp::kGoal ? stats.reached_goal : stats.collided) = true;
+        seg.ends[t] = 1;
+        seg.end_values[t] = 0.0;
+      } else {
+        s = tr.next;
+        if (options_.exploration_bonus > 0) {
+          const uint32_t visits = visits_[s].fetch_add(1, std::memory_order_relaxed) + 1;
+          rewards[t] += options_.exploration_bonus / std::sqrt(static_cast<double>(visits));
         }
-        const LatticeMdp::Transition& tr = mdp_.Step(s, a);
-        seg.actions[t] = a;
-        rewards[t] = tr.reward;
-        stats.return_ += tr.reward;
-        ++stats.steps;
-        if (tr.outcome == LatticeMdp::kCollision || tr.outcome == LatticeMdp::kGoal) {
-          (tr.outcome == LatticeMdp::kGoal ? stats.reached_goal : stats.collided) = true;
-          terminal = episode_over = true;
-        } else {
-          s = tr.next;
-          if (options_.exploration_bonus > 0) {
-            const uint32_t visits = visits_[s].fetch_add(1, std::memory_order_relaxed) + 1;
-            rewards[t] += options_.exploration_bonus / std::sqrt(static_cast<double>(visits));
-          }
-          // A cut episode is not terminal: its last segment bootstraps from V(s).
-          episode_over = stats.steps >= max_steps_;
+        // A cut episode is not terminal: its return bootstraps from V(s).
+        if (stats.steps >= max_steps_) {
+          seg.ends[t] = 1;
+          seg.end_values[t] = critic.Predict(features_.Of(s))(0, 0);
         }
       }
-      SegmentGradients(t, terminal, s, &actor, &critic, &seg);
-      shared_actor_.StepAndCopyTo(actor.gradients(), &actor.parameters(), &actor_scratch,
-                                  first_actor);
-      shared_critic_.StepAndCopyTo(critic.gradients(), &critic.parameters(), &critic_scratch,
-                                   first_critic);
-      counters.env_steps += t;
-      ++counters.updates;
+      if (seg.ends[t]) {
+        if (!RecordEpisode(stats, actor, &roller, log)) return;
+        s = mdp_.start_state();
+        stats = EpisodeStats();
+      }
     }
-    // The convergence rule's greedy rollout of the shared policy as this episode ends, on this
-    // worker's copy (taken as its last update was applied), in parallel with the other workers
-    // and without any lock; then recorded under the log's lock. Two workers' records may be in
-    // the other order than their copies, by the time one rollout takes: that only decides which
-    // of two nearly simultaneous episodes counts first.
-    double entropy = 0.0;
-    const Rollout& rollout = roller.Run(
-        [&](int state) { return GreedyAction(actor, features_, state, num_actions, &entropy); });
-    std::lock_guard<std::mutex> log_lock(log_mutex_);
-    if (stop_) return;  // another worker has ended training meanwhile
-    greedy_entropy_ = entropy / static_cast<double>(rollout.states.size());
-    // The time is taken under the lock, so that the curve is in time order: it includes this
-    // worker's rollout (the other worker trains meanwhile).
-    log->Record(stats, log->Elapsed(), rollout);
-    if (log->Done()) stop_ = true;
+    SegmentGradients(n, s, &actor, &critic, &seg);
+    shared_actor_.StepAndCopyTo(actor.gradients(), &actor.parameters(), &actor_scratch,
+                                first_actor);
+    shared_critic_.StepAndCopyTo(critic.gradients(), &critic.parameters(), &critic_scratch,
+                                 first_critic);
+    ++counters.updates;
   }
+}
+
+bool A3cAgent::RecordEpisode(const EpisodeStats& stats, Network& actor, GreedyRoller* roller,
+                             TrainingLog* log) {
+  // The convergence rule's greedy rollout of the shared policy as this episode ends, on this
+  // worker's copy (taken as its last update was applied), in parallel with the other workers
+  // and without any lock; then recorded under the log's lock. Two workers' records may be in
+  // the other order than their copies, by the time one rollout takes: that only decides which
+  // of two nearly simultaneous episodes counts first.
+  const int num_actions = mdp_.num_actions();
+  double entropy = 0.0;
+  const Rollout& rollout = roller->Run(
+      [&](int state) { return GreedyAction(actor, features_, state, num_actions, &entropy); });
+  std::lock_guard<std::mutex> log_lock(log_mutex_);
+  if (stop_) return false;  // another worker has ended training meanwhile
+  greedy_entropy_ = entropy / static_cast<double>(rollout.states.size());
+  // The time is taken under the lock, so that the curve is in time order: it includes this
+  // worker's rollout (the other worker trains meanwhile).
+  log->Record(stats, log->Elapsed(), rollout);
+  if (log->Done()) stop_ = true;
+  return !stop_;
 }
 
 const Rollout& A3cAgent::GreedyRollout() {

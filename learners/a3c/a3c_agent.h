@@ -3,7 +3,8 @@
 /// Methods for Deep Reinforcement Learning", Algorithm S3; the paper's Eq. 26): `workers`
 /// threads, each with its own episode and random stream, compute n-step returns, advantages and
 /// the gradients of the entropy-regularised policy loss and of the critic's loss on a local copy
-/// of the shared networks, and apply them to the shared parameters with shared Adam statistics.
+/// of the shared networks, and apply them to the shared parameters with shared RMSProp (or Adam)
+/// statistics.
 ///
 ///   R_t = r_t + gamma r_{t+1} + ... + gamma^{k-1} r_{t+k-1} + gamma^k V(s_{t+k})  (0 at a
 ///   terminal) actor loss  -log pi(a_t | s_t) (R_t - V(s_t)) - beta H(pi(. | s_t))           (Eq.
@@ -15,18 +16,24 @@
 /// is one more constant to tune); two networks need none, each has its own learning rate, and
 /// the cost (a second forward pass of a ~5000-weight network) is small.
 ///
-/// Concurrency: short locks per update, not Hogwild. The shared parameters and their Adam
-/// statistics are cut into stripes with a mutex each (SharedNetwork,
-/// learners/a3c/shared_network.h). A worker computes a whole n-step segment and its gradients on
-/// its local copies without any lock, then steps the shared networks stripe by stripe, copying each
-/// stripe as stepped into its local copy for the next segment; two workers' steps thus proceed side
-/// by side on different stripes. Every access to shared parameters or optimiser state is under its
-/// stripe's mutex, so there is no data race (ThreadSanitizer reports none: scripts/test --sanitize
-/// thread). Hogwild's benign races would be undefined behaviour for plain floats in C++ and would
-/// hide real races from TSan. The gradients are still asynchronous in Mnih et al.'s sense: a
-/// worker's gradient was computed on parameters that other workers may have updated since its copy,
-/// and a copy may mix stripes from before and after another worker's update, as Mnih et al.'s
-/// lock-free reads do.
+/// Segments (Mnih et al.'s t_max): a worker applies an update after every n_steps moves, and a
+/// segment runs on across episode ends: the return is cut at each end (0 after a terminal,
+/// V(s') after an episode cut at the step cap), the environment resets and the segment goes on.
+/// An update per episode instead would follow nearly every move while the first episodes end
+/// within a few moves, and the updates (which write the shared networks) would be most of the
+/// work; 2 workers then did 0.98-1.04 times the work of 1.
+///
+/// Concurrency: the shared parameters and their optimiser statistics (the paper's shared
+/// RMSProp by default, Adam as an option) are cut into stripes with a mutex each, or, with
+/// lock_free, read and written with relaxed atomics and no lock (Hogwild; SharedNetwork,
+/// learners/a3c/shared_network.h, says why either is free of data races in C++'s sense, so that
+/// ThreadSanitizer reports none: scripts/test --sanitize thread). A worker computes a whole
+/// segment and its gradients on its local copies without any lock, then steps the shared
+/// networks stripe by stripe, copying each stripe as stepped into its local copy for the next
+/// segment; two workers' steps thus proceed side by side on different stripes. The gradients are
+/// asynchronous in Mnih et al.'s sense: a worker's gradient was computed on parameters that
+/// other workers may have updated since its copy, and a copy may mix stripes from before and
+/// after another worker's update, as Mnih et al.'s lock-free reads do.
 
 #include <atomic>
 #include <cstdint>
@@ -50,12 +57,17 @@ namespace planbench::learners {
 /// episode cap EpisodeOptions). The defaults are the documented setting of learners/README.md.
 struct A3cOptions {
   std::vector<int> hidden = {64, 64};  ///< tanh hidden layers of the actor and of the critic
-  double learning_rate = 1e-3;         ///< the actor's Adam rate
-  double critic_learning_rate = 3e-3;  ///< the critic's Adam rate
-  int n_steps = 5;                     ///< t_max of Mnih et al.: moves per update
-  double entropy_beta = 0.2;           ///< beta of Eq. 26
-  int workers = 2;                     ///< threads (this machine has 2 cores)
-  double max_grad_norm = 10.0;         ///< each network's gradient-norm clip (0 = none)
+  double learning_rate = 1e-3;         ///< the actor's learning rate
+  double critic_learning_rate = 3e-3;  ///< the critic's learning rate
+  int n_steps = 5;  ///< t_max of Mnih et al.: moves per update, across episode ends
+  /// The shared optimiser of both networks (Adam: on P1 it converged in fewer episodes than
+  /// RMSProp at every setting tried, learners/README.md), RMSProp's settings, and Hogwild.
+  SharedOptimizerOptions::Kind optimizer = SharedOptimizerOptions::Kind::kAdam;
+  double rmsprop_decay = 0.99, rmsprop_epsilon = 1e-2;
+  bool lock_free = false;
+  double entropy_beta = 0.2;    ///< beta of Eq. 26
+  int workers = 2;              ///< threads (this machine has 2 cores)
+  double max_grad_norm = 10.0;  ///< each network's gradient-norm clip (0 = none)
   /// Count-based exploration bonus (Bellemare et al. 2016's A3C+; Strehl & Littman 2008): the
   /// reward a worker learns from is r + exploration_bonus / sqrt(N(s')), N(s') the visits of
   /// the next state by all workers so far (this one included). 0 = off: plain A3C, whose
@@ -77,7 +89,13 @@ void NStepReturns(const double* rewards, int n, double bootstrap, double gamma, 
 double PolicyLoss(const double* logits, int num_actions, int action, double advantage, double beta,
                   double* d_logits);
 
-/// The agent: the shared actor and critic, their shared Adam statistics, and the workers.
+/// The returns of a segment that runs on across episode ends: as NStepReturns, but where an
+/// episode ended after move t (`ends[t]` nonzero) R_t = r_t + gamma `end_values[t]` (0 after a
+/// terminal, V(s') after a cut) and nothing of the later moves flows back into it.
+void SegmentReturns(const double* rewards, const char* ends, const double* end_values, int n,
+                    double bootstrap, double gamma, double* returns);
+
+/// The agent: the shared actor and critic, their shared optimiser statistics, and the workers.
 class A3cAgent : public LatticeAgent {
  public:
   using Real = LatticeFeatures::Real;
@@ -104,6 +122,9 @@ class A3cAgent : public LatticeAgent {
   };
   /// One entry a worker, for the last Train.
   const std::vector<WorkerStats>& worker_stats() const { return worker_stats_; }
+  /// For the benchmark: each worker of the next Train stops on its own after `moves` moves
+  /// (0: no such limit), so that every thread does the same work.
+  void set_moves_per_worker(long moves) { moves_per_worker_ = moves; }
 
   /// Loads trained parameters (actor's then critic's, the networks' flat layouts).
   void LoadParameters(const std::vector<float>& actor_then_critic);
@@ -131,19 +152,25 @@ class A3cAgent : public LatticeAgent {
           d_logits(actions, n),
           d_value(1, n),
           actions(n),
+          ends(n),
           rewards(n),
+          end_values(n),
           returns(n),
           advantage(n) {}
     Matrix x, d_logits, d_value;
     std::vector<int> actions;
-    std::vector<double> rewards, returns, advantage;
+    std::vector<char> ends;  ///< an episode ended after this move
+    std::vector<double> rewards, end_values, returns, advantage;
   };
   void RunWorker(int index, TrainingLog* log);
-  /// The gradients of the summed losses of a segment's first `t` moves (features, actions and
-  /// rewards in `seg`) on a worker's copies, bootstrapped from V(last_state) unless `terminal`,
-  /// clipped to max_grad_norm.
-  void SegmentGradients(int t, bool terminal, int last_state, Network* actor, Network* critic,
-                        Segment* seg) const;
+  /// The gradients of the summed losses of a segment's `t` moves (features, actions, rewards
+  /// and episode ends in `seg`) on a worker's copies, bootstrapped from V(last_state) unless the
+  /// last move ended an episode, clipped to max_grad_norm.
+  void SegmentGradients(int t, int last_state, Network* actor, Network* critic, Segment* seg) const;
+  /// The convergence rule's greedy rollout of `actor` (a worker's copy) as an episode ends,
+  /// then the episode's record under the log's lock. False when training has stopped.
+  bool RecordEpisode(const EpisodeStats& stats, Network& actor, GreedyRoller* roller,
+                     TrainingLog* log);
 
   const LatticeMdp& mdp_;
   LatticeFeatures features_;
@@ -152,7 +179,7 @@ class A3cAgent : public LatticeAgent {
   uint64_t seed_;
   /// The networks outside Train: initial, loaded or trained parameters.
   Network actor_, critic_;
-  /// Their parameters and Adam statistics as the workers share them during Train.
+  /// Their parameters and optimiser statistics as the workers share them during Train.
   SharedNetwork shared_actor_, shared_critic_;
   std::mutex log_mutex_;  ///< one worker at a time records in the log (and greedy_entropy_)
   /// Read by every worker at every move: on a cache line of its own, so that nothing written
@@ -166,6 +193,7 @@ class A3cAgent : public LatticeAgent {
   std::unique_ptr<std::atomic<uint32_t>[]> visits_;
   double greedy_entropy_ = 0.0;
   std::vector<WorkerStats> worker_stats_;
+  long moves_per_worker_ = 0;
   GreedyRoller roller_;
 };
 

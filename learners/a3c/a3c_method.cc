@@ -24,11 +24,27 @@ A3cMethod::A3cMethod() : options_(A3cDefaults()) {
   A3cOptions& a = options_.agent;
   DeclareHiddenLayers(p, &a.hidden,
                       "hidden layer widths of the actor and of the critic, comma-separated (tanh)");
-  p.Declare("learning_rate", &a.learning_rate, "the actor's Adam learning rate", Above(0.0));
-  p.Declare("critic_learning_rate", &a.critic_learning_rate, "the critic's Adam learning rate",
+  p.Declare("learning_rate", &a.learning_rate, "the actor's learning rate (RMSProp or Adam)",
             Above(0.0));
-  p.Declare("n_steps", &a.n_steps, "moves per update: the n of the n-step returns (t_max)",
+  p.Declare("critic_learning_rate", &a.critic_learning_rate,
+            "the critic's learning rate (RMSProp or Adam)", Above(0.0));
+  p.Declare("n_steps", &a.n_steps,
+            "moves per update: the n of the n-step returns (t_max); a segment runs on across "
+            "episode ends, the return cut at each",
             IntWithin(1, 1000));
+  using Kind = SharedOptimizerOptions::Kind;
+  p.DeclareChoice<Kind>("optimizer", &a.optimizer,
+                        "the workers' shared optimiser: adam (two moments) or rmsprop (Mnih et "
+                        "al.'s shared RMSProp, one moment; on P1 it took more episodes)",
+                        {{"adam", Kind::kAdam}, {"rmsprop", Kind::kRmsProp}});
+  p.Declare("rmsprop_decay", &a.rmsprop_decay,
+            "RMSProp's alpha: g <- alpha g + (1 - alpha) dtheta^2", WithinOpen(0.0, 1.0));
+  p.Declare("rmsprop_epsilon", &a.rmsprop_epsilon,
+            "RMSProp's epsilon under the root: theta <- theta - lr dtheta / sqrt(g + epsilon)",
+            Above(0.0));
+  p.Declare("lock_free", &a.lock_free,
+            "Hogwild: the workers step the shared networks with relaxed atomics and no lock "
+            "(off: a mutex a stripe of 2048 parameters)");
   p.Declare("entropy_beta", &a.entropy_beta,
             "beta of Eq. 26: weight of the policy's entropy bonus beta H(pi)", AtLeast(0.0));
   p.Declare("workers", &a.workers, "worker threads, each with its own episodes and random stream",
@@ -124,7 +140,8 @@ std::unique_ptr<method::Method> MakeA3c() { return std::make_unique<A3cMethod>()
 method::MethodInfo A3cInfo() {
   return {"a3c",
           "asynchronous advantage actor-critic (Eq. 26): softmax actor and critic MLPs, n-step "
-          "returns, entropy bonus, `workers` threads on shared Adam; lattice MDP parameters as "
+          "returns, entropy bonus, `workers` threads on shared RMSProp or Adam; lattice MDP "
+          "parameters as "
           "q-learning's (default M4 as dqn)",
           MakeA3c, kDeepLearnerTimeLimitS};
 }

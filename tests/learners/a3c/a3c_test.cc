@@ -58,6 +58,28 @@ TEST(A3cReturns, TheNStepReturnsDiscountTheRewardsAndTheBootstrappedValue) {
   EXPECT_NEAR(returns[0], 1.0 - 0.9 * 1.55, 1e-12);
 }
 
+// A segment across episode ends: the first episode ends at a terminal after move 1 (nothing of
+// moves 2-3 flows back into it), the second is cut after move 3 at the step cap and bootstraps
+// from its V(s') = 10; move 4 starts a third episode, bootstrapped from the segment's V = 4.
+TEST(A3cReturns, ASegmentAcrossEpisodeEndsCutsTheReturnAtEachEnd) {
+  const double rewards[] = {1.0, -30.0, 0.5, 2.0, 1.0};
+  const char ends[] = {0, 1, 0, 1, 0};
+  const double end_values[] = {0.0, 0.0, 0.0, 10.0, 0.0};
+  double returns[5];
+  SegmentReturns(rewards, ends, end_values, 5, 4.0, 0.9, returns);
+  EXPECT_NEAR(returns[4], 1.0 + 0.9 * 4.0, 1e-12);
+  EXPECT_NEAR(returns[3], 2.0 + 0.9 * 10.0, 1e-12);
+  EXPECT_NEAR(returns[2], 0.5 + 0.9 * 11.0, 1e-12);
+  EXPECT_NEAR(returns[1], -30.0, 1e-12);
+  EXPECT_NEAR(returns[0], 1.0 - 0.9 * 30.0, 1e-12);
+  // With no end it is NStepReturns.
+  const char none[] = {0, 0, 0, 0, 0};
+  double expected[5];
+  SegmentReturns(rewards, none, end_values, 5, 4.0, 0.9, returns);
+  NStepReturns(rewards, 5, 4.0, 0.9, expected);
+  for (int t = 0; t < 5; ++t) EXPECT_EQ(returns[t], expected[t]) << t;
+}
+
 // A hand-set two-action problem: a 2-3-2 actor (double), a segment of three states with their
 // actions and advantages. The gradient of the summed entropy-regularised policy loss,
 // PolicyLoss's dL/dlogits backpropagated through the network, matches central differences of
@@ -126,10 +148,27 @@ TEST(A3c, IsRegisteredWithTheLatticeLearnersParameterNames) {
   ASSERT_NE(m, nullptr);
   EXPECT_EQ(m->name(), "a3c");
   EXPECT_TRUE(m->capabilities().learns);
-  for (const char* p : {"actions", "step", "headings", "potential_field", "collision_penalty",
-                        "discount", "convergence_window", "max_episode_steps", "hidden",
-                        "learning_rate", "critic_learning_rate", "n_steps", "entropy_beta",
-                        "workers", "exploration_bonus", "save", "policy"}) {
+  for (const char* p : {"actions",
+                        "step",
+                        "headings",
+                        "potential_field",
+                        "collision_penalty",
+                        "discount",
+                        "convergence_window",
+                        "max_episode_steps",
+                        "hidden",
+                        "learning_rate",
+                        "critic_learning_rate",
+                        "n_steps",
+                        "entropy_beta",
+                        "workers",
+                        "exploration_bonus",
+                        "optimizer",
+                        "rmsprop_decay",
+                        "rmsprop_epsilon",
+                        "lock_free",
+                        "save",
+                        "policy"}) {
     EXPECT_TRUE(m->params().Has(p)) << p;
   }
   // The DQN family's conditions (M4, gamma 0.95, penalty 30, cap 200) and two workers.
@@ -139,6 +178,9 @@ TEST(A3c, IsRegisteredWithTheLatticeLearnersParameterNames) {
   EXPECT_EQ(v.at("headings"), "8");
   EXPECT_EQ(v.at("discount"), "0.95");
   EXPECT_EQ(v.at("workers"), "2");
+  EXPECT_EQ(v.at("optimizer"), "adam");
+  EXPECT_EQ(v.at("rmsprop_decay"), "0.99");
+  EXPECT_EQ(v.at("lock_free"), "off");
   EXPECT_EQ(m->Validate(), "");
 }
 
@@ -172,6 +214,13 @@ TEST(A3c, WhatA3cCannotUseIsRefusedByValidateNamingTheParameter) {
   EXPECT_NE(m->params().Set("workers", "0"), "");
   EXPECT_NE(m->params().Set("n_steps", "0"), "");
   EXPECT_NE(m->params().Set("entropy_beta", "-1"), "");
+  EXPECT_NE(m->params().Set("optimizer", "sgd").find("rmsprop"), std::string::npos);
+  EXPECT_NE(m->params().Set("rmsprop_decay", "1"), "");
+  EXPECT_NE(m->params().Set("rmsprop_epsilon", "0"), "");
+  EXPECT_NE(m->params().Set("lock_free", "maybe"), "");
+  EXPECT_EQ(m->params().Set("optimizer", "rmsprop"), "");
+  EXPECT_EQ(m->params().Set("lock_free", "true"), "");
+  EXPECT_EQ(m->Validate(), "");
 }
 
 void ExpectValidPath(const Loaded& l, const geometry::Path& path) {
@@ -250,6 +299,29 @@ TEST(A3c, TwoWorkersRecordEveryEpisodeOnceInTimeOrder) {
   EXPECT_EQ(r.extra.at("total_steps"), steps);
   EXPECT_LE(steps, r.extra.at("env_steps"));
   EXPECT_EQ(r.extra.at("workers"), 2.0);
+}
+
+// The options of the shared networks: RMSProp instead of Adam, and Hogwild's lock-free steps,
+// each with two workers (the threads ThreadSanitizer checks: scripts/test --sanitize thread)
+// record every episode once, and an update follows every n_steps (5) moves, not every episode:
+// a worker's moves are 5 an update plus those of the segment the stop cut short.
+TEST(A3c, AdamAndLockFreeWorkersTrainAndRecordEveryEpisodeOnce) {
+  const Loaded l = Load("P1");
+  for (const auto& set : std::vector<std::vector<std::pair<std::string, std::string>>>{
+           {{"optimizer", "rmsprop"}},
+           {{"lock_free", "true"}},
+           {{"lock_free", "true"}, {"optimizer", "rmsprop"}}}) {
+    auto m = MakeA3c(set);
+    m->params().Set("workers", "2");
+    const auto r = m->Solve(l.problem, Budget(60, 300), 5);
+    ASSERT_EQ(r.learning_curve.size(), 300u) << set.back().first;
+    for (size_t i = 0; i < r.learning_curve.size(); ++i) {
+      EXPECT_EQ(r.learning_curve[i].episode, static_cast<long>(i) + 1);
+    }
+    EXPECT_GT(r.extra.at("updates"), 0.0);
+    EXPECT_GE(r.extra.at("env_steps"), 5.0 * r.extra.at("updates"));
+    EXPECT_LT(r.extra.at("env_steps"), 5.0 * r.extra.at("updates") + 2 * 5);
+  }
 }
 
 // Saved, then replayed without training: the same greedy path. A file of another shape is
