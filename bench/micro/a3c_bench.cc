@@ -1,17 +1,20 @@
 // Micro-benchmark of a3c's workers (learners/a3c): training on P1 with its defaults for 1 and 2
-// worker threads: the first 200 episodes of a fresh agent an iteration (all workers together,
-// each episode with the greedy rollout the convergence rule needs). Reported as rates of the wall
-// clock (the workers run in parallel): environment steps and updates (one n-step segment's
-// gradients applied to the shared networks) a second. On a machine with two free cores, 2 workers
-// should do at least 1.6 times the work of 1.
+// worker threads, each thread a fixed number of moves (kMovesPerThread) of a fresh agent an
+// iteration, each episode with the greedy rollout the convergence rule needs. A fixed number of
+// moves a thread, not of episodes for all: each thread has the same work, so neither waits for
+// the other to finish inside the timed region. Reported as rates of the wall clock (the workers
+// run in parallel): environment steps and updates (one n-step segment's gradients applied to the
+// shared networks) a second. BM_A3cIndependent runs two agents with one worker each, side by side
+// on their own threads, sharing nothing: the most that this machine gives two threads of this
+// work at the moment, to compare BM_A3cTrain/workers:2 with. lock_free:1 steps the shared
+// networks with relaxed atomics and no lock (Hogwild); rmsprop:1 with the shared RMSProp (one
+// moment) instead of Adam's two.
 //
 // Wall rates on a machine that others load say little about scaling, so each also reports what
 // does not depend on the load: the work per CPU second of the workers (equal for 1 and 2 workers
 // when sharing costs nothing), the share of the wall time each worker thread was on a CPU
 // (below 1 when it waited for a lock or for a core) and its sleeps per update (a wait for a
-// mutex is a sleep; a preemption by another process is not). BM_A3cIndependent runs agents with
-// one worker each, side by side on their own threads, sharing nothing: the most that this machine
-// gives two threads of this work at the moment, to compare BM_A3cTrain/workers:2 with.
+// mutex is a sleep; a preemption by another process is not).
 #include <benchmark/benchmark.h>
 
 #include <chrono>
@@ -53,24 +56,32 @@ struct Totals {
   }
 };
 
-// P1 and a3c's defaults with `workers` threads and `n_steps` moves an update.
+// Moves each worker thread makes an iteration: the first episodes of a fresh agent, which end
+// within a few moves (the hardest case for sharing: an episode's end is a greedy rollout).
+constexpr long kMovesPerThread = 20000;
+
+// P1 and a3c's defaults with `workers` threads, Hogwild or not, Adam or RMSProp.
 struct Setup {
-  explicit Setup(int workers, int n_steps = 5)
+  Setup(int workers, bool lock_free, bool rmsprop)
       : scene(planbench::maps::LoadScene(std::string(PLANBENCH_SHARED_DIR) + "/scenes/P1.yaml")),
         problem(scene.MakeProblem(scene.BuildWorld())),
         options(learners::A3cDefaults()),
         mdp(problem, options.lattice.mdp) {
     options.agent.workers = workers;
-    options.agent.n_steps = n_steps;
+    options.agent.lock_free = lock_free;
+    options.agent.optimizer = rmsprop ? learners::SharedOptimizerOptions::Kind::kRmsProp
+                                      : learners::SharedOptimizerOptions::Kind::kAdam;
     never.window = 1 << 30;  // measure training, not the stop
     budget.time_limit_s = 1e9;
-    budget.max_episodes = 200;
+    budget.max_episodes = 1L << 40;
   }
   std::unique_ptr<learners::A3cAgent> MakeAgent(uint64_t seed) const {
-    return std::make_unique<learners::A3cAgent>(problem, mdp, options.lattice.episodes,
-                                                options.agent, seed);
+    auto agent = std::make_unique<learners::A3cAgent>(problem, mdp, options.lattice.episodes,
+                                                      options.agent, seed);
+    agent->set_moves_per_worker(kMovesPerThread);
+    return agent;
   }
-  // Trains `agent` for the first 200 episodes; returns the wall seconds.
+  // Trains `agent` for kMovesPerThread moves a worker; returns the wall seconds.
   double Train(learners::A3cAgent* agent) const {
     learners::TrainingLog log(mdp, never, budget, learners::Clock::now());
     const planbench::method::Stopwatch clock;
@@ -86,7 +97,7 @@ struct Setup {
 };
 
 void BM_A3cTrain(benchmark::State& state) {
-  const Setup setup(static_cast<int>(state.range(0)), static_cast<int>(state.range(1)));
+  const Setup setup(static_cast<int>(state.range(0)), state.range(1) != 0, state.range(2) != 0);
   Totals totals;
   uint64_t seed = 1;
   for (auto _ : state) {
@@ -100,19 +111,20 @@ void BM_A3cTrain(benchmark::State& state) {
   }
   totals.Report(state);
 }
-// n_steps 5 is a3c's default; 20 makes a quarter as many updates a move, which shows how much of
-// what a second worker costs is paid at the updates (the shared networks' cache lines).
 BENCHMARK(BM_A3cTrain)
-    ->ArgNames({"workers", "n_steps"})
-    ->Args({1, 5})
-    ->Args({2, 5})
-    ->Args({1, 20})
-    ->Args({2, 20})
+    ->ArgNames({"workers", "lock_free", "rmsprop"})
+    ->Args({1, 0, 0})
+    ->Args({2, 0, 0})
+    ->Args({1, 1, 0})
+    ->Args({2, 1, 0})
+    ->Args({1, 0, 1})
+    ->Args({2, 0, 1})
+    ->Args({2, 1, 1})
     ->UseRealTime()
     ->Unit(benchmark::kMillisecond);
 
 void BM_A3cIndependent(benchmark::State& state) {
-  const Setup setup(1, static_cast<int>(state.range(1)));
+  const Setup setup(1, false, state.range(1) != 0);
   const int agents = static_cast<int>(state.range(0));
   Totals totals;
   uint64_t seed = 1;
@@ -132,9 +144,9 @@ void BM_A3cIndependent(benchmark::State& state) {
   totals.Report(state);
 }
 BENCHMARK(BM_A3cIndependent)
-    ->ArgNames({"agents", "n_steps"})
-    ->Args({2, 5})
-    ->Args({2, 20})
+    ->ArgNames({"agents", "rmsprop"})
+    ->Args({2, 0})
+    ->Args({2, 1})
     ->UseRealTime()
     ->Unit(benchmark::kMillisecond);
 
