@@ -277,6 +277,16 @@ TEST(A3c, OneWorkerAndTheSameSeedGiveTheSameRun) {
     differs = a.learning_curve[i].return_ != c.learning_curve[i].return_;
   }
   EXPECT_TRUE(differs) << "another seed gave the same run";
+  // Lock-free with one worker: no other writer, so just as deterministic.
+  auto free_run = [&] {
+    return MakeA3c({{"workers", "1"}, {"lock_free", "true"}})->Solve(l.problem, Budget(60, 150), 7);
+  };
+  const auto d = free_run(), e = free_run();
+  ASSERT_EQ(d.learning_curve.size(), e.learning_curve.size());
+  for (size_t i = 0; i < d.learning_curve.size(); ++i) {
+    EXPECT_EQ(d.learning_curve[i].return_, e.learning_curve[i].return_) << "episode " << i;
+  }
+  EXPECT_EQ(d.extra.at("env_steps"), e.extra.at("env_steps"));
 }
 
 // Two workers: every recorded episode of either is in the curve once, in time order, and the
