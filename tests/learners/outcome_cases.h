@@ -129,10 +129,12 @@ inline std::vector<OutcomeCase> MakeOutcomeCases() {
                      {2},
                      3000});
   }
-  // a3c's count has a long tail: seeds 1-100 converge within 4922 episodes, seeds 1-30 within
-  // 4048 (the old budget of 4000 left seed 2 unconverged in the ASan build).
+  // a3c's count has a long tail: seeds 1-30 converge within 3369 episodes (4048 before its
+  // segments ran on across episode ends, when seeds 1-100 reached 4922; the old budget of 4000
+  // left seed 2 unconverged in the ASan build).
   cases.push_back({"a3c/P1", "a3c", {{"workers", "1"}}, "P1", {2}, 10000});
-  // a3c_slow_test.cc's P2 and P3 (seeds 1-30 within 1971 and 2056).
+  // a3c_slow_test.cc's P2 and P3 (seeds 1-30 within 1811 and 1802; 1971 and 2056 before the
+  // segments across episode ends).
   for (const char* scene : {"P2", "P3"}) {
     cases.push_back({std::string("a3c/") + scene, "a3c", {{"workers", "1"}}, scene, {1, 2}, 5000});
   }

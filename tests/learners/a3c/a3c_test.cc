@@ -237,9 +237,10 @@ void ExpectValidPath(const Loaded& l, const geometry::Path& path) {
 }
 
 // The fast case of the default tests: P1, one worker (deterministic), seed 2; by the shared
-// rule, a collision-free path to the goal. a3c's convergence count has a long tail (seeds 1-100
-// in the Release build: median 1221.5, largest 4922), so its budget (outcome_cases.h) is 10000
-// episodes: with 4000, another build's floating-point path left seed 2 unconverged.
+// rule, a collision-free path to the goal. a3c's convergence count has a long tail (seeds 1-30
+// in the Release build: median 1077, largest 3369 since segments run on across episode ends;
+// before, seeds 1-100 reached 4922), so its budget (outcome_cases.h) is 10000 episodes: with
+// 4000, another build's floating-point path left seed 2 unconverged.
 TEST(A3cOutcome, OneWorkerConvergesOnP1WithACollisionFreePath) {
   const testing::OutcomeCase& c = testing::FindOutcomeCase("a3c/P1");
   const Loaded l = Load(c.problem);
