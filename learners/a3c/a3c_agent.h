@@ -181,19 +181,21 @@ class A3cAgent : public LatticeAgent {
   Network actor_, critic_;
   /// Their parameters and optimiser statistics as the workers share them during Train.
   SharedNetwork shared_actor_, shared_critic_;
-  std::mutex log_mutex_;  ///< one worker at a time records in the log (and greedy_entropy_)
-  /// Read by every worker at every move: on a cache line of its own, so that nothing written
-  /// often shares it (false sharing).
+  /// One worker at a time records in the log (and greedy_entropy_), at every episode's end: on
+  /// a cache line of their own, away from what the workers read at every move.
+  alignas(64) std::mutex log_mutex_;
+  double greedy_entropy_ = 0.0;
+  /// Read by every worker at every move and written at most once a Train: on a cache line of
+  /// their own, so that nothing written often shares it (false sharing; greedy_entropy_ did).
   alignas(64) std::atomic<bool> stop_{false};
-  /// Totals over the workers, added up by Train after they end (each worker counts its own, so
-  /// that no counter is written by several threads in the hot loop).
-  std::atomic<long> env_steps_{0}, updates_{0};
   /// N(s), shared by the workers: relaxed atomic increments, so a count may lag another worker's
   /// visit by a few moves (which only shifts a bonus), but there is no data race.
   std::unique_ptr<std::atomic<uint32_t>[]> visits_;
-  double greedy_entropy_ = 0.0;
-  std::vector<WorkerStats> worker_stats_;
   long moves_per_worker_ = 0;
+  /// Totals over the workers, added up by Train after they end (each worker counts its own, so
+  /// that no counter is written by several threads in the hot loop).
+  alignas(64) std::atomic<long> env_steps_{0}, updates_{0};
+  std::vector<WorkerStats> worker_stats_;
   GreedyRoller roller_;
 };
 
