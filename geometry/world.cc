@@ -14,8 +14,14 @@
 #include <limits>
 #include <type_traits>
 
+#include "geometry/planar.h"
+
 namespace planbench::geometry {
 namespace {
+
+using planar::PointSegmentDistance;
+using planar::PolygonSignedDistance;
+using planar::SegmentPolygonDistance;
 
 constexpr double kInf = std::numeric_limits<double>::infinity();
 
@@ -57,68 +63,15 @@ std::shared_ptr<fcl::CollisionGeometryd> MakeGeometry(const Obstacle& obstacle, 
   return std::make_shared<fcl::Convexd>(vertices, 2 + n, faces, /*throw_if_invalid=*/false);
 }
 
-// Signed distance from a point to a counter-clockwise convex polygon (negative inside).
-// FCL would treat the prism as a general convex body through GJK/EPA, whose distances are off by
-// up to 1e-6 and whose penetration depths are not the planar ones, so polygons get this exact
-// planar narrow phase while FCL's broadphase still culls them; boxes and discs use FCL's exact
-// sphere-box and sphere-cylinder primitives.
-double PolygonSignedDistance(const std::vector<Vec2>& v, const Vec2& p) {
-  bool inside = true;
-  double best = kInf;
-  for (size_t i = 0; i < v.size(); ++i) {
-    const Vec2& a = v[i];
-    const Vec2& b = v[(i + 1) % v.size()];
-    const double ex = b.x - a.x, ey = b.y - a.y;
-    const double t =
-        std::clamp(((p.x - a.x) * ex + (p.y - a.y) * ey) / (ex * ex + ey * ey), 0.0, 1.0);
-    best = std::min(best, std::hypot(p.x - a.x - t * ex, p.y - a.y - t * ey));
-    if (ex * (p.y - a.y) - ey * (p.x - a.x) < 0.0) inside = false;
-  }
-  return inside ? -best : best;
-}
-
+// FCL would treat a polygon's prism as a general convex body through GJK/EPA, whose distances are
+// off by up to 1e-6 and whose penetration depths are not the planar ones, so polygons get the exact
+// planar narrow phase of geometry/planar.h while FCL's broadphase still culls them; boxes and
+// discs use FCL's exact sphere-box and sphere-cylinder primitives.
 // Each obstacle's CollisionObject carries a pointer to this as user data.
 struct ObstacleTag {
   const std::vector<Vec2>* polygon = nullptr;  // null: FCL's narrow phase is exact for it
   int index = 0;                               // position in World::obstacles()
 };
-
-double PointSegmentDistance(const Vec2& p, const Vec2& a, const Vec2& b) {
-  const double ex = b.x - a.x, ey = b.y - a.y;
-  const double len2 = ex * ex + ey * ey;
-  const double t =
-      len2 > 0.0 ? std::clamp(((p.x - a.x) * ex + (p.y - a.y) * ey) / len2, 0.0, 1.0) : 0.0;
-  return std::hypot(p.x - a.x - t * ex, p.y - a.y - t * ey);
-}
-
-double Orient(const Vec2& o, const Vec2& a, const Vec2& b) {
-  return (a.x - o.x) * (b.y - o.y) - (a.y - o.y) * (b.x - o.x);
-}
-
-// Distance between segments pq and uv: zero when they cross, else attained at an end point.
-double SegmentSegmentDistance(const Vec2& p, const Vec2& q, const Vec2& u, const Vec2& v) {
-  const double d1 = Orient(p, q, u), d2 = Orient(p, q, v), d3 = Orient(u, v, p),
-               d4 = Orient(u, v, q);
-  if (((d1 > 0.0 && d2 < 0.0) || (d1 < 0.0 && d2 > 0.0)) &&
-      ((d3 > 0.0 && d4 < 0.0) || (d3 < 0.0 && d4 > 0.0))) {
-    return 0.0;
-  }
-  return std::min({PointSegmentDistance(p, u, v), PointSegmentDistance(q, u, v),
-                   PointSegmentDistance(u, p, q), PointSegmentDistance(v, p, q)});
-}
-
-// Distance from the segment ab to a counter-clockwise convex polygon (0 when they meet).
-double SegmentPolygonDistance(const Vec2& a, const Vec2& b, const std::vector<Vec2>& v) {
-  bool a_inside = true;
-  double best = kInf;
-  for (size_t i = 0; i < v.size(); ++i) {
-    const Vec2& e0 = v[i];
-    const Vec2& e1 = v[(i + 1) % v.size()];
-    if (Orient(e0, e1, a) < 0.0) a_inside = false;
-    best = std::min(best, SegmentSegmentDistance(a, b, e0, e1));
-  }
-  return a_inside ? 0.0 : best;
-}
 
 // The query object is the one without a tag.
 const ObstacleTag* TagOf(fcl::CollisionObjectd* o1, fcl::CollisionObjectd* o2,
@@ -226,11 +179,14 @@ struct World::Impl {
   }
 };
 
-World::World(Bounds bounds, double robot_radius, std::vector<Obstacle> obstacles)
+World::World(Bounds bounds, double robot_radius, std::vector<Obstacle> obstacles,
+             std::vector<MovingObstacle> movers)
     : bounds_(bounds),
       robot_radius_(robot_radius),
       obstacles_(std::move(obstacles)),
-      impl_(std::make_unique<Impl>()) {
+      impl_(std::make_unique<Impl>()),
+      movers_(std::move(movers)) {
+  InitMovers();
   const double h = SlabHalfHeight(bounds_, robot_radius_);
   impl_->robot = std::make_shared<fcl::Sphered>(robot_radius_);
   std::vector<fcl::CollisionObjectd*> raw;
