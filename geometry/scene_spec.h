@@ -6,6 +6,7 @@
 #include <string>
 #include <vector>
 
+#include "geometry/moving.h"
 #include "geometry/pose.h"
 #include "geometry/problem.h"
 #include "geometry/shapes.h"
@@ -25,6 +26,8 @@ struct SceneSpec {
   /// World position of lattice point (0, 0); the scene format puts it at the world origin.
   Vec2 lattice_origin{0.0, 0.0};
   std::vector<Obstacle> obstacles;
+  /// The `moving:` obstacles (CONTRACTS.md); empty for a static scene.
+  std::vector<MovingObstacle> moving;
 };
 
 }  // namespace planbench::geometry

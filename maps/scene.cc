@@ -3,6 +3,7 @@
 #include <sys/stat.h>
 #include <yaml-cpp/yaml.h>
 
+#include <algorithm>
 #include <cmath>
 #include <set>
 #include <sstream>
@@ -123,6 +124,42 @@ class Reader {
   std::string file_;
 };
 
+// One shape, `type: value`, of an obstacle or a mover (`where` names it in messages).
+geometry::Obstacle ParseShape(const Reader& r, const std::string& type, const YAML::Node& value,
+                              const std::string& where, int line) {
+  if (type == "box") {
+    const auto v = r.Numbers(value, where + " box [x_min, y_min, x_max, y_max]", 4, line);
+    if (!(v[0] < v[2]) || !(v[1] < v[3])) {
+      r.Fail(value, line,
+             where + " box needs x_min < x_max and y_min < y_max (zero or negative size)");
+    }
+    return geometry::Box{v[0], v[1], v[2], v[3]};
+  }
+  if (type == "circle") {
+    const auto v = r.Numbers(value, where + " circle [cx, cy, r]", 3, line);
+    if (!(v[2] > 0.0)) r.Fail(value, line, where + " circle radius must be > 0");
+    return geometry::Circle{v[0], v[1], v[2]};
+  }
+  if (type == "polygon") {
+    if (!value.IsSequence() || value.size() < 3) {
+      r.Fail(value, line, where + " polygon needs a list of at least 3 [x, y] points");
+    }
+    geometry::Polygon poly;
+    for (const auto& p : value) {
+      const auto xy = r.Numbers(p, where + " polygon point [x, y]", 2, line);
+      poly.vertices.push_back({xy[0], xy[1]});
+    }
+    if (!geometry::IsStrictlyConvex(poly.vertices)) {
+      r.Fail(value, line, where + " polygon must be convex (no repeated or collinear points)");
+    }
+    poly.vertices = geometry::CounterClockwise(poly.vertices);
+    return poly;
+  }
+  throw ConfigError(
+      r.file(), line,
+      "unknown obstacle type '" + type + "' in " + where + " (expected box, circle or polygon)");
+}
+
 geometry::Obstacle ParseObstacle(const Reader& r, const YAML::Node& node, size_t index,
                                  int fallback) {
   const std::string where = "obstacle " + std::to_string(index + 1);
@@ -131,44 +168,109 @@ geometry::Obstacle ParseObstacle(const Reader& r, const YAML::Node& node, size_t
            where + " must be one of {box: [...]}, {circle: [...]}, {polygon: [...]}");
   }
   const auto kv = *node.begin();
-  const std::string type = kv.first.Scalar();
-  const int line = LineOf(kv.first, fallback);
-  if (type == "box") {
-    const auto v = r.Numbers(kv.second, where + " box [x_min, y_min, x_max, y_max]", 4, line);
-    if (!(v[0] < v[2]) || !(v[1] < v[3])) {
-      r.Fail(kv.second, line,
-             where + " box needs x_min < x_max and y_min < y_max (zero or negative size)");
-    }
-    return geometry::Box{v[0], v[1], v[2], v[3]};
+  return ParseShape(r, kv.first.Scalar(), kv.second, where, LineOf(kv.first, fallback));
+}
+
+// The waypoints of a mover: at least two [x, y], the first its shape's centre, none repeating
+// the one before it (a zero-length leg has no direction to move along).
+std::vector<geometry::Vec2> ParseWaypoints(const Reader& r, const YAML::Node& node,
+                                           const geometry::Obstacle& shape,
+                                           const std::string& where, int line) {
+  if (!node.IsSequence() || node.size() < 2) {
+    r.Fail(node, line, where + " waypoints need a list of at least 2 [x, y] points");
   }
-  if (type == "circle") {
-    const auto v = r.Numbers(kv.second, where + " circle [cx, cy, r]", 3, line);
-    if (!(v[2] > 0.0)) r.Fail(kv.second, line, where + " circle radius must be > 0");
-    return geometry::Circle{v[0], v[1], v[2]};
+  std::vector<geometry::Vec2> points;
+  for (const auto& p : node) {
+    const auto xy = r.Numbers(p, where + " waypoint [x, y]", 2, line);
+    if (!points.empty() && points.back().x == xy[0] && points.back().y == xy[1]) {
+      r.Fail(
+          p, line,
+          where + " waypoint " + std::to_string(points.size() + 1) + " repeats the one before it");
+    }
+    points.push_back({xy[0], xy[1]});
   }
-  if (type == "polygon") {
-    if (!kv.second.IsSequence() || kv.second.size() < 3) {
-      r.Fail(kv.second, line, where + " polygon needs a list of at least 3 [x, y] points");
-    }
-    geometry::Polygon poly;
-    for (const auto& p : kv.second) {
-      const auto xy = r.Numbers(p, where + " polygon point [x, y]", 2, line);
-      poly.vertices.push_back({xy[0], xy[1]});
-    }
-    if (!geometry::IsStrictlyConvex(poly.vertices)) {
-      r.Fail(kv.second, line, where + " polygon must be convex (no repeated or collinear points)");
-    }
-    poly.vertices = geometry::CounterClockwise(poly.vertices);
-    return poly;
+  const geometry::Vec2 c = geometry::ShapeCentre(shape);
+  const double tol = 1e-9 * std::max({1.0, std::abs(c.x), std::abs(c.y)});
+  if (std::abs(points[0].x - c.x) > tol || std::abs(points[0].y - c.y) > tol) {
+    r.Fail(node, line,
+           where + " first waypoint (" + Str(points[0].x) + ", " + Str(points[0].y) +
+               ") must be the shape's centre (" + Str(c.x) + ", " + Str(c.y) +
+               ") at t = 0 (a polygon's centre is the mean of its vertices)");
   }
-  r.Fail(kv.first, line,
-         "unknown obstacle type '" + type + "' in " + where + " (expected box, circle or polygon)");
+  return points;
+}
+
+// One entry of `moving:` (CONTRACTS.md, "Moving obstacles").
+geometry::MovingObstacle ParseMover(const Reader& r, const YAML::Node& node, size_t index,
+                                    const geometry::Bounds& bounds, int fallback) {
+  const std::string where = "moving obstacle " + std::to_string(index + 1);
+  r.ExpectMap(node, where, {},
+              {"box", "circle", "polygon", "velocity", "bounce", "waypoints", "speed", "mode"},
+              fallback);
+  const int line = LineOf(node, fallback);
+  auto key_line = [&](const char* key) { return LineOf(node[key], line); };
+  int shapes = 0;
+  for (const char* type : {"box", "circle", "polygon"}) shapes += node[type] ? 1 : 0;
+  if (shapes != 1) {
+    r.Fail(node, line, where + " needs exactly one shape: box, circle or polygon");
+  }
+  geometry::MovingObstacle m;
+  for (const char* type : {"box", "circle", "polygon"}) {
+    if (node[type]) m.shape = ParseShape(r, type, node[type], where, key_line(type));
+  }
+  if (!node["velocity"] == !node["waypoints"]) {
+    r.Fail(node, line,
+           where + " needs either velocity: [vx, vy] or waypoints: [[x, y], ...], not " +
+               (node["velocity"] ? "both" : "neither"));
+  }
+  if (node["velocity"]) {
+    for (const char* key : {"speed", "mode"}) {
+      if (node[key]) r.Fail(node[key], key_line(key), where + ": " + key + " goes with waypoints");
+    }
+    const auto v =
+        r.Numbers(node["velocity"], where + " velocity [vx, vy]", 2, key_line("velocity"));
+    m.velocity = {v[0], v[1]};
+    if (const YAML::Node b = node["bounce"]) {
+      if (!b.IsScalar() || (b.Scalar() != "true" && b.Scalar() != "false")) {
+        r.Fail(b, key_line("bounce"), where + " bounce must be true or false");
+      }
+      m.bounce = b.Scalar() == "true";
+    }
+    const geometry::Bounds e = geometry::ShapeExtent(m.shape);
+    if (m.bounce && (e.x_min < bounds.x_min || e.y_min < bounds.y_min || e.x_max > bounds.x_max ||
+                     e.y_max > bounds.y_max)) {
+      r.Fail(node, line,
+             where + " leaves the bounds at t = 0: a mover that bounces must start inside them");
+    }
+    return m;
+  }
+  if (node["bounce"]) {
+    r.Fail(node["bounce"], key_line("bounce"), where + ": bounce goes with velocity");
+  }
+  for (const char* key : {"speed", "mode"}) {
+    if (!node[key]) r.Fail(node, line, "missing key '" + std::string(key) + "' in " + where);
+  }
+  m.has_waypoints = true;
+  m.waypoints = ParseWaypoints(r, node["waypoints"], m.shape, where, key_line("waypoints"));
+  m.speed = r.Positive(node["speed"], where + " speed", key_line("speed"));
+  const YAML::Node mode = node["mode"];
+  const std::string name = mode.IsScalar() ? mode.Scalar() : "";
+  if (name == "loop") {
+    m.mode = geometry::MoverMode::kLoop;
+  } else if (name == "yoyo") {
+    m.mode = geometry::MoverMode::kYoyo;
+  } else if (name == "once") {
+    m.mode = geometry::MoverMode::kOnce;
+  } else {
+    r.Fail(mode, key_line("mode"), where + " mode must be loop, yoyo or once, not '" + name + "'");
+  }
+  return m;
 }
 
 }  // namespace
 
 std::shared_ptr<const geometry::World> Scene::BuildWorld() const {
-  return std::make_shared<geometry::World>(bounds, robot.radius, obstacles);
+  return std::make_shared<geometry::World>(bounds, robot.radius, obstacles, moving);
 }
 
 geometry::Problem Scene::MakeProblem(std::shared_ptr<const geometry::World> world) const {
@@ -196,7 +298,7 @@ Scene ParseScene(const std::string& text, const std::string& file) {
   if (!root.IsMap())
     r.Fail(root, 1, "a scene must be a YAML mapping with format: planbench-scene/1");
   r.ExpectMap(root, "the scene", {"format", "name", "bounds", "robot", "start", "goal"},
-              {"lattice", "obstacles"}, 1);
+              {"lattice", "obstacles", "moving"}, 1);
   const YAML::Node format = root["format"];
   if (!format.IsScalar() || format.Scalar() != "planbench-scene/1") {
     r.Fail(format, 1, "format must be planbench-scene/1");
@@ -254,6 +356,13 @@ Scene ParseScene(const std::string& text, const std::string& file) {
       s.obstacles.push_back(ParseObstacle(r, obstacles[i], i, LineOf(obstacles, 1)));
     }
   }
+  const YAML::Node moving = root["moving"];
+  if (moving && !moving.IsNull()) {
+    if (!moving.IsSequence()) r.Fail(moving, 1, "moving must be a list");
+    for (size_t i = 0; i < moving.size(); ++i) {
+      s.moving.push_back(ParseMover(r, moving[i], i, s.bounds, LineOf(moving, 1)));
+    }
+  }
   // The default lattice (spacing = radius) is bounded too; the key's line is the robot's.
   if (!lattice) {
     const std::string too_big = LatticeSizeProblem(s);
@@ -266,7 +375,21 @@ Scene ParseScene(const std::string& text, const std::string& file) {
   std::string which;
   const std::string bad = QueryProblem(s, *world, &which);
   if (!bad.empty()) r.Fail(root[which], 1, bad);
+  // The start must be valid at t = 0 against the movers too (the goal only against the static
+  // world: CONTRACTS.md); reported at the mover's line.
+  const int hit = world->MoverHitAt(s.start.position(), 0.0);
+  if (hit >= 0) {
+    r.Fail(moving[hit], 1,
+           "start (" + Str(s.start.x) + ", " + Str(s.start.y) + ") touches moving obstacle " +
+               std::to_string(hit + 1) + " at t = 0 (robot radius " + Str(s.robot.radius) + ")");
+  }
   return s;
+}
+
+std::string MovingObstaclesProblem(const Scene& s) {
+  if (s.moving.empty()) return "";
+  return "scene '" + s.name + "' has moving obstacles (" + std::to_string(s.moving.size()) +
+         "): closed-loop driving among them is not implemented yet (issue 20)";
 }
 
 std::string LatticeSizeProblem(const geometry::SceneSpec& s) {
@@ -355,8 +478,13 @@ Scene LoadScene(const std::string& given_path, const LoadOptions& options) {
 }
 
 std::vector<std::string> BuiltinSceneNames() {
+  // The paper's scenes first, then the dynamic ones, each in name order.
   std::vector<std::string> names;
-  for (const auto& [name, text] : EmbeddedScenes()) names.push_back(name);
+  for (const bool paper : {true, false}) {
+    for (const auto& [name, text] : EmbeddedScenes()) {
+      if ((name == "P1" || name == "P2" || name == "P3") == paper) names.push_back(name);
+    }
+  }
   return names;
 }
 
@@ -364,9 +492,10 @@ bool IsBuiltinScene(const std::string& name) { return EmbeddedScenes().count(nam
 
 std::string ResolveScenePath(const std::string& name_or_path) {
   // PLANBENCH_SHARED_DIR points the built-in names at other files (edited copies of the scenes).
+  // Only the paper's scenes come from shared/; the dynamic ones are this checkout's.
   const char* env = std::getenv("PLANBENCH_SHARED_DIR");
-  if (env != nullptr && IsBuiltinScene(name_or_path))
-    return std::string(env) + "/scenes/" + name_or_path + ".yaml";
+  const bool paper = name_or_path == "P1" || name_or_path == "P2" || name_or_path == "P3";
+  if (env != nullptr && paper) return std::string(env) + "/scenes/" + name_or_path + ".yaml";
   return name_or_path;
 }
 

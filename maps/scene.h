@@ -60,16 +60,22 @@ Scene ParseScene(const std::string& text, const std::string& file);
 /// Throws method::ConfigError naming the problem.
 void ValidateQuery(const Scene& scene, const geometry::World& world);
 
+/// Why no method can run on the scene yet ("" when one can): a scene with moving obstacles needs
+/// closed-loop driving, which is not implemented yet (issue 20). `plan` and `run` refuse such a
+/// scene with this message (exit 2) rather than plan around its obstacles' poses at t = 0.
+std::string MovingObstaclesProblem(const Scene& scene);
+
 /// What is wrong with the scene's lattice size (more than kMaxLatticePoints points), or "".
 std::string LatticeSizeProblem(const geometry::SceneSpec& scene);
 
-/// Names of the built-in scenes: the paper's P1, P2, P3, compiled in from shared/scenes.
+/// Names of the built-in scenes: the paper's P1, P2, P3, compiled in from shared/scenes, and the
+/// dynamic D1, D2, D3 and crossing, compiled in from experiments/scenes.
 std::vector<std::string> BuiltinSceneNames();
 /// Whether `name` is a built-in scene's name.
 bool IsBuiltinScene(const std::string& name);
 /// The built-in scenes' text by name (generated at build time, cmake/embed_scenes.cmake).
 const std::map<std::string, std::string>& EmbeddedScenes();
-/// With PLANBENCH_SHARED_DIR set, a built-in name resolves to that folder's scenes/NAME.yaml;
+/// With PLANBENCH_SHARED_DIR set, P1, P2 or P3 resolves to that folder's scenes/NAME.yaml;
 /// anything else (and a built-in name without it, which LoadScene reads from the binary) is
 /// returned unchanged.
 std::string ResolveScenePath(const std::string& name_or_path);
