@@ -1,5 +1,6 @@
 #include "maps/generator.h"
 
+#include <algorithm>
 #include <cmath>
 #include <deque>
 #include <random>
@@ -34,6 +35,17 @@ std::string RandomSceneOptions::Validate() const {
   if (!(min_size > 0.0) || !(max_size >= min_size)) return "need 0 < min_size <= max_size";
   if (!(goal_tolerance > 0.0)) return "goal_tolerance must be > 0";
   if (max_attempts <= 0) return "max_attempts must be > 0";
+  if (num_movers < 0 || num_movers > kMaxGeneratedMovers) {
+    return "num_movers must be in [0, " + std::to_string(kMaxGeneratedMovers) + "]";
+  }
+  if (!(mover_speed_min > 0.0) || !(mover_speed_max >= mover_speed_min) ||
+      !(mover_speed_max <= kMaxSceneCoordinate)) {
+    return "mover_speed needs 0 < min <= max <= 1e6";
+  }
+  if (!(mover_radius_min > 0.0) || !(mover_radius_max >= mover_radius_min) ||
+      !(2.0 * mover_radius_max < std::min(width, height))) {
+    return "mover_radius needs 0 < min <= max, and a disc narrower than the bounds";
+  }
   return "";
 }
 
@@ -57,6 +69,68 @@ bool Connected(const Lattice& lattice) {
   }
   return false;
 }
+// A point drawn uniformly on the edge of the bounds.
+geometry::Vec2 EdgePoint(std::mt19937_64& rng, double w, double h) {
+  double s = std::uniform_real_distribution<double>(0.0, 2.0 * (w + h))(rng);
+  if (s < w) return {s, 0.0};
+  s -= w;
+  if (s < h) return {w, s};
+  s -= h;
+  if (s < w) return {w - s, h};
+  return {0.0, h - (s - w)};
+}
+
+geometry::MovingObstacle DrawMover(std::mt19937_64& rng, const RandomSceneOptions& o) {
+  std::uniform_real_distribution<double> speed(o.mover_speed_min, o.mover_speed_max);
+  std::uniform_real_distribution<double> radius(o.mover_radius_min, o.mover_radius_max);
+  std::uniform_real_distribution<double> unit(0.0, 1.0);
+  geometry::MovingObstacle m;
+  const double r = radius(rng), v = speed(rng);
+  if (o.mover_pattern == MoverPattern::kBounce) {
+    const double x = r + (o.width - 2.0 * r) * unit(rng), y = r + (o.height - 2.0 * r) * unit(rng);
+    const double a = 2.0 * geometry::kPi * unit(rng);
+    m.shape = geometry::Circle{x, y, r};
+    m.velocity = {v * std::cos(a), v * std::sin(a)};
+    return m;
+  }
+  // DynaBARN's: to and fro between two points of the edge, starting part way along.
+  geometry::Vec2 a = EdgePoint(rng, o.width, o.height), b = EdgePoint(rng, o.width, o.height);
+  while (a.x == b.x && a.y == b.y) b = EdgePoint(rng, o.width, o.height);
+  const double f = unit(rng);
+  const geometry::Vec2 c{a.x + f * (b.x - a.x), a.y + f * (b.y - a.y)};
+  m.shape = geometry::Circle{c.x, c.y, r};
+  m.has_waypoints = true;
+  m.waypoints = {c, b, a};  // loop: c -> b -> a -> c
+  if (c.x == b.x && c.y == b.y) m.waypoints = {b, a};
+  if (c.x == a.x && c.y == a.y) m.waypoints = {a, b};
+  m.speed = v;
+  m.mode = geometry::MoverMode::kLoop;
+  return m;
+}
+
+// The movers of a generated scene, from their own stream of the scene's seed.
+void AddMovers(uint64_t seed, const RandomSceneOptions& o, Scene* s) {
+  std::seed_seq seq{static_cast<uint32_t>(seed), static_cast<uint32_t>(seed >> 32), 20u};
+  std::mt19937_64 rng(seq);
+  for (int i = 0; i < o.num_movers; ++i) {
+    int attempt = 0;
+    for (; attempt < o.max_attempts; ++attempt) {
+      const geometry::MovingObstacle m = DrawMover(rng, o);
+      const geometry::World one(s->bounds, s->robot.radius, {}, {m});
+      if (one.MoverHitAt(s->start.position(), 0.0) < 0) {
+        s->moving.push_back(m);
+        break;
+      }
+    }
+    if (attempt == o.max_attempts) {
+      throw method::ConfigError("random scene", 0,
+                                "no mover " + std::to_string(i + 1) + " off the start in " +
+                                    std::to_string(attempt) + " draws for seed " +
+                                    std::to_string(seed));
+    }
+  }
+}
+
 }  // namespace
 
 Scene GenerateRandomScene(uint64_t seed, const RandomSceneOptions& o) {
@@ -96,7 +170,10 @@ Scene GenerateRandomScene(uint64_t seed, const RandomSceneOptions& o) {
     if (!world->IsValid(s.start) || !world->IsValid(s.goal)) continue;
     work += lattice_points;
     const Lattice lattice(s.MakeProblem(world), LatticeOptions{1});
-    if (Connected(lattice)) return s;
+    if (Connected(lattice)) {
+      AddMovers(seed, o, &s);
+      return s;
+    }
   }
   std::string why = "no connected scene in " + std::to_string(attempt) + " draws for seed " +
                     std::to_string(seed);

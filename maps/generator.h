@@ -24,6 +24,15 @@ constexpr long kMaxGeneratedLatticePoints = 1L << 16;
 /// seeds 1-2000 need at most 8.
 constexpr long kMaxGeneratedWork = 1L << 17;
 
+/// How generated movers move (DynaBARN, Nair et al. 2022: discs on straight lines, or bouncing).
+enum class MoverPattern {
+  kLine,    ///< to and fro (loop) on a straight line between two random points of the bounds' edge
+  kBounce,  ///< at a constant velocity in a random direction, reflecting off the bounds
+};
+
+/// The most movers a generated scene may ask for.
+constexpr int kMaxGeneratedMovers = 1000;
+
 struct RandomSceneOptions {
   double width = 200.0, height = 200.0;
   geometry::Robot robot{5.0, 8.0, 10.0};
@@ -34,13 +43,20 @@ struct RandomSceneOptions {
   geometry::Vec2 start{5.0, 5.0};
   geometry::Vec2 goal{195.0, 195.0};
   double goal_tolerance = 2.5;
-  int max_attempts = 1000;  ///< obstacle draws before giving up
+  int max_attempts = 1000;  ///< obstacle draws before giving up (and draws of each mover)
+  /// Moving discs, drawn after the static scene from their own stream of the same seed, so the
+  /// static part is the same with or without them (and num_movers = 0 changes nothing).
+  int num_movers = 0;
+  double mover_speed_min = 2.5, mover_speed_max = 10.0;   ///< world units per second
+  double mover_radius_min = 3.0, mover_radius_max = 6.0;  ///< world units
+  MoverPattern mover_pattern = MoverPattern::kLine;
 
   std::string Validate() const;
 };
 
 /// Draws obstacles until start and goal are valid and connected by 8-direction unit moves on
-/// the lattice. The same seed gives the same scene. Throws method::ConfigError on bad options
+/// the lattice, then num_movers movers, each redrawn until it keeps off the start at t = 0. The
+/// same seed gives the same scene. Throws method::ConfigError on bad options
 /// or when no connected scene is found in max_attempts draws or within kMaxGeneratedWork.
 Scene GenerateRandomScene(uint64_t seed, const RandomSceneOptions& options = {});
 
