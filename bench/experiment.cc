@@ -449,6 +449,8 @@ class Builder {
     std::set<std::string> names;
     for (const auto& item : node) {
       SceneEntry e = ReadScene(r, item);
+      const std::string moving = maps::MovingObstaclesProblem(e.scene);
+      if (!moving.empty()) r.Fail(item, moving);
       if (!names.insert(e.scene.name).second)
         r.Fail(item, "train scene '" + e.scene.name + "' is listed twice");
       set.scenes.push_back(std::move(e));
@@ -485,6 +487,8 @@ class Builder {
     std::set<std::string> names;
     for (const auto& item : scenes) {
       SceneEntry e = ReadScene(r, item);  // a name, a file, generate: or file: with a query
+      const std::string moving = maps::MovingObstaclesProblem(e.scene);
+      if (!moving.empty()) r.Fail(item, moving);
       if (!names.insert(e.scene.name).second)
         r.Fail(item, "scene '" + e.scene.name + "' is listed twice");
       if (train_set >= 0) {

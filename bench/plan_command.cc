@@ -94,6 +94,8 @@ void AddPlanCommand(CLI::App* app) {
         throw method::ConfigError(scene.source, 0,
                                   "this map has no start and goal: give --start and --goal");
       }
+      const std::string moving = maps::MovingObstaclesProblem(scene);
+      if (!moving.empty()) throw method::ConfigError(scene.source, 0, moving);
       auto settings = args->settings;
       if (!args->save.empty()) settings.push_back("save=" + args->save);
       if (!args->policy.empty()) settings.push_back("policy=" + args->policy);

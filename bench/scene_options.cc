@@ -35,7 +35,7 @@ std::vector<double> ParseList(const std::string& text, const std::string& what, 
 void SceneArgs::AddTo(CLI::App* app) {
   app->add_option("SCENE", scene,
                   "scene file (planbench-scene/1 YAML), ROS map_server YAML, MovingAI .map, or a "
-                  "built-in name (P1, P2, P3)")
+                  "built-in name (P1, P2, P3; D1, D2, D3, crossing have moving obstacles)")
       ->required();
   app->add_option("--start", start, "start x,y[,theta] for maps without a query");
   app->add_option("--goal", goal, "goal x,y for maps without a query");

@@ -76,11 +76,43 @@ INSTANTIATE_TEST_SUITE_P(
         BadInput{"infinite_goal.yaml", "goal.x must be finite"},
         BadInput{"obstacles_not_list.yaml", "obstacles must be a list"},
         BadInput{"empty.yaml", "empty file"}, BadInput{"binary_junk.yaml", "binary data"},
+        BadInput{"moving_speed_zero.yaml", ":10: moving obstacle 1 speed must be > 0, not 0"},
+        BadInput{"moving_speed_negative.yaml", ":10: moving obstacle 1 speed must be > 0, not -2"},
+        BadInput{
+            "moving_first_waypoint.yaml",
+            ":9: moving obstacle 1 first waypoint (40, 40) must be the shape's centre (45, 45)"},
+        BadInput{"moving_unknown_mode.yaml",
+                 ":11: moving obstacle 1 mode must be loop, yoyo or once, not 'pingpong'"},
+        BadInput{"moving_start_touches.yaml",
+                 ":8: start (10, 10) touches moving obstacle 1 at t = 0"},
+        BadInput{"moving_nan_velocity.yaml",
+                 ":9: moving obstacle 1 velocity [vx, vy] must be finite"},
+        BadInput{"moving_no_motion.yaml",
+                 ":8: moving obstacle 1 needs either velocity: [vx, vy] or waypoints: [[x, y], "
+                 "...], not neither"},
+        BadInput{"moving_both_motions.yaml",
+                 ":8: moving obstacle 1 needs either velocity: [vx, vy] or waypoints: [[x, y], "
+                 "...], not both"},
+        BadInput{"moving_two_shapes.yaml",
+                 ":8: moving obstacle 1 needs exactly one shape: box, circle or polygon"},
+        BadInput{"moving_bounce_outside.yaml", ":8: moving obstacle 1 leaves the bounds at t = 0"},
+        BadInput{"moving_bad_bounce.yaml", ":10: moving obstacle 1 bounce must be true or false"},
+        BadInput{"moving_one_waypoint.yaml",
+                 ":9: moving obstacle 1 waypoints need a list of at least 2 [x, y] points"},
+        BadInput{"moving_repeated_waypoint.yaml",
+                 ":9: moving obstacle 1 waypoint 3 repeats the one before it"},
+        BadInput{"moving_missing_mode.yaml", ":8: missing key 'mode' in moving obstacle 1"},
+        BadInput{"moving_unknown_key.yaml", ":10: unknown key 'colour' in moving obstacle 1"},
+        BadInput{"moving_speed_with_velocity.yaml",
+                 ":10: moving obstacle 1: speed goes with waypoints"},
+        BadInput{"moving_concave.yaml", ":8: moving obstacle 1 polygon must be convex"},
+        BadInput{"moving_not_list.yaml", ":8: moving must be a list"},
         BadInput{"short_row.map", ":6: row 1 has 2 cells, width is 4"},
         BadInput{"truncated_rows.map", ":7: truncated map: 3 rows declared, 2 present"},
         BadInput{"bad_char.map", ":5: unknown map character 'X'"},
         BadInput{"does_not_exist.yaml",
-                 "no such file, and not a built-in scene (built-in: P1, P2, P3)"}));
+                 "no such file, and not a built-in scene (built-in: P1, P2, P3, D1, D2, D3, "
+                 "crossing)"}));
 
 TEST(CheckCommand, RejectsBadOptionsAndUnknownCommands) {
   EXPECT_EQ(RunCommand(kBin + " check").exit_code, 2);
@@ -104,7 +136,10 @@ TEST(Cli, HelpAndListSucceed) {
   EXPECT_EQ(RunCommand(kBin + " check --help").exit_code, 0);
   const auto list = RunCommand(kBin + " list");
   EXPECT_EQ(list.exit_code, 0);
-  EXPECT_NE(list.output.find("scene P1\nscene P2\nscene P3\n"), std::string::npos) << list.output;
+  EXPECT_NE(list.output.find(
+                "scene P1\nscene P2\nscene P3\nscene D1\nscene D2\nscene D3\nscene crossing\n"),
+            std::string::npos)
+      << list.output;
 }
 
 TEST(PlanCommand, UnknownMethodIsBadInput) {

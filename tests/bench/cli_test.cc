@@ -44,7 +44,8 @@ TEST(Cli, AnUnknownSceneNameListsTheBuiltInOnes) {
     if (std::string(command) == "plan") args.insert(args.end(), {"--method", "astar"});
     const auto r = Planbench(args);
     EXPECT_EQ(r.status, 2) << command;
-    EXPECT_NE(r.err.find("P4: no such file, and not a built-in scene (built-in: P1, P2, P3)"),
+    EXPECT_NE(r.err.find("P4: no such file, and not a built-in scene (built-in: P1, P2, P3, D1, "
+                         "D2, D3, crossing)"),
               std::string::npos)
         << r.err;
   }
