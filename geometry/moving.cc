@@ -150,6 +150,20 @@ Vec2 MoverPath::OffsetAlongWaypoints(double t) const {
   return {a.x + f * (b.x - a.x) - centre_.x, a.y + f * (b.y - a.y) - centre_.y};
 }
 
+double MoverPath::BreakpointRate() const {
+  if (waypoints_) {
+    const double period = arc_.back();
+    if (!periodic_ || !(period > 0.0)) return 0.0;
+    return static_cast<double>(arc_.size() - 1) * speed_ / period;
+  }
+  if (!bounce_) return 0.0;
+  double rate = 0.0;
+  for (int k = 0; k < 2; ++k) {
+    if (span_[k] > 0.0 && v_[k] != 0.0) rate += std::abs(v_[k]) / span_[k];
+  }
+  return rate;
+}
+
 void MoverPath::Breakpoints(double t0, double t1, std::vector<double>* out) const {
   if (!(t1 > t0)) return;
   const size_t first = out->size();

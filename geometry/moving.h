@@ -44,6 +44,11 @@ std::string DescribeShape(const Obstacle& shape);
 /// "velocity (1, 0) bouncing", "waypoints x3 at speed 6, yoyo": a mover's motion, for reports.
 std::string DescribeMotion(const MovingObstacle& mover);
 
+/// The most velocity changes a second a scene's mover may make (reflections, waypoints passed):
+/// beyond it a check over a second would split into more pieces than any robot needs, and a
+/// shape that nearly fills the bounds at a high speed would make a check of a short motion hang.
+constexpr double kMaxMoverBreakpointRate = 1000.0;
+
 /// A mover's motion in closed form: the shape's displacement at any time and the instants where
 /// its velocity changes (reflections off the bounds, waypoint arrivals). Between two consecutive
 /// such instants the displacement is linear in time.
@@ -56,6 +61,10 @@ class MoverPath {
   Vec2 Offset(double t) const;
   /// Appends the instants in the open interval (t0, t1) where the velocity changes, ascending.
   void Breakpoints(double t0, double t1, std::vector<double>* out) const;
+  /// How many times a second the velocity changes, at most (0 for a mover that changes it a
+  /// bounded number of times): a check over an interval splits it into about this many pieces
+  /// a second, so scenes bound it (kMaxMoverBreakpointRate).
+  double BreakpointRate() const;
 
  private:
   Vec2 OffsetAlongWaypoints(double t) const;

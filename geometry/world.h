@@ -74,7 +74,8 @@ class World {
   /// The first mover (by index) that the robot disc at p touches at t, or -1.
   int MoverHitAt(const Vec2& p, double t) const;
   /// Least signed distance from the robot disc at p to any mover at t (negative when they
-  /// overlap, by the overlap of centre distances); +infinity without movers.
+  /// overlap: minus the depth of the robot's centre inside the mover grown by the radius);
+  /// +infinity without movers.
   double Separation(const Vec2& p, double t) const;
 
   /// The robot moving at constant velocity from a at t0 to b at t1 (t0 <= t1) never collides:

@@ -117,16 +117,18 @@ void AddMovers(uint64_t seed, const RandomSceneOptions& o, Scene* s) {
     for (; attempt < o.max_attempts; ++attempt) {
       const geometry::MovingObstacle m = DrawMover(rng, o);
       const geometry::World one(s->bounds, s->robot.radius, {}, {m});
-      if (one.MoverHitAt(s->start.position(), 0.0) < 0) {
+      const double rate = geometry::MoverPath(m, s->bounds).BreakpointRate();
+      if (rate <= geometry::kMaxMoverBreakpointRate &&
+          one.MoverHitAt(s->start.position(), 0.0) < 0) {
         s->moving.push_back(m);
         break;
       }
     }
     if (attempt == o.max_attempts) {
-      throw method::ConfigError("random scene", 0,
-                                "no mover " + std::to_string(i + 1) + " off the start in " +
-                                    std::to_string(attempt) + " draws for seed " +
-                                    std::to_string(seed));
+      throw method::ConfigError(
+          "random scene", 0,
+          "no mover " + std::to_string(i + 1) + " that keeps off the start at t = 0 in " +
+              std::to_string(attempt) + " draws for seed " + std::to_string(seed));
     }
   }
 }

@@ -55,7 +55,8 @@ struct RandomSceneOptions {
 };
 
 /// Draws obstacles until start and goal are valid and connected by 8-direction unit moves on
-/// the lattice, then num_movers movers, each redrawn until it keeps off the start at t = 0. The
+/// the lattice, then num_movers movers, each redrawn until it keeps off the start at t = 0 (and
+/// within geometry::kMaxMoverBreakpointRate). The
 /// same seed gives the same scene. Throws method::ConfigError on bad options
 /// or when no connected scene is found in max_attempts draws or within kMaxGeneratedWork.
 Scene GenerateRandomScene(uint64_t seed, const RandomSceneOptions& options = {});

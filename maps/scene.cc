@@ -361,6 +361,13 @@ Scene ParseScene(const std::string& text, const std::string& file) {
     if (!moving.IsSequence()) r.Fail(moving, 1, "moving must be a list");
     for (size_t i = 0; i < moving.size(); ++i) {
       s.moving.push_back(ParseMover(r, moving[i], i, s.bounds, LineOf(moving, 1)));
+      const double rate = geometry::MoverPath(s.moving.back(), s.bounds).BreakpointRate();
+      if (!(rate <= geometry::kMaxMoverBreakpointRate)) {
+        r.Fail(moving[i], LineOf(moving, 1),
+               "moving obstacle " + std::to_string(i + 1) + " changes its velocity " + Str(rate) +
+                   " times a second (reflections or waypoints passed); at most " +
+                   Str(geometry::kMaxMoverBreakpointRate) + ": slow it or give it more room");
+      }
     }
   }
   // The default lattice (spacing = radius) is bounded too; the key's line is the robot's.

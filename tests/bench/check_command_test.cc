@@ -106,6 +106,8 @@ INSTANTIATE_TEST_SUITE_P(
         BadInput{"moving_speed_with_velocity.yaml",
                  ":10: moving obstacle 1: speed goes with waypoints"},
         BadInput{"moving_concave.yaml", ":8: moving obstacle 1 polygon must be convex"},
+        BadInput{"moving_too_many_reflections.yaml",
+                 ":8: moving obstacle 1 changes its velocity 2000 times a second"},
         BadInput{"moving_not_list.yaml", ":8: moving must be a list"},
         BadInput{"short_row.map", ":6: row 1 has 2 cells, width is 4"},
         BadInput{"truncated_rows.map", ":7: truncated map: 3 rows declared, 2 present"},

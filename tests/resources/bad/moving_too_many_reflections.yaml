@@ -1,0 +1,9 @@
+format: planbench-scene/1
+name: bad
+bounds: {width: 100, height: 100}
+robot: {radius: 2, wheel_base: 4, max_wheel_speed: 5}
+start: {x: 10, y: 10}
+goal: {x: 90, y: 90, tolerance: 1}
+moving:
+  - box: [0.05, 40, 99.95, 50]
+    velocity: [200, 0]
