@@ -1,8 +1,10 @@
 #pragma once
 /// The work both families of methods spend: collision queries. Every call of World::IsValid,
 /// World::IsMotionValid and World::IsArcValid counts one, on whichever thread makes it (the end
-/// poses that a motion check tests inside it are not counted again); clearance queries and ray
-/// casts are not validity checks and are not counted. The equal-work curves (results/
+/// poses that a motion check tests inside it are not counted again), and so does each check
+/// against moving obstacles (IsValidAt, IsMotionValidAt, IsArcValidAt: through the static check
+/// each makes first); clearance queries and ray casts are not validity checks and are not
+/// counted. The equal-work curves (results/
 /// budget_curves.h) put planners and learners on this axis.
 
 #include <cstdint>
