@@ -54,6 +54,24 @@ std::optional<double> FinalLength(const Run& run) {
   return run.Value("path_length");
 }
 
+/// A point of a curve over `runs`: how many hold a path (`length_at`: the run's best length
+/// there, or none) and the median length, a run without a path counting as infinitely long.
+template <typename LengthAt>
+BudgetPoint PointOf(const std::vector<const Run*>& runs, LengthAt length_at) {
+  BudgetPoint p;
+  p.runs = static_cast<int>(runs.size());
+  std::vector<double> lengths;
+  for (const Run* r : runs) {
+    const std::optional<double> l = length_at(*r);
+    lengths.push_back(l ? *l : kInf);
+    p.with_path += l.has_value();
+  }
+  p.success_rate = p.runs ? static_cast<double>(p.with_path) / p.runs : 0.0;
+  const double m = Median(lengths);
+  p.median_length = std::isfinite(m) && 2 * p.with_path > p.runs ? m : kNaN;
+  return p;
+}
+
 }  // namespace
 
 std::optional<double> BestLengthAt(const Run& run, double t) {
@@ -126,18 +144,8 @@ std::vector<BudgetCurve> BudgetCurves(const ExperimentInfo& info, const std::vec
         if (t < c.budget.time_limit_s * (1 - 1e-9)) own.push_back(t);
       own.push_back(c.budget.time_limit_s);
       for (const double t : own) {
-        BudgetPoint p;
+        BudgetPoint p = PointOf(it->second, [t](const Run& r) { return BestLengthAt(r, t); });
         p.time_s = t;
-        p.runs = static_cast<int>(it->second.size());
-        std::vector<double> lengths;
-        for (const Run* r : it->second) {
-          const auto l = BestLengthAt(*r, t);
-          lengths.push_back(l ? *l : kInf);
-          p.with_path += l.has_value();
-        }
-        p.success_rate = p.runs ? static_cast<double>(p.with_path) / p.runs : 0.0;
-        const double m = Median(lengths);
-        p.median_length = std::isfinite(m) && 2 * p.with_path > p.runs ? m : kNaN;
         curve.points.push_back(p);
       }
       curves.push_back(std::move(curve));
@@ -181,18 +189,8 @@ std::vector<BudgetCurve> WorkCurves(const ExperimentInfo& info, const std::vecto
         if (n < own_most * (1 - 1e-9)) own.push_back(n);
       own.push_back(std::max(own_most, 1.0));
       for (const double n : own) {
-        BudgetPoint p;
+        BudgetPoint p = PointOf(it->second, [n](const Run& r) { return BestLengthAtWork(r, n); });
         p.checks = n;
-        p.runs = static_cast<int>(it->second.size());
-        std::vector<double> lengths;
-        for (const Run* r : it->second) {
-          const auto l = BestLengthAtWork(*r, n);
-          lengths.push_back(l ? *l : kInf);
-          p.with_path += l.has_value();
-        }
-        p.success_rate = p.runs ? static_cast<double>(p.with_path) / p.runs : 0.0;
-        const double m = Median(lengths);
-        p.median_length = std::isfinite(m) && 2 * p.with_path > p.runs ? m : kNaN;
         curve.points.push_back(p);
       }
       curves.push_back(std::move(curve));
