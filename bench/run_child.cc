@@ -50,8 +50,11 @@ rlim_t MappedBytes() {
 /// would add its 30 MB to every run's peak memory. Anonymous mappings (large allocations, the
 /// scenes' worlds, thread stacks) are left alone too: populating them would copy what the run
 /// only reads. A kernel without this advice (before Linux 5.14) refuses it, and the run goes on
-/// as before.
+/// as before. Not in an AddressSanitizer build, whose timings mean nothing: there it made astar
+/// on an empty scene miss a 50 ms time limit that the runner kills at (the ASan run of
+/// Compare.SeedsAnIteratingPlannerLostToTheTimeLimit...; the prologue's time counts from fork).
 void OwnWrittenPages() {
+  if (BuiltWithAddressSanitizer()) return;
 #ifdef MADV_POPULATE_WRITE
   std::ifstream maps("/proc/self/maps");
   std::string line;
