@@ -1,6 +1,6 @@
 add_library(planbench_learners
   registry.cc
-  common/convergence.cc common/exploration.cc common/schedule.cc
+  common/convergence.cc common/convergence_params.cc common/exploration.cc common/schedule.cc
   common/continuous_log.cc common/lattice_driver.cc common/lattice_learning.cc
   common/lattice_options.cc common/policy_file.cc common/q_network_file.cc common/replay_ring.cc
   env/lattice_features.cc env/lattice_mdp.cc env/potential_field.cc

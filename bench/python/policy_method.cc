@@ -8,6 +8,7 @@
 
 #include "geometry/world.h"
 #include "learners/common/continuous_log.h"
+#include "learners/common/convergence_params.h"
 #include "learners/common/lattice_learning.h"
 #include "method/errors.h"
 #include "method/stopwatch.h"
@@ -109,16 +110,7 @@ PolicyMethod::PolicyMethod(py::object policy, py::object train)
     : policy_(std::move(policy)), train_(std::move(train)) {
   options_.env.Declare(params());
   auto& p = params();
-  p.Declare("convergence_window", &options_.convergence.window,
-            "K: converged when K consecutive noise-free rollouts reach the goal with lengths "
-            "within convergence_tolerance",
-            method::IntWithin(1, 100000));
-  p.Declare("convergence_tolerance", &options_.convergence.tolerance,
-            "relative change of the rollout's length allowed within the K",
-            method::WithinOpen(0.0, 1.0));
-  p.Declare("eval_interval", &options_.convergence.eval_interval,
-            "training episodes between noise-free evaluation rollouts",
-            method::IntWithin(1, 100000));
+  learners::DeclareTrajectoryConvergence(p, &options_.convergence);
 }
 
 method::Capabilities PolicyMethod::capabilities() const {

@@ -4,6 +4,7 @@
 
 #include "geometry/world.h"
 #include "learners/common/continuous_log.h"
+#include "learners/common/convergence_params.h"
 #include "learners/common/lattice_learning.h"
 #include "method/errors.h"
 
@@ -83,16 +84,7 @@ DdpgMethod::DdpgMethod() {
   p.Declare("eval_target_actor", &o.eval_target_actor,
             "evaluation rollouts (convergence rule, returned path) drive the target actor, a "
             "Polyak average of the online one (off: the online actor)");
-  p.Declare("convergence_window", &o.convergence.window,
-            "K: converged when K consecutive noise-free rollouts reach the goal with lengths "
-            "within convergence_tolerance",
-            method::IntWithin(1, 100000));
-  p.Declare("convergence_tolerance", &o.convergence.tolerance,
-            "relative change of the rollout's length allowed within the K",
-            method::WithinOpen(0.0, 1.0));
-  p.Declare("eval_interval", &o.convergence.eval_interval,
-            "training episodes between noise-free evaluation rollouts",
-            method::IntWithin(1, 100000));
+  DeclareTrajectoryConvergence(p, &o.convergence);
   p.Declare("save", &o.save, "save actor and critics to this file (planbench plan --save)");
   p.Declare("policy", &o.policy, "drive the actor of this file without training (--policy)");
 }

@@ -11,8 +11,8 @@
 
 namespace planbench::planners {
 
-/// RRT* (or Informed RRT*, or RRT-Connect) to its first solution with OMPL alone: the plane bounded by the
-/// centres that keep the disc inside the world, World::IsValid and World::IsMotionValid as
+/// RRT* (or Informed RRT*, or RRT-Connect) to its first solution with OMPL alone: the plane bounded
+/// by the centres that keep the disc inside the world, World::IsValid and World::IsMotionValid as
 /// checker and motion validator, the goal point with the tolerance, path length with a
 /// threshold that any solution meets, the planner parameters of `options`, OMPL seeded as
 /// OmplRun does, and a `time_limit_s` termination condition. Nothing else: no record, no
