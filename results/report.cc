@@ -23,6 +23,7 @@ constexpr Section kSections[] = {
     report::PaperTables,
     report::LearnerComparison,
     report::Families,
+    report::MovingObstacles,
     report::EqualBudgets,
     report::Generalisation,
     report::AmortisedPlanning,

@@ -25,6 +25,35 @@ std::string Text(const json& record, const char* key) {
   return it->get<std::string>();
 }
 
+// The closed-loop fields of a record that has a trajectory (CONTRACTS.md).
+ClosedLoop ClosedLoopFromJson(const json& r) {
+  ClosedLoop c;
+  for (const auto& p : r["trajectory"]) {
+    if (!p.is_array() || p.size() != 4)
+      throw std::runtime_error("a trajectory sample must be [x, y, theta, t]");
+    c.trajectory.push_back(
+        {p[0].get<double>(), p[1].get<double>(), p[2].get<double>(), p[3].get<double>()});
+  }
+  c.time_to_goal_s = Number(r, "time_to_goal_s");
+  if (r.contains("collision") && r["collision"].is_object()) {
+    const json& hit = r["collision"];
+    if (!hit.contains("obstacle") || !hit["obstacle"].is_string())
+      throw std::runtime_error("'collision' needs an obstacle name");
+    c.collision_obstacle = hit["obstacle"].get<std::string>();
+    c.collision_t = Number(hit, "t");
+  }
+  c.min_separation = Number(r, "min_separation");
+  c.danger_time_s = Number(r, "danger_time_s").value_or(0.0);
+  if (r.contains("decision_time_s") && r["decision_time_s"].is_object()) {
+    c.decision_mean_s = Number(r["decision_time_s"], "mean");
+    c.decision_max_s = Number(r["decision_time_s"], "max");
+  }
+  c.decisions = Number(r, "decisions");
+  c.decision_overruns = Number(r, "decision_overruns");
+  c.spl = Number(r, "spl");
+  return c;
+}
+
 }  // namespace
 
 const std::vector<MetricInfo>& Metrics() {
@@ -133,6 +162,8 @@ Run RunFromJson(const json& r) {
       run.learning_curve.push_back(s);
     }
   }
+  if (r.contains("trajectory") && r["trajectory"].is_array())
+    run.closed_loop = ClosedLoopFromJson(r);
   return run;
 }
 

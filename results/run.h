@@ -27,6 +27,29 @@ const std::vector<MetricInfo>& Metrics();
 /// The catalogue entry of a record key; throws std::out_of_range for an unknown key.
 const MetricInfo& Metric(const std::string& key);
 
+/// What the record of a closed-loop run adds (CONTRACTS.md: a run on a scene with moving
+/// obstacles): the driven trajectory with its times and how the drive went.
+struct ClosedLoop {
+  struct Sample {
+    double x = 0, y = 0, theta = 0, t = 0;
+  };
+  std::vector<Sample> trajectory;         ///< every control step
+  std::optional<double> time_to_goal_s;   ///< simulated; null when the goal was not reached
+  std::string collision_obstacle;         ///< "moving 2", "static 4", "bounds"; "" for none
+  std::optional<double> collision_t;      ///< when it touched
+  std::optional<double> min_separation;   ///< least distance to a moving obstacle's edge
+  double danger_time_s = 0.0;             ///< simulated time within safety_distance of one
+  std::optional<double> decision_mean_s;  ///< wall time a method took to choose a control
+  std::optional<double> decision_max_s;
+  std::optional<double> decisions, decision_overruns;  ///< overruns: decisions over control_dt
+  std::optional<double> spl;  ///< success weighted by the static optimum over the driven length
+
+  /// Whether the robot touched a moving obstacle ("moving N").
+  bool HitMover() const { return collision_obstacle.rfind("moving", 0) == 0; }
+  /// Whether it touched a static obstacle or left the bounds.
+  bool HitStatic() const { return !collision_obstacle.empty() && !HitMover(); }
+};
+
 /// One run as the report sees it.
 struct Run {
   std::string method, label, scene, status, note;
@@ -51,6 +74,8 @@ struct Run {
   std::map<std::string, double> extra;  ///< method-specific numbers (finite ones)
   std::vector<method::ProgressSample> progress;
   std::vector<method::EpisodeSample> learning_curve;
+  /// Present for a run driven in closed loop (its record has a `trajectory`).
+  std::optional<ClosedLoop> closed_loop;
 
   /// The value of a metric, or nullopt when the record has none.
   std::optional<double> Value(const std::string& key) const;

@@ -54,6 +54,28 @@ std::string StatsOptions::Validate() const {
   return "";
 }
 
+namespace {
+// The standard normal quantile of p in (0, 1): the x with Phi(x) = p, by bisection on
+// Phi(x) = erfc(-x / sqrt(2)) / 2 (monotone; 100 halvings of [-40, 40] reach double precision).
+double NormalQuantile(double p) {
+  double lo = -40.0, hi = 40.0;
+  for (int i = 0; i < 100; ++i) {
+    const double mid = 0.5 * (lo + hi);
+    (0.5 * std::erfc(-mid / std::sqrt(2.0)) < p ? lo : hi) = mid;
+  }
+  return 0.5 * (lo + hi);
+}
+}  // namespace
+
+Interval WilsonInterval(int successes, int trials, double confidence) {
+  if (trials <= 0) return {std::nan(""), std::nan("")};
+  const double z = NormalQuantile(0.5 + 0.5 * confidence);
+  const double n = trials, p = static_cast<double>(successes) / n, z2 = z * z;
+  const double centre = (p + z2 / (2 * n)) / (1 + z2 / n);
+  const double half = z / (1 + z2 / n) * std::sqrt(p * (1 - p) / n + z2 / (4 * n * n));
+  return {std::max(0.0, centre - half), std::min(1.0, centre + half)};
+}
+
 double Mean(const std::vector<double>& values) {
   if (values.empty()) return kNaN;
   double sum = 0.0;

@@ -26,6 +26,11 @@ struct StatsOptions {
   std::string Validate() const;
 };
 
+/// Wilson's score interval of a binomial proportion, `successes` of `trials` (Wilson 1927): it
+/// stays inside [0, 1] and keeps its coverage at 0 or n of n, where the normal interval
+/// collapses to a point. NaN bounds for no trials.
+Interval WilsonInterval(int successes, int trials, double confidence = 0.95);
+
 /// Arithmetic mean; NaN for no values.
 double Mean(const std::vector<double>& values);
 /// Sample standard deviation (n - 1 in the denominator); NaN for fewer than two values.

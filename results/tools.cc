@@ -133,8 +133,11 @@ ToolOutcome DrawFigures(const std::string& dir) {
   if (DIR* d = ::opendir((dir + "/figures").c_str())) {
     while (const dirent* e = ::readdir(d)) {
       const std::string name = e->d_name;
-      if (name.size() > 4 && name.compare(name.size() - 4, 4, ".png") == 0)
-        out.files.push_back("figures/" + name);
+      const auto ends_with = [&](const char* suffix) {
+        const std::string x(suffix);
+        return name.size() > x.size() && name.compare(name.size() - x.size(), x.size(), x) == 0;
+      };
+      if (ends_with(".png") || ends_with(".gif")) out.files.push_back("figures/" + name);
     }
     ::closedir(d);
   }

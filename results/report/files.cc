@@ -9,6 +9,12 @@ void Files(ReportContext& ctx) {
             "`statuses.csv`, `table1.csv`, `table2.csv`, `table1_hrl.csv`, `table2_hrl.csv`, "
             "`learners.csv`, `families.csv`, `claims.csv`\n";
   ctx.md << "- `ompl/*.log`: OMPL benchmark logs, one a scene\n";
+  for (const auto& s : ctx.info.scenes) {
+    if (s.moving.empty()) continue;
+    ctx.md << "- `dynamic.csv`, `dynamic_speed.csv` (the moving-obstacle tables), "
+              "`dynamic_figures.json` (what their figures draw)\n";
+    break;
+  }
   for (const auto& n : ctx.options.notes) ctx.md << "- " << n << "\n";
   if (!ctx.options.figures.empty()) {
     ctx.md << "- figures:";

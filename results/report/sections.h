@@ -23,6 +23,11 @@ void PaperTables(ReportContext& ctx);
 void LearnerComparison(ReportContext& ctx);
 /// Sampling planners against learners, per scene (families.csv).
 void Families(ReportContext& ctx);
+/// Closed-loop runs among moving obstacles: per scene and configuration success, collisions
+/// with movers and with static obstacles apart, timeouts, time to goal, SPL, separation, time
+/// in danger and decision time (dynamic.csv); rates against the movers' speed with the best
+/// family at each (dynamic_speed.csv); the data of the dynamic figures (dynamic_figures.json).
+void MovingObstacles(ReportContext& ctx);
 /// Sampling and learning on one time axis (results/budget_curves.h; budget_*.csv).
 void EqualBudgets(ReportContext& ctx);
 /// Train on some scenes, test on held-out ones (`train_scenes:` / `test_scenes:`): per label,

@@ -46,6 +46,41 @@ TEST(ExperimentInfo, TrainSetsTrainingsAndTransfersSurviveTheRoundTrip) {
   EXPECT_FALSE(back.Config("astar")->transfers);
 }
 
+TEST(ExperimentInfo, MovingObstaclesSurviveTheRoundTripAndAStaticSceneWritesNoKey) {
+  ExperimentInfo info = Info();
+  geometry::SceneSpec moving, still;
+  moving.name = "D9";
+  still.name = "P1";
+  geometry::MovingObstacle disc, box;
+  disc.shape = geometry::Circle{100, 120, 5};
+  disc.velocity = {3, -1};
+  disc.bounce = false;
+  box.shape = geometry::Box{20, 60, 30, 70};
+  box.has_waypoints = true;
+  box.waypoints = {{25, 65}, {25, 85}, {40, 85}};
+  box.speed = 2.5;
+  box.mode = geometry::MoverMode::kOnce;
+  moving.moving = {disc, box};
+  info.scenes = {moving, still};
+  const nlohmann::json j = ToJson(info);
+  EXPECT_FALSE(j["scenes"][1].contains("moving"));
+  const ExperimentInfo back = ExperimentInfoFromJson(j);
+  ASSERT_EQ(back.scenes[0].moving.size(), 2u);
+  const auto& d = back.scenes[0].moving[0];
+  EXPECT_FALSE(d.has_waypoints);
+  EXPECT_DOUBLE_EQ(d.velocity.x, 3);
+  EXPECT_DOUBLE_EQ(d.velocity.y, -1);
+  EXPECT_FALSE(d.bounce);
+  EXPECT_DOUBLE_EQ(std::get<geometry::Circle>(d.shape).r, 5);
+  const auto& b = back.scenes[0].moving[1];
+  EXPECT_TRUE(b.has_waypoints);
+  ASSERT_EQ(b.waypoints.size(), 3u);
+  EXPECT_DOUBLE_EQ(b.waypoints[2].x, 40);
+  EXPECT_DOUBLE_EQ(b.speed, 2.5);
+  EXPECT_EQ(b.mode, geometry::MoverMode::kOnce);
+  EXPECT_TRUE(back.scenes[1].moving.empty());
+}
+
 TEST(ExperimentInfo, AnExperimentWithoutTrainScenesWritesNoneOfTheirKeys) {
   ExperimentInfo info = Info();
   info.train_sets.clear();

@@ -3,6 +3,7 @@
 
 #include <fstream>
 
+#include "dynamic_fixture.h"
 #include "fixture.h"
 #include "results/report.h"
 #include "results/tools.h"
@@ -75,6 +76,35 @@ TEST(Figures, ExperimentInfoRoundTripsThroughJson) {
   EXPECT_EQ(back.scenes[0].obstacles.size(), 5u);
   EXPECT_EQ(back.Config("rrt-star")->anytime, true);
   EXPECT_EQ(back.missing.size(), 2u);
+}
+
+TEST(Figures, DrawsTheDynamicTrajectoriesTheirAnimationAndTheRatesAgainstMoverSpeed) {
+  if (std::system("/usr/bin/python3 -c 'import matplotlib, PIL' >/dev/null 2>&1") != 0) {
+    GTEST_SKIP() << "/usr/bin/python3 with matplotlib and Pillow (Debian python3-matplotlib, "
+                    "python3-pil) is not installed";
+  }
+  const auto f = testing::MakeDynamicFixture();
+  TempDir dir;
+  std::ofstream(dir.path() + "/experiment.json") << ToJson(f.info).dump();
+  {
+    std::ofstream records(dir.path() + "/records.jsonl");
+    for (const auto& r : f.records) records << r.dump() << "\n";
+  }
+  WriteReport(dir.path(), f.info, f.runs, ReportOptions{});
+  const ToolOutcome out = DrawFigures(dir.path());
+  ASSERT_TRUE(out.ok) << out.message << "\n" << testing::ReadText(dir.path() + "/tools.log");
+  for (const char* name : {"dynamic_traj_D9.png", "dynamic_traj_D8.png", "dynamic_D9.gif",
+                           "dynamic_D8.gif", "dynamic_rates.png"}) {
+    EXPECT_TRUE(Exists(dir.path() + "/figures/" + name)) << name;
+  }
+  // The report links them once it knows they are there.
+  ReportOptions options;
+  options.figures = out.files;
+  WriteReport(dir.path(), f.info, f.runs, options);
+  const std::string md = testing::ReadText(dir.path() + "/report.md");
+  EXPECT_NE(md.find("![dynamic_traj_D9](figures/dynamic_traj_D9.png)"), std::string::npos);
+  EXPECT_NE(md.find("[figures/dynamic_D8.gif](figures/dynamic_D8.gif)"), std::string::npos);
+  EXPECT_NE(md.find("(figures/dynamic_rates.png)"), std::string::npos);
 }
 
 }  // namespace

@@ -19,6 +19,21 @@ TEST(Stats, MeanSdAndMedianOfAHandComputedSample) {
   EXPECT_TRUE(std::isnan(SampleSd({1.0})));
 }
 
+TEST(Stats, WilsonsIntervalMatchesTheTextbookValuesAndStaysInZeroOne) {
+  // Newcombe (1998), Table I: 0/10, 5/10 and 10/10 at 95%.
+  const Interval none = WilsonInterval(0, 10), half = WilsonInterval(5, 10),
+                 all = WilsonInterval(10, 10);
+  EXPECT_NEAR(none.low, 0.0, 1e-12);
+  EXPECT_NEAR(none.high, 0.2775, 1e-4);
+  EXPECT_NEAR(half.low, 0.2366, 1e-4);
+  EXPECT_NEAR(half.high, 0.7634, 1e-4);
+  EXPECT_NEAR(all.low, 0.7225, 1e-4);
+  EXPECT_NEAR(all.high, 1.0, 1e-12);
+  EXPECT_TRUE(std::isnan(WilsonInterval(0, 0).low));
+  // A higher confidence widens it.
+  EXPECT_LT(WilsonInterval(5, 10, 0.99).low, half.low);
+}
+
 TEST(Stats, QuantilesInterpolateLinearly) {
   const std::vector<double> sorted = {1, 2, 3, 4};
   EXPECT_DOUBLE_EQ(QuantileSorted(sorted, 0.0), 1.0);
