@@ -15,6 +15,7 @@
 #include <sstream>
 #include <tuple>
 
+#include "bench/closed_loop.h"
 #include "bench/registry.h"
 #include "maps/generator.h"
 #include "maps/input.h"
@@ -334,7 +335,8 @@ class Builder {
   std::optional<size_t> AddMethod(const Reader& r, const YAML::Node& node,
                                   const method::Budget& file_budget, bool file_gives_time_limit,
                                   long train_set) {
-    r.ExpectMap(node, "a method entry", {"method"}, {"label", "set", "smooth", "budget"});
+    r.ExpectMap(node, "a method entry", {"method"},
+                {"label", "set", "smooth", "budget", "closed_loop"});
     MethodEntry m;
     m.method = r.Text(node["method"], "method");
     m.label = node["label"] ? r.Text(node["label"], "label") : m.method;
@@ -353,6 +355,17 @@ class Builder {
       }
     }
     if (node["smooth"]) m.smooth = r.Bool(node["smooth"], "smooth");
+    if (const YAML::Node loop = node["closed_loop"]) {
+      if (!loop.IsMap()) r.Fail(loop, "closed_loop must be a mapping of option: value");
+      for (const auto& kv : loop) {
+        const std::string key = r.Text(kv.first, "a closed-loop option");
+        if (!kv.second.IsScalar()) r.Fail(kv.second, "closed_loop." + key + " must be a value");
+        const std::string bad = m.closed_loop.Set(key, kv.second.Scalar());
+        if (!bad.empty()) r.Fail(kv.second, bad);
+      }
+      const std::string bad = m.closed_loop.Validate();
+      if (!bad.empty()) r.Fail(loop, "closed_loop: " + bad);
+    }
     m.budget = node["budget"] ? ReadBudget(r, node["budget"], file_budget, "budget") : file_budget;
     // No budget of the entry or of its file gives a time limit: the method's own.
     m.time_limit_default =
@@ -487,8 +500,6 @@ class Builder {
     std::set<std::string> names;
     for (const auto& item : scenes) {
       SceneEntry e = ReadScene(r, item);  // a name, a file, generate: or file: with a query
-      const std::string moving = maps::MovingObstaclesProblem(e.scene);
-      if (!moving.empty()) r.Fail(item, moving);
       if (!names.insert(e.scene.name).second)
         r.Fail(item, "scene '" + e.scene.name + "' is listed twice");
       if (train_set >= 0) {
@@ -526,6 +537,13 @@ class Builder {
     }
     for (size_t s : scene_ids) {
       for (size_t m : method_ids) {
+        const maps::Scene& scene = x_.scenes[s].scene;
+        if (!scene.moving.empty() && !DrivesInClosedLoop(x_.methods[m].capabilities)) {
+          const auto colon = x_.methods[m].where.rfind(':');
+          throw ConfigError(x_.methods[m].where.substr(0, colon),
+                            std::stoi(x_.methods[m].where.substr(colon + 1)),
+                            ClosedLoopRefusal(x_.methods[m].method, scene.name));
+        }
         CheckMethodTakesScene(m, s);
         for (uint64_t seed : seeds)
           AddRun(m, s, seed, x_.methods[m].train_set >= 0 ? AddTraining(m, seed) : -1);

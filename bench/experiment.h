@@ -58,6 +58,7 @@
 #include <string>
 #include <vector>
 
+#include "bench/closed_loop_options.h"
 #include "geometry/problem.h"
 #include "maps/scene.h"
 #include "method/method.h"
@@ -90,6 +91,8 @@ struct MethodEntry {
   /// Index into Experiment::train_sets of the set this configuration trains on, or -1 (it runs
   /// with its own settings).
   long train_set = -1;
+  /// The entry's `closed_loop:` options: how it drives on a scene with moving obstacles.
+  ClosedLoopOptions closed_loop;
 };
 
 /// The scenes of a file's `train_scenes:`, trained on as one set.

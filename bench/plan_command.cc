@@ -7,6 +7,7 @@
 #include <string>
 #include <vector>
 
+#include "bench/closed_loop.h"
 #include "bench/commands.h"
 #include "bench/record.h"
 #include "bench/registry.h"
@@ -46,6 +47,7 @@ struct PlanArgs {
   SceneArgs scene;
   std::string method, label, json_file, save, policy;
   std::vector<std::string> settings;
+  std::vector<std::string> closed_loop;
   uint64_t seed = 1;
   double time_limit = 0.0;  ///< 0: the method's default (MethodInfo::default_time_limit_s)
   long episodes = 0;
@@ -81,6 +83,11 @@ void AddPlanCommand(CLI::App* app) {
                   "search's expansions), the time limit staying the safety net (experiment key "
                   "iterations)")
       ->check(PositiveInteger());
+  cmd->add_option("--closed-loop", args->closed_loop,
+                  "scenes with moving obstacles: a closed-loop option key=value (repeatable): "
+                  "control_dt, max_sim_time_s, realtime, safety_distance, prediction "
+                  "(current|constant_velocity), horizon_s, replan_period_s, replan_time_s, "
+                  "tracking_margin, lookahead");
   cmd->add_flag("--smooth", args->smooth, "smooth the method's path with the Ceres smoother");
   cmd->add_option("--json", args->json_file, "write the run record to FILE (- for stdout)");
   cmd->add_option("--label", args->label, "label of this configuration in the record");
@@ -94,8 +101,16 @@ void AddPlanCommand(CLI::App* app) {
         throw method::ConfigError(scene.source, 0,
                                   "this map has no start and goal: give --start and --goal");
       }
-      const std::string moving = maps::MovingObstaclesProblem(scene);
-      if (!moving.empty()) throw method::ConfigError(scene.source, 0, moving);
+      ClosedLoopOptions loop;
+      for (const auto& kv : args->closed_loop) {
+        const auto eq = kv.find('=');
+        const std::string bad = eq == std::string::npos || eq == 0
+                                    ? "--closed-loop expects key=value, not '" + kv + "'"
+                                    : loop.Set(kv.substr(0, eq), kv.substr(eq + 1));
+        if (!bad.empty()) throw method::ConfigError("--closed-loop", 0, bad);
+      }
+      if (const std::string bad = loop.Validate(); !bad.empty())
+        throw method::ConfigError("--closed-loop", 0, bad);
       auto settings = args->settings;
       if (!args->save.empty()) settings.push_back("save=" + args->save);
       if (!args->policy.empty()) settings.push_back("policy=" + args->policy);
@@ -106,6 +121,8 @@ void AddPlanCommand(CLI::App* app) {
         const bool known = error.rfind(args->method + ": ", 0) == 0;
         throw method::ConfigError(known ? "" : "--method", 0, error);
       }
+      if (!scene.moving.empty() && !DrivesInClosedLoop(method->capabilities()))
+        throw method::ConfigError("--method", 0, ClosedLoopRefusal(args->method, scene.name));
       method::Budget budget;
       const bool time_limit_default = !(args->time_limit > 0.0);
       budget.time_limit_s = time_limit_default ? DefaultTimeLimit(args->method) : args->time_limit;
@@ -117,7 +134,7 @@ void AddPlanCommand(CLI::App* app) {
       const auto problem = scene.MakeProblem(world);
       const RunSpec spec{args->method,      args->label, scene.name,
                          args->seed,        budget,      method->params().Values(),
-                         time_limit_default};
+                         time_limit_default, loop};
       method::MethodResult result;
       const nlohmann::json record = SolveAndRecord(*method, problem, spec, args->smooth, &result);
       // With --json - stdout carries the record alone (for | jq): the summary goes to stderr.

@@ -3,6 +3,7 @@
 #include <cmath>
 #include <nlohmann/json.hpp>
 
+#include "bench/closed_loop.h"
 #include "geometry/metrics.h"
 #include "geometry/world.h"
 
@@ -93,6 +94,28 @@ json MakeRecord(const RunSpec& spec, const method::MethodResult& result,
   if (!result.extra.empty()) r["extra"] = Extra(result.extra);
   if (!result.note.empty()) r["note"] = result.note;
   return r;
+}
+
+void AddClosedLoopFields(const ClosedLoopOutcome& o, const std::optional<double>& optimum,
+                         bool solved, json* record) {
+  json& r = *record;
+  json trajectory = json::array();
+  for (const auto& p : o.trajectory) trajectory.push_back({p.pose.x, p.pose.y, p.pose.theta, p.t});
+  r["trajectory"] = trajectory;
+  r["time_to_goal_s"] = Optional(o.time_to_goal_s);
+  r["collision"] = o.collision_obstacle.empty()
+                       ? json()
+                       : json{{"obstacle", o.collision_obstacle}, {"t", o.collision_t}};
+  r["min_separation"] = Finite(o.min_separation);
+  r["danger_time_s"] = o.danger_time_s;
+  r["decision_time_s"] = {{"mean", o.decision_mean_s}, {"max", o.decision_max_s}};
+  r["decisions"] = o.decisions;
+  r["decision_overruns"] = o.overruns;
+  r["static_optimum_length"] = Optional(optimum);
+  const double driven = geometry::PathLength(o.path);
+  r["spl"] = !optimum ? json()
+             : solved ? json(*optimum / std::max(*optimum, driven))
+                      : json(0.0);
 }
 
 json MakeFailureRecord(const RunSpec& spec, method::Status status, double wall_s,

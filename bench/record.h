@@ -3,10 +3,12 @@
 
 #include <cstdint>
 #include <map>
+#include <optional>
 #include <nlohmann/json_fwd.hpp>
 #include <string>
 #include <vector>
 
+#include "bench/closed_loop_options.h"
 #include "geometry/problem.h"
 #include "method/method.h"
 
@@ -22,6 +24,8 @@ struct RunSpec {
   std::map<std::string, std::string> params;
   /// No budget gave a time limit: budget.time_limit_s is the method's default (DefaultTimeLimit).
   bool time_limit_default = false;
+  /// How a run on a scene with moving obstacles is driven (unused on a static scene).
+  ClosedLoopOptions closed_loop;
 };
 
 /// Builds the record. The path is checked here, independently of the method: `solved` is true
@@ -29,6 +33,15 @@ struct RunSpec {
 /// collision-free; the checks are recorded as `path_valid` and `reaches_goal`.
 nlohmann::json MakeRecord(const RunSpec& spec, const method::MethodResult& result,
                           const geometry::Problem& problem);
+
+struct ClosedLoopOutcome;
+
+/// Adds the closed-loop fields of CONTRACTS.md to a run's record: trajectory [[x, y, theta, t]],
+/// time_to_goal_s, collision ({obstacle, t} or null), min_separation, danger_time_s,
+/// decision_time_s {mean, max}, decision_overruns, and spl (success weighted by `optimum`, the
+/// static optimum's length, over the driven length; null without an optimum).
+void AddClosedLoopFields(const ClosedLoopOutcome& outcome, const std::optional<double>& optimum,
+                         bool solved, nlohmann::json* record);
 
 /// A record for a run that produced no result (crash, killed by a limit).
 nlohmann::json MakeFailureRecord(const RunSpec& spec, method::Status status, double wall_s,

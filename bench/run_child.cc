@@ -116,7 +116,8 @@ RunSpec SpecOf(const Experiment& x, const PlannedRun& run, const std::string& ou
                run.seed,
                m.budget,
                m.params,
-               m.time_limit_default};
+               m.time_limit_default,
+               m.closed_loop};
   if (run.training >= 0) spec.params[m.policy_parameter] = PolicyPath(out_dir, m, run.seed);
   return spec;
 }

@@ -2,7 +2,9 @@
 
 #include <nlohmann/json.hpp>
 
+#include "bench/closed_loop.h"
 #include "geometry/check_count.h"
+#include "geometry/world.h"
 #include "planners/smoothing/smoother.h"
 
 namespace planbench::bench {
@@ -10,6 +12,18 @@ namespace planbench::bench {
 nlohmann::json SolveAndRecord(method::Method& method, const geometry::Problem& problem,
                               RunSpec spec, bool smooth, method::MethodResult* out) {
   const double checks_at_query = static_cast<double>(geometry::CollisionChecks());
+  if (problem.world->HasMovers()) {
+    // Closed loop: `plan` and `run` refuse a method that cannot drive before this point.
+    if (!DrivesInClosedLoop(method.capabilities())) {
+      return MakeFailureRecord(spec, method::Status::kCrash, 0.0,
+                               ClosedLoopRefusal(spec.method, spec.scene));
+    }
+    method::MethodResult result;
+    nlohmann::json record = RunClosedLoop(method, problem, spec, spec.closed_loop, &result);
+    record["collision_checks"] = static_cast<double>(geometry::CollisionChecks()) - checks_at_query;
+    if (out != nullptr) *out = std::move(result);
+    return record;
+  }
   method::MethodResult result = method.Solve(problem, spec.budget, spec.seed);
   // The Solve's collision checks, and its samples' counts from the query's start (the methods
   // sample the process's count).

@@ -14,7 +14,8 @@ namespace planbench::bench {
 /// Solves `problem` with `method` (already validated by MakeMethod) within `budget`; with
 /// `smooth` the result's path goes through planners::SmoothResult and the record's params say
 /// `smooth: true`. Returns the run record (bench::MakeRecord); `result`, when given, receives
-/// what the method returned after smoothing.
+/// what the method returned after smoothing. On a scene with moving obstacles the run is driven
+/// in closed loop (bench/closed_loop.h, with spec.closed_loop) and `smooth` has no effect.
 nlohmann::json SolveAndRecord(method::Method& method, const geometry::Problem& problem,
                               RunSpec spec, bool smooth, method::MethodResult* result = nullptr);
 

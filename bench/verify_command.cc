@@ -12,6 +12,7 @@
 #include <sstream>
 #include <tuple>
 
+#include "bench/closed_loop.h"
 #include "bench/commands.h"
 #include "bench/experiment.h"
 #include "bench/record_file.h"
@@ -158,6 +159,20 @@ struct Verifier {
       Fail(where, what + ": status exact, but the path was rejected (" +
                       (path.empty() ? std::string("no path") : "collides or misses the goal") +
                       ")");
+    }
+    // A closed-loop run's: a collision is never solved, and a solved trajectory is free of the
+    // static and the moving obstacles by the exact check.
+    if (status == "collision" && solved) Fail(where, what + ": status collision, but solved");
+    if (r.contains("trajectory") && r["trajectory"].is_array()) {
+      if (solved && r["time_to_goal_s"].is_null())
+        Fail(where, what + ": solved in closed loop without a time_to_goal_s");
+      std::vector<TrajectoryPoint> trajectory;
+      for (const auto& p : r["trajectory"])
+        trajectory.push_back({{p.at(0), p.at(1), p.at(2)}, p.at(3)});
+      std::string why;
+      if (solved && !TrajectoryIsFree(*problem.world, problem.robot.wheel_base, trajectory, &why))
+        Fail(where, what + ": the solved trajectory is not free: " + why);
+      return;  // not a planner's path: the lattice optimum below does not apply
     }
     if (r.value("method", "") == "astar" && solved) {
       const int dirs = Directions(r.value("params", json::object()));

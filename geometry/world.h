@@ -65,6 +65,9 @@ class World {
   /// Mover i's displacement from its pose at t = 0, and its centre, at time t.
   Vec2 MoverOffset(int i, double t) const;
   Vec2 MoverCentre(int i, double t) const;
+  /// Mover i's velocity as measured over the last `h` seconds before t (over [0, h] when t < h):
+  /// what a robot tracking the mover sees, without its future turns. World units per second.
+  Vec2 MoverVelocity(int i, double t, double h) const;
   /// Mover i's shape at time t.
   Obstacle MoverShapeAt(int i, double t) const;
 

@@ -50,6 +50,13 @@ Vec2 World::MoverCentre(int i, double t) const {
   return {c.x + d.x, c.y + d.y};
 }
 
+Vec2 World::MoverVelocity(int i, double t, double h) const {
+  if (!(h > 0.0)) return {0.0, 0.0};
+  const double t1 = std::max(t, h), t0 = t1 - h;
+  const Vec2 a = MoverOffset(i, t0), b = MoverOffset(i, t1);
+  return {(b.x - a.x) / h, (b.y - a.y) / h};
+}
+
 Obstacle World::MoverShapeAt(int i, double t) const {
   return Translated(movers_[i].shape, MoverOffset(i, t));
 }

@@ -396,7 +396,7 @@ Scene ParseScene(const std::string& text, const std::string& file) {
 std::string MovingObstaclesProblem(const Scene& s) {
   if (s.moving.empty()) return "";
   return "scene '" + s.name + "' has moving obstacles (" + std::to_string(s.moving.size()) +
-         "): closed-loop driving among them is not implemented yet (issue 20)";
+         "): training needs static scenes (a run on it is driven in closed loop)";
 }
 
 std::string LatticeSizeProblem(const geometry::SceneSpec& s) {

@@ -19,13 +19,13 @@ std::string Budget::Validate() const {
 
 namespace {
 constexpr const char* kNames[] = {"exact",         "approximate",  "timeout", "infeasible",
-                                  "invalid_start", "invalid_goal", "crash"};
+                                  "invalid_start", "invalid_goal", "crash",         "collision"};
 }
 
 const char* ToString(Status status) { return kNames[static_cast<int>(status)]; }
 
 std::optional<Status> StatusFromString(const std::string& name) {
-  for (int i = 0; i < 7; ++i) {
+  for (int i = 0; i < 8; ++i) {
     if (name == kNames[i]) return static_cast<Status>(i);
   }
   return std::nullopt;

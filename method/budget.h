@@ -37,10 +37,12 @@ enum class Status {
   kInfeasible,
   kInvalidStart,
   kInvalidGoal,
-  kCrash
+  kCrash,
+  /// A closed-loop run's robot touched an obstacle, static or moving, or left the bounds.
+  kCollision
 };
 
-/// Lower-case name used in run records: exact, approximate, timeout, ...
+/// Lower-case name used in run records: exact, approximate, timeout, ..., collision.
 const char* ToString(Status status);
 /// Parses a name written by ToString.
 std::optional<Status> StatusFromString(const std::string& name);

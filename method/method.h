@@ -9,6 +9,7 @@
 #include <string>
 #include <vector>
 
+#include "geometry/diff_drive.h"
 #include "geometry/pose.h"
 #include "geometry/problem.h"
 #include "method/budget.h"
@@ -35,6 +36,22 @@ struct Capabilities {
   /// looks for a path), so that even a budget of work does not fix what it finds: where it stops
   /// depends on the scheduler. `compare` keeps the wall-clock rule for it on a work budget.
   bool scheduler_dependent = false;
+  /// Acts step by step (dwa, a learned policy): MakeController gives a controller that the
+  /// closed-loop simulator (bench/closed_loop.h) asks for wheel speeds at every control step.
+  bool acts_step_by_step = false;
+  /// Plans a geometric path quickly from any valid pose (A*, Theta*, OMPL's geometric planners),
+  /// so that the replanning executor (bench/replanner.h) can drive it among moving obstacles.
+  bool replans = false;
+};
+
+/// A method's decisions in a closed-loop run: wheel speeds for the next control step. It may
+/// read the static world and the movers' positions up to the current time (World::MoverCentre,
+/// World::MoverVelocity over the last step), never later ones: the simulator moves the movers.
+class Controller {
+ public:
+  virtual ~Controller() = default;
+  /// Wheel speeds to hold from time `t` at `pose` for the next control step.
+  virtual geometry::WheelSpeeds Act(const geometry::Pose2& pose, double t) = 0;
 };
 
 /// One sample of an anytime method's best cost over time.
@@ -136,6 +153,12 @@ class Method {
   /// other bad combination. Cheap (reads a file's header, no training); Solve must still
   /// refuse what this refuses (by a ConfigError: `plan` exits 2, a run's record is a crash).
   virtual std::string CheckProblem(const geometry::Problem& /*problem*/) const { return ""; }
+  /// For capabilities().acts_step_by_step: a controller for `problem` deciding every `control_dt`
+  /// seconds, its random streams seeded by `seed`. The default returns null (it does not act).
+  virtual std::unique_ptr<Controller> MakeController(const geometry::Problem& /*problem*/,
+                                                     double /*control_dt*/, uint64_t /*seed*/) {
+    return nullptr;
+  }
 
   ParamSet& params() { return params_; }
   const ParamSet& params() const { return params_; }

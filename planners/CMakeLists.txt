@@ -10,6 +10,7 @@ add_library(planbench_planners
   grid/lazy_lattice.cc
   grid/grid_astar.cc
   grid/theta_star.cc
+  reactive/dwa.cc
   sampling/ompl_support.cc
   sampling/geometric_planner.cc
   sampling/plain_ompl.cc

@@ -4,6 +4,7 @@
 
 #include "planners/grid/astar.h"
 #include "planners/grid/theta_star.h"
+#include "planners/reactive/dwa.h"
 #include "planners/sampling/control_planner.h"
 #include "planners/sampling/geometric_planner.h"
 
@@ -47,6 +48,8 @@ std::vector<method::MethodInfo> PlannerMethods() {
        MakeControl<ControlPlanner::kSst>},
       {"krrt", "OMPL kinodynamic RRT, control-based with the differential-drive arcs",
        MakeControl<ControlPlanner::kRrt>},
+      {"dwa", "Dynamic Window Approach (Fox et al. 1997), reactive, acts every control step",
+       [] { return std::unique_ptr<method::Method>(std::make_unique<DwaMethod>()); }},
   };
 }
 

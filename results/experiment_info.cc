@@ -39,6 +39,40 @@ geometry::Obstacle ObstacleFromJson(const json& j) {
   return p;
 }
 
+/// A mover as the scene file writes it (CONTRACTS.md, "Moving obstacles").
+json MoverToJson(const geometry::MovingObstacle& m) {
+  json j = ObstacleToJson(m.shape);
+  if (m.has_waypoints) {
+    json points = json::array();
+    for (const auto& p : m.waypoints) points.push_back({p.x, p.y});
+    j["waypoints"] = points;
+    j["speed"] = m.speed;
+    j["mode"] = geometry::MoverModeName(m.mode);
+  } else {
+    j["velocity"] = {m.velocity.x, m.velocity.y};
+    j["bounce"] = m.bounce;
+  }
+  return j;
+}
+
+geometry::MovingObstacle MoverFromJson(const json& j) {
+  geometry::MovingObstacle m;
+  m.shape = ObstacleFromJson(j);
+  if (j.contains("waypoints")) {
+    m.has_waypoints = true;
+    for (const auto& p : j.at("waypoints")) m.waypoints.push_back({p.at(0), p.at(1)});
+    m.speed = j.at("speed");
+    const std::string mode = j.at("mode");
+    m.mode = mode == "yoyo"   ? geometry::MoverMode::kYoyo
+             : mode == "once" ? geometry::MoverMode::kOnce
+                              : geometry::MoverMode::kLoop;
+  } else {
+    m.velocity = {j.at("velocity").at(0), j.at("velocity").at(1)};
+    m.bounce = j.at("bounce");
+  }
+  return m;
+}
+
 json BudgetToJson(const method::Budget& b) {
   json j = {{"time_limit_s", b.time_limit_s},
             {"max_episodes", b.max_episodes},
@@ -96,6 +130,11 @@ json ToJson(const ExperimentInfo& info) {
         {"lattice_origin", {s.lattice_origin.x, s.lattice_origin.y}},
         {"obstacles", obstacles},
     });
+    if (!s.moving.empty()) {  // absent for a static scene, as in files written before movers
+      json moving = json::array();
+      for (const auto& m : s.moving) moving.push_back(MoverToJson(m));
+      j["scenes"].back()["moving"] = moving;
+    }
   }
   j["configs"] = json::array();
   for (const auto& c : info.configs) {
@@ -152,6 +191,8 @@ ExperimentInfo ExperimentInfoFromJson(const json& j) {
       scene.lattice_spacing = s.at("lattice_spacing");
       scene.lattice_origin = {s.at("lattice_origin").at(0), s.at("lattice_origin").at(1)};
       for (const auto& o : s.at("obstacles")) scene.obstacles.push_back(ObstacleFromJson(o));
+      if (s.contains("moving"))
+        for (const auto& m : s.at("moving")) scene.moving.push_back(MoverFromJson(m));
       info.scenes.push_back(std::move(scene));
     }
     for (const auto& c : j.at("configs")) {

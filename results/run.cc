@@ -133,6 +133,28 @@ Run RunFromJson(const json& r) {
       run.learning_curve.push_back(s);
     }
   }
+  if (r.contains("trajectory") && r["trajectory"].is_array()) {
+    run.closed_loop = true;
+    for (const auto& p : r["trajectory"]) {
+      if (!p.is_array() || p.size() != 4)
+        throw std::runtime_error("a trajectory point must be [x, y, theta, t]");
+      run.trajectory.push_back(
+          {{p[0].get<double>(), p[1].get<double>(), p[2].get<double>()}, p[3].get<double>()});
+    }
+    run.time_to_goal_s = Number(r, "time_to_goal_s");
+    run.min_separation = Number(r, "min_separation");
+    run.danger_time_s = Number(r, "danger_time_s");
+    run.spl = Number(r, "spl");
+    run.decision_overruns = Number(r, "decision_overruns");
+    if (r.contains("decision_time_s") && r["decision_time_s"].is_object()) {
+      run.decision_time_mean_s = Number(r["decision_time_s"], "mean");
+      run.decision_time_max_s = Number(r["decision_time_s"], "max");
+    }
+    if (r.contains("collision") && r["collision"].is_object()) {
+      run.collision_obstacle = Text(r["collision"], "obstacle");
+      run.collision_t = Number(r["collision"], "t");
+    }
+  }
   return run;
 }
 

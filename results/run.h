@@ -52,6 +52,19 @@ struct Run {
   std::vector<method::ProgressSample> progress;
   std::vector<method::EpisodeSample> learning_curve;
 
+  /// A closed-loop run's (a scene with moving obstacles; CONTRACTS.md): the driven trajectory
+  /// [x, y, theta, t] and what was measured along it. Empty or none on a static scene.
+  struct TrajectoryPoint {
+    geometry::Pose2 pose;
+    double t = 0.0;
+  };
+  std::vector<TrajectoryPoint> trajectory;
+  bool closed_loop = false;  ///< the record has a trajectory
+  std::optional<double> time_to_goal_s, min_separation, danger_time_s, spl;
+  std::optional<double> decision_time_mean_s, decision_time_max_s, decision_overruns;
+  std::string collision_obstacle;  ///< "moving 2", "static 4", "bounds"; "" when none
+  std::optional<double> collision_t;
+
   /// The value of a metric, or nullopt when the record has none.
   std::optional<double> Value(const std::string& key) const;
 };

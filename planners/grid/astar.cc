@@ -135,6 +135,7 @@ method::Capabilities AStarMethod::capabilities() const {
   method::Capabilities c;
   c.optimizing = true;  // optimal over the lattice's move graph
   c.grid_search = true;
+  c.replans = true;  // the closed loop replans it from the current pose
   return c;
 }
 

@@ -38,6 +38,7 @@ method::Capabilities ThetaStarMethod::capabilities() const {
   method::Capabilities c;
   c.optimizing = true;  // minimises length over any-angle paths between lattice points
   c.grid_search = true;
+  c.replans = true;  // the closed loop replans it from the current pose
   return c;
 }
 

@@ -245,6 +245,7 @@ method::Capabilities OmplGeometricMethod::capabilities() const {
   c.anytime = IsAnytime(planner_);
   c.optimizing = c.anytime || planner_ == GeometricPlanner::kFmt;
   c.scheduler_dependent = planner_ == GeometricPlanner::kPrmStar;
+  c.replans = true;  // the closed loop replans it from the current pose
   return c;
 }
 
