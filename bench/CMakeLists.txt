@@ -21,6 +21,8 @@ target_link_libraries(planbench-micro PRIVATE planbench::learners)
 target_sources(planbench-micro PRIVATE micro/nn_bench.cc)
 # The continuous learner's micro-benchmarks (DriveEnvStep, DdpgUpdate).
 target_sources(planbench-micro PRIVATE micro/ddpg_bench.cc)
+# The closed loop: one control step among five movers, one dwa decision (issue 20).
+target_sources(planbench-micro PRIVATE micro/closed_loop_bench.cc)
 # a3c's workers: environment steps and updates a second with 1 and 2 threads.
 target_sources(planbench-micro PRIVATE micro/a3c_bench.cc)
 # `cmake --install build --prefix DIR`: DIR/bin/planbench knows P1-P3 (compiled in) and finds

@@ -28,6 +28,7 @@ std::string DwaOptions::Validate() const {
   if (v_samples < 2 || v_samples > 101) return "v_samples must be in [2, 101]";
   if (omega_samples < 2 || omega_samples > 201) return "omega_samples must be in [2, 201]";
   if (!(sim_step_s > 0.0)) return "sim_step_s must be > 0";
+  if (!(heading_time_s > 0.0)) return "heading_time_s must be > 0";
   if (!(sim_time_s >= sim_step_s) || sim_time_s / sim_step_s > 1000)
     return "sim_time_s must be at least sim_step_s and at most 1000 of them";
   if (!(weight_heading >= 0.0) || !(weight_clearance >= 0.0) || !(weight_speed >= 0.0))
@@ -188,7 +189,8 @@ geometry::WheelSpeeds DwaController::Act(const Pose2& pose, double t) {
       if (std::isfinite(travelled_to_contact) &&
           v * v > 2.0 * options_.max_accel * travelled_to_contact)
         continue;
-      const double heading = HeadingScore(end);
+      const double heading = HeadingScore(
+          model_.Propagate(pose, u, std::min(options_.heading_time_s, options_.sim_time_s)));
       const double clear = std::clamp(clearance, 0.0, options_.clearance_max) /
                            options_.clearance_max;
       const double score = options_.weight_heading * heading +
@@ -222,6 +224,9 @@ DwaMethod::DwaMethod() {
   params().Declare("sim_time_s", &options_.sim_time_s, "prediction horizon of each arc (s)",
                    method::Above(0.0));
   params().Declare("sim_step_s", &options_.sim_step_s, "prediction sampling step (s)",
+                   method::Above(0.0));
+  params().Declare("heading_time_s", &options_.heading_time_s,
+                   "the heading is scored at the arc's pose after this long (s)",
                    method::Above(0.0));
   params().Declare("weight_heading", &options_.weight_heading, "weight of the heading term",
                    method::AtLeast(0.0));

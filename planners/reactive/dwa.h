@@ -34,6 +34,9 @@ struct DwaOptions {
   int omega_samples = 21;       ///< angular speeds sampled across the window
   double sim_time_s = 2.0;      ///< how far each candidate's arc is predicted
   double sim_step_s = 0.1;      ///< the prediction's sampling step along the arc
+  /// The heading is scored where the arc is after this long (at most sim_time_s): over the whole
+  /// prediction a turn in place would be scored 2 s of turning later, far past its target.
+  double heading_time_s = 0.5;
   double weight_heading = 1.0;  ///< the objective's weights (Fox et al.'s alpha, beta, gamma)
   double weight_clearance = 0.4;
   double weight_speed = 0.3;

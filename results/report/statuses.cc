@@ -5,8 +5,18 @@
 namespace planbench::results::report {
 
 void Statuses(ReportContext& ctx) {
-  const std::vector<std::string> statuses = {
+  std::vector<std::string> statuses = {
       "exact", "approximate", "timeout", "infeasible", "invalid_start", "invalid_goal", "crash"};
+  // A closed-loop run's collision (scenes with moving obstacles): a column only where one
+  // happened, so that the tables of static experiments stay as they were.
+  for (const auto& scene : ctx.info.scenes) {
+    for (const ConfigInfo* c : ConfigsOn(ctx.info, scene.name)) {
+      const Group& g = ctx.index.Find(scene.name, c->label);
+      if (statuses.back() != "collision" &&
+          std::any_of(g.begin(), g.end(), [](const Run* r) { return r->status == "collision"; }))
+        statuses.push_back("collision");
+    }
+  }
   std::vector<std::vector<std::string>> rows;
   Csv csv(ctx.dir + "/statuses.csv", {"scene", "label", "method", "status", "count"});
   for (const auto& scene : ctx.info.scenes) {

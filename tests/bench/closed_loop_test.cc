@@ -52,8 +52,9 @@ geometry::MovingObstacle Oncoming() {
 }
 
 TEST(ClosedLoop, ARobotDrivingIntoAMovingDiscReportsWhichMoverAndWhen) {
-  const auto problem = Corridor({}, {geometry::MovingObstacle{}, Oncoming()}, {190, 100});
-  // Mover 1 is a disc at the origin's corner, far away; mover 2 comes at the robot.
+  geometry::MovingObstacle far;  // mover 1 stands in a corner, far away; mover 2 comes at the robot
+  far.shape = geometry::Circle{190, 10, 3};
+  const auto problem = Corridor({}, {far, Oncoming()}, {190, 100});
   Fixed straight({10, 10});
   const auto out = Simulate(problem, straight, ClosedLoopOptions{}, 10.0);
   ASSERT_EQ(out.end, ClosedLoopOutcome::End::kCollision);

@@ -1,5 +1,5 @@
 // The built-in dynamic scenes (D1-D3, crossing) as a user meets them: `check` prints their
-// movers, `plan` and `run` refuse them until closed-loop driving exists, and their movers cross
+// movers, `plan` and `run` drive them in closed loop (refusing a method that cannot), and their movers cross
 // the routes the planners take in the static scenes they extend.
 #include <gtest/gtest.h>
 
@@ -38,22 +38,32 @@ TEST(MovingScenes, CheckPrintsEachMoversShapeMotionAndSpeed) {
       << crossing.output;
 }
 
-TEST(MovingScenes, PlanAndRunRefuseThemUntilClosedLoopDrivingExists) {
+TEST(MovingScenes, PlanDrivesThemInClosedLoopAndRefusesAMethodThatCannotDrive) {
+  const auto r = RunCommand(kBin + " plan crossing --method astar --json -");
+  EXPECT_EQ(r.exit_code, 0) << r.output;
+  EXPECT_NE(r.output.find("\"trajectory\":[["), std::string::npos) << r.output.substr(0, 300);
+  EXPECT_NE(r.output.find("\"time_to_goal_s\":"), std::string::npos);
   for (const char* scene : {"D1", "D2", "D3", "crossing"}) {
-    const auto r = RunCommand(kBin + " plan " + scene + " --method astar");
-    EXPECT_EQ(r.exit_code, 2) << r.output;
-    EXPECT_NE(r.output.find("has moving obstacles"), std::string::npos) << r.output;
-    EXPECT_NE(r.output.find("closed-loop driving among them is not implemented yet (issue 20)"),
+    const auto q = RunCommand(kBin + " plan " + scene + " --method q-learning");
+    EXPECT_EQ(q.exit_code, 2) << q.output;
+    EXPECT_NE(q.output.find("q-learning cannot drive in closed loop"), std::string::npos)
+        << q.output;
+    EXPECT_NE(q.output.find("the methods that can are astar, theta-star, rrt,"),
               std::string::npos)
-        << r.output;
+        << q.output;
+    EXPECT_NE(q.output.find("dwa"), std::string::npos) << q.output;
   }
   const std::string dir = ::testing::TempDir() + "moving_run";
   std::ofstream(dir + ".yaml") << "format: planbench-experiment/1\nname: moving\nseeds: 1\n"
                                   "scenes: [P1, D2]\n"
-                                  "methods:\n  - {method: astar}\n";
+                                  "methods:\n  - {method: q-learning}\n";
   const auto run = RunCommand(kBin + " run " + dir + ".yaml --out " + dir);
   EXPECT_EQ(run.exit_code, 2) << run.output;
-  EXPECT_NE(run.output.find("scene 'D2' has moving obstacles"), std::string::npos) << run.output;
+  EXPECT_NE(run.output.find("which scene 'D2' needs for its moving obstacles"), std::string::npos)
+      << run.output;
+  const auto bad = RunCommand(kBin + " plan D2 --method astar --closed-loop horizon=2");
+  EXPECT_EQ(bad.exit_code, 2) << bad.output;
+  EXPECT_NE(bad.output.find("did you mean horizon_s"), std::string::npos) << bad.output;
 }
 
 // Every mover sweeps over A*'s route in the static twin within a minute: a robot waiting at some
