@@ -54,7 +54,8 @@ std::string Plan(const ScenePtr& scene, const std::string& name, uint64_t seed,
   const std::string bad = budget.Validate();
   if (!bad.empty()) throw method::ConfigError("budget", 0, bad);
   const bench::RunSpec spec{
-      name, label, scene->scene.name, seed, budget, method->params().Values(), time_limit_default};
+      name, label, scene->scene.name, seed, budget, method->params().Values(), time_limit_default,
+      {}};
   nlohmann::json record;
   {
     py::gil_scoped_release release;
