@@ -4,6 +4,7 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <filesystem>
 #include <fstream>
 #include <nlohmann/json.hpp>
 #include <string>
@@ -34,6 +35,7 @@ double ArcChordBound(const nlohmann::json& a, const nlohmann::json& b) {
 
 TEST(DynamicExperiment, EverySolvedTrajectoryIsFreeByTheOracle) {
   const std::string dir = ::testing::TempDir() + "dynamic_small";
+  std::filesystem::remove_all(dir);  // a fresh run, not one left by an earlier test
   const auto run = RunCommand(kBin + " run " + PLANBENCH_TEST_RESOURCES +
                               "/dynamic-small.yaml --jobs 2 --out " + dir);
   ASSERT_EQ(run.exit_code, 0) << run.output;

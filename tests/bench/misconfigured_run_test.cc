@@ -41,6 +41,7 @@ const std::map<std::string, Misconfiguration>& Misconfigurations() {
       {"fmt", {{{"num_samples", "0"}}, "num_samples"}},
       {"sst", {{{"min_steps", "5"}, {"max_steps", "2"}}, "max_steps"}},
       {"krrt", {{{"min_steps", "3"}, {"max_steps", "1"}}, "min_steps"}},
+      {"dwa", {{{"v_samples", "1"}}, "v_samples"}},
       {"q-learning",
        {{{"potential_field", "reward"}, {"field_reward_gain", "0"}}, "field_reward_gain"}},
       {"dqn", {{{"batch_size", "64"}, {"buffer_size", "32"}}, "buffer_size"}},
