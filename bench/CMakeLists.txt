@@ -1,5 +1,5 @@
 add_library(planbench_bench commands.cc list_command.cc check_command.cc plan_command.cc experiment.cc experiment_info.cc movingai_command.cc
-  record.cc registry.cc solve.cc
+  record.cc registry.cc solve.cc closed_loop.cc replanner.cc tracker.cc
   progress.cc record_file.cc report.cc run_child.cc run_command.cc run_pool.cc runner.cc
   scene_options.cc shard.cc test_methods.cc verify_command.cc
   merge_command.cc slurm_command.cc compare_command.cc train_controller_command.cc)
@@ -21,6 +21,8 @@ target_link_libraries(planbench-micro PRIVATE planbench::learners)
 target_sources(planbench-micro PRIVATE micro/nn_bench.cc)
 # The continuous learner's micro-benchmarks (DriveEnvStep, DdpgUpdate).
 target_sources(planbench-micro PRIVATE micro/ddpg_bench.cc)
+# The closed loop: one control step among five movers, one dwa decision (issue 20).
+target_sources(planbench-micro PRIVATE micro/closed_loop_bench.cc)
 # a3c's workers: environment steps and updates a second with 1 and 2 threads.
 target_sources(planbench-micro PRIVATE micro/a3c_bench.cc)
 # `cmake --install build --prefix DIR`: DIR/bin/planbench knows P1-P3 (compiled in) and finds

@@ -110,26 +110,16 @@ void ChildPrologue(const MethodEntry& m, int output_fd, pid_t parent) {
 
 RunSpec SpecOf(const Experiment& x, const PlannedRun& run, const std::string& out_dir) {
   const MethodEntry& m = x.methods[run.method];
-  RunSpec spec{m.method,
-               m.label,
-               x.scenes[run.scene].scene.name,
-               run.seed,
-               m.budget,
-               m.params,
-               m.time_limit_default};
+  RunSpec spec{m.method, m.label,  x.scenes[run.scene].scene.name, run.seed,
+               m.budget, m.params, m.time_limit_default,           m.closed_loop};
   if (run.training >= 0) spec.params[m.policy_parameter] = PolicyPath(out_dir, m, run.seed);
   return spec;
 }
 
 RunSpec TrainingSpecOf(const Experiment& x, const PlannedTraining& t) {
   const MethodEntry& m = x.methods[t.method];
-  return RunSpec{m.method,
-                 m.label,
-                 x.train_sets[m.train_set].name,
-                 t.seed,
-                 m.budget,
-                 m.params,
-                 m.time_limit_default};
+  return RunSpec{m.method, m.label,  x.train_sets[m.train_set].name, t.seed,
+                 m.budget, m.params, m.time_limit_default,           m.closed_loop};
 }
 
 std::vector<std::string> TrainSceneNames(const Experiment& x, const PlannedTraining& t) {

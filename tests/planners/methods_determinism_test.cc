@@ -88,7 +88,8 @@ TEST(MethodDeterminism, EveryMethodGivesTheSameRecordTwiceWithTheSameSeed) {
     if (budget.max_episodes < method::Budget().max_episodes) {
       // A learner: its episode budget, not the clock, ended the training.
       EXPECT_EQ(first["extra"].value("episodes", -1.0), budget.max_episodes) << info.name;
-    } else {
+    } else if (first.value("stopped_by", "") != "simulated_time") {
+      // (dwa's own loop ends a trapped run on its simulated time, the same on any machine.)
       EXPECT_NE(first.value("status", ""), "timeout") << info.name << " ended by the clock";
     }
   }

@@ -49,6 +49,9 @@ TEST(Planners, EverySeedOfEveryMethodSolvesThePaperScenesCollisionFree) {
   for (const char* scene : {"P1", "P2", "P3"}) {
     const auto s = Load(scene);
     for (const auto& info : PlannerMethods()) {
+      // dwa is a local, reactive planner (the closed loop's baseline among movers): it can be
+      // trapped on a static scene, as on P1, and is tested on its own (DwaStatic below).
+      if (info.make()->capabilities().acts_step_by_step) continue;
       for (uint64_t seed = 1; seed <= (Deterministic(info.name) ? 1u : 10u); ++seed) {
         auto method = info.make();
         if (method->params().Has("stop_on_first_solution")) {
@@ -111,6 +114,28 @@ TEST(Planners, EnclosedGoalGivesNoPathAndANonExactStatusForEveryMethod) {
     EXPECT_TRUE(r.path.empty()) << info.name << ": " << r.path.size() << " poses";
     EXPECT_LE(r.planning_time_s, budget.time_limit_s + 0.1) << info.name;
   }
+}
+
+TEST(DwaStatic, ReachesTheGoalOfP2AndEndsATrappedRunOnItsSimulatedTimeWithNoPath) {
+  method::Budget budget;
+  budget.time_limit_s = 30.0;
+  std::unique_ptr<method::Method> method;
+  for (const auto& info : PlannerMethods()) {
+    if (info.name == "dwa") method = info.make();
+  }
+  ASSERT_TRUE(method);
+  const auto p2 = Load("P2");
+  const auto solved = method->Solve(p2.problem, budget, 1);
+  ASSERT_EQ(solved.status, method::Status::kExact) << solved.note;
+  EXPECT_TRUE(ExactlyCollisionFree(p2.problem, solved.path));
+  // On P1 it is trapped in front of a wall (a local minimum of its objective): the run ends at
+  // max_sim_time_s of its own loop, the same on any machine, as a timeout without a path.
+  ASSERT_EQ(method->params().Set("max_sim_time_s", "60"), "");
+  const auto trapped = method->Solve(Load("P1").problem, budget, 1);
+  EXPECT_EQ(trapped.status, method::Status::kTimeout);
+  EXPECT_EQ(trapped.stopped_by, "simulated_time");
+  EXPECT_TRUE(trapped.path.empty());
+  EXPECT_EQ(trapped.extra.at("path_steps"), 600.0);
 }
 
 TEST(Planners, InvalidStartIsReportedAsSuch) {
