@@ -180,12 +180,51 @@ geometry::Vec2 ReadPoint(const Reader& r, const YAML::Node& node, const std::str
   return {r.Number(node[0], what + " x"), r.Number(node[1], what + " y")};
 }
 
+/// A range `[low, high]`, or one number for both (`mover_speed: 5`), of positive numbers.
+void ReadRange(const Reader& r, const YAML::Node& node, const std::string& what, double* low,
+               double* high) {
+  if (node.IsSequence()) {
+    if (node.size() != 2) r.Fail(node, what + " must be a number or [low, high]");
+    *low = r.Positive(node[0], what + " low");
+    *high = r.Positive(node[1], what + " high");
+    if (*low > *high) r.Fail(node, what + ": low must not exceed high");
+  } else {
+    *low = *high = r.Positive(node, what);
+  }
+}
+
+/// The generator's movers (maps::RandomSceneOptions): num_movers discs, their speed and radius
+/// ranges and DynaBARN's pattern (line: to and fro between two points of the bounds' edge;
+/// bounce: a constant velocity reflecting off the bounds).
+void ReadGeneratedMovers(const Reader& r, const YAML::Node& g, maps::RandomSceneOptions* o) {
+  if (g["num_movers"])
+    o->num_movers = static_cast<int>(
+        r.Integer(g["num_movers"], "generate.num_movers", 0, maps::kMaxGeneratedMovers));
+  if (g["mover_speed"])
+    ReadRange(r, g["mover_speed"], "generate.mover_speed", &o->mover_speed_min,
+              &o->mover_speed_max);
+  if (g["mover_radius"])
+    ReadRange(r, g["mover_radius"], "generate.mover_radius", &o->mover_radius_min,
+              &o->mover_radius_max);
+  if (g["mover_pattern"]) {
+    const std::string p = r.Text(g["mover_pattern"], "generate.mover_pattern");
+    if (p == "line") {
+      o->mover_pattern = maps::MoverPattern::kLine;
+    } else if (p == "bounce") {
+      o->mover_pattern = maps::MoverPattern::kBounce;
+    } else {
+      r.Fail(g["mover_pattern"], "generate.mover_pattern must be line or bounce, not '" + p + "'");
+    }
+  }
+}
+
 SceneEntry ReadGenerated(const Reader& r, const YAML::Node& node) {
   r.ExpectMap(node, "a generated scene", {"generate"}, {"name"});
   const YAML::Node g = node["generate"];
   r.ExpectMap(g, "generate", {"seed"},
               {"width", "height", "num_boxes", "num_circles", "min_size", "max_size", "start",
-               "goal", "goal_tolerance", "lattice_spacing", "max_attempts", "robot"});
+               "goal", "goal_tolerance", "lattice_spacing", "max_attempts", "robot", "num_movers",
+               "mover_speed", "mover_radius", "mover_pattern"});
   maps::RandomSceneOptions o;
   const auto seed = static_cast<uint64_t>(r.Integer(g["seed"], "generate.seed", 0));
   if (g["width"]) o.width = r.Positive(g["width"], "generate.width");
@@ -218,6 +257,7 @@ SceneEntry ReadGenerated(const Reader& r, const YAML::Node& node) {
           r.Positive(robot["max_wheel_speed"], "generate.robot.max_wheel_speed");
     }
   }
+  ReadGeneratedMovers(r, g, &o);
   const std::string bad = o.Validate();
   if (!bad.empty()) r.Fail(g, "generate: " + bad);
   SceneEntry e;
@@ -238,6 +278,12 @@ SceneEntry ReadGenerated(const Reader& r, const YAML::Node& node) {
      << " goal_tolerance=" << o.goal_tolerance << " lattice_spacing=" << o.lattice_spacing
      << " max_attempts=" << o.max_attempts << " robot=" << o.robot.radius << ","
      << o.robot.wheel_base << "," << o.robot.max_wheel_speed;
+  // Only a scene with movers names them, so that every earlier identity (resume, merge) stays.
+  if (o.num_movers > 0) {
+    id << " num_movers=" << o.num_movers << " mover_speed=" << o.mover_speed_min << ","
+       << o.mover_speed_max << " mover_radius=" << o.mover_radius_min << "," << o.mover_radius_max
+       << " mover_pattern=" << (o.mover_pattern == maps::MoverPattern::kBounce ? "bounce" : "line");
+  }
   e.identity = id.str();
   e.source = e.identity;
   e.where = r.Where(node);

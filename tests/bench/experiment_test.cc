@@ -2,6 +2,7 @@
 
 #include <gtest/gtest.h>
 
+#include <cmath>
 #include <cstdlib>
 #include <set>
 
@@ -26,6 +27,36 @@ std::string Base(const std::string& replace_line_5_to_7 = "") {
                                         "methods:\n"                     // 6
                                         "  - {method: test-straight}\n"  // 7
                                       : replace_line_5_to_7);
+}
+
+TEST(Experiment, AGeneratedSceneTakesTheGeneratorsMoversAndNamesThemInItsIdentity) {
+  ASSERT_TRUE(kTestMethods);
+  TempDir dir;
+  WriteText(dir.File("x.yaml"),
+            Base("scenes:\n"
+                 "  - {generate: {seed: 3, num_movers: 3, mover_speed: 5, mover_radius: [2, 4],"
+                 " mover_pattern: bounce}, name: G3}\n"
+                 "  - {generate: {seed: 3}, name: S3}\n"
+                 "methods:\n  - {method: test-straight}\n"));
+  const Experiment x = LoadExperiment(dir.File("x.yaml"));
+  ASSERT_EQ(x.scenes.size(), 2u);
+  const auto& movers = x.scenes[0].scene.moving;
+  ASSERT_EQ(movers.size(), 3u);
+  for (const auto& m : movers) {
+    EXPECT_FALSE(m.has_waypoints);  // bounce: a constant velocity
+    EXPECT_NEAR(std::hypot(m.velocity.x, m.velocity.y), 5.0, 1e-9);
+    const double r = std::get<geometry::Circle>(m.shape).r;
+    EXPECT_GE(r, 2.0);
+    EXPECT_LE(r, 4.0);
+  }
+  EXPECT_NE(x.scenes[0].identity.find(" num_movers=3 mover_speed=5,5 mover_radius=2,4 "
+                                      "mover_pattern=bounce"),
+            std::string::npos)
+      << x.scenes[0].identity;
+  // The same seed without movers: the same static scene, and an identity as before movers.
+  EXPECT_TRUE(x.scenes[1].scene.moving.empty());
+  EXPECT_EQ(x.scenes[1].scene.obstacles.size(), x.scenes[0].scene.obstacles.size());
+  EXPECT_EQ(x.scenes[1].identity.find("mover"), std::string::npos) << x.scenes[1].identity;
 }
 
 TEST(Experiment, ReadsScenesMethodsSeedsAndBudgets) {
@@ -195,6 +226,14 @@ INSTANTIATE_TEST_SUITE_P(
                   Base("scenes: [{generate: {seed: 1, boxes: 3}}]\nmethods:\n  - {method: "
                        "test-straight}\n"),
                   5, "unknown key 'boxes'"},
+        Malformed{"mover_pattern",
+                  Base("scenes: [{generate: {seed: 1, num_movers: 2, mover_pattern: orbit}}]\n"
+                       "methods:\n  - {method: test-straight}\n"),
+                  5, "mover_pattern must be line or bounce, not 'orbit'"},
+        Malformed{"mover_speed_range",
+                  Base("scenes: [{generate: {seed: 1, num_movers: 2, mover_speed: [8, 2]}}]\n"
+                       "methods:\n  - {method: test-straight}\n"),
+                  5, "generate.mover_speed: low must not exceed high"},
         Malformed{"smooth_not_bool",
                   Base("scenes: [P1]\nmethods:\n  - {method: test-straight, smooth: yes}\n"), 7,
                   "true or false"},
