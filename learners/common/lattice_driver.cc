@@ -94,10 +94,13 @@ method::MethodResult SolveOnLattice(const geometry::Problem& problem, const meth
   parts.RecordSetup(t0, &result);
 
   bool converged = false;
+  const bool given = !load && parts.given();
   if (load) {
     const std::string scene = parts.policy_file().Install();
     NoteLoadedPolicy(config.policy, scene, problem, &result);
     parts.AfterLoading(&result);
+  } else if (given) {
+    parts.AfterGiven(&result);
   } else {
     if (!parts.BeforeTraining(budget, t0, &result)) return result;
     converged = TrainUntilConverged(*agent, mdp, lattice_options.convergence, budget, t0, &result);
@@ -108,6 +111,8 @@ method::MethodResult SolveOnLattice(const geometry::Problem& problem, const meth
   if (!config.save.empty()) parts.policy_file().Save(config.save, problem, shape, config.settings);
   if (load) {
     FinishLoadedResult(rollout, t0, &result);
+  } else if (given) {
+    FinishLoadedResult(rollout, t0, &result, "the given policy's");
   } else {
     FinishTrainedResult(converged, rollout, t0, &result);
   }

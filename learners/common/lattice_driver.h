@@ -125,6 +125,12 @@ class LatticeSolveParts {
   virtual void AfterTraining(method::MethodResult* /*result*/) {}
   /// After the policy was loaded instead of trained.
   virtual void AfterLoading(method::MethodResult* /*result*/) {}
+  /// Whether the agent comes with its policy (a Python policy evaluated without a trainer): it
+  /// is then neither read from a file nor trained, and its greedy rollout is judged as a loaded
+  /// policy's, by the same rule (FinishLoadedResult).
+  virtual bool given() const { return false; }
+  /// After a given policy was taken as it is (given()).
+  virtual void AfterGiven(method::MethodResult* /*result*/) {}
   /// The greedy rollout that is the result, with its path: by default the agent's
   /// GreedyRollout through AttachGreedyPath.
   virtual const Rollout& FinalRollout(const geometry::Problem& problem, const LatticeMdp& mdp,

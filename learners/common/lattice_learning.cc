@@ -255,11 +255,11 @@ void NoteLoadedPolicy(const std::string& path, const std::string& trained_scene,
   }
 }
 
-void FinishLoadedResult(const Rollout& rollout, Clock::time_point t0,
-                        method::MethodResult* result) {
+void FinishLoadedResult(const Rollout& rollout, Clock::time_point t0, method::MethodResult* result,
+                        const char* whose) {
   result->status = rollout.reached_goal ? method::Status::kExact : method::Status::kApproximate;
   if (!rollout.reached_goal) {
-    AppendNote(std::string("the loaded policy's greedy rollout does not reach the goal (it ") +
+    AppendNote(std::string(whose) + " greedy rollout does not reach the goal (it " +
                    (rollout.collided ? "collides"
                     : rollout.looped ? "loops"
                                      : "stops") +

@@ -244,8 +244,10 @@ void NoteLoadedPolicy(const std::string& path, const std::string& trained_scene,
                       const geometry::Problem& problem, method::MethodResult* result);
 
 /// The status of a loaded policy: exact when its greedy rollout reaches the goal, else
-/// approximate, with a note saying how the rollout ends. Sets planning_time_s.
-void FinishLoadedResult(const Rollout& rollout, Clock::time_point t0, method::MethodResult* result);
+/// approximate, with a note saying how the rollout ends (`whose` names the policy in it).
+/// Sets planning_time_s.
+void FinishLoadedResult(const Rollout& rollout, Clock::time_point t0, method::MethodResult* result,
+                        const char* whose = "the loaded policy's");
 
 /// Appends `note` to result->note ("; "-separated).
 void AppendNote(const std::string& note, method::MethodResult* result);
