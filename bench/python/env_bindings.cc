@@ -60,21 +60,22 @@ std::unique_ptr<DriveEnv> MakeDriveEnv(const ScenePtr& scene,
   return env;
 }
 
-std::shared_ptr<const LatticeSetup> MakeLattice(const ScenePtr& scene, const py::dict& params) {
+void ConfigureLattice(const py::dict& settings, learners::LatticeLearnerOptions* options,
+                      method::ParamSet* params, LatticeChoice* choice) {
   using learners::Condition;
-  auto s = std::make_shared<LatticeSetup>();
   py::dict rest;
-  std::string preset = "tabular", condition;
-  for (const auto& [k, v] : params) {
+  std::string condition;
+  for (const auto& [k, v] : settings) {
     const std::string key = py::str(k).cast<std::string>();
     if (key == "preset") {
-      preset = SettingText(v);
+      choice->preset = SettingText(v);
     } else if (key == "condition") {
       condition = SettingText(v);
     } else {
       rest[k] = v;
     }
   }
+  const std::string& preset = choice->preset;
   if (preset != "tabular" && preset != "network") {
     throw method::ConfigError("", 0, "lattice: preset expects one of: tabular, network");
   }
@@ -84,16 +85,23 @@ std::shared_ptr<const LatticeSetup> MakeLattice(const ScenePtr& scene, const py:
     if (condition == kConditions[i]) c = i;
   }
   if (c < 0) throw method::ConfigError("", 0, "lattice: condition expects one of: M1, ..., M6");
-  s->options = preset == "network" ? learners::NetworkLearnerPreset(static_cast<Condition>(c))
-                                   : learners::ConditionPreset(static_cast<Condition>(c));
-  method::ParamSet p;
-  s->options.Declare(p, {false, false});
+  choice->condition = kConditions[c];
+  *options = preset == "network" ? learners::NetworkLearnerPreset(static_cast<Condition>(c))
+                                 : learners::ConditionPreset(static_cast<Condition>(c));
+  options->Declare(*params, {false, false});
   for (const auto& [k, v] : SettingsText(rest)) {
-    const std::string bad = p.Set(k, v);
+    const std::string bad = params->Set(k, v);
     if (!bad.empty()) throw method::ConfigError("", 0, "lattice: " + bad);
   }
-  const std::string invalid = s->options.Validate();
+  const std::string invalid = options->Validate();
   if (!invalid.empty()) throw method::ConfigError("", 0, "lattice: " + invalid);
+}
+
+std::shared_ptr<const LatticeSetup> MakeLattice(const ScenePtr& scene, const py::dict& params) {
+  auto s = std::make_shared<LatticeSetup>();
+  method::ParamSet p;
+  LatticeChoice choice;
+  ConfigureLattice(params, &s->options, &p, &choice);
   s->mdp = std::make_unique<learners::LatticeMdp>(scene->problem, s->options.mdp);
   if (s->mdp->start_state() < 0) {
     throw method::ConfigError("", 0, "lattice: no lattice point near enough to the start");

@@ -14,6 +14,7 @@
 #include "learners/env/drive_env.h"
 #include "learners/env/lattice_features.h"
 #include "learners/env/lattice_mdp.h"
+#include "method/params.h"
 
 namespace planbench::python {
 
@@ -28,6 +29,21 @@ learners::DriveEnvOptions DriveOptions(const pybind11::dict& params);
 std::unique_ptr<learners::DriveEnv> MakeDriveEnv(const ScenePtr& scene,
                                                  const learners::DriveEnvOptions& options);
 
+/// What a lattice setting was built from: its preset and its condition (M1..M6).
+struct LatticeChoice {
+  std::string preset = "tabular";
+  std::string condition;  ///< as resolved: the preset's own (M1, network M4) when not given
+};
+
+/// Table 1's lattice options from Python settings: `preset` (tabular: q-learning's shared
+/// defaults; network: the DQN family's) and `condition` first, then the lattice learners'
+/// parameters by name, declared onto `params` (the MDP, rewards, field, episode cap and
+/// convergence window; no exploration or Q-values: the agent is Python's). make("lattice") and
+/// evaluate(env="lattice") read the same settings the same way. method::ConfigError when
+/// refused, with the ParamSet's message.
+void ConfigureLattice(const pybind11::dict& settings, learners::LatticeLearnerOptions* options,
+                      method::ParamSet* params, LatticeChoice* choice);
+
 /// The lattice MDP, its features and the episode cap of one scene and setting.
 struct LatticeSetup {
   learners::LatticeLearnerOptions options;
@@ -35,8 +51,7 @@ struct LatticeSetup {
   std::unique_ptr<learners::LatticeFeatures> features;
   long max_steps = 0;
 };
-/// Table 1's lattice MDP: `preset` (tabular: q-learning's shared defaults; network: the DQN
-/// family's) and `condition` (M1..M6) first, then the lattice learners' parameters by name.
+/// Table 1's lattice MDP of the settings that ConfigureLattice reads.
 std::shared_ptr<const LatticeSetup> MakeLattice(const ScenePtr& scene,
                                                 const pybind11::dict& params);
 
