@@ -2,7 +2,8 @@
 # assembled in ${PLANBENCH_PYTHON_DIR}/planbench so that the build tree imports it
 # (PYTHONPATH=build/python), and installed where /usr/bin/python3 finds it.
 pybind11_add_module(planbench_python MODULE NO_EXTRAS core_module.cc scene_bindings.cc method_bindings.cc
-  env_bindings.cc vec_env_bindings.cc evaluate_bindings.cc policy_method.cc)
+  env_bindings.cc vec_env_bindings.cc evaluate_bindings.cc policy_method.cc
+  lattice_policy_method.cc)
 target_link_libraries(planbench_python PRIVATE planbench::bench)
 set_target_properties(planbench_python PROPERTIES OUTPUT_NAME _core
   LIBRARY_OUTPUT_DIRECTORY ${PLANBENCH_PYTHON_DIR}/planbench)

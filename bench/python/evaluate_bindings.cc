@@ -12,6 +12,7 @@
 #include <vector>
 
 #include "bench/python/bindings.h"
+#include "bench/python/lattice_policy_method.h"
 #include "bench/python/policy_method.h"
 #include "bench/record_file.h"
 #include "bench/registry.h"
@@ -33,7 +34,7 @@ bool Exists(const std::string& path) {
 /// The directory's experiment so far (or a new one named after the label) with `label`'s
 /// configuration, the scenes and the planned runs added.
 results::ExperimentInfo Extend(const std::string& dir, const std::string& label,
-                               const PolicyMethod& m, const method::Budget& budget,
+                               const method::Method& m, const method::Budget& budget,
                                const std::map<std::string, std::string>& settings,
                                const std::vector<ScenePtr>& scenes,
                                const std::vector<uint64_t>& seeds) {
@@ -50,12 +51,22 @@ results::ExperimentInfo Extend(const std::string& dir, const std::string& label,
           dir + "/experiment.json", 0,
           "label '" + label + "' is method " + c->method + "'s there: choose another label");
     }
+    // One label, one environment: a drive policy's runs and a lattice policy's are different
+    // configurations (verify and report would mix them).
+    const auto was = c->params.find("env");
+    const std::string env_was = was == c->params.end() ? "drive" : was->second;
+    const std::string env = m.params().Values().at("env");
+    if (env_was != env) {
+      throw method::ConfigError(dir + "/experiment.json", 0,
+                                "label '" + label + "' is an env=" + env_was +
+                                    " policy's there, not env=" + env + ": choose another label");
+    }
   } else {
     results::ConfigInfo config;
     config.label = label;
     config.method = m.name();
     config.family = "learner";
-    config.kinematic = true;
+    config.kinematic = m.capabilities().kinematic;
     config.settings = settings;
     config.params = m.params().Values();
     config.budget = budget;
@@ -99,7 +110,8 @@ void RefuseRecorded(const std::string& records, const std::string& label,
 std::vector<std::string> Evaluate(const py::object& policy, const std::vector<ScenePtr>& scenes,
                                   const std::vector<uint64_t>& seeds, const std::string& out,
                                   const std::string& label, const py::object& train,
-                                  const py::dict& params, std::optional<double> time_limit_s,
+                                  const std::string& env, const py::dict& params,
+                                  std::optional<double> time_limit_s,
                                   std::optional<long> max_episodes, bool report) {
   if (label.empty()) throw method::ConfigError("evaluate", 0, "label must not be empty");
   if (bench::FindMethod(label) != nullptr) {
@@ -109,8 +121,20 @@ std::vector<std::string> Evaluate(const py::object& policy, const std::vector<Sc
   if (scenes.empty() || seeds.empty()) {
     throw method::ConfigError("evaluate", 0, "give at least one scene and one seed");
   }
+  if (env != "drive" && env != "lattice") {
+    throw method::ConfigError("evaluate", 0,
+                              "env expects one of: drive, lattice (got '" + env + "')");
+  }
   const auto settings = SettingsText(params);
-  auto make = [&] {
+  auto make = [&]() -> std::unique_ptr<method::Method> {
+    if (env == "lattice") {
+      // The lattice's settings are read as make("lattice") reads them (preset and condition
+      // first), when the method is made.
+      auto m = std::make_unique<LatticePolicyMethod>(policy, train, params);
+      const std::string invalid = m->Validate();
+      if (!invalid.empty()) throw method::ConfigError("", 0, "evaluate: " + invalid);
+      return m;
+    }
     auto m = std::make_unique<PolicyMethod>(policy, train);
     for (const auto& [k, v] : settings) {
       const std::string bad = m->params().Set(k, v);
@@ -157,8 +181,9 @@ std::vector<std::string> Evaluate(const py::object& policy, const std::vector<Sc
 
 void BindEvaluate(py::module_& m) {
   BindTrainingLog(m);
+  BindLatticeTrainingLog(m);
   m.def("_evaluate", &Evaluate, py::arg("policy"), py::arg("scenes"), py::arg("seeds"),
-        py::arg("out"), py::arg("label"), py::arg("train"), py::arg("params"),
+        py::arg("out"), py::arg("label"), py::arg("train"), py::arg("env"), py::arg("params"),
         py::arg("time_limit_s"), py::arg("max_episodes"), py::arg("report"));
   m.def(
       "_report",

@@ -111,6 +111,7 @@ PolicyMethod::PolicyMethod(py::object policy, py::object train)
   options_.env.Declare(params());
   auto& p = params();
   learners::DeclareTrajectoryConvergence(p, &options_.convergence);
+  p.Declare("env", &env_, "the environment the policy acts in", {"drive"});
 }
 
 method::Capabilities PolicyMethod::capabilities() const {

@@ -33,6 +33,8 @@ class PolicyMethod : public method::Method {
 
  private:
   Options options_;
+  std::string env_ =
+      "drive";  ///< in the record's params, beside env=lattice's (lattice_policy_method.h)
   pybind11::object policy_, train_;
 };
 

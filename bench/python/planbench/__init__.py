@@ -3,7 +3,8 @@ and run records (CONTRACTS.md, "Python module"). See README.md, "Python module".
 import json as _json
 
 from . import _core
-from ._core import Scene, TrainingLog, World, builtin_scenes, load_scene, method_info, methods
+from ._core import (LatticeTrainingLog, Scene, TrainingLog, World, builtin_scenes, load_scene,
+                    method_info, methods)
 from .envs import DriveEnv, LatticeEnv, make
 from .evaluate import evaluate, report
 from .spaces import GYMNASIUM
@@ -25,6 +26,6 @@ def plan(scene, method, seed=1, time_limit_s=None, params=None, max_episodes=Non
     return _json.loads(text)
 
 
-__all__ = ["DriveEnv", "LatticeEnv", "Scene", "TrainingLog", "VecEnv", "World", "GYMNASIUM",
+__all__ = ["DriveEnv", "LatticeEnv", "LatticeTrainingLog", "Scene", "TrainingLog", "VecEnv", "World", "GYMNASIUM",
            "builtin_scenes", "evaluate", "load_scene", "make", "make_vec", "method_info",
            "methods", "plan", "report"]
