@@ -345,6 +345,8 @@ void BindEnvs(py::module_& m) {
                              [](const LatticeCore& c) { return c.setup().features->names(); })
       .def_property_readonly("max_episode_steps",
                              [](const LatticeCore& c) { return c.setup().max_steps; })
+      .def_property_readonly("discount",
+                             [](const LatticeCore& c) { return c.setup().options.mdp.discount; })
       .def_property_readonly("state", [](const LatticeCore& c) { return c.state().state; })
       .def_property_readonly("pose", [](const LatticeCore& c) {
         const auto p = c.setup().mdp->StatePose(c.state().state);

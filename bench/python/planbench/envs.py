@@ -77,6 +77,9 @@ class LatticeEnv(Env):
         self.observation_space = Box(-1.0, 1.0, shape=(n,), dtype=np.float32)
         self.action_space = Discrete(self._core.num_actions)
         self.max_episode_steps = self._core.max_episode_steps
+        # The MDP's gamma (the preset's, or discount=): an agent bootstraps with the one its
+        # built-in counterpart uses.
+        self.discount = self._core.discount
         self.step = self._core.step
 
     def reset(self, *, seed=None, options=None):
