@@ -26,6 +26,6 @@ def plan(scene, method, seed=1, time_limit_s=None, params=None, max_episodes=Non
     return _json.loads(text)
 
 
-__all__ = ["DriveEnv", "LatticeEnv", "LatticeTrainingLog", "Scene", "TrainingLog", "VecEnv", "World", "GYMNASIUM",
-           "builtin_scenes", "evaluate", "load_scene", "make", "make_vec", "method_info",
-           "methods", "plan", "report"]
+__all__ = ["DriveEnv", "LatticeEnv", "LatticeTrainingLog", "Scene", "TrainingLog", "VecEnv",
+           "World", "GYMNASIUM", "builtin_scenes", "evaluate", "load_scene", "make", "make_vec",
+           "method_info", "methods", "plan", "report"]
