@@ -4,7 +4,8 @@ add_library(planbench_results
   budget_curves.cc experiment_info.cc ompl_log.cc paper.cc run.cc stats.cc tools.cc
   # The report: its formatting, context and claims' statistics, then one file a section.
   report.cc report_claims.cc report_context.cc report_format.cc
-  report/amortised.cc report/claims.cc report/configurations.cc report/equal_budgets.cc
+  report/amortised.cc report/claims.cc report/claims_scenes.cc
+  report/configurations.cc report/equal_budgets.cc
   report/families.cc report/files.cc report/generalisation.cc report/header.cc report/learners.cc
   report/paper_tables.cc report/scenes.cc report/statuses.cc)
 add_library(planbench::results ALIAS planbench_results)

@@ -27,6 +27,7 @@ constexpr Section kSections[] = {
     report::Generalisation,
     report::AmortisedPlanning,
     report::Claims,
+    report::ClaimsAcrossScenes,
     report::Files,
 };
 // clang-format on

@@ -37,6 +37,17 @@ std::string EffectText(const TestResult& t) {
   return ChangeText(t.effect.estimate, t.effect.ci) + " (change of means)";
 }
 
+std::vector<TestResult> EvaluateClaim(const paper::Claim& claim, const std::string& scene,
+                                      const std::vector<Run>& runs, const ExperimentInfo& info,
+                                      const ReportOptions& options) {
+  std::vector<TestResult> results;
+  for (const auto& pt : claim.tests) {
+    results.push_back(
+        EvaluateTest(pt.base, pt.other, pt.metric, pt.expected_sign, scene, runs, info, options));
+  }
+  return results;
+}
+
 std::vector<std::string> TestRow(const TestResult& t, const paper::Test& pt) {
   const bool tested = t.n_base >= 2 && t.n_other >= 2;
   const std::string means =

@@ -22,6 +22,12 @@ std::string VerdictText(Verdict v, const TestResult* t);
 /// medians)" or "-53.0% [-55.1%, -50.9%] (change of means)".
 std::string EffectText(const TestResult& t);
 
+/// A claim's tests on one scene, in the claim's order: EvaluateTest of each. The claims section
+/// reads each claim on the scene of what it compares; the claims across scenes on every scene.
+std::vector<TestResult> EvaluateClaim(const paper::Claim& claim, const std::string& scene,
+                                      const std::vector<Run>& runs, const ExperimentInfo& info,
+                                      const ReportOptions& options);
+
 /// The header of a table of tests (TestRow's cells).
 const std::vector<std::string>& TestHeader();
 /// One test of report.md's tables: the paper's change beside ours, the test and its verdict.

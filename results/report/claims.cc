@@ -59,11 +59,10 @@ void Claims(ReportContext& ctx) {
   std::vector<std::string> verdicts;
   for (const auto& [claim_ptr, scene] : order) {
     const paper::Claim& claim = *claim_ptr;
-    std::vector<TestResult> results;
-    for (const auto& pt : claim.tests) {
-      results.push_back(EvaluateTest(pt.base, pt.other, pt.metric, pt.expected_sign, scene,
-                                     ctx.runs, ctx.info, ctx.options));
-      auto row = TestRow(results.back(), pt);
+    const std::vector<TestResult> results =
+        EvaluateClaim(claim, scene, ctx.runs, ctx.info, ctx.options);
+    for (size_t i = 0; i < results.size(); ++i) {
+      auto row = TestRow(results[i], claim.tests[i]);
       row.insert(row.begin(), claim.id);
       rows.push_back(row);
     }

@@ -35,6 +35,9 @@ void Generalisation(ReportContext& ctx);
 void AmortisedPlanning(ReportContext& ctx);
 /// The paper's directional claims, each on the scene of what it compares (claims.csv).
 void Claims(ReportContext& ctx);
+/// Claims 1-5 on every scene where all of an agent's Table 1 rows ran: per claim and agent,
+/// the verdict on each scene and the count of scenes where it holds (claims_scenes.csv).
+void ClaimsAcrossScenes(ReportContext& ctx);
 /// The files of the run directory.
 void Files(ReportContext& ctx);
 
