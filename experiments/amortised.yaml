@@ -15,6 +15,7 @@ format: planbench-experiment/1
 name: amortised
 seeds: 5
 budget: {time_limit_s: 1, memory_limit_mb: 2048}
+include: [amortised-ddpg.yaml]
 scenes:
   - {generate: {seed: 2001}}
   - {generate: {seed: 2002}}
@@ -49,3 +50,4 @@ scenes:
 methods:
   - {method: hrl-ddpg, budget: {time_limit_s: 60}}
   - {method: rrt-star, label: rrt-star-first, set: {stop_on_first_solution: on}}
+  - {method: astar}

@@ -46,6 +46,13 @@ int Successes(const Group& group) {
       std::count_if(group.begin(), group.end(), [](const Run* r) { return r->solved; }));
 }
 
+bool Collided(const Run& r) {
+  if (r.path_valid && !*r.path_valid) return true;
+  const auto it = r.extra.find("rollout_collided");
+  if (it != r.extra.end() && it->second > 0) return true;
+  return r.note.find("rollout collides") != std::string::npos;
+}
+
 std::vector<double> SolvedValues(const Group& g, const std::string& key) {
   std::vector<double> v;
   for (const Run* r : g) {

@@ -54,6 +54,11 @@ std::vector<double> Present(const Group& group, const std::string& key);
 std::vector<double> SolvedValues(const Group& g, const std::string& key);
 /// How many runs solved.
 int Successes(const Group& group);
+/// Whether a query run collided: its returned path collides, or the method says that its
+/// rollout does (ddpg's note "... rollout collides"; extra `rollout_collided` > 0). The
+/// generalisation and amortised sections both count these beside success: a fast answer that
+/// collides is not a win.
+bool Collided(const Run& r);
 
 /// Labels of the experiment that have planned runs on a scene, in configuration order.
 std::vector<const ConfigInfo*> ConfigsOn(const ExperimentInfo& info, const std::string& scene);

@@ -9,15 +9,6 @@ namespace planbench::results::report {
 
 namespace {
 
-/// Whether a query run collided: its returned path collides, or the method says that its
-/// rollout does (ddpg's note "... rollout collides"; extra `rollout_collided` > 0).
-bool Collided(const Run& r) {
-  if (r.path_valid && !*r.path_valid) return true;
-  const auto it = r.extra.find("rollout_collided");
-  if (it != r.extra.end() && it->second > 0) return true;
-  return r.note.find("rollout collides") != std::string::npos;
-}
-
 /// "8 exact, 2 timeout" for the statuses of some runs.
 std::string StatusCounts(const std::vector<const Run*>& runs) {
   std::map<std::string, int> counts;

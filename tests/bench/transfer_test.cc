@@ -100,13 +100,19 @@ TEST(TransferRun, EachSeedTrainsOnceFirstAndEveryTestSceneLoadsWhatItSaved) {
       << report;
   EXPECT_NE(report.find("(2 exact)"), std::string::npos) << "the training time, apart";
   EXPECT_NE(report.find("## Amortised planning"), std::string::npos);
-  EXPECT_NE(report.find("**test-transfer** (test-transfer) against `rrt-star` on 2 queries: "
-                        "median ratio"),
+  // One line per query set, named by its queries, with success and collisions beside the times.
+  EXPECT_NE(report.find("### 2 queries (q1, q2)\n"), std::string::npos) << report;
+  EXPECT_NE(report.find("- **test-transfer** (test-transfer; trained on gen-train): solved 4 of 4 "
+                        "runs (2 of 2 queries), 0 colliding; median query time "),
             std::string::npos)
       << report;
+  EXPECT_NE(report.find("against `rrt-star`'s first solution median ratio **"), std::string::npos)
+      << report;
+  EXPECT_NE(report.find("break-even against `rrt-star`: "), std::string::npos) << report;
   const auto csv = Lines(ReadText(out + "/amortised.csv"));
   ASSERT_EQ(csv.size(), 3u);
-  EXPECT_EQ(csv[1].rfind("test-transfer,rrt-star,q1,2,2,", 0), 0u) << csv[1];
+  EXPECT_EQ(csv[1].rfind("test-transfer,rrt-star,\"2 queries (q1, q2)\",q1,2,2,0,", 0), 0u)
+      << csv[1];
   const auto gen = Lines(ReadText(out + "/generalisation.csv"));
   ASSERT_EQ(gen.size(), 4u);
   EXPECT_EQ(gen[1].rfind("test-transfer,test-transfer,gen-train,2,4,4,0,", 0), 0u) << gen[1];
