@@ -6,6 +6,12 @@
 # agent, the verdict on each scene (the tests of the claims section, read on that scene) and the
 # number of scenes on which it holds, so that a verdict reads as the scene's or the method's.
 #   planbench run experiments/claims-scenes.yaml --out out/claims-scenes --jobs 1
+# Measured 2026-12-21 (the shared 2-core machine, load 4-6, a build beside it, --jobs 1): the
+# 1560 runs take 13.3 minutes (a q-learning run 0.005-0.54 s, an hrl-ddpg run 0.03-9.8 s of
+# planning time), the report with its figures of 13 scenes 50 s. 171 runs do not solve: 140
+# infeasible, the goal off the step-3 lattice (M4, M6 and their hrl twins on random-3003 and
+# -3004, M3, M4, M6 and theirs on random-3010), and 31 timeouts (hrl-M3, hrl-M4, hrl-M6 on
+# random-3009 never converge in 5000 episodes; one hrl-M1 run on random-3005).
 format: planbench-experiment/1
 name: claims-scenes
 seeds: 10                      # seeds 1..10
