@@ -18,6 +18,10 @@ DIR/records.jsonl (one run record a line) and the report's CSV tables, and write
   budget_SCENE.png    equal-budget curves: success rate and median best path length against
                       time, every configuration on one log axis (from budget_curves.csv)
   budget_work_SCENE.png  the same against collision checks (from budget_work_curves.csv)
+  generalisation.png  held-out success against the number of training scenes, one line per
+                      method that trained on two or more train sets of different sizes, with
+                      its 95% interval over the seeds; the other methods on the test scenes as
+                      horizontal references
 Every figure is drawn from the records; nothing is drawn for data that is not there.
 """
 
@@ -475,6 +479,79 @@ def budget_figures(out_dir, out, work=False):
     return made
 
 
+def seed_bootstrap(rates, resamples=2000, confidence=0.95):
+    """The mean of per-seed success rates with its percentile-bootstrap interval (seeds
+    resampled, fixed generator): a seed is one trained policy, so the seed, not the run, is the
+    unit that varies."""
+    import random
+    rng = random.Random(1)
+    n = len(rates)
+    mean = sum(rates) / n
+    if n < 2:
+        return mean, mean, mean
+    means = sorted(sum(rng.choice(rates) for _ in range(n)) / n for _ in range(resamples))
+    lo = means[int(math.floor((1 - confidence) / 2 * (resamples - 1)))]
+    hi = means[int(math.ceil((1 + confidence) / 2 * (resamples - 1)))]
+    return mean, lo, hi
+
+
+def generalisation_figure(info, records, out):
+    """generalisation.png: per method that trains (configurations with a train_set), held-out
+    success (runs solved / runs on the test scenes, per seed, then the mean over seeds) against
+    the size of its train set, with the seeds' 95% bootstrap interval; drawn only when a method
+    trained on two or more sizes. The configurations without a train set on the same scenes
+    (astar, rrt-star) are horizontal lines at their success rate."""
+    sizes = {t["name"]: len(t["scenes"]) for t in info.get("train_sets", [])}
+    trained = {c["label"]: c for c in info["configs"] if c.get("train_set") in sizes}
+    test_scenes = {scene for label, scene, _ in info["runs"] if label in trained}
+    by_label = {}
+    for r in records:
+        if r.get("kind") or r["scene"] not in test_scenes:
+            continue
+        by_label.setdefault(r["label"], []).append(r)
+    lines = {}
+    for label, c in trained.items():
+        per_seed = {}
+        for r in by_label.get(label, []):
+            per_seed.setdefault(r["seed"], []).append(bool(r["solved"]))
+        if per_seed:
+            rates = [100.0 * sum(v) / len(v) for v in per_seed.values()]
+            lines.setdefault(c["method"], []).append((sizes[c["train_set"]],) + seed_bootstrap(rates)
+                                                     + (len(rates),))
+    lines = {m: sorted(pts) for m, pts in lines.items() if len({p[0] for p in pts}) >= 2}
+    if not lines:
+        return None
+    fig, ax = plt.subplots(figsize=(8, 5), constrained_layout=True)
+    colours = plt.get_cmap("tab10")
+    for i, (method, pts) in enumerate(sorted(lines.items())):
+        x = [p[0] for p in pts]
+        mean = [p[1] for p in pts]
+        ax.plot(x, mean, "o-", color=colours(i), lw=1.8,
+                label="%s (%s seeds)" % (method, "/".join(sorted({str(p[4]) for p in pts}))))
+        ax.fill_between(x, [p[2] for p in pts], [p[3] for p in pts], color=colours(i), alpha=0.2)
+    refs = [c for c in info["configs"] if c["label"] not in trained and c["label"] in by_label]
+    for j, c in enumerate(refs):
+        runs = by_label[c["label"]]
+        rate = 100.0 * sum(bool(r["solved"]) for r in runs) / len(runs)
+        ax.axhline(rate, color="0.3", ls=["--", ":", "-."][j % 3], lw=1.2,
+                   label="%s (no training): %.0f%%" % (c["label"], rate))
+    ax.set_xscale("log", base=2)
+    xs = sorted({p[0] for pts in lines.values() for p in pts})
+    ax.set_xticks(xs)
+    ax.set_xticklabels([str(v) for v in xs])
+    ax.set_ylim(-3, 103)
+    ax.set_xlabel("training scenes (log)")
+    ax.set_ylabel("held-out runs solved (%), mean over seeds")
+    ax.set_title("Success on %d held-out scenes against the number of training scenes\n"
+                 "(band: 95%% bootstrap interval over the seeds, each seed one trained policy)"
+                 % len(test_scenes), fontsize=10)
+    ax.grid(True, which="both", alpha=0.25)
+    ax.legend(fontsize=8, loc="lower right")
+    fig.savefig(os.path.join(out, "generalisation.png"), dpi=110)
+    plt.close(fig)
+    return "generalisation.png"
+
+
 def safe(name):
     s = "".join(c if c.isalnum() or c in "-_." else "_" for c in name)
     return "_" + s if not s or s[0] == "." else s
@@ -519,6 +596,9 @@ def main():
     if name:
         made.append(name)
     made += budget_figures(out_dir, out)
+    name = generalisation_figure(info, records, out)
+    if name:
+        made.append(name)
     if os.path.exists(os.path.join(out_dir, "budget_work_curves.csv")):
         made += budget_figures(out_dir, out, work=True)
     print("figures.py: %d figures in %s" % (len(made), out))

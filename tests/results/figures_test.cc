@@ -67,6 +67,45 @@ TEST(Figures, DrawsTable1AndTheLearnersWithHrlDdpgAndDdpg) {
   }
 }
 
+TEST(Figures, DrawsHeldOutSuccessAgainstTheNumberOfTrainingScenes) {
+  if (std::system("/usr/bin/python3 -c 'import matplotlib' >/dev/null 2>&1") != 0) {
+    GTEST_SKIP() << "/usr/bin/python3 with matplotlib (Debian python3-matplotlib) is not installed";
+  }
+  // ddpg trained on 3 and on 6 scenes (two train sets), tested on P1-P3 beside astar: the
+  // figure's two points of one line and astar's horizontal reference.
+  testing::Fixture f;
+  f.info.name = "curve";
+  f.info.file = "curve.yaml";
+  f.info.scenes = {testing::PaperScene("P1"), testing::PaperScene("P2"), testing::PaperScene("P3")};
+  f.info.train_sets = {{"curve-3-train", {"g1", "g2", "g3"}, {}},
+                       {"curve-6-train", {"g1", "g2", "g3", "g4", "g5", "g6"}, {}}};
+  for (const char* n : {"3", "6"}) {
+    f.info.configs.push_back(testing::Config(std::string("ddpg-") + n, "ddpg", "learner"));
+    f.info.configs.back().train_set = std::string("curve-") + n + "-train";
+  }
+  f.info.configs.push_back(testing::Config("astar", "astar", "grid"));
+  testing::RecordMaker maker(f, 9);
+  for (const char* scene : {"P1", "P2", "P3"}) {
+    for (int seed = 1; seed <= 3; ++seed) {
+      const bool hard = std::string(scene) == "P3";
+      maker.Add("ddpg-3", "ddpg", scene, seed, {0.01, 0, 0, 200, 5, -10}, true, false, !hard);
+      maker.Add("ddpg-6", "ddpg", scene, seed, {0.01, 0, 0, 200, 5, -10}, true, false,
+                !hard || seed == 1);
+      maker.Add("astar", "astar", scene, seed, {0.02, 0, 0, 190, 2, 0}, false, false, true);
+    }
+  }
+  TempDir dir;
+  std::ofstream(dir.path() + "/experiment.json") << ToJson(f.info).dump();
+  {
+    std::ofstream records(dir.path() + "/records.jsonl");
+    for (const auto& r : f.records) records << r.dump() << "\n";
+  }
+  WriteReport(dir.path(), f.info, f.runs, ReportOptions{});
+  const ToolOutcome out = DrawFigures(dir.path());
+  ASSERT_TRUE(out.ok) << out.message << "\n" << testing::ReadText(dir.path() + "/tools.log");
+  EXPECT_TRUE(Exists(dir.path() + "/figures/generalisation.png"));
+}
+
 TEST(Figures, ExperimentInfoRoundTripsThroughJson) {
   const auto f = MakeFixture(2);
   const ExperimentInfo back = ExperimentInfoFromJson(ToJson(f.info));
