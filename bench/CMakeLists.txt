@@ -1,4 +1,4 @@
-add_library(planbench_bench commands.cc list_command.cc check_command.cc plan_command.cc experiment.cc experiment_info.cc movingai_command.cc
+add_library(planbench_bench commands.cc list_command.cc check_command.cc plan_command.cc experiment.cc experiment_scenes.cc experiment_info.cc movingai_command.cc
   record.cc registry.cc solve.cc closed_loop.cc replanner.cc tracker.cc
   progress.cc record_file.cc report.cc run_child.cc run_command.cc run_pool.cc runner.cc
   scene_options.cc shard.cc test_methods.cc verify_command.cc

@@ -16,6 +16,7 @@
 #include <tuple>
 
 #include "bench/closed_loop.h"
+#include "bench/experiment_reader.h"
 #include "bench/registry.h"
 #include "maps/generator.h"
 #include "maps/input.h"
@@ -24,111 +25,14 @@
 namespace planbench::bench {
 namespace {
 
+using experiment_internal::Canonical;
+using experiment_internal::Directory;
+using experiment_internal::Reader;
+using experiment_internal::ReadScene;
+using experiment_internal::Relative;
 using method::ConfigError;
 
 constexpr const char* kFormat = "planbench-experiment/1";
-
-std::string Directory(const std::string& path) {
-  const auto slash = path.rfind('/');
-  return slash == std::string::npos ? "." : path.substr(0, slash);
-}
-
-std::string Relative(const std::string& base_file, const std::string& path) {
-  return !path.empty() && path[0] == '/' ? path : Directory(base_file) + "/" + path;
-}
-
-std::string Canonical(const std::string& path) {
-  char buf[PATH_MAX];
-  return ::realpath(path.c_str(), buf) ? std::string(buf) : path;
-}
-
-/// Walks one file's YAML tree; every failure names the file and the node's line.
-class Reader {
- public:
-  explicit Reader(std::string file) : file_(std::move(file)) {}
-
-  int Line(const YAML::Node& node) const {
-    const int line = node.Mark().line;
-    return line >= 0 ? line + 1 : 0;
-  }
-  std::string Where(const YAML::Node& node) const {
-    return file_ + ":" + std::to_string(std::max(1, Line(node)));
-  }
-  [[noreturn]] void Fail(const YAML::Node& node, const std::string& what) const {
-    throw ConfigError(file_, Line(node), what);
-  }
-
-  void ExpectMap(const YAML::Node& node, const std::string& where,
-                 const std::set<std::string>& required,
-                 const std::set<std::string>& optional) const {
-    if (!node.IsMap()) Fail(node, where + " must be a mapping");
-    for (const auto& kv : node) {
-      if (!kv.first.IsScalar()) Fail(kv.first, where + " has a key that is not a name");
-      const std::string key = kv.first.Scalar();
-      if (!required.count(key) && !optional.count(key)) {
-        std::string valid;
-        for (const auto* set : {&required, &optional}) {
-          for (const auto& k : *set) valid += (valid.empty() ? "" : ", ") + k;
-        }
-        Fail(kv.first, "unknown key '" + key + "' in " + where + " (valid: " + valid + ")");
-      }
-    }
-    for (const auto& key : required) {
-      if (!node[key]) Fail(node, "missing key '" + key + "' in " + where);
-    }
-  }
-
-  std::string Text(const YAML::Node& node, const std::string& what) const {
-    if (!node.IsScalar() || node.Scalar().empty()) Fail(node, what + " must be a non-empty string");
-    return node.Scalar();
-  }
-
-  double Number(const YAML::Node& node, const std::string& what) const {
-    if (!node.IsScalar()) Fail(node, what + " must be a number");
-    const std::string& s = node.Scalar();
-    char* end = nullptr;
-    const double v = std::strtod(s.c_str(), &end);
-    if (s.empty() || end != s.c_str() + s.size())
-      Fail(node, what + " must be a number, not '" + s + "'");
-    if (!std::isfinite(v)) Fail(node, what + " must be finite, not " + s);
-    return v;
-  }
-
-  double Positive(const YAML::Node& node, const std::string& what) const {
-    const double v = Number(node, what);
-    if (!(v > 0.0)) Fail(node, what + " must be > 0, not " + node.Scalar());
-    return v;
-  }
-
-  long long Integer(const YAML::Node& node, const std::string& what, long long min,
-                    long long max = LLONG_MAX) const {
-    if (!node.IsScalar()) Fail(node, what + " must be an integer");
-    const std::string& s = node.Scalar();
-    char* end = nullptr;
-    errno = 0;
-    const long long v = std::strtoll(s.c_str(), &end, 10);
-    if (s.empty() || end != s.c_str() + s.size() || errno == ERANGE) {
-      Fail(node, what + " must be an integer, not '" + s + "'");
-    }
-    if (v < min) Fail(node, what + " must be >= " + std::to_string(min) + ", not " + s);
-    if (v > max) Fail(node, what + " must be at most " + std::to_string(max) + ", not " + s);
-    return v;
-  }
-
-  bool Bool(const YAML::Node& node, const std::string& what) const {
-    if (node.IsScalar()) {
-      const std::string& s = node.Scalar();
-      if (s == "true") return true;
-      if (s == "false") return false;
-    }
-    Fail(node, what + " must be true or false");
-  }
-
-  const std::string& file() const { return file_; }
-
- private:
-  std::string file_;
-};
 
 bool SafeLabel(const std::string& label) {
   return !label.empty() && std::all_of(label.begin(), label.end(), [](char c) {
@@ -176,187 +80,19 @@ std::vector<uint64_t> ReadSeeds(const Reader& r, const YAML::Node& node) {
   return seeds;
 }
 
-geometry::Vec2 ReadPoint(const Reader& r, const YAML::Node& node, const std::string& what) {
-  if (!node.IsSequence() || node.size() != 2) r.Fail(node, what + " must be [x, y]");
-  return {r.Number(node[0], what + " x"), r.Number(node[1], what + " y")};
-}
-
-/// A range `[low, high]`, or one number for both (`mover_speed: 5`), of positive numbers.
-void ReadRange(const Reader& r, const YAML::Node& node, const std::string& what, double* low,
-               double* high) {
-  if (node.IsSequence()) {
-    if (node.size() != 2) r.Fail(node, what + " must be a number or [low, high]");
-    *low = r.Positive(node[0], what + " low");
-    *high = r.Positive(node[1], what + " high");
-    if (*low > *high) r.Fail(node, what + ": low must not exceed high");
-  } else {
-    *low = *high = r.Positive(node, what);
+/// A method entry's `closed_loop:` mapping (ClosedLoopOptions::Set names a bad key or value).
+ClosedLoopOptions ReadClosedLoop(const Reader& r, const YAML::Node& loop) {
+  if (!loop.IsMap()) r.Fail(loop, "closed_loop must be a mapping of option: value");
+  ClosedLoopOptions o;
+  for (const auto& kv : loop) {
+    const std::string key = r.Text(kv.first, "a closed-loop option");
+    if (!kv.second.IsScalar()) r.Fail(kv.second, "closed_loop." + key + " must be a value");
+    const std::string bad = o.Set(key, kv.second.Scalar());
+    if (!bad.empty()) r.Fail(kv.second, bad);
   }
-}
-
-/// The generator's movers (maps::RandomSceneOptions): num_movers discs, their speed and radius
-/// ranges and DynaBARN's pattern (line: to and fro between two points of the bounds' edge;
-/// bounce: a constant velocity reflecting off the bounds).
-void ReadGeneratedMovers(const Reader& r, const YAML::Node& g, maps::RandomSceneOptions* o) {
-  if (g["num_movers"])
-    o->num_movers = static_cast<int>(
-        r.Integer(g["num_movers"], "generate.num_movers", 0, maps::kMaxGeneratedMovers));
-  if (g["mover_speed"])
-    ReadRange(r, g["mover_speed"], "generate.mover_speed", &o->mover_speed_min,
-              &o->mover_speed_max);
-  if (g["mover_radius"])
-    ReadRange(r, g["mover_radius"], "generate.mover_radius", &o->mover_radius_min,
-              &o->mover_radius_max);
-  if (g["mover_pattern"]) {
-    const std::string p = r.Text(g["mover_pattern"], "generate.mover_pattern");
-    if (p == "line") {
-      o->mover_pattern = maps::MoverPattern::kLine;
-    } else if (p == "bounce") {
-      o->mover_pattern = maps::MoverPattern::kBounce;
-    } else {
-      r.Fail(g["mover_pattern"], "generate.mover_pattern must be line or bounce, not '" + p + "'");
-    }
-  }
-}
-
-SceneEntry ReadGenerated(const Reader& r, const YAML::Node& node) {
-  r.ExpectMap(node, "a generated scene", {"generate"}, {"name"});
-  const YAML::Node g = node["generate"];
-  r.ExpectMap(g, "generate", {"seed"},
-              {"width", "height", "num_boxes", "num_circles", "min_size", "max_size", "start",
-               "goal", "goal_tolerance", "lattice_spacing", "max_attempts", "robot", "num_movers",
-               "mover_speed", "mover_radius", "mover_pattern"});
-  maps::RandomSceneOptions o;
-  const auto seed = static_cast<uint64_t>(r.Integer(g["seed"], "generate.seed", 0));
-  if (g["width"]) o.width = r.Positive(g["width"], "generate.width");
-  if (g["height"]) o.height = r.Positive(g["height"], "generate.height");
-  if (g["num_boxes"])
-    o.num_boxes = static_cast<int>(
-        r.Integer(g["num_boxes"], "generate.num_boxes", 0, maps::kMaxGeneratedObstacles));
-  if (g["num_circles"])
-    o.num_circles = static_cast<int>(
-        r.Integer(g["num_circles"], "generate.num_circles", 0, maps::kMaxGeneratedObstacles));
-  if (g["min_size"]) o.min_size = r.Positive(g["min_size"], "generate.min_size");
-  if (g["max_size"]) o.max_size = r.Positive(g["max_size"], "generate.max_size");
-  if (g["start"]) o.start = ReadPoint(r, g["start"], "generate.start");
-  if (g["goal"]) o.goal = ReadPoint(r, g["goal"], "generate.goal");
-  if (g["goal_tolerance"])
-    o.goal_tolerance = r.Positive(g["goal_tolerance"], "generate.goal_tolerance");
-  if (g["lattice_spacing"])
-    o.lattice_spacing = r.Positive(g["lattice_spacing"], "generate.lattice_spacing");
-  if (g["max_attempts"])
-    o.max_attempts = static_cast<int>(
-        r.Integer(g["max_attempts"], "generate.max_attempts", 1, maps::kMaxGeneratedAttempts));
-  if (g["robot"]) {
-    const YAML::Node robot = g["robot"];
-    r.ExpectMap(robot, "generate.robot", {}, {"radius", "wheel_base", "max_wheel_speed"});
-    if (robot["radius"]) o.robot.radius = r.Positive(robot["radius"], "generate.robot.radius");
-    if (robot["wheel_base"])
-      o.robot.wheel_base = r.Positive(robot["wheel_base"], "generate.robot.wheel_base");
-    if (robot["max_wheel_speed"]) {
-      o.robot.max_wheel_speed =
-          r.Positive(robot["max_wheel_speed"], "generate.robot.max_wheel_speed");
-    }
-  }
-  ReadGeneratedMovers(r, g, &o);
   const std::string bad = o.Validate();
-  if (!bad.empty()) r.Fail(g, "generate: " + bad);
-  SceneEntry e;
-  try {
-    e.scene = maps::GenerateRandomScene(seed, o);
-  } catch (const ConfigError& err) {
-    r.Fail(g, std::string("generate: ") + err.what());
-  }
-  if (node["name"]) {
-    e.scene.name = r.Text(node["name"], "name");
-    e.scene.source = e.scene.name;
-  }
-  std::ostringstream id;
-  id << "generate seed=" << seed << " width=" << o.width << " height=" << o.height
-     << " num_boxes=" << o.num_boxes << " num_circles=" << o.num_circles
-     << " min_size=" << o.min_size << " max_size=" << o.max_size << " start=" << o.start.x << ","
-     << o.start.y << " goal=" << o.goal.x << "," << o.goal.y
-     << " goal_tolerance=" << o.goal_tolerance << " lattice_spacing=" << o.lattice_spacing
-     << " max_attempts=" << o.max_attempts << " robot=" << o.robot.radius << ","
-     << o.robot.wheel_base << "," << o.robot.max_wheel_speed;
-  // Only a scene with movers names them, so that every earlier identity (resume, merge) stays.
-  if (o.num_movers > 0) {
-    id << " num_movers=" << o.num_movers << " mover_speed=" << o.mover_speed_min << ","
-       << o.mover_speed_max << " mover_radius=" << o.mover_radius_min << "," << o.mover_radius_max
-       << " mover_pattern=" << (o.mover_pattern == maps::MoverPattern::kBounce ? "bounce" : "line");
-  }
-  e.identity = id.str();
-  e.source = e.identity;
-  e.where = r.Where(node);
-  return e;
-}
-
-/// A map file without a query of its own (a ROS map_server YAML), given one by the entry:
-/// {file: map.yaml, start: [x, y] or [x, y, theta], goal: [x, y], robot: {radius, wheel_base,
-/// max_wheel_speed}, tolerance, spacing, name}, as `plan` takes --start, --goal and --robot-*.
-SceneEntry ReadMapWithQuery(const Reader& r, const YAML::Node& node) {
-  r.ExpectMap(node, "a map scene", {"file", "start", "goal"},
-              {"robot", "tolerance", "spacing", "name"});
-  const std::string given = r.Text(node["file"], "file");
-  const std::string path = Relative(r.file(), given);
-  maps::LoadOptions o;
-  const YAML::Node start = node["start"];
-  if (!start.IsSequence() || (start.size() != 2 && start.size() != 3))
-    r.Fail(start, "start must be [x, y] or [x, y, theta]");
-  o.start = geometry::Pose2{r.Number(start[0], "start x"), r.Number(start[1], "start y"),
-                            start.size() == 3 ? r.Number(start[2], "start theta") : 0.0};
-  o.goal = ReadPoint(r, node["goal"], "goal");
-  if (const YAML::Node robot = node["robot"]) {
-    r.ExpectMap(robot, "robot", {}, {"radius", "wheel_base", "max_wheel_speed"});
-    geometry::Robot b;
-    if (robot["radius"]) b.radius = r.Positive(robot["radius"], "robot.radius");
-    b.wheel_base =
-        robot["wheel_base"] ? r.Positive(robot["wheel_base"], "robot.wheel_base") : 2.0 * b.radius;
-    if (robot["max_wheel_speed"])
-      b.max_wheel_speed = r.Positive(robot["max_wheel_speed"], "robot.max_wheel_speed");
-    o.robot = b;
-  }
-  if (node["tolerance"]) o.goal_tolerance = r.Positive(node["tolerance"], "tolerance");
-  if (node["spacing"]) o.lattice_spacing = r.Positive(node["spacing"], "spacing");
-  SceneEntry e;
-  try {
-    e.scene = maps::LoadScene(path, o);
-  } catch (const ConfigError& err) {
-    r.Fail(node, "scene '" + given + "': " + err.what());
-  }
-  if (node["name"]) e.scene.name = r.Text(node["name"], "name");
-  std::ostringstream id;
-  id << Canonical(path) << " start=" << o.start->x << "," << o.start->y << "," << o.start->theta
-     << " goal=" << o.goal->x << "," << o.goal->y;
-  if (o.robot)
-    id << " robot=" << o.robot->radius << "," << o.robot->wheel_base << ","
-       << o.robot->max_wheel_speed;
-  if (o.goal_tolerance) id << " tolerance=" << *o.goal_tolerance;
-  if (o.lattice_spacing) id << " spacing=" << *o.lattice_spacing;
-  e.identity = id.str();
-  e.source = given;
-  e.where = r.Where(node);
-  return e;
-}
-
-SceneEntry ReadScene(const Reader& r, const YAML::Node& node) {
-  if (node.IsMap() && node["file"]) return ReadMapWithQuery(r, node);
-  if (node.IsMap()) return ReadGenerated(r, node);
-  const std::string given = r.Text(node, "a scene");
-  const auto& builtin = maps::BuiltinSceneNames();
-  const bool is_builtin = std::find(builtin.begin(), builtin.end(), given) != builtin.end();
-  const std::string path = is_builtin ? maps::ResolveScenePath(given) : Relative(r.file(), given);
-  SceneEntry e;
-  try {
-    e.scene = maps::LoadScene(path);
-  } catch (const ConfigError& err) {
-    r.Fail(node, "scene '" + given + "': " + err.what());
-  }
-  if (!e.scene.has_query) r.Fail(node, "scene '" + given + "' has no start and goal");
-  e.source = is_builtin ? "built-in " + given : given;
-  e.identity = is_builtin && path == given ? e.source : Canonical(path);
-  e.where = r.Where(node);
-  return e;
+  if (!bad.empty()) r.Fail(loop, "closed_loop: " + bad);
+  return o;
 }
 
 /// Builds the experiment as files are read: scenes by name, configurations by label, runs by key.
@@ -401,17 +137,7 @@ class Builder {
       }
     }
     if (node["smooth"]) m.smooth = r.Bool(node["smooth"], "smooth");
-    if (const YAML::Node loop = node["closed_loop"]) {
-      if (!loop.IsMap()) r.Fail(loop, "closed_loop must be a mapping of option: value");
-      for (const auto& kv : loop) {
-        const std::string key = r.Text(kv.first, "a closed-loop option");
-        if (!kv.second.IsScalar()) r.Fail(kv.second, "closed_loop." + key + " must be a value");
-        const std::string bad = m.closed_loop.Set(key, kv.second.Scalar());
-        if (!bad.empty()) r.Fail(kv.second, bad);
-      }
-      const std::string bad = m.closed_loop.Validate();
-      if (!bad.empty()) r.Fail(loop, "closed_loop: " + bad);
-    }
+    if (const YAML::Node loop = node["closed_loop"]) m.closed_loop = ReadClosedLoop(r, loop);
     m.budget = node["budget"] ? ReadBudget(r, node["budget"], file_budget, "budget") : file_budget;
     // No budget of the entry or of its file gives a time limit: the method's own.
     m.time_limit_default =
@@ -471,7 +197,8 @@ class Builder {
                         o.smooth == m.smooth && o.budget.time_limit_s == m.budget.time_limit_s &&
                         o.budget.max_episodes == m.budget.max_episodes &&
                         o.budget.memory_limit_mb == m.budget.memory_limit_mb &&
-                        o.budget.iterations == m.budget.iterations && o.train_set == m.train_set;
+                        o.budget.iterations == m.budget.iterations && o.train_set == m.train_set &&
+                        o.closed_loop.Values() == m.closed_loop.Values();
       if (!same) {
         r.Fail(node, "label '" + m.label + "' already names a different configuration (" + o.where +
                          "): give this one another label");

@@ -55,6 +55,21 @@ struct PlanArgs {
   bool smooth = false;
 };
 
+/// The --closed-loop key=value flags as options; ConfigError names a bad one.
+ClosedLoopOptions ClosedLoopFromFlags(const std::vector<std::string>& flags) {
+  ClosedLoopOptions loop;
+  for (const auto& kv : flags) {
+    const auto eq = kv.find('=');
+    const std::string bad = eq == std::string::npos || eq == 0
+                                ? "--closed-loop expects key=value, not '" + kv + "'"
+                                : loop.Set(kv.substr(0, eq), kv.substr(eq + 1));
+    if (!bad.empty()) throw method::ConfigError("--closed-loop", 0, bad);
+  }
+  if (const std::string bad = loop.Validate(); !bad.empty())
+    throw method::ConfigError("--closed-loop", 0, bad);
+  return loop;
+}
+
 }  // namespace
 
 void AddPlanCommand(CLI::App* app) {
@@ -101,16 +116,7 @@ void AddPlanCommand(CLI::App* app) {
         throw method::ConfigError(scene.source, 0,
                                   "this map has no start and goal: give --start and --goal");
       }
-      ClosedLoopOptions loop;
-      for (const auto& kv : args->closed_loop) {
-        const auto eq = kv.find('=');
-        const std::string bad = eq == std::string::npos || eq == 0
-                                    ? "--closed-loop expects key=value, not '" + kv + "'"
-                                    : loop.Set(kv.substr(0, eq), kv.substr(eq + 1));
-        if (!bad.empty()) throw method::ConfigError("--closed-loop", 0, bad);
-      }
-      if (const std::string bad = loop.Validate(); !bad.empty())
-        throw method::ConfigError("--closed-loop", 0, bad);
+      const ClosedLoopOptions loop = ClosedLoopFromFlags(args->closed_loop);
       auto settings = args->settings;
       if (!args->save.empty()) settings.push_back("save=" + args->save);
       if (!args->policy.empty()) settings.push_back("policy=" + args->policy);
@@ -132,8 +138,8 @@ void AddPlanCommand(CLI::App* app) {
       if (!bad.empty()) throw method::ConfigError("budget", 0, bad);
       const auto world = scene.BuildWorld();
       const auto problem = scene.MakeProblem(world);
-      const RunSpec spec{args->method,      args->label, scene.name,
-                         args->seed,        budget,      method->params().Values(),
+      const RunSpec spec{args->method,       args->label, scene.name,
+                         args->seed,         budget,      method->params().Values(),
                          time_limit_default, loop};
       method::MethodResult result;
       const nlohmann::json record = SolveAndRecord(*method, problem, spec, args->smooth, &result);
