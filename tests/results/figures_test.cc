@@ -25,11 +25,7 @@ TEST(Figures, DrawsPathsLearningCurvesMetricsAndTheTables) {
   }
   const auto f = MakeFixture(3);
   TempDir dir;
-  std::ofstream(dir.path() + "/experiment.json") << ToJson(f.info).dump();
-  {
-    std::ofstream records(dir.path() + "/records.jsonl");
-    for (const auto& r : f.records) records << r.dump() << "\n";
-  }
+  testing::WriteRunDirectory(dir.path(), f);
   WriteReport(dir.path(), f.info, f.runs, ReportOptions{});  // the tables the figures read
   const ToolOutcome out = DrawFigures(dir.path());
   ASSERT_TRUE(out.ok) << out.message << "\n" << testing::ReadText(dir.path() + "/tools.log");
@@ -50,11 +46,7 @@ TEST(Figures, DrawsTable1AndTheLearnersWithHrlDdpgAndDdpg) {
   auto f = MakeFixture(3);
   testing::AddHrlRuns(f, 3);
   TempDir dir;
-  std::ofstream(dir.path() + "/experiment.json") << ToJson(f.info).dump();
-  {
-    std::ofstream records(dir.path() + "/records.jsonl");
-    for (const auto& r : f.records) records << r.dump() << "\n";
-  }
+  testing::WriteRunDirectory(dir.path(), f);
   WriteReport(dir.path(), f.info, f.runs, ReportOptions{});
   // The figures read hrl-ddpg's rows from table1_hrl.csv and ddpg's from learners.csv.
   EXPECT_NE(testing::ReadText(dir.path() + "/table1_hrl.csv").find("M6,P1,total_corner_rad,"),
@@ -96,11 +88,7 @@ TEST(Figures, DrawsHeldOutSuccessAgainstTheNumberOfTrainingScenes) {
     }
   }
   TempDir dir;
-  std::ofstream(dir.path() + "/experiment.json") << ToJson(f.info).dump();
-  {
-    std::ofstream records(dir.path() + "/records.jsonl");
-    for (const auto& r : f.records) records << r.dump() << "\n";
-  }
+  testing::WriteRunDirectory(dir.path(), f);
   WriteReport(dir.path(), f.info, f.runs, ReportOptions{});
   const ToolOutcome out = DrawFigures(dir.path());
   ASSERT_TRUE(out.ok) << out.message << "\n" << testing::ReadText(dir.path() + "/tools.log");
@@ -124,11 +112,7 @@ TEST(Figures, DrawsTheDynamicTrajectoriesTheirAnimationAndTheRatesAgainstMoverSp
   }
   const auto f = testing::MakeDynamicFixture();
   TempDir dir;
-  std::ofstream(dir.path() + "/experiment.json") << ToJson(f.info).dump();
-  {
-    std::ofstream records(dir.path() + "/records.jsonl");
-    for (const auto& r : f.records) records << r.dump() << "\n";
-  }
+  testing::WriteRunDirectory(dir.path(), f);
   WriteReport(dir.path(), f.info, f.runs, ReportOptions{});
   const ToolOutcome out = DrawFigures(dir.path());
   ASSERT_TRUE(out.ok) << out.message << "\n" << testing::ReadText(dir.path() + "/tools.log");

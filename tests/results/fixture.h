@@ -213,6 +213,13 @@ class TempDir {
   std::string path_;
 };
 
+/// Writes the fixture as a run directory holds it: experiment.json and records.jsonl.
+inline void WriteRunDirectory(const std::string& dir, const Fixture& f) {
+  std::ofstream(dir + "/experiment.json") << ToJson(f.info).dump();
+  std::ofstream records(dir + "/records.jsonl");
+  for (const auto& r : f.records) records << r.dump() << "\n";
+}
+
 inline std::string ReadText(const std::string& path) {
   std::ifstream in(path);
   return std::string(std::istreambuf_iterator<char>(in), std::istreambuf_iterator<char>());
