@@ -8,6 +8,7 @@
 
 #include "bench/registry.h"
 #include "bench/replanner.h"
+#include "bench/tracker.h"
 #include "geometry/diff_drive.h"
 #include "geometry/metrics.h"
 #include "geometry/planar.h"
@@ -124,7 +125,8 @@ class Stepper {
   void AddArc(const Pose2& pose, WheelSpeeds u, double h) {
     const double len = std::abs(geometry::DiffDriveModel::LinearSpeed(u)) * h;
     const int pieces = std::max(1, static_cast<int>(std::ceil(len / 1.0)));
-    for (int k = 1; k <= pieces; ++k) out_->path.push_back(model_.Propagate(pose, u, h * k / pieces));
+    for (int k = 1; k <= pieces; ++k)
+      out_->path.push_back(model_.Propagate(pose, u, h * k / pieces));
   }
 
   const geometry::Problem& p_;
@@ -197,7 +199,8 @@ std::map<std::string, std::string> ClosedLoopOptions::Values() const {
 }
 
 double ObstacleDistance(const geometry::Obstacle& o, const Vec2& p) {
-  if (const auto* c = std::get_if<geometry::Circle>(&o)) return std::hypot(p.x - c->cx, p.y - c->cy) - c->r;
+  if (const auto* c = std::get_if<geometry::Circle>(&o))
+    return std::hypot(p.x - c->cx, p.y - c->cy) - c->r;
   if (const auto* b = std::get_if<geometry::Box>(&o)) {
     return geometry::planar::PolygonSignedDistance(
         {{b->x_min, b->y_min}, {b->x_max, b->y_min}, {b->x_max, b->y_max}, {b->x_min, b->y_max}},
@@ -214,8 +217,8 @@ bool TrajectoryIsFree(const geometry::World& world, double wheel_base,
     const Pose2& a = trajectory[k].pose;
     const Pose2& b = trajectory[k + 1].pose;
     const double h = trajectory[k + 1].t - trajectory[k].t;
-    const std::string at = "step " + std::to_string(k + 1) + " (t = " +
-                           method::FormatNumber(trajectory[k].t) + " s)";
+    const std::string at =
+        "step " + std::to_string(k + 1) + " (t = " + method::FormatNumber(trajectory[k].t) + " s)";
     if (!(h >= 0.0)) {
       *why = at + ": time runs backwards";
       return false;
@@ -257,7 +260,8 @@ ClosedLoopOutcome Simulate(const geometry::Problem& problem, method::Controller&
   double t = 0.0;
   out.trajectory.push_back({pose, t});
   out.path.push_back(pose);
-  if (problem.world->HasMovers()) out.min_separation = problem.world->Separation(pose.position(), 0.0);
+  if (problem.world->HasMovers())
+    out.min_separation = problem.world->Separation(pose.position(), 0.0);
   if (!problem.world->IsValidAt(pose, 0.0)) {
     out.end = ClosedLoopOutcome::End::kCollision;
     out.collision_obstacle = NameContact(*problem.world, pose.position(), 0.0);
@@ -306,7 +310,42 @@ ClosedLoopOutcome Simulate(const geometry::Problem& problem, method::Controller&
   return out;
 }
 
-bool DrivesInClosedLoop(const method::Capabilities& c) { return c.acts_step_by_step || c.replans; }
+namespace {
+
+/// The lattice learners (q-learning, the DQN family, a3c): they learn a static plan, a lattice
+/// path. The continuous learners (ddpg, hrl-ddpg) drive the arcs themselves and are to act step by
+/// step among the movers; they do not drive in closed loop yet.
+bool DrivesStaticPlanBlind(const method::Capabilities& c) { return c.learns && !c.kinematic; }
+
+/// A lattice learner's static plan, followed blind (issue 20: "the baseline of a learned plan
+/// that does not look"): the pure-pursuit tracker the replanning executor uses, on the one path
+/// the learner returned for the static scene, never replanned whatever the movers do.
+class BlindPlanController : public method::Controller {
+ public:
+  /// A lattice path is a polyline that a differential drive can follow exactly, turning in place
+  /// at each vertex and driving straight: the tracker turns in place whenever its target lies
+  /// more than this off the heading, so the drive keeps to the path the learner checked instead
+  /// of arcing off it (whose corners may lie at the static obstacles' edge).
+  static constexpr double kTurnInPlaceAbove = 0.01;
+  /// And it drives onto each vertex (within this) before it turns, so that no corner is cut.
+  static constexpr double kReached = 0.01;
+  BlindPlanController(const geometry::Robot& robot, const ClosedLoopOptions& o, geometry::Path plan)
+      : tracker_(robot, o.control_dt, o.lookahead, kTurnInPlaceAbove, kReached) {
+    tracker_.SetPath(std::move(plan));
+  }
+  geometry::WheelSpeeds Act(const geometry::Pose2& pose, double /*t*/) override {
+    return tracker_.Track(pose);
+  }
+
+ private:
+  PurePursuit tracker_;
+};
+
+}  // namespace
+
+bool DrivesInClosedLoop(const method::Capabilities& c) {
+  return c.acts_step_by_step || c.replans || DrivesStaticPlanBlind(c);
+}
 
 std::string ClosedLoopRefusal(const std::string& name, const std::string& scene) {
   std::string can;
@@ -335,6 +374,28 @@ nlohmann::json RunClosedLoop(method::Method& method, const geometry::Problem& pr
     } else {
       outcome = Simulate(problem, *controller, options, spec.budget.time_limit_s);
     }
+  } else if (DrivesStaticPlanBlind(caps)) {
+    // The learner trains and plans on the static scene (its Solve sees the static obstacles
+    // only: World::IsValid ignores the movers), within the run's budget; the drive gets what of
+    // the wall-time budget is left. A failed plan is not driven: the run ends with its status.
+    const method::MethodResult plan = method.Solve(problem, spec.budget, spec.seed);
+    executor_extra["static_plan_s"] = plan.planning_time_s;
+    if (plan.convergence_episodes)
+      executor_extra["static_plan_convergence_episodes"] =
+          static_cast<double>(*plan.convergence_episodes);
+    if (!plan.path.empty()) executor_extra["static_plan_length"] = geometry::PathLength(plan.path);
+    if (plan.status == method::Status::kExact && !plan.path.empty()) {
+      BlindPlanController controller(problem.robot, options, plan.path);
+      outcome = Simulate(problem, controller, options,
+                         std::max(1e-3, spec.budget.time_limit_s - clock.Seconds()));
+    } else {
+      result.status = plan.status;
+      result.note = "the static plan it would drive failed (" +
+                    std::string(method::ToString(plan.status)) + "): " + plan.note;
+      outcome.trajectory = {{problem.start, 0.0}};
+      outcome.path = {problem.start};
+      outcome.min_separation = std::numeric_limits<double>::infinity();
+    }
   } else {
     ReplanningController controller(method, problem, options, spec.budget, spec.seed);
     outcome = Simulate(problem, controller, options, spec.budget.time_limit_s);
@@ -347,8 +408,8 @@ nlohmann::json RunClosedLoop(method::Method& method, const geometry::Problem& pr
         break;
       case ClosedLoopOutcome::End::kCollision:
         result.status = method::Status::kCollision;
-        result.note = "collided with " + outcome.collision_obstacle + " at t = " +
-                      method::FormatNumber(outcome.collision_t) + " s";
+        result.note = "collided with " + outcome.collision_obstacle +
+                      " at t = " + method::FormatNumber(outcome.collision_t) + " s";
         break;
       case ClosedLoopOutcome::End::kSimTimeout:
         result.status = method::Status::kTimeout;
@@ -364,7 +425,8 @@ nlohmann::json RunClosedLoop(method::Method& method, const geometry::Problem& pr
     result.path = outcome.path;
   }
   result.extra = executor_extra;
-  result.extra["path_steps"] = static_cast<double>(std::max<size_t>(outcome.trajectory.size(), 1) - 1);
+  result.extra["path_steps"] =
+      static_cast<double>(std::max<size_t>(outcome.trajectory.size(), 1) - 1);
   result.planning_time_s = clock.Seconds();
   RunSpec with_loop = spec;
   for (const auto& [k, v] : options.Values()) with_loop.params["closed_loop." + k] = v;

@@ -10,6 +10,9 @@ std::string MethodFamily(const method::Capabilities& capabilities) {
   if (capabilities.test_double) return "test";
   if (capabilities.learns) return "learner";
   if (capabilities.grid_search) return "grid";
+  // dwa: a local planner that chooses every control from what it senses, neither a search of
+  // the lattice nor a sampling-based planner.
+  if (capabilities.acts_step_by_step) return "reactive";
   return "sampling";
 }
 

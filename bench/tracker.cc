@@ -11,12 +11,13 @@ double Wrap(double a) { return std::remainder(a, 2.0 * geometry::kPi); }
 }  // namespace
 
 PurePursuit::PurePursuit(const geometry::Robot& robot, double control_dt, double lookahead,
-                         double rotate_above_rad)
+                         double rotate_above_rad, double reached)
     : robot_(robot),
       model_(robot.wheel_base),
       dt_(control_dt),
       lookahead_(lookahead),
-      rotate_above_(rotate_above_rad) {}
+      rotate_above_(rotate_above_rad),
+      reached_(reached) {}
 
 void PurePursuit::SetPath(geometry::Path path) {
   path_ = std::move(path);
@@ -26,14 +27,13 @@ void PurePursuit::SetPath(geometry::Path path) {
 geometry::WheelSpeeds PurePursuit::Track(const geometry::Pose2& pose) {
   if (path_.empty()) return {0.0, 0.0};
   const geometry::Vec2 p = pose.position();
-  constexpr double kReached = 0.5;  // a vertex this close is passed
   // Advance past the vertices reached or overtaken (the projection beyond the segment's end).
   while (next_ < path_.size()) {
     const geometry::Vec2 a = path_[next_ - (next_ > 0 ? 1 : 0)].position();
     const geometry::Vec2 b = path_[next_].position();
     const double ex = b.x - a.x, ey = b.y - a.y, len2 = ex * ex + ey * ey;
     const double s = len2 > 0.0 ? ((p.x - a.x) * ex + (p.y - a.y) * ey) / len2 : 1.0;
-    if (std::hypot(b.x - p.x, b.y - p.y) > kReached && s < 1.0) break;
+    if (std::hypot(b.x - p.x, b.y - p.y) > reached_ && s < 1.0) break;
     ++next_;
   }
   if (next_ >= path_.size()) {

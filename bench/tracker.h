@@ -17,8 +17,9 @@ namespace planbench::bench {
 /// can). The speed is capped so that one control step never overshoots the vertex.
 class PurePursuit {
  public:
+  /// A vertex closer than `reached` is passed (the next segment begins from there).
   PurePursuit(const geometry::Robot& robot, double control_dt, double lookahead,
-              double rotate_above_rad = 0.5);
+              double rotate_above_rad = 0.5, double reached = 0.5);
 
   /// Follows `path` from its first point (a new plan restarts the tracking).
   void SetPath(geometry::Path path);
@@ -33,7 +34,7 @@ class PurePursuit {
  private:
   geometry::Robot robot_;
   geometry::DiffDriveModel model_;
-  double dt_, lookahead_, rotate_above_;
+  double dt_, lookahead_, rotate_above_, reached_;
   geometry::Path path_;
   size_t next_ = 0;  ///< index of the end vertex of the segment being followed
 };

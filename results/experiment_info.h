@@ -22,7 +22,8 @@ namespace planbench::results {
 struct ConfigInfo {
   std::string label;
   std::string method;
-  /// "grid" (lattice search), "sampling" (sampling-based planners), "learner", or "test".
+  /// "grid" (lattice search), "sampling" (sampling-based planners), "reactive" (dwa: a local
+  /// planner acting step by step), "learner", or "test".
   std::string family;
   bool anytime = false;
   bool kinematic = false;

@@ -256,13 +256,20 @@ void SpeedTable(ReportContext& ctx, const std::vector<const geometry::SceneSpec*
               [](const auto& a, const auto& b) { return a.second.rate > b.second.rate; });
     if (ranked.empty()) continue;
     const auto& [family, top] = ranked.front();
+    if (top.k == 0) {  // no family is best where none reaches the goal
+      best_rows.push_back({text, names, "none", "-", "no configuration reached the goal", "-"});
+      continue;
+    }
     std::string verdict = "only family";
     if (ranked.size() > 1) {
       const auto& [second_family, second] = ranked[1];
       const Interval a = WilsonInterval(top.k, top.n, conf);
       const Interval b = WilsonInterval(second.k, second.n, conf);
-      verdict = (a.low > b.high ? "ahead of " : "not separated from ") + second_family + " (" +
-                second.label + ", " + RateCell(second.k, second.n, conf) + ")";
+      verdict = (second.rate == top.rate ? "tied with "
+                 : a.low > b.high        ? "ahead of "
+                                         : "not separated from ") +
+                second_family + " (" + second.label + ", " + RateCell(second.k, second.n, conf) +
+                ")";
     }
     best_rows.push_back({text, names, family, top.label, RateCell(top.k, top.n, conf), verdict});
   }

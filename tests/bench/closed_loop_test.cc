@@ -9,7 +9,9 @@
 #include <nlohmann/json.hpp>
 #include <thread>
 
+#include "bench/registry.h"
 #include "geometry/world.h"
+#include "maps/scene.h"
 #include "results/run.h"
 
 namespace planbench::bench {
@@ -169,6 +171,58 @@ TEST(ClosedLoop, TheExactTrajectoryCheckFindsAStepThroughAMover) {
   EXPECT_NE(why.find("step 47"), std::string::npos) << why;
   driven.resize(40);
   EXPECT_TRUE(TrajectoryIsFree(*problem.world, 8.0, driven, &why)) << why;
+}
+
+/// A closed-loop run of `method_name` on a built-in scene, seed 1, with `budget`.
+nlohmann::json DriveScene(const std::string& scene_name, const std::string& method_name,
+                          method::Budget budget) {
+  const maps::Scene scene = maps::LoadScene(scene_name);
+  const auto world = scene.BuildWorld();
+  const auto problem = scene.MakeProblem(world);
+  std::string error;
+  auto method = MakeMethod(method_name, {}, &error);
+  EXPECT_TRUE(method) << error;
+  RunSpec spec;
+  spec.method = spec.label = method_name;
+  spec.scene = scene_name;
+  spec.seed = 1;
+  spec.budget = budget;
+  return RunClosedLoop(*method, problem, spec, ClosedLoopOptions{});
+}
+
+TEST(ClosedLoop, ALatticeLearnerDrivesItsStaticPlanBlindWithoutReplanning) {
+  method::Budget budget;
+  budget.time_limit_s = 60;
+  const auto r = DriveScene("D2", "q-learning", budget);
+  // Its plan was learned on the static scene, and the drive followed it: no replanning.
+  ASSERT_TRUE(r["extra"].contains("static_plan_s")) << r.dump().substr(0, 400);
+  EXPECT_GT(r["extra"]["static_plan_length"].get<double>(), 0.0);
+  EXPECT_FALSE(r["extra"].contains("replans"));
+  ASSERT_TRUE(r["status"] == "exact" || r["status"] == "collision") << r.value("note", "");
+  ASSERT_GT(r["trajectory"].size(), 10u);
+  std::vector<TrajectoryPoint> driven;
+  for (const auto& p : r["trajectory"]) driven.push_back({{p[0], p[1], p[2]}, p[3]});
+  const maps::Scene scene = maps::LoadScene("D2");
+  std::string why;
+  const bool free = TrajectoryIsFree(*scene.BuildWorld(), scene.robot.wheel_base, driven, &why);
+  if (r["status"] == "exact") {
+    EXPECT_TRUE(free) << why;
+    // Following the lattice path at the tracker's pace: at least as long as the plan.
+    EXPECT_GE(r["path_length"].get<double>(),
+              0.95 * r["extra"]["static_plan_length"].get<double>());
+  }
+}
+
+TEST(ClosedLoop, ALatticeLearnersFailedStaticPlanIsNotDrivenAndKeepsItsStatus) {
+  method::Budget budget;
+  budget.time_limit_s = 60;
+  budget.max_episodes = 1;  // one episode cannot converge
+  const auto r = DriveScene("D2", "q-learning", budget);
+  EXPECT_EQ(r["status"], "timeout") << r.value("note", "");
+  EXPECT_FALSE(r["solved"].get<bool>());
+  EXPECT_NE(r.value("note", "").find("the static plan it would drive failed"), std::string::npos);
+  EXPECT_EQ(r["trajectory"].size(), 1u);
+  EXPECT_TRUE(r["collision"].is_null());
 }
 
 }  // namespace

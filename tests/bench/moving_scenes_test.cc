@@ -1,6 +1,6 @@
 // The built-in dynamic scenes (D1-D3, crossing) as a user meets them: `check` prints their
-// movers, `plan` and `run` drive them in closed loop (refusing a method that cannot), and their movers cross
-// the routes the planners take in the static scenes they extend.
+// movers, `plan` and `run` drive them in closed loop (refusing a method that cannot), and their
+// movers cross the routes the planners take in the static scenes they extend.
 #include <gtest/gtest.h>
 
 #include <cstdio>
@@ -43,20 +43,21 @@ TEST(MovingScenes, PlanDrivesThemInClosedLoopAndRefusesAMethodThatCannotDrive) {
   EXPECT_EQ(r.exit_code, 0) << r.output;
   EXPECT_NE(r.output.find("\"trajectory\":[["), std::string::npos) << r.output.substr(0, 300);
   EXPECT_NE(r.output.find("\"time_to_goal_s\":"), std::string::npos);
+  // ddpg, a continuous learner, does not drive among movers yet (the lattice learners drive
+  // their static plan blind).
   for (const char* scene : {"D1", "D2", "D3", "crossing"}) {
-    const auto q = RunCommand(kBin + " plan " + scene + " --method q-learning");
+    const auto q = RunCommand(kBin + " plan " + scene + " --method ddpg");
     EXPECT_EQ(q.exit_code, 2) << q.output;
-    EXPECT_NE(q.output.find("q-learning cannot drive in closed loop"), std::string::npos)
-        << q.output;
-    EXPECT_NE(q.output.find("the methods that can are astar, theta-star, rrt,"),
-              std::string::npos)
+    EXPECT_NE(q.output.find("ddpg cannot drive in closed loop"), std::string::npos) << q.output;
+    EXPECT_NE(q.output.find("the methods that can are astar, theta-star, rrt,"), std::string::npos)
         << q.output;
     EXPECT_NE(q.output.find("dwa"), std::string::npos) << q.output;
+    EXPECT_NE(q.output.find("q-learning"), std::string::npos) << q.output;
   }
   const std::string dir = ::testing::TempDir() + "moving_run";
   std::ofstream(dir + ".yaml") << "format: planbench-experiment/1\nname: moving\nseeds: 1\n"
                                   "scenes: [P1, D2]\n"
-                                  "methods:\n  - {method: q-learning}\n";
+                                  "methods:\n  - {method: ddpg}\n";
   const auto run = RunCommand(kBin + " run " + dir + ".yaml --out " + dir);
   EXPECT_EQ(run.exit_code, 2) << run.output;
   EXPECT_NE(run.output.find("which scene 'D2' needs for its moving obstacles"), std::string::npos)

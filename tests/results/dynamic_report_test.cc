@@ -74,6 +74,22 @@ TEST(DynamicReport, NamesTheBestFamilyAtEachMoverSpeedWithItsInterval) {
   EXPECT_NE(speed.find("1,D8,ddpg,ddpg,learner,4,0,0,"), std::string::npos) << speed;
 }
 
+TEST(DynamicReport, NamesNoBestFamilyWhereNoConfigurationReachesTheGoal) {
+  auto f = MakeDynamicFixture();
+  f.runs.clear();
+  for (auto& r : f.records) {
+    if (r["scene"] == "D8")
+      r = testing::DynamicRecord(r["label"], r["method"], "D8", r["seed"], "timeout");
+    f.runs.push_back(RunFromJson(r));
+  }
+  TempDir dir;
+  WriteReport(dir.path(), f.info, f.runs, ReportOptions{});
+  const std::string md = ReadText(dir.path() + "/report.md");
+  EXPECT_NE(Line(md, "| 1.00 | D8 |").find("| none | - | no configuration reached the goal |"),
+            std::string::npos)
+      << Line(md, "| 1.00 | D8 |");
+}
+
 TEST(DynamicReport, WritesTheMoversDisplacementsAndOneSeedsTrajectoriesForTheFigures) {
   const auto f = MakeDynamicFixture();
   TempDir dir;
