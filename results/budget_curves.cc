@@ -133,6 +133,9 @@ std::vector<BudgetCurve> BudgetCurves(const ExperimentInfo& info, const std::vec
   for (const auto& r : runs) groups[{r.scene, r.label}].push_back(&r);
   std::vector<BudgetCurve> curves;
   for (const auto& scene : info.scenes) {
+    // A closed-loop drive among movers (its planning_time_s the whole drive's wall time) is not
+    // a query planned within a budget: the Moving obstacles section reports it.
+    if (!scene.moving.empty()) continue;
     for (const auto& c : info.configs) {
       const auto it = groups.find({scene.name, c.label});
       if (it == groups.end() || c.family == "test") continue;
@@ -173,6 +176,9 @@ std::vector<BudgetCurve> WorkCurves(const ExperimentInfo& info, const std::vecto
   }
   std::vector<BudgetCurve> curves;
   for (const auto& scene : info.scenes) {
+    // A closed-loop drive among movers (its planning_time_s the whole drive's wall time) is not
+    // a query planned within a budget: the Moving obstacles section reports it.
+    if (!scene.moving.empty()) continue;
     for (const auto& c : info.configs) {
       const auto it = groups.find({scene.name, c.label});
       if (it == groups.end() || c.family == "test") continue;
@@ -281,6 +287,10 @@ std::string WriteBudgetSection(const std::string& dir, const ExperimentInfo& inf
     if (!csv) throw std::runtime_error("cannot write " + dir + "/budget_readoff.csv");
   }
   std::ostringstream md;
+  // An experiment of closed-loop drives only has no budget curves to show (see BuildCurves).
+  if (std::all_of(info.scenes.begin(), info.scenes.end(),
+                  [](const geometry::SceneSpec& s) { return !s.moving.empty(); }))
+    return "";
   md << "## Equal budgets: which gives a better path for the same time?\n\n";
   if (curves.empty()) {
     md << "No configuration has runs yet.\n\n";

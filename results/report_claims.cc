@@ -161,6 +161,9 @@ std::string SceneOfLabels(const ExperimentInfo& info, const std::set<std::string
   std::string first;
   for (const auto& r : info.runs) {
     if (!labels.count(r.label)) continue;
+    // The paper's comparisons are of static queries: a closed-loop drive among movers is not one.
+    const geometry::SceneSpec* spec = info.Scene(r.scene);
+    if (spec && !spec->moving.empty()) continue;
     if (r.scene == "P1") return "P1";
     if (first.empty()) first = r.scene;
   }

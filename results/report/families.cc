@@ -1,3 +1,4 @@
+#include <algorithm>
 #include <map>
 #include <optional>
 #include <tuple>
@@ -40,6 +41,13 @@ void Families(ReportContext& ctx) {
                                       "fastest", "median_time_to_solution_s", "shortest",
                                       "mean_path_length", "smoothest", "mean_total_corner_rad"});
   ctx.md << "## Sampling planners against learners\n\n";
+  // Closed-loop drives among movers are compared in the Moving obstacles section.
+  if (std::all_of(ctx.info.scenes.begin(), ctx.info.scenes.end(),
+                  [](const geometry::SceneSpec& s) { return !s.moving.empty(); })) {
+    ctx.md << "Every scene of this experiment has moving obstacles: its closed-loop drives are "
+              "compared in the Moving obstacles section, not here.\n\n";
+    return;
+  }
   ctx.md << "Per scene and family: the configurations that solve at least half of their runs "
             "compete for fastest, shortest (mean path length, world units) and smoothest (mean "
             "total corner). Fastest is the median over solved runs of `convergence_time_s`: for a "
@@ -49,6 +57,7 @@ void Families(ReportContext& ctx) {
             "Head-to-head lines compare the winners of two families with a Mann-Whitney U test "
             "on their solved runs (Cliff's delta < 0: the first is lower).\n\n";
   for (const auto& scene : ctx.info.scenes) {
+    if (!scene.moving.empty()) continue;  // closed-loop drives: the Moving obstacles section
     std::map<std::string, std::vector<const ConfigInfo*>> families;
     for (const ConfigInfo* c : ConfigsOn(ctx.info, scene.name)) families[c->family].push_back(c);
     std::vector<std::vector<std::string>> rows;

@@ -62,8 +62,9 @@ void LearnerComparison(ReportContext& ctx) {
     ctx.md << "No learner of the paper's comparison (";
     for (const auto& l : paper::Learners())
       ctx.md << l.label << (&l == &paper::Learners().back() ? "" : ", ");
-    ctx.md << ") ran in this experiment under its own label, so this section compares "
-              "nothing.";
+    ctx.md << ") ran in this experiment under its own label on a static scene (a drive among "
+              "moving obstacles is compared in the Moving obstacles section), so this section "
+              "compares nothing.";
     // A learner that ran only under other labels (q-learning as Table 1's M1..M6) is not
     // in this comparison, which reads the label that is the method's name.
     for (const auto& l : paper::Learners()) {

@@ -106,6 +106,19 @@ TEST(DynamicReport, WritesTheMoversDisplacementsAndOneSeedsTrajectoriesForTheFig
   EXPECT_NEAR(d9["movers"][1]["offsets"][4][1].get<double>(), 1.0, 1e-9);
 }
 
+TEST(DynamicReport, TheStaticComparisonsLeaveTheClosedLoopDrivesOut) {
+  // A drive's planning_time_s is the whole drive's wall time: not a query within a budget.
+  const auto f = MakeDynamicFixture();
+  TempDir dir;
+  WriteReport(dir.path(), f.info, f.runs, ReportOptions{});
+  const std::string md = ReadText(dir.path() + "/report.md");
+  EXPECT_EQ(md.find("## Equal budgets"), std::string::npos);
+  EXPECT_NE(md.find("Every scene of this experiment has moving obstacles: its closed-loop drives "
+                    "are compared in the Moving obstacles section"),
+            std::string::npos);
+  EXPECT_EQ(ReadText(dir.path() + "/budget_curves.csv").find("D9"), std::string::npos);
+}
+
 TEST(DynamicReport, AStaticExperimentHasNoMovingObstaclesSection) {
   const auto f = testing::MakeFixture(3);
   TempDir dir;
