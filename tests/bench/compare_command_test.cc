@@ -108,13 +108,16 @@ std::string TimedOutCopy(const TempDir& dir, const std::string& base, const std:
   return out;
 }
 
-/// Runs the line with a delay past its time limit into DIR/late: every seed a timeout.
+/// Runs the line with a delay past its time limit into DIR/late: every seed a timeout. astar
+/// keeps its default budget, as in RunWith: on a loaded machine (a sanitizer build beside other
+/// work) a 50 ms limit, which the runner counts from fork, can stop even astar on an empty scene.
 std::string RunLate(const TempDir& dir) {
   const std::string file = dir.File("late.yaml");
   WriteText(file,
             "format: planbench-experiment/1\nname: c\nseeds: 6\nscenes: [{generate: {seed: 1, "
-            "num_boxes: 0, num_circles: 0}, name: empty}]\nbudget: {time_limit_s: 0.05}\n"
-            "methods:\n  - {method: test-straight, label: line, set: {delay_s: 0.5}}\n"
+            "num_boxes: 0, num_circles: 0}, name: empty}]\n"
+            "methods:\n  - {method: test-straight, label: line, set: {delay_s: 0.5}, "
+            "budget: {time_limit_s: 0.05}}\n"
             "  - {method: astar}\n");
   EXPECT_EQ(
       Planbench({"run", file, "--out", dir.File("late"), "--no-report", "--grace", "0"}).status, 0);
