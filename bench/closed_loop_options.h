@@ -15,8 +15,8 @@ enum class Prediction {
 /// The closed-loop options: an experiment entry's `closed_loop:` mapping, `plan --closed-loop
 /// key=value`. Every field has a default; Validate names a bad one.
 struct ClosedLoopOptions {
-  double control_dt = 0.1;       ///< seconds between decisions (simulated)
-  double max_sim_time_s = 120;   ///< a run that has not reached the goal by then is a timeout
+  double control_dt = 0.1;      ///< seconds between decisions (simulated)
+  double max_sim_time_s = 120;  ///< a run that has not reached the goal by then is a timeout
   /// false: simulated time ignores wall time (reproducible). true: a decision that took longer
   /// than control_dt keeps the last command for the time it overran, as on a robot.
   bool realtime = false;

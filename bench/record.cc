@@ -113,9 +113,7 @@ void AddClosedLoopFields(const ClosedLoopOutcome& o, const std::optional<double>
   r["decision_overruns"] = o.overruns;
   r["static_optimum_length"] = Optional(optimum);
   const double driven = geometry::PathLength(o.path);
-  r["spl"] = !optimum ? json()
-             : solved ? json(*optimum / std::max(*optimum, driven))
-                      : json(0.0);
+  r["spl"] = !optimum ? json() : solved ? json(*optimum / std::max(*optimum, driven)) : json(0.0);
 }
 
 json MakeFailureRecord(const RunSpec& spec, method::Status status, double wall_s,

@@ -20,7 +20,8 @@ Obstacle Grown(const Obstacle& o, double m) {
   if (m <= 0.0) return o;
   if (const auto* b = std::get_if<geometry::Box>(&o))
     return geometry::Box{b->x_min - m, b->y_min - m, b->x_max + m, b->y_max + m};
-  if (const auto* c = std::get_if<geometry::Circle>(&o)) return geometry::Circle{c->cx, c->cy, c->r + m};
+  if (const auto* c = std::get_if<geometry::Circle>(&o))
+    return geometry::Circle{c->cx, c->cy, c->r + m};
   const auto v = geometry::CounterClockwise(std::get<geometry::Polygon>(o).vertices);
   geometry::Polygon out;
   const size_t n = v.size();
@@ -75,8 +76,8 @@ std::unique_ptr<geometry::World> ReplanningController::Predicted(double t) const
       m.velocity = w.MoverVelocity(i, t, options_.control_dt);
     movers.push_back(std::move(m));
   }
-  return std::make_unique<geometry::World>(w.bounds(), w.robot_radius(),
-                                           std::vector<Obstacle>{}, std::move(movers));
+  return std::make_unique<geometry::World>(w.bounds(), w.robot_radius(), std::vector<Obstacle>{},
+                                           std::move(movers));
 }
 
 bool ReplanningController::PlanPredictedToCollide(const geometry::Pose2& pose, double t) const {
@@ -142,7 +143,7 @@ bool ReplanningController::Replan(const geometry::Pose2& pose, double t) {
       const Obstacle g = Grown(*o, at.margin);
       if (Outside(g, w.bounds())) continue;
       if (ObstacleDistance(g, pose.position()) <= r + 1e-6) continue;  // holds the robot now
-      if (ObstacleDistance(g, problem_.goal) <= r + 1e-6) continue;   // covers the goal
+      if (ObstacleDistance(g, problem_.goal) <= r + 1e-6) continue;    // covers the goal
       obstacles.push_back(g);
     }
     auto world = std::make_shared<geometry::World>(w.bounds(), r, std::move(obstacles));
@@ -159,7 +160,8 @@ bool ReplanningController::Replan(const geometry::Pose2& pose, double t) {
       // A lattice path goes from the pose to its lattice point first, often behind the robot:
       // its first vertices are cut short where the planning world allows it.
       geometry::Path path = result.path;
-      while (path.size() > 2 && world->IsMotionValid(path[0], path[2])) path.erase(path.begin() + 1);
+      while (path.size() > 2 && world->IsMotionValid(path[0], path[2]))
+        path.erase(path.begin() + 1);
       tracker_.SetPath(std::move(path));
       return true;
     }
@@ -180,8 +182,9 @@ geometry::WheelSpeeds ReplanningController::Act(const geometry::Pose2& pose, dou
     if (!Replan(pose, t)) ++failed_;
     // A plan through a mover's predicted sweep (the last resort of Replan) waits there,
     // unless staying is predicted to be hit as well: then it goes on.
-    if (!tracker_.HasPath() || (PlanPredictedToCollide(pose, t) &&
-                                Predicted(t)->IsMotionValidAt(pose, 0.0, pose, options_.horizon_s))) {
+    if (!tracker_.HasPath() ||
+        (PlanPredictedToCollide(pose, t) &&
+         Predicted(t)->IsMotionValidAt(pose, 0.0, pose, options_.horizon_s))) {
       ++waits_;
       return {0.0, 0.0};
     }

@@ -40,7 +40,8 @@ class ReplanningController : public method::Controller {
 
   geometry::WheelSpeeds Act(const geometry::Pose2& pose, double t) override;
 
-  /// replans, failed_replans, predicted_collisions, waits (control steps): for the record's `extra`.
+  /// replans, failed_replans, predicted_collisions, waits (control steps): for the record's
+  /// `extra`.
   std::map<std::string, double> Stats() const;
 
  private:

@@ -19,7 +19,7 @@ std::string Budget::Validate() const {
 
 namespace {
 constexpr const char* kNames[] = {"exact",         "approximate",  "timeout", "infeasible",
-                                  "invalid_start", "invalid_goal", "crash",         "collision"};
+                                  "invalid_start", "invalid_goal", "crash",   "collision"};
 }
 
 const char* ToString(Status status) { return kNames[static_cast<int>(status)]; }

@@ -11,4 +11,4 @@ add_library(planbench::results ALIAS planbench_results)
 target_link_libraries(planbench_results PUBLIC planbench::method nlohmann_json::nlohmann_json)
 target_compile_definitions(planbench_results PRIVATE
   PLANBENCH_FIGURES_SCRIPT="${CMAKE_CURRENT_SOURCE_DIR}/figures.py")
-install(FILES figures.py DESTINATION share/planbench)
+install(FILES figures.py figures_dynamic.py DESTINATION share/planbench)

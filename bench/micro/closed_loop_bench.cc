@@ -47,8 +47,7 @@ void BM_ArcValidAtFiveMovers(benchmark::State& state) {
   const Crossing f;
   const geometry::DiffDriveModel model(f.problem.robot.wheel_base);
   for (auto _ : state) {
-    benchmark::DoNotOptimize(
-        f.world->IsArcValidAt(f.problem.start, 5.0, {10.0, 9.0}, 0.1, model));
+    benchmark::DoNotOptimize(f.world->IsArcValidAt(f.problem.start, 5.0, {10.0, 9.0}, 0.1, model));
   }
 }
 BENCHMARK(BM_ArcValidAtFiveMovers)->Unit(benchmark::kMicrosecond);

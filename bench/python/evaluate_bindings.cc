@@ -165,8 +165,8 @@ std::vector<std::string> Evaluate(const py::object& policy, const std::vector<Sc
     for (const uint64_t seed : seeds) {
       auto m = make();
       const bench::RunSpec spec{
-          m->name(), label, s->scene.name, seed, budget, m->params().Values(), time_limit_default,
-          {}};
+          m->name(),          label, s->scene.name, seed, budget, m->params().Values(),
+          time_limit_default, {}};
       const std::string text = bench::SolveAndRecord(*m, s->problem, spec, false).dump();
       std::ofstream file(records, std::ios::app);
       file << text << "\n";

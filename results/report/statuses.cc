@@ -5,8 +5,8 @@
 namespace planbench::results::report {
 
 void Statuses(ReportContext& ctx) {
-  std::vector<std::string> statuses = {
-      "exact", "approximate", "timeout", "infeasible", "invalid_start", "invalid_goal", "crash"};
+  std::vector<std::string> statuses = {"exact",         "approximate",  "timeout", "infeasible",
+                                       "invalid_start", "invalid_goal", "crash"};
   // A closed-loop run's collision (scenes with moving obstacles): a column only where one
   // happened, so that the tables of static experiments stay as they were.
   for (const auto& scene : ctx.info.scenes) {

@@ -9,7 +9,7 @@
 #include <nlohmann/json.hpp>
 #include <thread>
 
-#include "bench/registry.h"
+#include "drive_support.h"
 #include "geometry/world.h"
 #include "maps/scene.h"
 #include "results/run.h"
@@ -173,27 +173,10 @@ TEST(ClosedLoop, TheExactTrajectoryCheckFindsAStepThroughAMover) {
   EXPECT_TRUE(TrajectoryIsFree(*problem.world, 8.0, driven, &why)) << why;
 }
 
-/// A closed-loop run of `method_name` on a built-in scene, seed 1, with `budget`.
-nlohmann::json DriveScene(const std::string& scene_name, const std::string& method_name,
-                          method::Budget budget) {
-  const maps::Scene scene = maps::LoadScene(scene_name);
-  const auto world = scene.BuildWorld();
-  const auto problem = scene.MakeProblem(world);
-  std::string error;
-  auto method = MakeMethod(method_name, {}, &error);
-  EXPECT_TRUE(method) << error;
-  RunSpec spec;
-  spec.method = spec.label = method_name;
-  spec.scene = scene_name;
-  spec.seed = 1;
-  spec.budget = budget;
-  return RunClosedLoop(*method, problem, spec, ClosedLoopOptions{});
-}
-
 TEST(ClosedLoop, ALatticeLearnerDrivesItsStaticPlanBlindWithoutReplanning) {
   method::Budget budget;
   budget.time_limit_s = 60;
-  const auto r = DriveScene("D2", "q-learning", budget);
+  const auto r = testing::DriveBuiltIn("D2", "q-learning", {}, budget);
   // Its plan was learned on the static scene, and the drive followed it: no replanning.
   ASSERT_TRUE(r["extra"].contains("static_plan_s")) << r.dump().substr(0, 400);
   EXPECT_GT(r["extra"]["static_plan_length"].get<double>(), 0.0);
@@ -217,7 +200,7 @@ TEST(ClosedLoop, ALatticeLearnersFailedStaticPlanIsNotDrivenAndKeepsItsStatus) {
   method::Budget budget;
   budget.time_limit_s = 60;
   budget.max_episodes = 1;  // one episode cannot converge
-  const auto r = DriveScene("D2", "q-learning", budget);
+  const auto r = testing::DriveBuiltIn("D2", "q-learning", {}, budget);
   EXPECT_EQ(r["status"], "timeout") << r.value("note", "");
   EXPECT_FALSE(r["solved"].get<bool>());
   EXPECT_NE(r.value("note", "").find("the static plan it would drive failed"), std::string::npos);

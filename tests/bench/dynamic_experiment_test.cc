@@ -27,8 +27,8 @@ double ArcChordBound(const nlohmann::json& a, const nlohmann::json& b) {
   const double h = b[3].get<double>() - a[3].get<double>();
   if (!(h > 0.0)) return 0.0;
   const double dtheta = std::remainder(b[2].get<double>() - a[2].get<double>(), 2 * geometry::kPi);
-  const double chord = std::hypot(b[0].get<double>() - a[0].get<double>(),
-                                  b[1].get<double>() - a[1].get<double>());
+  const double chord =
+      std::hypot(b[0].get<double>() - a[0].get<double>(), b[1].get<double>() - a[1].get<double>());
   // v <= chord / h / (sinc of half the turn) <= 1.6 chord / h for turns under a right angle.
   return 1.6 * chord / h * std::abs(dtheta / h) * h * h / 8.0;
 }
@@ -62,7 +62,8 @@ TEST(DynamicExperiment, EverySolvedTrajectoryIsFreeByTheOracle) {
     std::vector<testing::OracleTrack> tracks;
     const auto& traj = r["trajectory"];
     const double t_end = traj.back()[3].get<double>() + 1.0;
-    for (const auto& m : scene.moving) tracks.push_back(testing::SimulateMover(m, scene.bounds, t_end));
+    for (const auto& m : scene.moving)
+      tracks.push_back(testing::SimulateMover(m, scene.bounds, t_end));
     testing::OracleTrack still;  // a static obstacle is a mover that stays
     still.t = {0.0};
     still.offset = {{0.0, 0.0}};
@@ -79,8 +80,8 @@ TEST(DynamicExperiment, EverySolvedTrajectoryIsFreeByTheOracle) {
             << " touches moving " << i + 1;
       }
       for (size_t i = 0; i < scene.obstacles.size(); ++i) {
-        EXPECT_FALSE(testing::OracleMotionHitsMover(still, scene.obstacles[i], pa, t0, pb, t1,
-                                                    r_check))
+        EXPECT_FALSE(
+            testing::OracleMotionHitsMover(still, scene.obstacles[i], pa, t0, pb, t1, r_check))
             << r["label"] << " on " << r["scene"] << " step " << k << " touches static " << i + 1;
       }
       for (const auto& p : {pa, pb}) {

@@ -7,27 +7,14 @@
 
 #include "bench/closed_loop.h"
 #include "bench/registry.h"
+#include "drive_support.h"
 #include "geometry/world.h"
 #include "maps/scene.h"
 
 namespace planbench::bench {
 namespace {
 
-nlohmann::json Drive(const std::string& scene_name, const std::string& method_name,
-                     ClosedLoopOptions options = {}) {
-  const maps::Scene scene = maps::LoadScene(scene_name);
-  const auto world = scene.BuildWorld();
-  const auto problem = scene.MakeProblem(world);
-  std::string error;
-  auto method = MakeMethod(method_name, {}, &error);
-  EXPECT_TRUE(method) << error;
-  RunSpec spec;
-  spec.method = method_name;
-  spec.scene = scene_name;
-  spec.seed = 1;
-  spec.budget.time_limit_s = 60;
-  return RunClosedLoop(*method, problem, spec, options);
-}
+using testing::DriveBuiltIn;
 
 std::vector<TrajectoryPoint> Trajectory(const nlohmann::json& r) {
   std::vector<TrajectoryPoint> out;
@@ -37,7 +24,7 @@ std::vector<TrajectoryPoint> Trajectory(const nlohmann::json& r) {
 
 TEST(Replanner, AStarReachesTheGoalOfTheCrossingAndOfD2FreeOfEveryObstacle) {
   for (const char* name : {"crossing", "D2"}) {
-    const auto r = Drive(name, "astar");
+    const auto r = DriveBuiltIn(name, "astar");
     ASSERT_EQ(r["status"], "exact") << name << ": " << r.value("note", "");
     EXPECT_TRUE(r["solved"].get<bool>());
     const maps::Scene scene = maps::LoadScene(name);
@@ -52,15 +39,15 @@ TEST(Replanner, AStarReachesTheGoalOfTheCrossingAndOfD2FreeOfEveryObstacle) {
 }
 
 TEST(Replanner, ASeededRunOfADeterministicPlannerGivesTheSameTrajectory) {
-  const auto a = Drive("crossing", "astar");
-  const auto b = Drive("crossing", "astar");
+  const auto a = DriveBuiltIn("crossing", "astar");
+  const auto b = DriveBuiltIn("crossing", "astar");
   EXPECT_EQ(a["trajectory"], b["trajectory"]);
 }
 
 TEST(Replanner, TheOptionsAreRecordedWithTheRun) {
   ClosedLoopOptions o;
   o.prediction = Prediction::kCurrent;
-  const auto r = Drive("crossing", "astar", o);
+  const auto r = DriveBuiltIn("crossing", "astar", o);
   EXPECT_EQ(r["params"]["closed_loop.prediction"], "current");
   EXPECT_EQ(r["params"]["closed_loop.control_dt"], "0.1");
 }

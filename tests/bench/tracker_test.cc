@@ -23,10 +23,10 @@ TEST(PurePursuit, FollowsAnLShapedPathWithinHalfAUnitAndReachesItsEnd) {
     const geometry::WheelSpeeds u = tracker.Track(pose);
     EXPECT_LE(std::max(std::abs(u.left), std::abs(u.right)), 10.0 + 1e-9);
     pose = model.Propagate(pose, u, 0.1);
-    worst = std::max(worst, std::min(geometry::planar::PointSegmentDistance(pose.position(), {0, 0},
-                                                                            {30, 0}),
-                                     geometry::planar::PointSegmentDistance(pose.position(),
-                                                                            {30, 0}, {30, 30})));
+    worst = std::max(
+        worst,
+        std::min(geometry::planar::PointSegmentDistance(pose.position(), {0, 0}, {30, 0}),
+                 geometry::planar::PointSegmentDistance(pose.position(), {30, 0}, {30, 30})));
     ++steps;
   }
   EXPECT_LT(steps, 200);
